@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(swerve VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWERVE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SWERVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SWERVE_WITH_PAGMO "Build the pagmo2 comparison benchmark (benchmark-only dependency)" ON)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(fmt REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(xsimd REQUIRED)
+
+# The git commit goes into every dataset so a file names the code that made it.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SWERVE_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SWERVE_GIT_COMMIT)
+  set(SWERVE_GIT_COMMIT "unknown")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(generator)
+add_subdirectory(fuzzy)
+add_subdirectory(cli)
+
+if(SWERVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWERVE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

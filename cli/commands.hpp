@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand lives in its own cli/cmd_*.cpp and adds itself to the app.
+// The callback it installs throws swerve::InputError for user mistakes; main()
+// turns that into a one-line message and exit code 2.
+#include <CLI/CLI.hpp>
+
+namespace swerve::cli {
+
+void add_simulate(CLI::App& app);
+
+}  // namespace swerve::cli

@@ -1,0 +1,17 @@
+# The dataset generator: vehicle models, simulation, geometry, optimiser,
+# objective, grid sweep and HDF5 I/O. One static library; the CLI and tests link it.
+file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(swerve_generator STATIC ${GENERATOR_SOURCES})
+target_include_directories(swerve_generator PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swerve_generator PUBLIC Eigen3::Eigen TBB::tbb fmt::fmt
+  tomlplusplus::tomlplusplus xsimd ${HDF5_LIBRARIES})
+target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(swerve_generator PUBLIC
+  SWERVE_VERSION="${PROJECT_VERSION}" SWERVE_GIT_COMMIT="${SWERVE_GIT_COMMIT}")
+# Files named *_avx2.cpp hold the AVX2 instantiation of the batch kernels; they
+# are only called after a run-time CPU check, so the rest stays baseline x86-64.
+foreach(src ${GENERATOR_SOURCES})
+  if(src MATCHES "_avx2\\.cpp$")
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  endif()
+endforeach()

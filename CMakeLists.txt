@@ -19,7 +19,8 @@ find_package(fmt REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(xsimd REQUIRED)
+# xsimd is header-only; its CMake package drags in a link to xtl, which Debian ships headers-only.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 
 # The git commit goes into every dataset so a file names the code that made it.
 execute_process(COMMAND git rev-parse --short=12 HEAD

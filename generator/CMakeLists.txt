@@ -4,8 +4,8 @@ file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(swerve_generator STATIC ${GENERATOR_SOURCES})
 target_include_directories(swerve_generator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swerve_generator PUBLIC Eigen3::Eigen TBB::tbb fmt::fmt
-  tomlplusplus::tomlplusplus xsimd ${HDF5_LIBRARIES})
-target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS})
+  tomlplusplus::tomlplusplus ${HDF5_LIBRARIES})
+target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS} ${XSIMD_INCLUDE_DIR})
 target_compile_definitions(swerve_generator PUBLIC
   SWERVE_VERSION="${PROJECT_VERSION}" SWERVE_GIT_COMMIT="${SWERVE_GIT_COMMIT}")
 # Files named *_avx2.cpp hold the AVX2 instantiation of the batch kernels; they

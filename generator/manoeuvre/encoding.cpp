@@ -1,0 +1,218 @@
+#include "generator/manoeuvre/encoding.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+namespace {
+
+// Equispaced interpolation of degree N + 3 is numerically meaningless beyond this.
+constexpr int kMaxPolynomialSteerPoints = 20;
+
+void require(bool ok, std::string_view key, std::string_view problem) {
+  if (!ok) throw InputError(fmt::format("encoding setting '{}': {}", key, problem));
+}
+
+void check_length(std::span<const double> genes, const EncodingSettings& s) {
+  if (genes.size() != gene_count(s))
+    throw std::invalid_argument(
+        fmt::format("manoeuvre encoding: {} genes given, {} expected", genes.size(), gene_count(s)));
+}
+
+double unit_clip(double g) { return g != g ? 0.0 : std::clamp(g, 0.0, 1.0); }
+
+// Keeps lo < hi (fraction of T) in a form that re-applies to the same values.
+void order_steer_window(double& lo, double& hi, double p_fraction) {
+  constexpr double m = kSteerTimeMargin;
+  if (lo > hi) std::swap(lo, hi);
+  if (p_fraction > m && p_fraction < 1.0 - m) {
+    if (hi < p_fraction + m) hi = std::min(1.0, std::max(2.0 * p_fraction - hi, p_fraction + m));
+    if (lo > p_fraction - m) lo = std::max(0.0, std::min(2.0 * p_fraction - lo, p_fraction - m));
+    return;
+  }
+  if (hi < lo + m) {
+    if (lo + m <= 1.0) {
+      hi = lo + m;
+    } else {
+      lo = 1.0 - m;
+      hi = 1.0;
+    }
+  }
+}
+
+// Slopes (per unit of the local variable u = (t − t_k)/h) of the clamped cubic
+// spline through y_0..y_{N+1} at uniform spacing, with zero end slopes:
+// M_{k−1} + 4 M_k + M_{k+1} = 3 (y_{k+1} − y_{k−1}), k = 1..N (Thomas algorithm;
+// the system is strictly diagonally dominant). Linear and odd in y, so a
+// mirrored steer is mirrored exactly.
+std::vector<double> clamped_slopes(std::span<const double> y) {
+  const std::size_t n = y.size() - 2;
+  std::vector<double> slope(y.size(), 0.0);
+  if (n == 0) return slope;
+  std::vector<double> c(n), d(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double rhs = 3.0 * (y[k + 2] - y[k]);
+    const double denom = k == 0 ? 4.0 : 4.0 - c[k - 1];
+    c[k] = 1.0 / denom;
+    d[k] = (k == 0 ? rhs : rhs - d[k - 1]) / denom;
+  }
+  slope[n] = d[n - 1];
+  for (std::size_t k = n - 1; k-- > 0;) slope[k + 1] = d[k] - c[k] * slope[k + 2];
+  return slope;
+}
+
+}  // namespace
+
+void validate(const EncodingSettings& s) {
+  require(s.steer_points >= 0, "steer_points", fmt::format("must be >= 0 (got {})", s.steer_points));
+  require(s.steer_shape != SteerShape::thesis_polynomial || s.steer_points <= kMaxPolynomialSteerPoints, "steer_points",
+          fmt::format("must be <= {} for the thesis polynomial (got {})", kMaxPolynomialSteerPoints, s.steer_points));
+  require(std::isfinite(s.horizon_s) && s.horizon_s > 0.0, "horizon_s", fmt::format("must be > 0 (got {})", s.horizon_s));
+  require(!std::isnan(s.collision_time_s), "collision_time_s", "is not a number");
+  require(std::isfinite(s.steer_max_rad) && s.steer_max_rad > 0.0, "steer_max_rad",
+          fmt::format("must be > 0 (got {})", s.steer_max_rad));
+  require(std::isfinite(s.brake_max_n) && s.brake_max_n >= 0.0, "brake_max_n",
+          fmt::format("must be >= 0 (got {})", s.brake_max_n));
+  require(std::isfinite(s.brake_release_s) && s.brake_release_s >= 0.0, "brake_release_s",
+          fmt::format("must be >= 0 (got {})", s.brake_release_s));
+}
+
+GeneLayout gene_layout(const EncodingSettings& s) {
+  GeneLayout g;
+  g.sp_count = static_cast<std::size_t>(std::max(s.steer_points, 0));
+  g.bt1 = g.sp_begin + g.sp_count;
+  g.bt2 = g.bt1 + 1;
+  g.bt3 = g.bt1 + 2;
+  g.bp1 = g.bt1 + 3;
+  g.count = g.bp1 + 1;
+  return g;
+}
+
+std::size_t gene_count(const EncodingSettings& s) { return gene_layout(s).count; }
+
+void repair(std::span<double> genes, const EncodingSettings& s) {
+  validate(s);
+  check_length(genes, s);
+  for (double& g : genes) g = unit_clip(g);
+  const GeneLayout L = gene_layout(s);
+  order_steer_window(genes[L.st1], genes[L.st2], s.collision_time_s / s.horizon_s);
+  double& b1 = genes[L.bt1];
+  double& b2 = genes[L.bt2];
+  double& b3 = genes[L.bt3];
+  if (b1 > b2) std::swap(b1, b2);
+  if (b2 > b3) std::swap(b2, b3);
+  if (b1 > b2) std::swap(b1, b2);
+}
+
+Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
+  validate(s);
+  check_length(genes_in, s);
+  std::vector<double> genes(genes_in.begin(), genes_in.end());
+  repair(genes, s);
+  const GeneLayout L = gene_layout(s);
+  const double T = s.horizon_s;
+  const std::size_t n = L.sp_count;
+
+  Manoeuvre m;
+  m.shape_ = s.steer_shape;
+  m.steer_start_s_ = genes[L.st1] * T;
+  m.steer_end_s_ = genes[L.st2] * T;
+  const double window_s = m.steer_end_s_ - m.steer_start_s_;
+  m.segments_ = n + 1;
+  m.knot_spacing_s_ = window_s / static_cast<double>(n + 1);
+  m.inv_knot_spacing_ = 1.0 / m.knot_spacing_s_;
+  m.inv_window_ = 1.0 / window_s;
+  m.knot_values_rad_.assign(n + 2, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    m.knot_values_rad_[k + 1] = (2.0 * genes[L.sp_begin + k] - 1.0) * s.steer_max_rad;
+  const auto& y = m.knot_values_rad_;
+
+  if (s.steer_shape == SteerShape::clamped_spline) {
+    // Cubic Hermite form per segment, p(u) = a + b u + c u² + d u³, u in [0, 1].
+    const std::vector<double> slope = clamped_slopes(y);
+    m.coefficients_.resize(4 * m.segments_);
+    for (std::size_t k = 0; k < m.segments_; ++k) {
+      const double delta = y[k + 1] - y[k];
+      double* c = &m.coefficients_[4 * k];
+      c[0] = y[k];
+      c[1] = slope[k];
+      c[2] = 3.0 * delta - 2.0 * slope[k] - slope[k + 1];
+      c[3] = slope[k] + slope[k + 1] - 2.0 * delta;
+    }
+  } else {
+    // p(u) = u²(1 − u)² q(u) takes the end values and slopes for free; q of
+    // degree N − 1 interpolates y_k / w(u_k), in Newton form (divided differences).
+    m.nodes_.resize(n);
+    m.coefficients_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k + 1) / static_cast<double>(n + 1);
+      const double w = u * u * (1.0 - u) * (1.0 - u);
+      m.nodes_[k] = u;
+      m.coefficients_[k] = y[k + 1] / w;
+    }
+    for (std::size_t level = 1; level < n; ++level)
+      for (std::size_t k = n - 1; k >= level; --k)
+        m.coefficients_[k] = (m.coefficients_[k] - m.coefficients_[k - 1]) / (m.nodes_[k] - m.nodes_[k - level]);
+  }
+
+  m.brake_start_s_ = genes[L.bt1] * T;
+  m.brake_full_s_ = genes[L.bt2] * T;
+  m.brake_release_start_s_ = genes[L.bt3] * T;
+  m.brake_release_duration_s_ = s.brake_release_s;
+  m.brake_peak_n_ = genes[L.bp1] * s.brake_max_n;
+  const double ramp_s = m.brake_full_s_ - m.brake_start_s_;
+  m.inv_ramp_s_ = ramp_s > 0.0 ? 1.0 / ramp_s : 0.0;
+  m.inv_release_s_ = s.brake_release_s > 0.0 ? 1.0 / s.brake_release_s : 0.0;
+  return m;
+}
+
+Manoeuvre::ValueSlope Manoeuvre::steer_local(double t_s) const noexcept {
+  if (shape_ == SteerShape::clamped_spline) {
+    const double x = (t_s - steer_start_s_) * inv_knot_spacing_;
+    const std::size_t k = std::min(static_cast<std::size_t>(x), segments_ - 1);
+    const double u = x - static_cast<double>(k);
+    const double* c = &coefficients_[4 * k];
+    return {((c[3] * u + c[2]) * u + c[1]) * u + c[0],
+            ((3.0 * c[3] * u + 2.0 * c[2]) * u + c[1]) * inv_knot_spacing_};
+  }
+  const std::size_t n = nodes_.size();
+  if (n == 0) return {0.0, 0.0};
+  const double u = (t_s - steer_start_s_) * inv_window_;
+  double q = coefficients_[n - 1], dq = 0.0;
+  for (std::size_t k = n - 1; k-- > 0;) {
+    dq = dq * (u - nodes_[k]) + q;
+    q = q * (u - nodes_[k]) + coefficients_[k];
+  }
+  const double v = 1.0 - u;
+  const double w = u * u * v * v;
+  const double dw = 2.0 * u * v * (v - u);
+  return {w * q, (dw * q + w * dq) * inv_window_};
+}
+
+double Manoeuvre::steer_rad(double t_s) const noexcept {
+  if (!(t_s > steer_start_s_ && t_s < steer_end_s_)) return 0.0;
+  return steer_local(t_s).value;
+}
+
+double Manoeuvre::steer_rate_radps(double t_s) const noexcept {
+  if (!(t_s > steer_start_s_ && t_s < steer_end_s_)) return 0.0;
+  return steer_local(t_s).slope_per_s;
+}
+
+double Manoeuvre::brake_n(double t_s) const noexcept {
+  if (!(t_s >= brake_start_s_)) return 0.0;
+  if (t_s < brake_full_s_) return brake_peak_n_ * (t_s - brake_start_s_) * inv_ramp_s_;
+  if (t_s < brake_release_start_s_) return brake_peak_n_;
+  const double into_release_s = t_s - brake_release_start_s_;
+  if (into_release_s < brake_release_duration_s_) return brake_peak_n_ * (1.0 - into_release_s * inv_release_s_);
+  return 0.0;
+}
+
+}  // namespace swerve

@@ -1,0 +1,116 @@
+#pragma once
+// The manoeuvre encoding (SPEC §4, thesis §3.3): a member is a gene vector in
+// [0, 1]^n,  [st1, st2 | sp1 … spN | bt1, bt2, bt3 | bp1],  N = steer_points.
+// Times are fractions of the horizon T.
+//
+// Steer: N knots equally spaced INSIDE [st1·T, st2·T] at
+//   t_k = T (st1 + k (st2 − st1)/(N + 1)), k = 1..N, value (2 sp_k − 1)·steer_max,
+// plus (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. The curve
+// through them is either a clamped cubic spline (C¹ everywhere, C² inside) or
+// the thesis's single polynomial of degree N + 3. Both may overshoot
+// steer_max between knots (the spline slightly, the polynomial at large N
+// badly: Runge); the actuator model clamps, not this code.
+//
+// Brake: 0 before bt1·T, linear ramp to bp1·brake_max at bt2·T, hold until
+// bt3·T, then a linear release over brake_release_s (0 = instant) so the force
+// stays continuous. The release may run past the horizon; nothing is
+// simulated there. If bt1 == bt2 the ramp is a step.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace swerve {
+
+enum class SteerShape { clamped_spline, thesis_polynomial };
+
+struct EncodingSettings {
+  int steer_points = 5;                  // N, >= 0 (thesis "steer order"); polynomial: <= 20
+  SteerShape steer_shape = SteerShape::clamped_spline;
+  double horizon_s = 0.0;                // T, > 0
+  double collision_time_s = 0.0;         // P·T, predicted collision time; +inf = never
+  double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
+  double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
+  double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3
+};
+
+// Throws InputError naming the setting when a value is out of range.
+void validate(const EncodingSettings& settings);
+
+// Positions of the genes in a member.
+struct GeneLayout {
+  std::size_t st1 = 0, st2 = 1;
+  std::size_t sp_begin = 2, sp_count = 0;
+  std::size_t bt1 = 0, bt2 = 0, bt3 = 0, bp1 = 0;
+  std::size_t count = 0;
+};
+
+GeneLayout gene_layout(const EncodingSettings& settings);
+std::size_t gene_count(const EncodingSettings& settings);  // steer_points + 6
+
+// Smallest distance (fraction of T) kept between st1 and P, P and st2, and
+// st1 and st2, to make the thesis's strict inequalities hold.
+inline constexpr double kSteerTimeMargin = 1e-6;
+
+// Puts any vector (of gene_count length) into [0, 1] and order, in place:
+//   - NaN → 0, everything else clipped into [0, 1];
+//   - st1, st2 swapped if st1 > st2; bt1 ≤ bt2 ≤ bt3 by sorting;
+//   - st1 < P < st2 with P = collision_time_s / horizon_s, when P lies inside
+//     (0, 1) with room for the margin (otherwise no collision is predicted in
+//     the horizon and only st1 < st2 is kept): a time on the wrong side of P
+//     is REFLECTED through P (st2 ← 2P − st2, st1 ← 2P − st1), then clipped,
+//     and kept at least kSteerTimeMargin from P. Reflection, unlike clamping
+//     to P, keeps the spread of the population's times, so the search does not
+//     pile up on the boundary.
+// Idempotent: a repaired vector is left bit-for-bit unchanged.
+void repair(std::span<double> genes, const EncodingSettings& settings);
+
+class Manoeuvre {
+ public:
+  Manoeuvre() = default;  // no steer, no brake
+
+  // O(1) in t (uniform knots: the segment index is computed, not searched),
+  // no allocation. The polynomial shape costs O(N) per call.
+  double steer_rad(double t_s) const noexcept;
+  double steer_rate_radps(double t_s) const noexcept;  // d steer / dt, analytic
+  double brake_n(double t_s) const noexcept;
+
+  double steer_start_s() const noexcept { return steer_start_s_; }
+  double steer_end_s() const noexcept { return steer_end_s_; }
+  // Knot k = 0..N+1 (0 and N+1 are the zero-valued ends).
+  double steer_knot_s(std::size_t k) const noexcept { return steer_start_s_ + static_cast<double>(k) * knot_spacing_s_; }
+  std::span<const double> steer_knot_values_rad() const noexcept { return knot_values_rad_; }  // N + 2 values
+  double brake_start_s() const noexcept { return brake_start_s_; }
+  double brake_full_s() const noexcept { return brake_full_s_; }
+  double brake_release_s() const noexcept { return brake_release_start_s_; }
+  double brake_zero_s() const noexcept { return brake_release_start_s_ + brake_release_duration_s_; }
+  double brake_peak_n() const noexcept { return brake_peak_n_; }
+
+ private:
+  friend Manoeuvre decode(std::span<const double> genes, const EncodingSettings& settings);
+  struct ValueSlope {
+    double value;
+    double slope_per_s;
+  };
+  ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
+
+  SteerShape shape_ = SteerShape::clamped_spline;
+  double steer_start_s_ = 0.0, steer_end_s_ = 0.0;
+  double knot_spacing_s_ = 0.0;
+  double inv_knot_spacing_ = 0.0;  // 1/s, spline segments
+  double inv_window_ = 0.0;        // 1/s, polynomial's local variable
+  std::size_t segments_ = 0;
+  std::vector<double> knot_values_rad_;
+  std::vector<double> coefficients_;  // spline: 4 per segment, local u in [0,1]; polynomial: Newton coefficients
+  std::vector<double> nodes_;         // polynomial: Newton nodes in local u
+
+  double brake_start_s_ = 0.0, brake_full_s_ = 0.0, brake_release_start_s_ = 0.0;
+  double brake_release_duration_s_ = 0.0;
+  double inv_ramp_s_ = 0.0, inv_release_s_ = 0.0;  // 0 = step
+  double brake_peak_n_ = 0.0;
+};
+
+// The manoeuvre a gene vector means. Genes are repaired first (on a copy), so
+// decode(g) == decode(repaired g).
+Manoeuvre decode(std::span<const double> genes, const EncodingSettings& settings);
+
+}  // namespace swerve

@@ -1,0 +1,278 @@
+// The manoeuvre encoding: gene layout, repair, steer and brake shapes (SPEC §4).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "generator/manoeuvre/encoding.hpp"
+#include "generator/util/error.hpp"
+#include "generator/util/random.hpp"
+
+using namespace swerve;
+
+namespace {
+
+EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int points = 5) {
+  EncodingSettings s;
+  s.steer_points = points;
+  s.steer_shape = shape;
+  s.horizon_s = 10.0;
+  s.collision_time_s = 4.0;  // P = 0.4
+  s.steer_max_rad = 0.26;
+  s.brake_max_n = 8000.0;
+  s.brake_release_s = 0.2;
+  return s;
+}
+
+std::vector<double> random_genes(Rng& rng, const EncodingSettings& s) {
+  std::vector<double> g(gene_count(s));
+  for (double& x : g) x = rng.uniform();
+  repair(g, s);
+  return g;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+const SteerShape kShapes[] = {SteerShape::clamped_spline, SteerShape::thesis_polynomial};
+
+}  // namespace
+
+TEST_CASE("gene layout is [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1]", "[encoding]") {
+  const auto s = settings();
+  CHECK(gene_count(s) == 11);
+  const GeneLayout L = gene_layout(s);
+  CHECK(L.st1 == 0);
+  CHECK(L.st2 == 1);
+  CHECK(L.sp_begin == 2);
+  CHECK(L.sp_count == 5);
+  CHECK(L.bt1 == 7);
+  CHECK(L.bt3 == 9);
+  CHECK(L.bp1 == 10);
+  CHECK(gene_count(settings(SteerShape::clamped_spline, 8)) == 14);
+}
+
+TEST_CASE("repair puts any vector in range and order, keeps st1 < P < st2, and is idempotent", "[encoding]") {
+  const auto s = settings();
+  const double p = s.collision_time_s / s.horizon_s;
+  const GeneLayout L = gene_layout(s);
+  Rng rng(17);
+  const double nasty[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity(), 0.4, 0.4 + 1e-9, -0.0, 1.0, 0.0};
+  for (int trial = 0; trial < 5000; ++trial) {
+    std::vector<double> g(gene_count(s));
+    for (double& x : g) x = trial % 3 == 0 ? nasty[rng.index(std::size(nasty))] : rng.uniform(-2.0, 3.0);
+    repair(g, s);
+    for (double x : g) REQUIRE((x >= 0.0 && x <= 1.0));
+    REQUIRE(g[L.st1] < p);
+    REQUIRE(p < g[L.st2]);
+    REQUIRE(g[L.bt1] <= g[L.bt2]);
+    REQUIRE(g[L.bt2] <= g[L.bt3]);
+    const std::vector<double> once = g;
+    repair(g, s);
+    REQUIRE(same_bits(g, once));
+  }
+
+  SECTION("a valid vector is left alone") {
+    std::vector<double> g{0.2, 0.7, 0.1, 0.9, 0.5, 0.3, 0.6, 0.1, 0.2, 0.5, 0.8};
+    const auto before = g;
+    repair(g, s);
+    CHECK(same_bits(g, before));
+  }
+  SECTION("a window on one side of P is reflected through P") {
+    std::vector<double> g{0.3, 0.1, 0.5, 0.5, 0.5, 0.5, 0.5, 0.9, 0.2, 0.5, 0.5};
+    repair(g, s);
+    CHECK(g[0] == Approx(0.1));
+    CHECK(g[1] == Approx(0.5));  // sorted to (0.1, 0.3), then 0.3 → 2·0.4 − 0.3
+    CHECK(g[7] == 0.2);          // brake times sorted
+    CHECK(g[8] == 0.5);
+    CHECK(g[9] == 0.9);
+    std::vector<double> h{0.9, 0.6, 0.5, 0.5, 0.5, 0.5, 0.5, 0.1, 0.2, 0.3, 0.5};
+    repair(h, s);
+    CHECK(h[0] == Approx(0.2));  // 2·0.4 − 0.6
+    CHECK(h[1] == 0.9);
+    std::vector<double> c{0.95, 0.9, 0.5, 0.5, 0.5, 0.5, 0.5, 0.1, 0.2, 0.3, 0.5};
+    repair(c, s);
+    CHECK(c[0] == 0.0);  // 2·0.4 − 0.9 < 0, clipped
+    CHECK(c[1] == 0.95);
+  }
+  SECTION("no collision inside the horizon: only st1 < st2") {
+    auto far = s;
+    far.collision_time_s = std::numeric_limits<double>::infinity();
+    std::vector<double> g{0.3, 0.3, 0.5, 0.5, 0.5, 0.5, 0.5, 0.1, 0.2, 0.3, 0.5};
+    repair(g, far);
+    CHECK(g[0] == 0.3);
+    CHECK(g[1] > 0.3);
+    const auto once = g;
+    repair(g, far);
+    CHECK(same_bits(g, once));
+    std::vector<double> top{1.0, 1.0, 0.5, 0.5, 0.5, 0.5, 0.5, 0.1, 0.2, 0.3, 0.5};
+    repair(top, far);
+    CHECK(top[0] < top[1]);
+    CHECK(top[1] <= 1.0);
+  }
+}
+
+TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points", "[encoding]") {
+  for (SteerShape shape : kShapes) {
+    const auto s = settings(shape);
+    const GeneLayout L = gene_layout(s);
+    Rng rng(3);
+    for (int trial = 0; trial < 200; ++trial) {
+      const auto g = random_genes(rng, s);
+      const Manoeuvre m = decode(g, s);
+      const double t1 = g[L.st1] * s.horizon_s, t2 = g[L.st2] * s.horizon_s;
+      CHECK(m.steer_start_s() == t1);
+      CHECK(m.steer_end_s() == t2);
+      for (int i = 0; i <= 400; ++i) {
+        const double t = -1.0 + (s.horizon_s + 2.0) * i / 400.0;
+        if (t <= t1 || t >= t2) {
+          REQUIRE(m.steer_rad(t) == 0.0);
+          REQUIRE(m.steer_rate_radps(t) == 0.0);
+        }
+      }
+      for (int k = 1; k <= s.steer_points; ++k) {
+        const double t = s.horizon_s * (g[L.st1] + k * (g[L.st2] - g[L.st1]) / (s.steer_points + 1));
+        const double want = (2.0 * g[L.sp_begin + k - 1] - 1.0) * s.steer_max_rad;
+        REQUIRE(m.steer_rad(t) == Approx(want).margin(1e-9));
+        REQUIRE(m.steer_knot_s(static_cast<std::size_t>(k)) == Approx(t).margin(1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("steer value and slope are continuous, and join zero with zero slope", "[encoding]") {
+  for (SteerShape shape : kShapes) {
+    for (int points : {1, 3, 5, 9}) {
+      const auto s = settings(shape, points);
+      Rng rng(static_cast<std::uint64_t>(points));
+      for (int trial = 0; trial < 50; ++trial) {
+        const Manoeuvre m = decode(random_genes(rng, s), s);
+        // The analytic rate is the derivative of the value (central differences).
+        const double window = m.steer_end_s() - m.steer_start_s();
+        for (int i = 1; i < 500; ++i) {
+          const double t = m.steer_start_s() + window * i / 500.0, h = 1e-6;
+          const double fd = (m.steer_rad(t + h) - m.steer_rad(t - h)) / (2 * h);
+          REQUIRE(m.steer_rate_radps(t) == Approx(fd).epsilon(1e-5).margin(1e-5));
+        }
+        // At every knot, including both ends, the one-sided difference quotients
+        // agree: no jump in value, none in slope. Error budget ~ |f''| h.
+        const double h = 1e-6 * window;
+        for (int k = 0; k <= points + 1; ++k) {
+          const double t = m.steer_knot_s(static_cast<std::size_t>(k));
+          const double left = (m.steer_rad(t) - m.steer_rad(t - h)) / h;
+          const double right = (m.steer_rad(t + h) - m.steer_rad(t)) / h;
+          REQUIRE(std::abs(m.steer_rad(t + h) - m.steer_rad(t - h)) < 1e-4);
+          REQUIRE(left == Approx(right).margin(1e-3));
+          if (k == 0 || k == points + 1) {
+            REQUIRE(std::abs(m.steer_rad(t)) < 1e-12);
+            REQUIRE(std::abs(left) < 1e-3);
+            REQUIRE(std::abs(right) < 1e-3);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the thesis polynomial is zero-valued and zero-sloped at both ends", "[encoding]") {
+  const auto s = settings(SteerShape::thesis_polynomial, 6);
+  Rng rng(8);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Manoeuvre m = decode(random_genes(rng, s), s);
+    const double window = m.steer_end_s() - m.steer_start_s();
+    for (double frac : {1e-4, 1e-6}) {
+      const double d = frac * window;
+      // Double root at each end: value O(d²), slope O(d).
+      CHECK(std::abs(m.steer_rate_radps(m.steer_start_s() + d)) < 1e5 * frac);
+      CHECK(std::abs(m.steer_rate_radps(m.steer_end_s() - d)) < 1e5 * frac);
+      CHECK(std::abs(m.steer_rad(m.steer_start_s() + d)) < 1e5 * frac * frac * window);
+      CHECK(std::abs(m.steer_rad(m.steer_end_s() - d)) < 1e5 * frac * frac * window);
+    }
+  }
+}
+
+TEST_CASE("mirrored steer genes give an exactly mirrored steer", "[encoding]") {
+  for (SteerShape shape : kShapes) {
+    const auto s = settings(shape);
+    const GeneLayout L = gene_layout(s);
+    Rng rng(21);
+    for (int trial = 0; trial < 100; ++trial) {
+      const auto g = random_genes(rng, s);
+      auto mirrored = g;
+      for (std::size_t k = 0; k < L.sp_count; ++k) mirrored[L.sp_begin + k] = 1.0 - g[L.sp_begin + k];
+      const Manoeuvre a = decode(g, s), b = decode(mirrored, s);
+      for (int i = 0; i <= 1000; ++i) {
+        const double t = s.horizon_s * i / 1000.0;
+        REQUIRE(b.steer_rad(t) == -a.steer_rad(t));
+        REQUIRE(b.steer_rate_radps(t) == -a.steer_rate_radps(t));
+        REQUIRE(b.brake_n(t) == a.brake_n(t));
+      }
+    }
+  }
+}
+
+TEST_CASE("brake: zero, ramp, plateau at bp1·max, linear release, zero", "[encoding]") {
+  const auto s = settings();
+  std::vector<double> g{0.2, 0.7, 0.5, 0.5, 0.5, 0.5, 0.5, 0.1, 0.3, 0.6, 0.75};
+  const Manoeuvre m = decode(g, s);
+  const double peak = 0.75 * s.brake_max_n;
+  CHECK(m.brake_peak_n() == peak);
+  CHECK(m.brake_n(0.0) == 0.0);
+  CHECK(m.brake_n(0.99) == 0.0);
+  CHECK(m.brake_n(1.0) == Approx(0.0).margin(1e-9));
+  CHECK(m.brake_n(2.0) == Approx(0.5 * peak));  // ramp 1 s → 3 s
+  CHECK(m.brake_n(3.0) == Approx(peak));
+  CHECK(m.brake_n(4.5) == peak);
+  CHECK(m.brake_n(6.0) == Approx(peak));
+  CHECK(m.brake_n(6.1) == Approx(0.5 * peak));  // release over 0.2 s
+  CHECK(m.brake_n(6.2 + 1e-9) == 0.0);
+  CHECK(m.brake_n(9.0) == 0.0);
+  CHECK(m.brake_zero_s() == Approx(6.2));
+  // Continuous: no step anywhere larger than the ramp's slope allows.
+  double previous = m.brake_n(0.0);
+  for (int i = 1; i <= 100000; ++i) {
+    const double now = m.brake_n(10.0 * i / 100000.0);
+    REQUIRE(std::abs(now - previous) <= peak / 0.2 * 1e-4 * 1.0001);
+    previous = now;
+  }
+  for (int i = 0; i <= 100; ++i) CHECK(m.steer_rad(10.0 * i / 100) == Approx(0.0).margin(1e-15));  // sp = 0.5: no steer
+
+  auto instant = s;
+  instant.brake_release_s = 0.0;
+  const Manoeuvre n = decode(g, instant);
+  CHECK(n.brake_n(5.999) == peak);
+  CHECK(n.brake_n(6.0 + 1e-9) == 0.0);
+}
+
+TEST_CASE("decode repairs first; a default manoeuvre does nothing; bad settings throw", "[encoding]") {
+  const auto s = settings();
+  std::vector<double> raw{0.9, 0.1, 1.4, -0.3, 0.5, 0.5, 0.5, 0.8, 0.2, 0.4, 2.0};
+  auto fixed = raw;
+  repair(fixed, s);
+  const Manoeuvre a = decode(raw, s), b = decode(fixed, s);
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 10.0 * i / 200;
+    CHECK(a.steer_rad(t) == b.steer_rad(t));
+    CHECK(a.brake_n(t) == b.brake_n(t));
+  }
+  const Manoeuvre none;
+  CHECK(none.steer_rad(1.0) == 0.0);
+  CHECK(none.brake_n(1.0) == 0.0);
+  const auto zero_points = settings(SteerShape::clamped_spline, 0);
+  Rng rng(1);
+  const Manoeuvre z = decode(random_genes(rng, zero_points), zero_points);
+  CHECK(z.steer_rad(4.0) == 0.0);
+
+  auto bad = s;
+  bad.horizon_s = 0.0;
+  CHECK_THROWS_AS(decode(fixed, bad), InputError);
+  bad = settings(SteerShape::thesis_polynomial, 25);
+  CHECK_THROWS_AS(validate(bad), InputError);
+  bad = s;
+  bad.steer_points = -1;
+  CHECK_THROWS_WITH(validate(bad), Catch::Contains("steer_points"));
+  CHECK_THROWS_AS(decode(std::vector<double>(5, 0.5), s), std::invalid_argument);
+}

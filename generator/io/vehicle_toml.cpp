@@ -1,0 +1,92 @@
+#include "generator/io/vehicle_toml.hpp"
+
+#include <numbers>
+
+namespace swerve {
+
+namespace {
+
+// A tyre set is given whole: mixing a user's B with a default C makes a curve nobody measured.
+void read_tyre(TomlSection& s, TyreParams& t) {
+  for (const char* k : {"B", "C", "D", "E"})
+    if (!s.has(k)) s.fail(k, "missing (a tyre set needs all of B, C, D and E)");
+  s.read("B", t.B, NumberCheck::positive());
+  s.read("C", t.C, NumberCheck::positive());
+  s.read("D", t.D, NumberCheck{0.0, 2.0, true});
+  s.read("E", t.E, NumberCheck::between(-10.0, 1.0));
+  s.finish();
+}
+
+void read_vehicle(TomlSection& s, VehicleParams& v) {
+  const auto pos = NumberCheck::positive();
+  const auto nonneg = NumberCheck::non_negative();
+  s.read("mass_kg", v.mass_kg, pos);
+  s.read("gravity_mps2", v.gravity_mps2, pos);
+  s.read("yaw_inertia_kgm2", v.yaw_inertia_kgm2, pos);
+  s.read("cg_to_front_axle_m", v.cg_to_front_axle_m, pos);
+  s.read("cg_to_rear_axle_m", v.cg_to_rear_axle_m, pos);
+  s.read("cg_height_m", v.cg_height_m, nonneg);
+  s.read("cg_to_pressure_centre_m", v.cg_to_pressure_centre_m, nonneg);
+  s.read("track_width_m", v.track_width_m, pos);
+  s.read("wheel_radius_m", v.wheel_radius_m, pos);
+  s.read("drag_coefficient", v.drag_coefficient, nonneg);
+  s.read("air_density_kgpm3", v.air_density_kgpm3, nonneg);
+  s.read("frontal_area_m2", v.frontal_area_m2, nonneg);
+  s.read("rolling_fr0", v.rolling_fr0, nonneg);
+  s.read("rolling_fr1", v.rolling_fr1, nonneg);
+  s.read("rolling_fr4", v.rolling_fr4, nonneg);
+  s.read("brake_front_share", v.brake_front_share, NumberCheck{0.0, 1.0, true});
+  if (v.brake_front_share >= 1.0) s.fail("brake_front_share", "must be below 1 (the rear axle brakes too)");
+  s.read("front_overhang_m", v.front_overhang_m, nonneg);
+  s.read("rear_overhang_m", v.rear_overhang_m, nonneg);
+  s.read("body_width_m", v.body_width_m, pos);
+  s.finish();
+}
+
+void read_switches(TomlSection& s, ModelSwitches& sw) {
+  s.read("corrected_static_loads", sw.corrected_static_loads);
+  s.read("load_transfer", sw.load_transfer);
+  s.read("friction_ellipse", sw.friction_ellipse);
+  s.read("drive_release", sw.drive_release);
+  s.read("wet_published_c", sw.wet_published_c);
+  s.finish();
+}
+
+void read_actuators(TomlSection& s, ActuatorLimits& a) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  double steer_max_deg = a.steer_max_rad / deg, rate_deg = a.steer_rate_max_radps / deg;
+  s.read("steer_max_deg", steer_max_deg, NumberCheck{0.0, 60.0, true});
+  s.read("steer_rate_max_degps", rate_deg, NumberCheck::positive());
+  s.read("brake_max_n", a.brake_max_n, NumberCheck::non_negative());
+  s.read("delay_s", a.delay_s, NumberCheck::between(0.0, 5.0));
+  a.steer_max_rad = steer_max_deg * deg;
+  a.steer_rate_max_radps = rate_deg * deg;
+  s.finish();
+}
+
+}  // namespace
+
+void read_vehicle_sections(TomlSection& root, VehicleConfig& cfg) {
+  if (auto s = root.section("vehicle")) read_vehicle(*s, cfg.vehicle);
+  if (auto tyres = root.section("tyres")) {
+    if (auto s = tyres->section("dry")) read_tyre(*s, cfg.surfaces.dry);
+    if (auto s = tyres->section("wet")) read_tyre(*s, cfg.surfaces.wet);
+    if (auto s = tyres->section("snow")) read_tyre(*s, cfg.surfaces.snow);
+    if (auto s = tyres->section("ice")) read_tyre(*s, cfg.surfaces.ice);
+    tyres->read("wet_thesis_c", cfg.surfaces.wet_thesis_c, NumberCheck::positive());
+    tyres->finish();
+  }
+  if (auto s = root.section("switches")) read_switches(*s, cfg.switches);
+  if (auto s = root.section("actuators")) read_actuators(*s, cfg.actuators);
+}
+
+VehicleConfig load_vehicle_file(const std::string& path) {
+  const toml::table doc = parse_toml_file(path);
+  TomlSection root(doc, "", path);
+  VehicleConfig cfg;
+  read_vehicle_sections(root, cfg);
+  root.finish();
+  return cfg;
+}
+
+}  // namespace swerve

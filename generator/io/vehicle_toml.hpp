@@ -1,0 +1,23 @@
+#pragma once
+// Vehicle parameter files: any field of VehicleConfig can be overridden; what
+// is not given keeps the built-in Audi TT default. The same sections appear in
+// grid files, so the reader works on a section of a larger document too.
+//
+//   [vehicle]      mass_kg, yaw_inertia_kgm2, cg_to_front_axle_m, ... (VehicleParams names)
+//   [tyres.dry]    B, C, D, E   (likewise wet, snow, ice; [tyres] wet_thesis_c)
+//   [switches]     corrected_static_loads, load_transfer, friction_ellipse, drive_release, wet_published_c
+//   [actuators]    steer_max_deg, steer_rate_max_degps, brake_max_n, delay_s
+#include <string>
+
+#include "generator/io/toml_reader.hpp"
+#include "generator/vehicle/params.hpp"
+
+namespace swerve {
+
+// Reads the [vehicle], [tyres], [switches] and [actuators] sections of `root`.
+void read_vehicle_sections(TomlSection& root, VehicleConfig& cfg);
+
+// A whole file holding only those sections.
+VehicleConfig load_vehicle_file(const std::string& path);
+
+}  // namespace swerve

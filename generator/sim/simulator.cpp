@@ -1,0 +1,57 @@
+#include "generator/sim/simulator.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+std::string_view to_string(Model m) { return m == Model::point ? "point" : "single-track"; }
+
+Model parse_model(std::string_view name, std::string_view where) {
+  if (name == "single-track") return Model::single_track;
+  if (name == "point") return Model::point;
+  throw InputError(std::string(where) + ": unknown model '" + std::string(name) + "' (expected single-track or point)");
+}
+
+Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s)
+    : model_(model),
+      params_(resolve_single_track(cfg, surface, initial_speed_mps)),
+      step_s_(step_s),
+      steer_max_rad_(cfg.actuators.steer_max_rad),
+      steer_step_rad_(cfg.actuators.steer_rate_max_radps * step_s),
+      brake_max_n_(resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, params_.tyre.D)),
+      delay_(static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s))),
+      stop_time_s_(std::numeric_limits<double>::quiet_NaN()) {
+  state_.vx_mps = initial_speed_mps;
+}
+
+void Simulator::step(const Input& command) {
+  const Input next = limit_input(delay_.push(command), applied_, steer_max_rad_, steer_step_rad_, brake_max_n_);
+  if (!stopped_) {
+    state_ = rk4_step(state_, applied_, next, step_s_, [this](const State& s, const Input& u) {
+      return model_derivative(model_, s, u, params_);
+    });
+  }
+  applied_ = next;
+  ++steps_;
+  if (!stopped_ && state_.vx_mps < stop_speed_mps) {
+    stopped_ = true;
+    stop_time_s_ = time_s();
+    state_.vx_mps = state_.vy_mps = state_.r_radps = 0.0;
+  }
+}
+
+Forces Simulator::forces(State* derivative_out) const {
+  Forces f;
+  State d = model_derivative(model_, state_, applied_, params_, &f);
+  if (stopped_) {
+    d = State{};
+    f.ax_mps2 = f.ay_mps2 = 0.0;
+  }
+  if (derivative_out) *derivative_out = d;
+  return f;
+}
+
+}  // namespace swerve

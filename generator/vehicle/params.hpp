@@ -1,0 +1,107 @@
+#pragma once
+// Vehicle, tyre and model-switch parameters: plain data. Defaults are the
+// Audi TT of the thesis (tables 2.1-2.4) with SPEC.md's corrections; a TOML
+// file can override any field (generator/vehicle/vehicle_toml.hpp).
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace swerve {
+
+struct VehicleParams {
+  double mass_kg = 1648.0;
+  double gravity_mps2 = 9.81;  // the thesis uses 9.8
+  double yaw_inertia_kgm2 = 2452.0;
+  double cg_to_front_axle_m = 1.04;
+  double cg_to_rear_axle_m = 1.42;
+  double cg_height_m = 0.75;
+  double cg_to_pressure_centre_m = 0.75;
+  double track_width_m = 1.55;
+  double wheel_radius_m = 0.33;
+  double drag_coefficient = 0.30;
+  double air_density_kgpm3 = 1.24;
+  double frontal_area_m2 = 2.09;
+  // Rolling resistance f_R(V) = fr0 + fr1 (V/100) + fr4 (V/100)^4 with V in km/h.
+  double rolling_fr0 = 9.91e-3;
+  double rolling_fr1 = 1.95e-5;
+  double rolling_fr4 = 1.76e-9;
+  double brake_front_share = 2.0 / 3.0;
+  // Body outline: 4.18 m x 1.83 m, placed on the CG by the axle distances plus overhangs.
+  double front_overhang_m = 0.90;
+  double rear_overhang_m = 0.82;
+  double body_width_m = 1.83;
+
+  double wheelbase_m() const { return cg_to_front_axle_m + cg_to_rear_axle_m; }
+  double body_length_m() const { return cg_to_front_axle_m + front_overhang_m + cg_to_rear_axle_m + rear_overhang_m; }
+  // Distance from the CG forward to the front bumper (the gap is measured from it).
+  double cg_to_front_bumper_m() const { return cg_to_front_axle_m + front_overhang_m; }
+  double cg_to_rear_bumper_m() const { return cg_to_rear_axle_m + rear_overhang_m; }
+};
+
+// Pacejka magic-formula coefficients (lateral, no shifts); D is the peak friction coefficient.
+struct TyreParams {
+  double B = 10.0;
+  double C = 1.9;
+  double D = 1.0;
+  double E = 0.97;
+};
+
+enum class Surface { dry, wet, snow, ice };
+inline constexpr std::array<Surface, 4> all_surfaces{Surface::dry, Surface::wet, Surface::snow, Surface::ice};
+
+std::string_view to_string(Surface s);
+// Throws InputError naming `where` when the name is not a surface.
+Surface parse_surface(std::string_view name, std::string_view where);
+
+// The SPEC's corrections to the thesis, each a switch so the thesis's own variant stays runnable.
+struct ModelSwitches {
+  bool corrected_static_loads = true;  // thesis eqs. 2.17-2.18 swap a and b
+  bool load_transfer = true;           // longitudinal transfer m a_x h / L
+  bool friction_ellipse = true;        // |Fx| <= D Fz, lateral scaled by sqrt(1 - (Fx/DFz)^2)
+  bool drive_release = true;           // drive force released while braking
+  bool wet_published_c = true;         // wet C = 2.3 (published) instead of the thesis's 1.3
+  // The thesis's own variant: every correction off.
+  static ModelSwitches thesis() { return {false, false, false, false, false}; }
+};
+
+// Tyre coefficients of each surface; per-surface overrides live in SurfaceTable.
+struct SurfaceTable {
+  TyreParams dry{10.0, 1.9, 1.0, 0.97};
+  TyreParams wet{12.0, 2.3, 0.82, 1.0};
+  double wet_thesis_c = 1.3;
+  TyreParams snow{5.0, 2.0, 0.3, 1.0};
+  TyreParams ice{4.0, 2.0, 0.1, 1.0};
+
+  TyreParams tyre(Surface s, const ModelSwitches& sw) const;
+};
+
+struct ActuatorLimits {
+  double steer_max_rad = 15.0 * 3.14159265358979323846 / 180.0;       // road-wheel angle
+  double steer_rate_max_radps = 40.0 * 3.14159265358979323846 / 180.0;  // road-wheel rate
+  // <= 0 means "ideal ABS": large enough for both axles to reach their friction caps
+  // under the brake split (see resolved_brake_max_n).
+  double brake_max_n = 0.0;
+  double delay_s = 0.0;  // pure delay on both actuators (reaction time)
+};
+
+struct AxleLoads {
+  double front_n;
+  double rear_n;
+};
+AxleLoads static_axle_loads(const VehicleParams& v, const ModelSwitches& sw);
+
+// F_B,max in newtons: the configured cap or, when none is set, the least force at
+// which both axles reach their friction caps D Fz under the brake split, at the
+// static loads and (with load transfer) at the loads of a D g stop: the ideal ABS.
+double resolved_brake_max_n(const ActuatorLimits& a, const VehicleParams& v, const ModelSwitches& sw,
+                            double peak_friction);
+
+// Everything a vehicle simulation is configured by, as one plain value.
+struct VehicleConfig {
+  VehicleParams vehicle;
+  SurfaceTable surfaces;
+  ModelSwitches switches;
+  ActuatorLimits actuators;
+};
+
+}  // namespace swerve

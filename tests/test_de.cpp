@@ -177,6 +177,14 @@ TEST_CASE("improves() needs more than the tolerance within a class", "[de]") {
 TEST_CASE("Rng is the reference xoshiro256** seeded by splitmix64", "[de][random]") {
   // splitmix64's first output for state 0 (Vigna's reference implementation).
   CHECK(mix64(kGoldenGamma) == 0xE220A8397B1DCDAFULL);
+  // Golden values (checked against a transcription of the reference C): every
+  // stored dataset depends on these streams, so a change here must be deliberate.
+  Rng golden(42);
+  CHECK(golden.next() == 0x15780B2E0C2EC716ULL);
+  CHECK(golden.next() == 0x6104D9866D113A7EULL);
+  CHECK(golden.next() == 0xAE17533239E499A1ULL);
+  const double case_values[] = {22.2, 25.0};
+  CHECK(derive_seed(1, case_values) == 0x1D217BEB27175DE8ULL);
   Rng a(42), b(42), c(43);
   bool differs = false;
   for (int i = 0; i < 100; ++i) {

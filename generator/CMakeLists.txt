@@ -12,6 +12,7 @@ target_compile_definitions(swerve_generator PUBLIC
 # are only called after a run-time CPU check, so the rest stays baseline x86-64.
 foreach(src ${GENERATOR_SOURCES})
   if(src MATCHES "_avx2\\.cpp$")
-    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    # No FMA contraction: the AVX2 and SSE2 kernels then round identically.
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   endif()
 endforeach()

@@ -17,15 +17,16 @@ BasicInput<T> midpoint(const BasicInput<T>& a, const BasicInput<T>& b) {
   return {0.5 * (a.steer_rad + b.steer_rad), 0.5 * (a.brake_n + b.brake_n)};
 }
 
-// `f(state, input)` is the model's derivative with its parameters bound.
+// `f(state, input, forces*)` is the model's derivative with its parameters
+// bound; `begin_forces`, when given, receives the forces at the start of the step.
 template <class T, class Derivative>
 BasicState<T> rk4_step(const BasicState<T>& s, const BasicInput<T>& u_begin, const BasicInput<T>& u_end,
-                       double dt, Derivative&& f) {
+                       double dt, Derivative&& f, BasicForces<T>* begin_forces = nullptr) {
   const BasicInput<T> u_mid = midpoint(u_begin, u_end);
-  const BasicState<T> k1 = f(s, u_begin);
-  const BasicState<T> k2 = f(add_scaled(s, k1, 0.5 * dt), u_mid);
-  const BasicState<T> k3 = f(add_scaled(s, k2, 0.5 * dt), u_mid);
-  const BasicState<T> k4 = f(add_scaled(s, k3, dt), u_end);
+  const BasicState<T> k1 = f(s, u_begin, begin_forces);
+  const BasicState<T> k2 = f(add_scaled(s, k1, 0.5 * dt), u_mid, nullptr);
+  const BasicState<T> k3 = f(add_scaled(s, k2, 0.5 * dt), u_mid, nullptr);
+  const BasicState<T> k4 = f(add_scaled(s, k3, dt), u_end, nullptr);
   const double w = dt / 6.0;
   BasicState<T> n;
   n.x_m = s.x_m + w * (k1.x_m + 2.0 * (k2.x_m + k3.x_m) + k4.x_m);

@@ -30,8 +30,8 @@ Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, dou
 void Simulator::step(const Input& command) {
   const Input next = limit_input(delay_.push(command), applied_, steer_max_rad_, steer_step_rad_, brake_max_n_);
   if (!stopped_) {
-    state_ = rk4_step(state_, applied_, next, step_s_, [this](const State& s, const Input& u) {
-      return model_derivative(model_, s, u, params_);
+    state_ = rk4_step(state_, applied_, next, step_s_, [this](const State& s, const Input& u, Forces* f) {
+      return model_derivative(model_, s, u, params_, f);
     });
   }
   applied_ = next;

@@ -1,0 +1,121 @@
+// The SIMD batch path must be the scalar reference, lane for lane.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "generator/sim/batch_runner.hpp"
+#include "generator/sim/simulate.hpp"
+#include "generator/util/random.hpp"
+
+using namespace swerve;
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+
+// Random smooth profiles: a sum of sines for steer, a raised-cosine brake pulse.
+struct Profile {
+  double amp[3], freq[3], phase[3], b_on, b_len, b_peak;
+  Input operator()(double t) const {
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) s += amp[i] * std::sin(freq[i] * t + phase[i]);
+    double b = 0.0;
+    if (t > b_on && t < b_on + b_len) b = 0.5 * b_peak * (1.0 - std::cos(2.0 * std::numbers::pi * (t - b_on) / b_len));
+    return {s, b};
+  }
+};
+
+Profile random_profile(Rng& rng) {
+  Profile p;
+  for (int i = 0; i < 3; ++i) {
+    p.amp[i] = rng.uniform(0.0, 12.0 * deg);
+    p.freq[i] = rng.uniform(0.1, 2.0);
+    p.phase[i] = rng.uniform(0.0, 6.3);
+  }
+  p.b_on = rng.uniform(0.0, 2.0);
+  p.b_len = rng.uniform(0.1, 3.0);
+  p.b_peak = rng.uniform(0.0, 40000.0);
+  return p;
+}
+
+struct Recorder {
+  const std::vector<Profile>& profiles;
+  std::vector<std::vector<LaneSample>> seen;
+  std::vector<LaneSample> last;
+  Input command(std::size_t i, double t) { return profiles[i](t); }
+  bool observe(std::size_t i, const LaneSample& s) {
+    seen[i].push_back(s);
+    return true;
+  }
+  void finish(std::size_t i, const LaneSample& s) { last[i] = s; }
+};
+
+Recorder run_batch(const std::vector<Profile>& profiles, Model model, Surface surface, double speed, double step,
+                   std::size_t steps, StepLanesFn kernel) {
+  Recorder rec{profiles, std::vector<std::vector<LaneSample>>(profiles.size()),
+               std::vector<LaneSample>(profiles.size())};
+  BatchRunner runner(model, VehicleConfig{}, surface, speed, step, kernel);
+  runner.run(profiles.size(), steps, rec);
+  return rec;
+}
+}  // namespace
+
+TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
+  Rng rng(7);
+  for (Model model : {Model::single_track, Model::point}) {
+    for (Surface surface : all_surfaces) {
+      std::vector<Profile> profiles;
+      for (int i = 0; i < 11; ++i) profiles.push_back(random_profile(rng));  // not a multiple of the width
+      const double speed = rng.uniform(5.0, 40.0), step = 0.002;
+      const std::size_t steps = 2000;
+      const Recorder rec = run_batch(profiles, model, surface, speed, step, steps, step_lanes_kernel());
+      for (std::size_t i = 0; i < profiles.size(); ++i) {
+        Simulator sim(model, VehicleConfig{}, surface, speed, step);
+        for (std::size_t k = 0; k < steps; ++k) {
+          const State& s = sim.state();
+          const LaneSample& b = rec.seen[i][k];
+          REQUIRE(b.t_s == Approx(sim.time_s()).margin(1e-12));
+          REQUIRE(b.state.x_m == Approx(s.x_m).margin(1e-8));
+          REQUIRE(b.state.y_m == Approx(s.y_m).margin(1e-8));
+          REQUIRE(b.state.psi_rad == Approx(s.psi_rad).margin(1e-9));
+          REQUIRE(b.state.vx_mps == Approx(s.vx_mps).margin(1e-9));
+          REQUIRE(b.applied.steer_rad == Approx(sim.applied().steer_rad).margin(1e-12));
+          REQUIRE(b.stopped == sim.stopped());
+          if (!sim.stopped()) REQUIRE(b.ay_mps2 == Approx(sim.forces().ay_mps2).margin(1e-7));
+          sim.step(profiles[i](sim.time_s() + step));
+        }
+        REQUIRE(rec.last[i].state.y_m == Approx(sim.state().y_m).margin(1e-8));
+      }
+    }
+  }
+}
+
+TEST_CASE("the AVX2 and SSE2 kernels give identical bits", "[batch]") {
+  if (std::string(step_lanes_kernel_name()) != "avx2") SUCCEED("no AVX2 on this CPU: nothing to compare");
+  Rng rng(11);
+  std::vector<Profile> profiles;
+  for (int i = 0; i < 16; ++i) profiles.push_back(random_profile(rng));
+  const Recorder a = run_batch(profiles, Model::single_track, Surface::wet, 25.0, 0.004, 1500, step_lanes_kernel());
+  const Recorder b = run_batch(profiles, Model::single_track, Surface::wet, 25.0, 0.004, 1500, step_lanes_sse2());
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    REQUIRE(a.last[i].state.x_m == b.last[i].state.x_m);
+    REQUIRE(a.last[i].state.y_m == b.last[i].state.y_m);
+    REQUIRE(a.last[i].state.r_radps == b.last[i].state.r_radps);
+  }
+}
+
+TEST_CASE("batch: a member that reports done stops being observed", "[batch]") {
+  struct StopAt {
+    std::vector<int> observed = std::vector<int>(5, 0);
+    std::vector<double> finished_at = std::vector<double>(5, -1.0);
+    Input command(std::size_t, double) { return {}; }
+    bool observe(std::size_t i, const LaneSample&) { return ++observed[i] < static_cast<int>(10 * (i + 1)); }
+    void finish(std::size_t i, const LaneSample& s) { finished_at[i] = s.t_s; }
+  } client;
+  BatchRunner runner(Model::single_track, VehicleConfig{}, Surface::dry, 20.0, 0.01);
+  runner.run(5, 1000, client);
+  for (std::size_t i = 0; i < 5; ++i) {
+    CHECK(client.observed[i] == static_cast<int>(10 * (i + 1)));
+    CHECK(client.finished_at[i] == Approx(0.1 * (i + 1)));
+  }
+}

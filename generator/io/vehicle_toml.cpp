@@ -80,12 +80,16 @@ void read_vehicle_sections(TomlSection& root, VehicleConfig& cfg) {
   if (auto s = root.section("actuators")) read_actuators(*s, cfg.actuators);
 }
 
-VehicleConfig load_vehicle_file(const std::string& path) {
+void apply_vehicle_file(const std::string& path, VehicleConfig& cfg) {
   const toml::table doc = parse_toml_file(path);
   TomlSection root(doc, "", path);
-  VehicleConfig cfg;
   read_vehicle_sections(root, cfg);
   root.finish();
+}
+
+VehicleConfig load_vehicle_file(const std::string& path) {
+  VehicleConfig cfg;
+  apply_vehicle_file(path, cfg);
   return cfg;
 }
 

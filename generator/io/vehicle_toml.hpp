@@ -17,7 +17,9 @@ namespace swerve {
 // Reads the [vehicle], [tyres], [switches] and [actuators] sections of `root`.
 void read_vehicle_sections(TomlSection& root, VehicleConfig& cfg);
 
-// A whole file holding only those sections.
+// A whole file holding only those sections, applied on top of `cfg`.
+void apply_vehicle_file(const std::string& path, VehicleConfig& cfg);
+// The same on top of the defaults.
 VehicleConfig load_vehicle_file(const std::string& path);
 
 }  // namespace swerve

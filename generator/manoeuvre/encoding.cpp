@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "generator/util/error.hpp"
@@ -16,8 +17,10 @@ namespace {
 // Equispaced interpolation of degree N + 3 is numerically meaningless beyond this.
 constexpr int kMaxPolynomialSteerPoints = 20;
 
-void require(bool ok, std::string_view key, std::string_view problem) {
-  if (!ok) throw InputError(fmt::format("encoding setting '{}': {}", key, problem));
+// The message is built only on failure: validate() runs once per repair.
+template <class Message>
+void require(bool ok, std::string_view key, Message&& problem) {
+  if (!ok) throw InputError(fmt::format("encoding setting '{}': {}", key, problem()));
 }
 
 void check_length(std::span<const double> genes, const EncodingSettings& s) {
@@ -71,17 +74,21 @@ std::vector<double> clamped_slopes(std::span<const double> y) {
 }  // namespace
 
 void validate(const EncodingSettings& s) {
-  require(s.steer_points >= 0, "steer_points", fmt::format("must be >= 0 (got {})", s.steer_points));
-  require(s.steer_shape != SteerShape::thesis_polynomial || s.steer_points <= kMaxPolynomialSteerPoints, "steer_points",
-          fmt::format("must be <= {} for the thesis polynomial (got {})", kMaxPolynomialSteerPoints, s.steer_points));
-  require(std::isfinite(s.horizon_s) && s.horizon_s > 0.0, "horizon_s", fmt::format("must be > 0 (got {})", s.horizon_s));
-  require(!std::isnan(s.collision_time_s), "collision_time_s", "is not a number");
+  require(s.steer_points >= 0, "steer_points", [&] { return fmt::format("must be >= 0 (got {})", s.steer_points); });
+  require(s.steer_shape != SteerShape::thesis_polynomial || s.steer_points <= kMaxPolynomialSteerPoints,
+          "steer_points", [&] {
+            return fmt::format("must be <= {} for the thesis polynomial (got {})", kMaxPolynomialSteerPoints,
+                               s.steer_points);
+          });
+  require(std::isfinite(s.horizon_s) && s.horizon_s > 0.0, "horizon_s",
+          [&] { return fmt::format("must be > 0 (got {})", s.horizon_s); });
+  require(!std::isnan(s.collision_time_s), "collision_time_s", [] { return "is not a number"; });
   require(std::isfinite(s.steer_max_rad) && s.steer_max_rad > 0.0, "steer_max_rad",
-          fmt::format("must be > 0 (got {})", s.steer_max_rad));
+          [&] { return fmt::format("must be > 0 (got {})", s.steer_max_rad); });
   require(std::isfinite(s.brake_max_n) && s.brake_max_n >= 0.0, "brake_max_n",
-          fmt::format("must be >= 0 (got {})", s.brake_max_n));
+          [&] { return fmt::format("must be >= 0 (got {})", s.brake_max_n); });
   require(std::isfinite(s.brake_release_s) && s.brake_release_s >= 0.0, "brake_release_s",
-          fmt::format("must be >= 0 (got {})", s.brake_release_s));
+          [&] { return fmt::format("must be >= 0 (got {})", s.brake_release_s); });
 }
 
 GeneLayout gene_layout(const EncodingSettings& s) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
@@ -13,8 +14,10 @@ namespace swerve {
 
 namespace {
 
-void require(bool ok, std::string_view key, std::string_view problem) {
-  if (!ok) throw InputError(fmt::format("optimiser setting '{}': {}", key, problem));
+// The message is built only on failure.
+template <class Message>
+void require(bool ok, std::string_view key, Message&& problem) {
+  if (!ok) throw InputError(fmt::format("optimiser setting '{}': {}", key, problem()));
 }
 
 bool probability(double p) { return std::isfinite(p) && p >= 0.0 && p <= 1.0; }
@@ -198,23 +201,27 @@ class Run {
 }  // namespace
 
 void validate(const DeSettings& s) {
-  require(s.population >= 3, "population", fmt::format("must be at least 3 (got {})", s.population));
+  require(s.population >= 3, "population", [&] { return fmt::format("must be at least 3 (got {})", s.population); });
   require(std::isfinite(s.weight_f) && s.weight_f > 0.0 && s.weight_f <= 2.0, "weight_f",
-          fmt::format("must be in (0, 2] (got {})", s.weight_f));
+          [&] { return fmt::format("must be in (0, 2] (got {})", s.weight_f); });
   if (s.dither) {
     require(std::isfinite(s.weight_f_lo) && std::isfinite(s.weight_f_hi) && s.weight_f_lo > 0.0 &&
                 s.weight_f_lo <= s.weight_f_hi && s.weight_f_hi <= 2.0,
             "weight_f_lo/weight_f_hi",
-            fmt::format("need 0 < lo <= hi <= 2 (got {}, {})", s.weight_f_lo, s.weight_f_hi));
+            [&] { return fmt::format("need 0 < lo <= hi <= 2 (got {}, {})", s.weight_f_lo, s.weight_f_hi); });
   }
-  require(probability(s.crossover_rate), "crossover_rate", fmt::format("must be in [0, 1] (got {})", s.crossover_rate));
-  require(probability(s.mutation_rate), "mutation_rate", fmt::format("must be in [0, 1] (got {})", s.mutation_rate));
+  require(probability(s.crossover_rate), "crossover_rate",
+          [&] { return fmt::format("must be in [0, 1] (got {})", s.crossover_rate); });
+  require(probability(s.mutation_rate), "mutation_rate",
+          [&] { return fmt::format("must be in [0, 1] (got {})", s.mutation_rate); });
   require(probability(s.death_replacement), "death_replacement",
-          fmt::format("must be in [0, 1] (got {})", s.death_replacement));
+          [&] { return fmt::format("must be in [0, 1] (got {})", s.death_replacement); });
   require(std::isfinite(s.stall_tolerance) && s.stall_tolerance >= 0.0, "stall_tolerance",
-          fmt::format("must be finite and >= 0 (got {})", s.stall_tolerance));
-  require(s.max_evaluations == 0 || s.max_evaluations >= s.population, "max_evaluations",
-          fmt::format("must be 0 (no budget) or at least the population {} (got {})", s.population, s.max_evaluations));
+          [&] { return fmt::format("must be finite and >= 0 (got {})", s.stall_tolerance); });
+  require(s.max_evaluations == 0 || s.max_evaluations >= s.population, "max_evaluations", [&] {
+    return fmt::format("must be 0 (no budget) or at least the population {} (got {})", s.population,
+                       s.max_evaluations);
+  });
 }
 
 std::string_view to_string(StopReason reason) noexcept {

@@ -7,5 +7,6 @@
 namespace swerve::cli {
 
 void add_simulate(CLI::App& app);
+void add_solve(CLI::App& app);
 
 }  // namespace swerve::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", SWERVE_VERSION " (" SWERVE_GIT_COMMIT ")");
   swerve::cli::add_simulate(app);
+  swerve::cli::add_solve(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,7 +4,7 @@ file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(swerve_generator STATIC ${GENERATOR_SOURCES})
 target_include_directories(swerve_generator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swerve_generator PUBLIC Eigen3::Eigen TBB::tbb fmt::fmt
-  tomlplusplus::tomlplusplus ${HDF5_LIBRARIES})
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
 target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS} ${XSIMD_INCLUDE_DIR})
 target_compile_definitions(swerve_generator PUBLIC
   SWERVE_VERSION="${PROJECT_VERSION}" SWERVE_GIT_COMMIT="${SWERVE_GIT_COMMIT}")

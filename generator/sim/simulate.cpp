@@ -46,7 +46,8 @@ Sample sample_of(const Simulator& sim, const Scenario& sc, const VehicleParams& 
 }
 
 Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, const SimSettings& settings,
-                    const std::function<Input(double)>& command) {
+                    const std::function<Input(double)>& command,
+                    const std::function<void(const Simulator&)>& each_step) {
   Simulator sim(model, cfg, sc.surface, sc.speed_mps, settings.step_s);
   const auto steps = static_cast<std::size_t>(std::llround(settings.duration_s / settings.step_s));
   const auto every = std::max<std::size_t>(1, std::llround(settings.output_interval_s / settings.step_s));
@@ -55,6 +56,7 @@ Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, c
   out.samples.reserve(steps / every + 2);
   out.samples.push_back(sample_of(sim, sc, cfg.vehicle));
   for (std::size_t k = 1; k <= steps; ++k) {
+    if (each_step) each_step(sim);
     sim.step(command(static_cast<double>(k) * settings.step_s));
     if (k % every == 0 || k == steps) out.samples.push_back(sample_of(sim, sc, cfg.vehicle));
   }

@@ -17,8 +17,10 @@ struct SimSettings {
 // The instant's sample: state, wheel inputs, tyre forces and the geometry of the scenario.
 Sample sample_of(const Simulator& sim, const Scenario& sc, const VehicleParams& v);
 
-// `command(t)` is the driver's steer and brake wish at time t.
+// `command(t)` is the driver's steer and brake wish at time t; `each_step`,
+// when given, sees the simulator at the start of every integration step.
 Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, const SimSettings& settings,
-                    const std::function<Input(double)>& command);
+                    const std::function<Input(double)>& command,
+                    const std::function<void(const Simulator&)>& each_step = {});
 
 }  // namespace swerve

@@ -1,0 +1,89 @@
+// swerve solve: the optimal manoeuvre for one case.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "cli/options.hpp"
+#include "generator/io/atomic_file.hpp"
+#include "generator/io/dataset.hpp"
+#include "generator/io/solve_report.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve::cli {
+
+namespace {
+
+struct SolveOptions {
+  CaseOptions c;
+  SolveSettings s;
+  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline";
+  std::optional<double> brake_max_n;
+  std::string output;
+  bool json = false;
+};
+
+void run(SolveOptions& o) {
+  const Scenario sc = o.c.scenario();
+  o.s.model = o.c.parsed_model();
+  o.s.vehicle = o.c.vehicle();
+  if (o.brake_max_n) {
+    if (!(*o.brake_max_n > 0.0)) throw InputError(fmt::format("--brake-max-n: must be > 0 (got {})", *o.brake_max_n));
+    o.s.vehicle.actuators.brake_max_n = *o.brake_max_n;
+  }
+  o.s.objective.kind = parse_objective(o.objective, "--objective");
+  o.s.objective.lateral_term = parse_lateral_term(o.lateral_term, "--lateral-term");
+  if (o.steer_shape != "spline" && o.steer_shape != "polynomial")
+    throw InputError(fmt::format("--steer-shape: unknown shape '{}' (expected spline or polynomial)", o.steer_shape));
+  o.s.steer_shape = o.steer_shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
+  const CaseSpec spec{sc.speed_mps, sc.surface, *sc.obstacle};
+  validate(spec);
+  validate(o.s);
+  const std::filesystem::path out(o.output);
+  if (out.extension() != ".h5") throw InputError(fmt::format("-o {}: the case file must end in .h5", o.output));
+  AtomicOutput file(out);  // checks the directory before the search starts
+
+  const SolveResult r = solve(spec, o.s);
+  {
+    h5::File f = h5::File::create(file.temp());
+    begin_dataset(f, o.s, "");
+    append_cases(f, {{0, &r}});
+    f.close();
+  }
+  file.commit();
+  if (o.json) fmt::print("{}\n", solve_summary_json(r).dump(2));
+  else fmt::print("{}wrote {}\n", solve_summary_text(r), out.string());
+}
+
+}  // namespace
+
+void add_solve(CLI::App& app) {
+  auto o = std::make_shared<SolveOptions>();
+  CLI::App* cmd = app.add_subcommand("solve", "Search the optimal steer and brake inputs for one case");
+  o->c.add_to(*cmd, true);
+  SolveSettings& s = o->s;
+  cmd->add_option("--objective", o->objective, "ranking: feasibility (default) or thesis (flags and penalties)")
+      ->capture_default_str();
+  cmd->add_option("--lateral-term", o->lateral_term, "f_lat: acceleration (peak |a_y|/g) or body-slip")
+      ->capture_default_str();
+  cmd->add_option("--brake-max-n", o->brake_max_n,
+                  "brake force cap [N] (default: ideal ABS, saturates both axles; the thesis used 1000 and 100)");
+  cmd->add_option("--horizon-s", s.horizon_s, "simulated time [s] (default: estimated from the case)");
+  cmd->add_option("--steer-points", s.steer_points, "steer knots N (the thesis's steer order)")->capture_default_str();
+  cmd->add_option("--steer-shape", o->steer_shape, "spline (clamped cubic) or polynomial (the thesis's)")
+      ->capture_default_str();
+  cmd->add_option("--population", s.de.population, "DE population size")->capture_default_str();
+  cmd->add_option("--generations", s.de.generations, "DE generation budget")->capture_default_str();
+  cmd->add_option("--stall-generations", s.de.stall_generations,
+                  "stop when the best has not improved for this many generations (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--seed", s.seed, "base seed; the case derives its own from it")->capture_default_str();
+  cmd->add_option("--search-step-s", s.search_step_s, "integration step of the search [s]")->capture_default_str();
+  cmd->add_option("--clearance-margin-m", s.objective.clearance_margin_m,
+                  "least clearance to the obstacle that counts as no collision [m]")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "case file (.h5, the dataset layout of schema/dataset.md)")->required();
+  cmd->add_flag("--json", o->json, "print the summary as one JSON object instead of text");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace swerve::cli

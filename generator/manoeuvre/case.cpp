@@ -1,0 +1,76 @@
+#include "generator/manoeuvre/case.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "generator/util/error.hpp"
+#include "generator/util/random.hpp"
+
+namespace swerve {
+
+void validate(const CaseSpec& c) {
+  const double kmh = c.speed_mps * 3.6;
+  if (!(kmh >= 1.0 - 1e-9 && kmh <= 250.0 + 1e-9))
+    throw InputError(fmt::format("speed_kmh: must be between 1 and 250 (got {:g})", kmh));
+  const Obstacle& o = c.obstacle;
+  if (!(o.gap_m > 0.0)) throw InputError(fmt::format("gap_m: must be > 0 (got {:g})", o.gap_m));
+  if (!(o.speed_mps >= 0.0))
+    throw InputError(fmt::format("obstacle_speed_kmh: must be >= 0 (got {:g})", o.speed_mps * 3.6));
+  if (!(o.decel_mps2 >= 0.0))
+    throw InputError(fmt::format("obstacle_decel_mps2: must be >= 0 (got {:g})", o.decel_mps2));
+  if (!(o.length_m > 0.0 && o.width_m > 0.0))
+    throw InputError(fmt::format("obstacle size must be > 0 (got {:g} m x {:g} m)", o.length_m, o.width_m));
+  if (!std::isfinite(predicted_collision_time_s(c)))
+    throw InputError(fmt::format("obstacle_speed_kmh: the obstacle ({:g} km/h) is not slower than the car ({:g} km/h) "
+                                 "and does not brake, so the gap never closes",
+                                 o.speed_mps * 3.6, kmh));
+}
+
+double predicted_collision_time_s(const CaseSpec& c) {
+  const Obstacle& o = c.obstacle;
+  const double v = c.speed_mps;
+  if (o.decel_mps2 <= 0.0) return v > o.speed_mps ? o.gap_m / (v - o.speed_mps) : INFINITY;
+  // gap + v_o t - a t^2 / 2 = v t while the obstacle moves, then it stands.
+  const double t_stop = o.speed_mps / o.decel_mps2;
+  const double rel = v - o.speed_mps;  // closing speed at t = 0
+  // a/2 t^2 + rel t - gap = 0
+  const double t = (-rel + std::sqrt(rel * rel + 2.0 * o.decel_mps2 * o.gap_m)) / o.decel_mps2;
+  if (t <= t_stop) return t;
+  return (o.gap_m + obstacle_travel_m(o, t_stop)) / v;
+}
+
+double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
+  const double mu = cfg.surfaces.tyre(c.surface, cfg.switches).D, g = cfg.vehicle.gravity_mps2;
+  const double t_reach = predicted_collision_time_s(c);
+  const double closing = std::max(1.0, c.speed_mps - obstacle_speed_mps(c.obstacle, t_reach));
+  const double t_pass = (cfg.vehicle.body_length_m() + c.obstacle.length_m) / closing;
+  // Back across a lane width at half the friction limit: accelerate sideways
+  // for half the way, decelerate for the other half.
+  const double t_return = 2.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
+  const double t_settle = 1.5;
+  return std::clamp(t_reach + t_pass + t_return + t_settle + cfg.actuators.delay_s, 3.0, 40.0);
+}
+
+Limits case_limits(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m) {
+  LimitInputs in;
+  in.v0_mps = c.speed_mps;
+  in.v_obj_mps = c.obstacle.speed_mps;
+  in.a_obj_mps2 = c.obstacle.decel_mps2;
+  in.mu = cfg.surfaces.tyre(c.surface, cfg.switches).D;
+  in.gravity_mps2 = cfg.vehicle.gravity_mps2;
+  in.s_m = required_shift_m(cfg.vehicle.body_width_m, c.obstacle.width_m, c.obstacle.lateral_offset_m,
+                            clearance_margin_m);
+  in.delay_s = cfg.actuators.delay_s;
+  return limits_for(in);
+}
+
+std::uint64_t case_seed(std::uint64_t base_seed, const CaseSpec& c) {
+  const double values[] = {c.speed_mps,           static_cast<double>(c.surface), c.obstacle.gap_m,
+                           c.obstacle.length_m,   c.obstacle.width_m,             c.obstacle.lateral_offset_m,
+                           c.obstacle.speed_mps,  c.obstacle.decel_mps2};
+  return derive_seed(base_seed, values);
+}
+
+}  // namespace swerve

@@ -1,0 +1,143 @@
+#include "generator/manoeuvre/objective.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "generator/geometry/contact.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+std::string_view to_string(ObjectiveKind k) { return k == ObjectiveKind::thesis ? "thesis" : "feasibility"; }
+std::string_view to_string(LateralTerm t) { return t == LateralTerm::body_slip ? "body-slip" : "acceleration"; }
+
+ObjectiveKind parse_objective(std::string_view name, std::string_view where) {
+  if (name == "feasibility") return ObjectiveKind::feasibility;
+  if (name == "thesis") return ObjectiveKind::thesis;
+  throw InputError(fmt::format("{}: unknown objective '{}' (expected feasibility or thesis)", where, name));
+}
+
+LateralTerm parse_lateral_term(std::string_view name, std::string_view where) {
+  if (name == "acceleration") return LateralTerm::acceleration;
+  if (name == "body-slip") return LateralTerm::body_slip;
+  throw InputError(fmt::format("{}: unknown lateral term '{}' (expected acceleration or body-slip)", where, name));
+}
+
+std::string_view to_string(Outcome o) {
+  switch (o) {
+    case Outcome::success: return "success";
+    case Outcome::collision: return "collision";
+    case Outcome::off_road: return "off-road";
+    case Outcome::unresolved: return "unresolved";
+    case Outcome::not_settled: return "not-settled";
+  }
+  return "?";
+}
+
+void validate(const ObjectiveSettings& s) {
+  auto need = [](bool ok, std::string_view key, double v) {
+    if (!ok) throw InputError(fmt::format("objective.{}: out of range (got {})", key, v));
+  };
+  need(s.weight_time >= 0.0, "weight_time", s.weight_time);
+  need(s.weight_lateral >= 0.0, "weight_lateral", s.weight_lateral);
+  need(s.weight_position >= 0.0, "weight_position", s.weight_position);
+  need(s.weight_time + s.weight_lateral + s.weight_position > 0.0, "weight_position", s.weight_position);
+  need(s.body_slip_reference_rad > 0.0, "body_slip_reference_deg", s.body_slip_reference_rad);
+  need(s.clearance_margin_m >= 0.0 && s.clearance_margin_m <= 2.0, "clearance_margin_m", s.clearance_margin_m);
+  need(s.settle_offset_m > 0.0, "settle_offset_m", s.settle_offset_m);
+  need(s.settle_lateral_speed_mps > 0.0, "settle_lateral_speed_mps", s.settle_lateral_speed_mps);
+  need(s.settle_heading_rad > 0.0, "settle_heading_deg", s.settle_heading_rad);
+  need(s.thesis_small_overlap_m2 > 0.0, "thesis_small_overlap_m2", s.thesis_small_overlap_m2);
+  need(s.thesis_far_off_road_m > 0.0, "thesis_far_off_road_m", s.thesis_far_off_road_m);
+}
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s)
+    : sc_(&sc), v_(&v), divider_y_m_(lane_divider_y_m(sc.road)) {
+  m_.duration_s = duration_s;
+}
+
+void MetricsAccumulator::add(double t_s, const State& s, double ay_mps2, double dt_s) {
+  const Rect car = car_rect(s, *v_);
+  m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, sc_->road));
+  if (sc_->obstacle) {
+    const Contact c = contact(car, obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s));
+    m_.min_clearance_m = std::min(m_.min_clearance_m, c.clearance_m);
+    m_.max_overlap_area_m2 = std::max(m_.max_overlap_area_m2, c.overlap_area_m2);
+    if (c.overlap && std::isnan(m_.first_contact_s)) m_.first_contact_s = t_s;
+  }
+  m_.peak_ay_mps2 = std::max(m_.peak_ay_mps2, std::fabs(ay_mps2));
+  if (s.vx_mps > 0.0) m_.peak_beta_rad = std::max(m_.peak_beta_rad, std::fabs(std::atan2(s.vy_mps, s.vx_mps)));
+  if (s.y_m > divider_y_m_) m_.time_other_lane_s += dt_s;
+}
+
+bool MetricsAccumulator::rest_is_static(double t_s, const State& s) const {
+  if (!sc_->obstacle) return true;
+  const Obstacle& o = *sc_->obstacle;
+  if (obstacle_speed_mps(o, t_s) <= 0.0) return true;
+  const double obstacle_rear_x = obstacle_rect(o, *v_, sc_->road, t_s).centre_x_m - 0.5 * o.length_m;
+  return obstacle_rear_x > s.x_m + v_->cg_to_front_bumper_m();
+}
+
+void MetricsAccumulator::finish(double t_s, const State& s, bool stopped) {
+  // A car that came to rest early spends the rest of the run where it stopped.
+  if (stopped && s.y_m > divider_y_m_) m_.time_other_lane_s += std::max(0.0, m_.duration_s - t_s);
+  m_.final_x_m = s.x_m;
+  m_.final_y_m = s.y_m;
+  m_.final_psi_rad = s.psi_rad;
+  m_.final_lateral_speed_mps = s.vx_mps * std::sin(s.psi_rad) + s.vy_mps * std::cos(s.psi_rad);
+  m_.final_speed_mps = s.vx_mps;
+  m_.stopped = stopped;
+  m_.unresolved_m = 0.0;
+  if (sc_->obstacle && !stopped) {
+    const Obstacle& o = *sc_->obstacle;
+    const double t_end = m_.duration_s;
+    const double obstacle_front_x = obstacle_rect(o, *v_, sc_->road, t_end).centre_x_m + 0.5 * o.length_m;
+    const double ego_rear_x = s.x_m - v_->cg_to_rear_bumper_m();
+    const bool passed = ego_rear_x > obstacle_front_x;
+    const bool falling_back = s.vx_mps <= obstacle_speed_mps(o, t_end) && m_.min_clearance_m > 0.0;
+    if (!passed && !falling_back) m_.unresolved_m = obstacle_front_x - ego_rear_x;
+  }
+}
+
+Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {
+  Assessment a;
+  a.f_time = m.duration_s > 0.0 ? m.time_other_lane_s / m.duration_s : 0.0;
+  a.f_lateral = s.lateral_term == LateralTerm::acceleration ? m.peak_ay_mps2 / gravity_mps2
+                                                            : m.peak_beta_rad / s.body_slip_reference_rad;
+  a.f_position = std::fabs(m.final_y_m) / lane_width_m;
+  a.objective = s.weight_time * a.f_time + s.weight_lateral * a.f_lateral + s.weight_position * a.f_position;
+
+  // Violations, each in metres (or metres per second): zero exactly on success.
+  const double clearance_short = std::max(0.0, s.clearance_margin_m - m.min_clearance_m);
+  const double road = std::max(0.0, m.max_road_excess_m);
+  const double offset = std::max(0.0, std::fabs(m.final_y_m) - s.settle_offset_m);
+  const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
+  const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad
+  const double unresolved = std::max(0.0, m.unresolved_m);
+  a.violation = clearance_short + road + offset + lateral_speed + heading + unresolved;
+
+  if (clearance_short > 0.0) a.outcome = Outcome::collision;
+  else if (road > 0.0) a.outcome = Outcome::off_road;
+  else if (unresolved > 0.0) a.outcome = Outcome::unresolved;
+  else if (offset + lateral_speed + heading > 0.0) a.outcome = Outcome::not_settled;
+  else a.outcome = Outcome::success;
+
+  // The thesis's flags (its table 3.2): contact or excursion graded by size,
+  // and the end lateral speed.
+  const bool touched = m.min_clearance_m < 0.0;
+  const bool large = (touched && m.max_overlap_area_m2 > s.thesis_small_overlap_m2) ||
+                     m.max_road_excess_m > s.thesis_far_off_road_m;
+  const bool small = touched || m.max_road_excess_m > 0.0;
+  const bool moving = std::fabs(m.final_lateral_speed_mps) > s.settle_lateral_speed_mps;
+  a.thesis_flag = large ? 4 : small && moving ? 3 : small ? 1 : moving ? 2 : 0;
+  const double penalty[] = {1.0, s.thesis_penalty_flag1, s.thesis_penalty_flag2, s.thesis_penalty_flag3, 1.0};
+  a.thesis_objective = a.objective * penalty[a.thesis_flag];
+
+  if (s.kind == ObjectiveKind::feasibility) a.evaluation = {a.objective, a.violation, false};
+  else a.evaluation = {a.thesis_objective, 0.0, a.thesis_flag == 4};
+  return a;
+}
+
+}  // namespace swerve

@@ -1,0 +1,103 @@
+#pragma once
+// What a simulated manoeuvre achieved (RunMetrics, gathered step by step) and
+// how it ranks (SPEC.md §5): the default feasibility ranking, and the thesis's
+// flags with multiplicative penalties, both computed for every run so the two
+// schemes can be compared on the same results.
+#include <limits>
+#include <numbers>
+#include <string_view>
+
+#include "generator/optim/evaluation.hpp"
+#include "generator/sim/scenario.hpp"
+
+namespace swerve {
+
+enum class ObjectiveKind { feasibility, thesis };
+enum class LateralTerm { acceleration, body_slip };
+std::string_view to_string(ObjectiveKind k);
+std::string_view to_string(LateralTerm t);
+ObjectiveKind parse_objective(std::string_view name, std::string_view where);
+LateralTerm parse_lateral_term(std::string_view name, std::string_view where);
+
+struct ObjectiveSettings {
+  ObjectiveKind kind = ObjectiveKind::feasibility;
+  // f = w_time f_time + w_lateral f_lateral + w_position f_position (thesis: 0.2, 0.2, 0.6)
+  double weight_time = 0.2;
+  double weight_lateral = 0.2;
+  double weight_position = 0.6;
+  LateralTerm lateral_term = LateralTerm::acceleration;  // f_lat = peak |a_y| / g, or peak |beta| / reference
+  double body_slip_reference_rad = 3.0 * std::numbers::pi / 180.0;
+  // Success: every condition below. The clearance margin makes swerve's
+  // "no collision" a little stricter than touching, so a controller fitted
+  // to the optimum is not trained on grazes.
+  double clearance_margin_m = 0.2;
+  double settle_offset_m = 0.5;           // |y| at the end, from the ego lane centre
+  double settle_lateral_speed_mps = 0.2;  // |dY/dt| at the end
+  double settle_heading_rad = 2.0 * std::numbers::pi / 180.0;
+  // The thesis's flags: a "small" collision or excursion (flag 1) against a
+  // large one (flag 4, "death"), and the end lateral speed of flag 2.
+  double thesis_small_overlap_m2 = 0.5;
+  double thesis_far_off_road_m = 0.5;
+  double thesis_penalty_flag1 = 5.0, thesis_penalty_flag2 = 10.0, thesis_penalty_flag3 = 20.0;
+};
+
+// Throws InputError naming the setting.
+void validate(const ObjectiveSettings& s);
+
+struct RunMetrics {
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  double duration_s = 0.0;
+  double min_clearance_m = inf;      // signed; < 0 is penetration depth
+  double max_overlap_area_m2 = 0.0;
+  double first_contact_s = std::numeric_limits<double>::quiet_NaN();
+  double max_road_excess_m = -inf;   // > 0: beyond an edge
+  double peak_ay_mps2 = 0.0;         // max |a_y|
+  double peak_beta_rad = 0.0;        // max |body slip|
+  double time_other_lane_s = 0.0;    // CG beyond the lane divider
+  double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;
+  double final_lateral_speed_mps = 0.0;  // dY/dt in the ground frame
+  double final_speed_mps = 0.0;
+  bool stopped = false;
+  // > 0: at the end the car has neither stopped nor passed the obstacle nor
+  // fallen back behind a faster one: how far its rear still is from the obstacle's front.
+  double unresolved_m = 0.0;
+};
+
+// Feeds on the state at every integration step, the same way for the SIMD
+// search and for the final reference run.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator() = default;
+  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s);
+  // The state at time t, held for dt.
+  void add(double t_s, const State& s, double ay_mps2, double dt_s);
+  // The state at the end of the run (t_s <= duration: a stopped car stays put till the end).
+  void finish(double t_s, const State& s, bool stopped);
+  // Once stopped, whether the rest of the run can change nothing: the
+  // obstacle is at rest or ahead and moving away.
+  bool rest_is_static(double t_s, const State& s) const;
+  const RunMetrics& metrics() const { return m_; }
+
+ private:
+  const Scenario* sc_ = nullptr;
+  const VehicleParams* v_ = nullptr;
+  double divider_y_m_ = 0.0;
+  RunMetrics m_;
+};
+
+enum class Outcome { success, collision, off_road, unresolved, not_settled };
+std::string_view to_string(Outcome o);
+
+struct Assessment {
+  Outcome outcome = Outcome::success;
+  int thesis_flag = 0;
+  double f_time = 0.0, f_lateral = 0.0, f_position = 0.0;
+  double objective = 0.0;  // the weighted sum
+  double violation = 0.0;  // 0 exactly on success
+  double thesis_objective = 0.0;  // objective x the flag's penalty (meaningless for flag 4)
+  Evaluation evaluation;  // the ranking under the chosen ObjectiveKind
+};
+
+Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m);
+
+}  // namespace swerve

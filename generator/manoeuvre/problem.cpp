@@ -1,0 +1,92 @@
+#include "generator/manoeuvre/problem.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "generator/sim/batch_runner.hpp"
+
+namespace swerve {
+
+namespace {
+// Members per task: one padded lane block, so no lane is wasted.
+constexpr std::size_t chunk_members = lane_padding;
+
+struct SearchClient {
+  std::span<const Manoeuvre> manoeuvres;
+  std::span<MetricsAccumulator> metrics;
+  double step_s;
+  Input command(std::size_t i, double t) { return {manoeuvres[i].steer_rad(t), manoeuvres[i].brake_n(t)}; }
+  bool observe(std::size_t i, const LaneSample& s) {
+    metrics[i].add(s.t_s, s.state, s.ay_mps2, step_s);
+    // A car at rest before a still obstacle: nothing can change any more.
+    return !(s.stopped && metrics[i].rest_is_static(s.t_s, s.state));
+  }
+  void finish(std::size_t i, const LaneSample& s) { metrics[i].finish(s.t_s, s.state, s.stopped); }
+};
+}  // namespace
+
+ManoeuvreProblem::ManoeuvreProblem(Model model, const VehicleConfig& cfg, const CaseSpec& spec,
+                                   const EncodingSettings& encoding, const ObjectiveSettings& objective,
+                                   double step_s, bool parallel)
+    : model_(model),
+      cfg_(cfg),
+      scenario_(spec.scenario()),
+      encoding_(encoding),
+      objective_(objective),
+      step_s_(step_s),
+      steps_(static_cast<std::size_t>(std::ceil(encoding.horizon_s / step_s - 1e-9))),
+      parallel_(parallel) {}
+
+std::pair<std::vector<double>, std::vector<double>> ManoeuvreProblem::get_bounds() const {
+  return {std::vector<double>(dimension(), 0.0), std::vector<double>(dimension(), 1.0)};
+}
+
+void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size_t first, std::size_t count,
+                                      std::span<MemberResult> out) const {
+  const std::size_t n = dimension();
+  std::vector<Manoeuvre> manoeuvres;
+  std::vector<MetricsAccumulator> metrics;
+  manoeuvres.reserve(count);
+  metrics.reserve(count);
+  const double duration = static_cast<double>(steps_) * step_s_;
+  for (std::size_t i = 0; i < count; ++i) {
+    manoeuvres.push_back(decode(members.subspan((first + i) * n, n), encoding_));
+    metrics.emplace_back(scenario_, cfg_.vehicle, duration);
+  }
+  BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_);
+  SearchClient client{manoeuvres, metrics, step_s_};
+  runner.run(count, steps_, client);
+  for (std::size_t i = 0; i < count; ++i) {
+    out[first + i].metrics = metrics[i].metrics();
+    out[first + i].assessment =
+        assess(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, scenario_.road.lane_width_m);
+  }
+}
+
+std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members,
+                                                             std::size_t count) const {
+  std::vector<MemberResult> out(count);
+  const std::size_t chunks = (count + chunk_members - 1) / chunk_members;
+  auto run_chunk = [&](std::size_t c) {
+    const std::size_t first = c * chunk_members;
+    simulate_chunk(members, first, std::min(chunk_members, count - first), out);
+  };
+  if (parallel_) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t c = r.begin(); c != r.end(); ++c) run_chunk(c);
+    });
+  } else {
+    for (std::size_t c = 0; c < chunks; ++c) run_chunk(c);
+  }
+  return out;
+}
+
+void ManoeuvreProblem::evaluate(std::span<const double> members, std::size_t count,
+                                std::span<Evaluation> out) const {
+  const std::vector<MemberResult> results = simulate_members(members, count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = results[i].assessment.evaluation;
+}
+
+}  // namespace swerve

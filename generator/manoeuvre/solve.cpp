@@ -1,0 +1,85 @@
+#include "generator/manoeuvre/solve.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "generator/manoeuvre/problem.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+void validate(const SolveSettings& s) {
+  validate(s.objective);
+  validate(s.de);
+  if (s.horizon_s && !(*s.horizon_s > 0.5 && *s.horizon_s <= 120.0))
+    throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
+  if (!(s.steer_points >= 1 && s.steer_points <= 20))
+    throw InputError(fmt::format("steer_points: must be between 1 and 20 (got {})", s.steer_points));
+  if (!(s.search_step_s >= 1e-4 && s.search_step_s <= 0.01))
+    throw InputError(fmt::format("search_step_s: must be between 0.0001 and 0.01 s (got {:g})", s.search_step_s));
+  if (!(s.step_s >= 1e-5 && s.step_s <= 0.01))
+    throw InputError(fmt::format("step_s: must be between 1e-05 and 0.01 s (got {:g})", s.step_s));
+  if (!(s.output_interval_s >= s.step_s && s.output_interval_s <= 1.0))
+    throw InputError(fmt::format("output_interval_s: must be between step_s and 1 s (got {:g})", s.output_interval_s));
+}
+
+EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double horizon_s) {
+  EncodingSettings e;
+  e.steer_points = s.steer_points;
+  e.steer_shape = s.steer_shape;
+  e.horizon_s = horizon_s;
+  e.collision_time_s = predicted_collision_time_s(c);
+  e.steer_max_rad = s.vehicle.actuators.steer_max_rad;
+  e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches,
+                                       s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D);
+  e.brake_release_s = s.brake_release_s;
+  return e;
+}
+
+ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s) {
+  const Scenario sc = c.scenario();
+  SimSettings st;
+  st.step_s = s.step_s;
+  st.duration_s = horizon_s;
+  st.output_interval_s = s.output_interval_s;
+  MetricsAccumulator acc(sc, s.vehicle.vehicle, horizon_s);
+  ReferenceRun run;
+  run.trajectory = simulate(
+      s.model, s.vehicle, sc, st, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; },
+      [&](const Simulator& sim) { acc.add(sim.time_s(), sim.state(), sim.forces().ay_mps2, sim.step_s()); });
+  const Sample& end = run.trajectory.samples.back();
+  acc.finish(end.t_s, State{end.x_m, end.y_m, end.psi_rad, end.vx_mps, end.vy_mps, end.r_radps},
+             run.trajectory.stopped);
+  run.metrics = acc.metrics();
+  return run;
+}
+
+SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  validate(c);
+  validate(s);
+  SolveResult r;
+  r.spec = c;
+  r.horizon_s = s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
+  r.collision_time_s = predicted_collision_time_s(c);
+  r.seed = case_seed(s.seed, c);
+  r.limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+
+  const EncodingSettings enc = encoding_for(c, s, r.horizon_s);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, s.parallel);
+  r.search = differential_evolution(problem, s.de, r.seed);
+  r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
+
+  r.manoeuvre = decode(r.search.best_x, enc);
+  ReferenceRun run = run_reference(c, s, r.manoeuvre, r.horizon_s);
+  r.trajectory = std::move(run.trajectory);
+  r.metrics = run.metrics;
+  r.assessment = assess(r.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
+  r.wall_time_s = std::chrono::duration<double>(clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace swerve

@@ -8,5 +8,6 @@ namespace swerve::cli {
 
 void add_simulate(CLI::App& app);
 void add_solve(CLI::App& app);
+void add_eval(CLI::App& app);
 
 }  // namespace swerve::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SWERVE_VERSION " (" SWERVE_GIT_COMMIT ")");
   swerve::cli::add_simulate(app);
   swerve::cli::add_solve(app);
+  swerve::cli::add_eval(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

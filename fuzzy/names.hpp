@@ -1,0 +1,14 @@
+#pragma once
+// Which names survive all three formats. fuzzylite tokenises rules on spaces
+// and looks every token up as a keyword, hedge or built-in function first, so
+// a term called `very` or `max` would silently change a rule's meaning there.
+#include <string>
+#include <string_view>
+
+namespace swerve::fuzzy {
+
+// Empty if `name` is a usable identifier ([A-Za-z_][A-Za-z0-9_]*, not
+// reserved), else a short reason.
+std::string name_problem(std::string_view name);
+
+}  // namespace swerve::fuzzy

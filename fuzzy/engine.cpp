@@ -77,7 +77,7 @@ Engine::Engine(std::string name, std::vector<InputVariable> inputs,
 }
 
 void Engine::compile() {
-  if (auto p = name_problem(name_); !p.empty()) throw InputError("engine: " + p);
+  if (auto p = label_problem(name_); !p.empty()) throw InputError("engine: " + p);
   if (description_.find('\n') != std::string::npos) fail(name_, "description must be one line");
   if (inputs_.empty()) fail(name_, "has no input variables");
   if (outputs_.empty()) fail(name_, "has no output variables");
@@ -147,7 +147,7 @@ void Engine::compile() {
   }
   for (std::size_t b = 0; b < blocks_.size(); ++b) {
     const RuleBlock& block = blocks_[b];
-    if (auto p = name_problem(block.name); !p.empty()) fail(name_, "rule block: " + p);
+    if (auto p = label_problem(block.name); !p.empty()) fail(name_, "rule block: " + p);
     for (std::size_t r = 0; r < block.rules.size(); ++r) {
       const Rule& rule = block.rules[r];
       const std::string where = fmt::format("rule block '{}', rule {}", block.name, r + 1);

@@ -189,7 +189,8 @@ class FllReader {
     if (key == "Engine") {
       if (seen_engine_) fail("second 'Engine' line");
       if (section_ != Section::none) fail("'Engine' must come before the variables");
-      engine_name_ = name(value, "Engine");
+      if (auto p = label_problem(value); !p.empty()) fail("Engine: " + p);
+      engine_name_ = value;
       seen_engine_ = true;
       return;
     }
@@ -200,7 +201,8 @@ class FllReader {
       if (key == "RuleBlock") {
         section_ = Section::rules;
         RuleBlock b;
-        b.name = name(value, "RuleBlock");
+        if (auto p = label_problem(value); !p.empty()) fail("RuleBlock: " + p);
+        b.name = value;
         // fuzzylite leaves unset operators null: a rule needing one fails.
         b.conjunction = TNorm::none;
         b.disjunction = SNorm::none;

@@ -38,4 +38,15 @@ std::string name_problem(std::string_view name) {
   return {};
 }
 
+std::string label_problem(std::string_view label) {
+  if (label.find_first_of("\n\r#") != std::string_view::npos) {
+    return "name '" + std::string(label) + "' must be one line without '#'";
+  }
+  if (!label.empty() && (std::isspace(static_cast<unsigned char>(label.front())) ||
+                         std::isspace(static_cast<unsigned char>(label.back())))) {
+    return "name '" + std::string(label) + "' must not start or end with a blank";
+  }
+  return {};
+}
+
 }  // namespace swerve::fuzzy

@@ -11,4 +11,9 @@ namespace swerve::fuzzy {
 // reserved), else a short reason.
 std::string name_problem(std::string_view name);
 
+// Engine and rule-block names are labels, not rule tokens: anything on one
+// line without '#' (a comment in FLL/FIS/FCL) or surrounding blanks; may be
+// empty. Empty if fine, else the reason.
+std::string label_problem(std::string_view label);
+
 }  // namespace swerve::fuzzy

@@ -1,6 +1,7 @@
 // FLL: exact round trip, and malformed files rejected with file, line and problem.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "fuzzy/examples.hpp"
@@ -96,6 +97,45 @@ TEST_CASE("FLL reader keeps what fuzzylite would read", "[fuzzy]") {
   CHECK(e.outputs()[0].resolution == 200);
   CHECK(e.rule_blocks()[0].rules[1].weight == 0.5);
   CHECK(std::get<fz::Trapezoid>(e.inputs()[0].terms[0].shape).a == -fz::infinity);
+}
+
+TEST_CASE("FLL reader takes fuzzylite's own export and computes its numbers", "[fuzzy]") {
+  // `fuzzylite -example m -o ex.fll -of fll`: 3 decimals, 'none' operators,
+  // a hyphenated engine name and an unnamed rule block.
+  const char* const example = R"(Engine: simple-dimmer
+InputVariable: ambient
+  enabled: true
+  range: 0.000 1.000
+  lock-range: false
+  term: DARK Triangle 0.000 0.250 0.500
+  term: MEDIUM Triangle 0.250 0.500 0.750
+  term: BRIGHT Triangle 0.500 0.750 1.000
+OutputVariable: power
+  enabled: true
+  range: 0.000 2.000
+  lock-range: false
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  lock-previous: false
+  term: LOW Triangle 0.000 0.500 1.000
+  term: MEDIUM Triangle 0.500 1.000 1.500
+  term: HIGH Triangle 1.000 1.500 2.000
+RuleBlock: 
+  enabled: true
+  conjunction: none
+  disjunction: none
+  implication: Minimum
+  activation: General
+  rule: if ambient is DARK then power is HIGH
+  rule: if ambient is MEDIUM then power is MEDIUM
+  rule: if ambient is BRIGHT then power is LOW)";
+  fz::Engine e = fz::read_fll(example, "ex.fll");
+  CHECK(e.name() == "simple-dimmer");
+  // /usr/bin/fuzzylite -d on 0.3 and 0.7 (-decimals 15):
+  CHECK(e.process(std::vector<double>{0.3})[0] == Approx(1.379310344827587).margin(1e-14));
+  CHECK(e.process(std::vector<double>{0.7})[0] == Approx(0.620689655172412).margin(1e-14));
+  CHECK(std::isnan(e.process(std::vector<double>{0.0})[0]));  // no rule fires: default nan
 }
 
 TEST_CASE("malformed FLL names file, line and problem", "[fuzzy]") {

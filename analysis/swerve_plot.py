@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Plots of swerve's HDF5 datasets (Debian's python3-h5py, -numpy, -matplotlib).
+
+  swerve_plot.py case FILE [--case N] [-o OUT] [--format png|svg]
+      one solved manoeuvre: road view with the car every 0.5 s, inputs, motion,
+      tyres, convergence (FILE: a `swerve solve` case file or a dataset)
+  swerve_plot.py grid FILE... [-o OUT] [--format png|svg]
+      success map over speed x gap per surface and obstacle speed with SPEC §8's
+      limits; several files (e.g. one `swerve solve` output per case) are merged
+
+A file of the wrong kind gives one line `swerve_plot: error: ...` and exit code 2.
+"""
+import argparse
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import swerve_data as sd  # noqa: E402  (needs the path above)
+
+FORMATS = ("png", "svg")
+
+
+class UsageError(Exception):
+    pass
+
+
+def _output_path(args, default_stem):
+    """The output file and its format: -o's extension, else --format (png)."""
+    fmt = args.format
+    if args.output:
+        ext = os.path.splitext(args.output)[1].lower().lstrip(".")
+        if ext in FORMATS:
+            if fmt and fmt != ext:
+                raise UsageError(f"-o {args.output}: extension .{ext} contradicts --format {fmt}")
+            return args.output, ext
+        fmt = fmt or "png"
+        return args.output + "." + fmt, fmt
+    fmt = fmt or "png"
+    return f"{default_stem}.{fmt}", fmt
+
+
+def _save(fig, path, fmt, dpi):
+    if not dpi > 0:
+        raise UsageError(f"--dpi {dpi:g}: must be > 0")
+    directory = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(directory):
+        raise UsageError(f"-o {path}: directory {directory} does not exist")
+    # Written beside the target and renamed, so a failed run leaves no half picture.
+    tmp = f"{path}.tmp-{os.getpid()}"
+    try:
+        fig.savefig(tmp, format=fmt, dpi=dpi, metadata={"Software": None} if fmt == "png" else {"Date": None})
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    print(f"wrote {path}")
+
+
+def cmd_case(args):
+    ds = sd.load(args.file)
+    try:
+        case = sd.load_case(ds, args.case)
+        stem = os.path.splitext(os.path.basename(args.file))[0]
+        path, fmt = _output_path(args, f"{stem}_case{case.index:06d}")
+        import plot_case  # matplotlib only once the file is known to be good
+        _save(plot_case.make_figure(ds, case), path, fmt, args.dpi)
+    finally:
+        ds.close()
+
+
+def cmd_grid(args):
+    datasets = []
+    try:
+        for p in args.files:
+            datasets.append(sd.load(p))
+        stem = os.path.splitext(os.path.basename(args.files[0]))[0] if len(args.files) == 1 else "grid"
+        path, fmt = _output_path(args, f"{stem}_grid")
+        import plot_grid
+        _save(plot_grid.make_figure(datasets), path, fmt, args.dpi)
+    finally:
+        for ds in datasets:
+            ds.close()
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="swerve_plot", description="Plots of swerve's HDF5 datasets.")
+    sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid}")
+
+    def common(sp):
+        sp.add_argument("-o", "--output", help="output file (default: derived from the input, in the current directory)")
+        sp.add_argument("--format", choices=FORMATS, help="image format (default png, or -o's extension)")
+        sp.add_argument("--dpi", type=float, default=100.0, help="PNG resolution, pixels per inch (default 100)")
+
+    c = sub.add_parser("case", help="one solved manoeuvre")
+    c.add_argument("file", help="a `swerve solve` case file or a dataset (.h5)")
+    c.add_argument("--case", type=int, help="case_index to plot (default: the file's first case)")
+    common(c)
+    c.set_defaults(run=cmd_case)
+
+    g = sub.add_parser("grid", help="success map over speed x gap with the physical limits")
+    g.add_argument("files", nargs="+", help="datasets or case files (merged)")
+    common(g)
+    g.set_defaults(run=cmd_grid)
+    return p
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    try:
+        args.run(args)
+    except (sd.DatasetError, UsageError) as e:
+        print(f"swerve_plot: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -7,6 +7,9 @@
   swerve_plot.py grid FILE... [-o OUT] [--format png|svg]
       success map over speed x gap per surface and obstacle speed with SPEC §8's
       limits; several files (e.g. one `swerve solve` output per case) are merged
+  swerve_plot.py surface RULES.fll [--inputs X Y] [--fix NAME=VALUE]... [--swerve BIN]
+      membership functions and control surfaces of a fuzzy rulebase (evaluated
+      by `swerve eval`)
 
 A file of the wrong kind gives one line `swerve_plot: error: ...` and exit code 2.
 """
@@ -84,9 +87,19 @@ def cmd_grid(args):
             ds.close()
 
 
+def cmd_surface(args):
+    import swerve_fll
+    rulebase = swerve_fll.read_fll(args.file)
+    import plot_surface
+    swerve = plot_surface.find_swerve(args.swerve)
+    stem = os.path.splitext(os.path.basename(args.file))[0]
+    path, fmt = _output_path(args, f"{stem}_surface")
+    _save(plot_surface.make_figure(rulebase, swerve, args.inputs, args.fix), path, fmt, args.dpi)
+
+
 def parser():
     p = argparse.ArgumentParser(prog="swerve_plot", description="Plots of swerve's HDF5 datasets.")
-    sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid}")
+    sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid,surface}")
 
     def common(sp):
         sp.add_argument("-o", "--output", help="output file (default: derived from the input, in the current directory)")
@@ -103,6 +116,15 @@ def parser():
     g.add_argument("files", nargs="+", help="datasets or case files (merged)")
     common(g)
     g.set_defaults(run=cmd_grid)
+
+    s = sub.add_parser("surface", help="a fuzzy rulebase's membership functions and control surfaces")
+    s.add_argument("file", help="rulebase in FuzzyLite Language (.fll)")
+    s.add_argument("--inputs", nargs=2, metavar=("X", "Y"), help="the two inputs of the surfaces (default: the first two)")
+    s.add_argument("--fix", action="append", metavar="NAME=VALUE",
+                   help="value of an input not on the surface (default: the middle of its range); repeatable")
+    s.add_argument("--swerve", help="the swerve binary that evaluates the rulebase (default: $SWERVE, PATH, build/)")
+    common(s)
+    s.set_defaults(run=cmd_surface)
     return p
 
 

@@ -27,6 +27,7 @@ import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
 import swerve_data  # noqa: E402
+import swerve_fll  # noqa: E402
 import swerve_plot  # noqa: E402
 import swerve_limits  # noqa: E402
 
@@ -36,6 +37,59 @@ CASES = {  # name -> solve arguments: a static obstacle, a moving one on wet, a 
     "moving": ["--speed-kmh", "60", "--gap-m", "20", "--surface", "wet", "--obstacle-speed-kmh", "20"],
     "snow": ["--speed-kmh", "50", "--gap-m", "25", "--surface", "snow"],
 }
+# A small Mamdani rulebase in fuzzylite's FLL (shoulders, Gaussians, a trapezoid, two outputs).
+RULEBASE_FLL = """Engine: avoid
+InputVariable: gap_m
+  enabled: true
+  range: 0 60
+  lock-range: true
+  term: near Triangle -inf 0 30
+  term: mid Triangle 0 30 60
+  term: far Triangle 30 60 inf
+InputVariable: speed_kmh
+  enabled: true
+  range: 30 130
+  lock-range: true
+  term: slow Triangle -inf 30 80
+  term: fast Triangle 30 130 inf
+InputVariable: offset_m
+  enabled: true
+  range: -2 2
+  lock-range: false
+  term: right Gaussian -2 1
+  term: left Gaussian 2 1 0.5
+OutputVariable: steer_rad
+  enabled: true
+  range: -0.26 0.26
+  lock-range: false
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  lock-previous: false
+  term: right Triangle -0.26 -0.13 0
+  term: zero Triangle -0.13 0 0.13
+  term: left Triangle 0 0.13 0.26
+OutputVariable: brake_n
+  enabled: true
+  range: 0 16000
+  lock-range: false
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  lock-previous: false
+  term: none Trapezoid 0 0 1000 4000
+  term: full Trapezoid 10000 14000 16000 16000
+RuleBlock: rules
+  enabled: true
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if gap_m is far then steer_rad is zero and brake_n is none
+  rule: if gap_m is mid and speed_kmh is slow then steer_rad is zero and brake_n is full
+  rule: if gap_m is near and speed_kmh is fast then steer_rad is left and brake_n is none
+  rule: if offset_m is left then steer_rad is right
+"""
 failures = []
 
 
@@ -140,6 +194,21 @@ def check_limits(path):
         ds.close()
 
 
+def check_fll_reader(path):
+    rb = swerve_fll.read_fll(path)
+    check([v.name for v in rb.inputs] == ["gap_m", "speed_kmh", "offset_m"], f"FLL inputs {rb.inputs}")
+    check([v.name for v in rb.outputs] == ["steer_rad", "brake_n"], f"FLL outputs {rb.outputs}")
+    near, mid = rb.inputs[0].terms[:2]
+    left = rb.inputs[2].terms[1]
+    none = rb.outputs[1].terms[0]
+    cases = [(near, -5.0, 1.0), (near, 15.0, 0.5), (near, 30.0, 0.0), (mid, 45.0, 0.5), (mid, 61.0, 0.0),
+             (left, 2.0, 0.5), (left, 1.0, 0.5 * np.exp(-0.5)), (none, 500.0, 1.0), (none, 2500.0, 0.5),
+             (none, 4500.0, 0.0)]
+    for term, x, want in cases:
+        got = float(term.membership(np.array([x]))[0])
+        check(abs(got - want) < 1e-12, f"membership of {term.name} at {x}: {got}, expected {want}")
+
+
 def main():
     swerve = os.path.abspath(sys.argv[1])
     tmp = tempfile.mkdtemp(prefix="swerve_analysis_")
@@ -158,6 +227,10 @@ def main():
                 case_files[name] = os.path.join(inputs, name + ".h5")
         if failures:
             return 1
+        rules = os.path.join(inputs, "avoid.fll")
+        with open(rules, "w") as f:
+            f.write(RULEBASE_FLL)
+        check_fll_reader(rules)
         merged = os.path.join(inputs, "two_cases.h5")
         merged_dataset([case_files["static"], case_files["moving"]], merged)
         for path in case_files.values():
@@ -169,13 +242,28 @@ def main():
             "moving_case.png": ["case", os.path.join(rel, "two_cases.h5"), "--case", "1", "-o", "moving_case.png"],
             "grid.png": ["grid", *(os.path.join(rel, n + ".h5") for n in CASES), "-o", "grid.png"],
             "two_cases_grid.svg": ["grid", os.path.join(rel, "two_cases.h5"), "--format", "svg"],  # default name
+            "surface.png": ["surface", os.path.join(rel, "avoid.fll"), "--inputs", "gap_m", "offset_m",
+                            "--fix", "speed_kmh=100", "--swerve", swerve, "-o", "surface.png"],
         }
-        with ThreadPoolExecutor(2) as pool:
-            results = {out: pool.submit(run, [PLOT, *args], elsewhere) for out, args in plots.items()}
-            for out, job in results.items():
-                r = job.result()
-                check(r.returncode == 0, f"swerve_plot {' '.join(plots[out])}: exit {r.returncode}: {r.stderr[-2000:]}")
-                check(r.stderr.strip() == "", f"swerve_plot {out}: warnings on stderr: {r.stderr[-500:]}")
+        # The first through the command line (shebang, exit status), concurrently
+        # with the rest in this process, which saves a Python start-up each.
+        first, *others = plots
+        with ThreadPoolExecutor(1) as pool:
+            job = pool.submit(run, [PLOT, *plots[first]], elsewhere)
+            here = os.getcwd()
+            os.chdir(elsewhere)
+            try:
+                for out in others:
+                    stream = io.StringIO()
+                    with contextlib.redirect_stderr(stream), contextlib.redirect_stdout(io.StringIO()):
+                        code = swerve_plot.main(plots[out])
+                    check(code == 0, f"swerve_plot {' '.join(plots[out])}: exit {code}: {stream.getvalue()[-2000:]}")
+                    check(stream.getvalue().strip() == "", f"swerve_plot {out}: stderr: {stream.getvalue()[-500:]}")
+            finally:
+                os.chdir(here)
+            r = job.result()
+            check(r.returncode == 0, f"swerve_plot {' '.join(plots[first])}: exit {r.returncode}: {r.stderr[-2000:]}")
+            check(r.stderr.strip() == "", f"swerve_plot {first}: warnings on stderr: {r.stderr[-500:]}")
         for out in plots:
             path = os.path.join(elsewhere, out)
             if not os.path.exists(path):
@@ -201,6 +289,14 @@ def main():
         attempts = [(sub, kind) for kind in wrong for sub in ("case", "grid")
                     if not (sub == "grid" and kind == "no_trajectory")]  # the grid reads only /summary
         attempts.append(("case --case 7", "static"))
+        bad_rules = os.path.join(tmp, "bad_rule.fll")
+        with open(bad_rules, "w") as f:
+            f.write(RULEBASE_FLL.replace("gap_m is far", "gap_m is farther"))
+        wrong.update({"dataset_as_rules": case_files["static"], "bad_rule": bad_rules, "rules_as_dataset": rules})
+        expect.update({"dataset_as_rules": "not an FLL rulebase", "bad_rule": "farther",
+                       "rules_as_dataset": "not an HDF5 file"})
+        attempts += [(f"surface --swerve {swerve}", "dataset_as_rules"), (f"surface --swerve {swerve}", "bad_rule"),
+                     ("case", "rules_as_dataset")]
         for number, (sub, kind) in enumerate(attempts):
             path = wrong.get(kind, case_files["static"])
             out = os.path.join(elsewhere, f"wrong_{kind}_{number}.png")

@@ -9,5 +9,7 @@ namespace swerve::cli {
 void add_simulate(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_eval(CLI::App& app);
+void add_generate(CLI::App& app);
+void add_inspect(CLI::App& app);
 
 }  // namespace swerve::cli

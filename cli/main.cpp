@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   swerve::cli::add_simulate(app);
   swerve::cli::add_solve(app);
   swerve::cli::add_eval(app);
+  swerve::cli::add_generate(app);
+  swerve::cli::add_inspect(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,61 +1,252 @@
 #include "generator/io/dataset.hpp"
 
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <variant>
 
 #include "generator/io/trajectory_io.hpp"
+#include "generator/util/error.hpp"
 
 namespace swerve {
 
 using h5::Dtype;
 
-std::vector<h5::Field> summary_fields() {
-  return {
-      {"case_index", Dtype::u64, "1"},
-      {"speed_kmh", Dtype::f64, "km/h"},
-      {"surface", Dtype::str, "", 8},
-      {"gap_m", Dtype::f64, "m"},
-      {"obstacle_speed_kmh", Dtype::f64, "km/h"},
-      {"obstacle_decel_mps2", Dtype::f64, "m/s^2"},
-      {"obstacle_offset_m", Dtype::f64, "m"},
-      {"obstacle_length_m", Dtype::f64, "m"},
-      {"obstacle_width_m", Dtype::f64, "m"},
-      {"success", Dtype::u8, "1"},
-      {"outcome", Dtype::str, "", 12},
-      {"thesis_flag", Dtype::i32, "1"},
-      {"objective", Dtype::f64, "1"},
-      {"f_time", Dtype::f64, "1"},
-      {"f_lateral", Dtype::f64, "1"},
-      {"f_position", Dtype::f64, "1"},
-      {"thesis_objective", Dtype::f64, "1"},
-      {"violation", Dtype::f64, "m"},
-      {"min_clearance_m", Dtype::f64, "m"},
-      {"max_overlap_area_m2", Dtype::f64, "m^2"},
-      {"max_road_excess_m", Dtype::f64, "m"},
-      {"peak_ay_mps2", Dtype::f64, "m/s^2"},
-      {"peak_beta_rad", Dtype::f64, "rad"},
-      {"time_other_lane_s", Dtype::f64, "s"},
-      {"final_offset_m", Dtype::f64, "m"},
-      {"final_lateral_speed_mps", Dtype::f64, "m/s"},
-      {"stopped", Dtype::u8, "1"},
-      {"horizon_s", Dtype::f64, "s"},
-      {"collision_time_s", Dtype::f64, "s"},
-      {"braking_gap_m", Dtype::f64, "m"},
-      {"steering_gap_m", Dtype::f64, "m"},
-      {"lane_change_gap_m", Dtype::f64, "m"},
-      {"combined_gap_m", Dtype::f64, "m"},
-      {"gap_over_combined", Dtype::f64, "1"},
-      {"evaluations", Dtype::u64, "1"},
-      {"generations", Dtype::u64, "1"},
-      {"seed", Dtype::u64, "1"},
+namespace {
+
+using Value = std::variant<double, std::uint64_t, std::int32_t, std::uint8_t, std::string>;
+
+// One column of /summary: its field, meaning, and where its value comes from.
+struct SummaryColumn {
+  h5::Field field;
+  const char* description;
+  Value (*get)(const SolveResult& r, std::size_t index);
+};
+
+std::uint8_t u8(bool b) { return b ? 1 : 0; }
+
+const std::vector<SummaryColumn>& summary_columns() {
+  using R = const SolveResult&;
+  using I = std::size_t;
+  static const std::vector<SummaryColumn> columns{
+      {{"case_index", Dtype::u64, "1"}, "position of the case in the grid's case list",
+       [](R, I i) -> Value { return std::uint64_t{i}; }},
+      {{"speed_kmh", Dtype::f64, "km/h"}, "initial ego speed", [](R r, I) -> Value { return r.spec.speed_mps * 3.6; }},
+      {{"surface", Dtype::str, "", 8}, "road surface: dry, wet, snow or ice",
+       [](R r, I) -> Value { return std::string(to_string(r.spec.surface)); }},
+      {{"gap_m", Dtype::f64, "m"}, "ego front bumper to obstacle rear at t = 0",
+       [](R r, I) -> Value { return r.spec.obstacle.gap_m; }},
+      {{"obstacle_speed_kmh", Dtype::f64, "km/h"}, "initial obstacle speed along the road",
+       [](R r, I) -> Value { return r.spec.obstacle.speed_mps * 3.6; }},
+      {{"obstacle_decel_mps2", Dtype::f64, "m/s^2"}, "obstacle deceleration to a stop (0: constant speed)",
+       [](R r, I) -> Value { return r.spec.obstacle.decel_mps2; }},
+      {{"obstacle_offset_m", Dtype::f64, "m"}, "obstacle centre offset from the ego lane centre, + left",
+       [](R r, I) -> Value { return r.spec.obstacle.lateral_offset_m; }},
+      {{"obstacle_length_m", Dtype::f64, "m"}, "obstacle length", [](R r, I) -> Value { return r.spec.obstacle.length_m; }},
+      {{"obstacle_width_m", Dtype::f64, "m"}, "obstacle width", [](R r, I) -> Value { return r.spec.obstacle.width_m; }},
+      {{"success", Dtype::u8, "1"}, "1: no collision, on the road, settled in the ego lane at the end",
+       [](R r, I) -> Value { return u8(r.assessment.outcome == Outcome::success); }},
+      {{"outcome", Dtype::str, "", 12}, "success, collision, off-road, unresolved or not-settled",
+       [](R r, I) -> Value { return std::string(to_string(r.assessment.outcome)); }},
+      {{"thesis_flag", Dtype::i32, "1"}, "the thesis's flag 0-4 of the best member",
+       [](R r, I) -> Value { return std::int32_t{r.assessment.thesis_flag}; }},
+      {{"objective", Dtype::f64, "1"}, "weighted sum w_time f_time + w_lateral f_lateral + w_position f_position",
+       [](R r, I) -> Value { return r.assessment.objective; }},
+      {{"f_time", Dtype::f64, "1"}, "time with the CG in the other lane over the horizon",
+       [](R r, I) -> Value { return r.assessment.f_time; }},
+      {{"f_lateral", Dtype::f64, "1"}, "peak |a_y|/g, or peak |body slip| over its reference",
+       [](R r, I) -> Value { return r.assessment.f_lateral; }},
+      {{"f_position", Dtype::f64, "1"}, "final |y| over the lane width",
+       [](R r, I) -> Value { return r.assessment.f_position; }},
+      {{"thesis_objective", Dtype::f64, "1"}, "objective times the thesis flag's penalty",
+       [](R r, I) -> Value { return r.assessment.thesis_objective; }},
+      {{"violation", Dtype::f64, "m"}, "total constraint violation (0 exactly on success)",
+       [](R r, I) -> Value { return r.assessment.violation; }},
+      {{"min_clearance_m", Dtype::f64, "m"}, "least signed distance to the obstacle (< 0: penetration)",
+       [](R r, I) -> Value { return r.metrics.min_clearance_m; }},
+      {{"max_overlap_area_m2", Dtype::f64, "m^2"}, "largest overlap area of car and obstacle",
+       [](R r, I) -> Value { return r.metrics.max_overlap_area_m2; }},
+      {{"max_road_excess_m", Dtype::f64, "m"}, "largest distance of a body corner beyond a road edge (< 0: inside)",
+       [](R r, I) -> Value { return r.metrics.max_road_excess_m; }},
+      {{"peak_ay_mps2", Dtype::f64, "m/s^2"}, "peak |lateral acceleration|",
+       [](R r, I) -> Value { return r.metrics.peak_ay_mps2; }},
+      {{"peak_beta_rad", Dtype::f64, "rad"}, "peak |body slip angle|",
+       [](R r, I) -> Value { return r.metrics.peak_beta_rad; }},
+      {{"time_other_lane_s", Dtype::f64, "s"}, "time with the CG beyond the lane divider",
+       [](R r, I) -> Value { return r.metrics.time_other_lane_s; }},
+      {{"final_offset_m", Dtype::f64, "m"}, "CG offset from the ego lane centre at the end",
+       [](R r, I) -> Value { return r.metrics.final_y_m; }},
+      {{"final_lateral_speed_mps", Dtype::f64, "m/s"}, "dY/dt at the end",
+       [](R r, I) -> Value { return r.metrics.final_lateral_speed_mps; }},
+      {{"final_speed_mps", Dtype::f64, "m/s"}, "speed at the end",
+       [](R r, I) -> Value { return r.metrics.final_speed_mps; }},
+      {{"stopped", Dtype::u8, "1"}, "1 if the car came to rest", [](R r, I) -> Value { return u8(r.metrics.stopped); }},
+      {{"horizon_s", Dtype::f64, "s"}, "simulated time T", [](R r, I) -> Value { return r.horizon_s; }},
+      {{"collision_time_s", Dtype::f64, "s"}, "when the car, holding its speed, would reach the obstacle",
+       [](R r, I) -> Value { return r.collision_time_s; }},
+      {{"braking_gap_m", Dtype::f64, "m"}, "least gap braking alone avoids (SPEC 8)",
+       [](R r, I) -> Value { return r.limits.braking_gap_m; }},
+      {{"steering_gap_m", Dtype::f64, "m"}, "least gap steering alone avoids",
+       [](R r, I) -> Value { return r.limits.steering_gap_m; }},
+      {{"lane_change_gap_m", Dtype::f64, "m"}, "least gap for a full lane change ending with no lateral speed",
+       [](R r, I) -> Value { return r.limits.lane_change_gap_m; }},
+      {{"combined_gap_m", Dtype::f64, "m"}, "least gap any manoeuvre can avoid (braking and steering at the limit)",
+       [](R r, I) -> Value { return r.limits.combined_gap_m; }},
+      {{"gap_over_combined", Dtype::f64, "1"}, "gap over combined_gap_m (< 1: physically unavoidable)",
+       [](R r, I) -> Value { return gap_over_combined_limit(r.spec.obstacle.gap_m, r.limits); }},
+      {{"braking_suffices", Dtype::u8, "1"}, "1 if gap > braking_gap_m",
+       [](R r, I) -> Value { return u8(limits_beaten(r.spec.obstacle.gap_m, r.limits).braking); }},
+      {{"steering_suffices", Dtype::u8, "1"}, "1 if gap > steering_gap_m",
+       [](R r, I) -> Value { return u8(limits_beaten(r.spec.obstacle.gap_m, r.limits).steering); }},
+      {{"lane_change_suffices", Dtype::u8, "1"}, "1 if gap > lane_change_gap_m",
+       [](R r, I) -> Value { return u8(limits_beaten(r.spec.obstacle.gap_m, r.limits).lane_change); }},
+      {{"combined_possible", Dtype::u8, "1"}, "1 if gap > combined_gap_m",
+       [](R r, I) -> Value { return u8(limits_beaten(r.spec.obstacle.gap_m, r.limits).combined); }},
+      {{"evaluations", Dtype::u64, "1"}, "fitness evaluations of the search",
+       [](R r, I) -> Value { return std::uint64_t{r.search.evaluations}; }},
+      {{"generations", Dtype::u64, "1"}, "generations run after the initial population",
+       [](R r, I) -> Value { return std::uint64_t{r.search.generations}; }},
+      {{"stop_reason", Dtype::str, "", 20}, "generation_budget, stalled or evaluation_budget",
+       [](R r, I) -> Value { return std::string(to_string(r.search.stop)); }},
+      {{"seed", Dtype::u64, "1"}, "the case's own seed, derived from the base seed and its parameters",
+       [](R r, I) -> Value { return std::uint64_t{r.seed}; }},
   };
+  return columns;
+}
+
+const char* type_of(Dtype t) {
+  switch (t) {
+    case Dtype::f64: return "f64";
+    case Dtype::i64: return "i64";
+    case Dtype::u64: return "u64";
+    case Dtype::i32: return "i32";
+    case Dtype::u8: return "u8";
+    case Dtype::str: return "str";
+  }
+  return "?";
+}
+
+h5::Column empty_column(Dtype t) {
+  switch (t) {
+    case Dtype::f64: return std::vector<double>{};
+    case Dtype::i64: return std::vector<std::int64_t>{};
+    case Dtype::u64: return std::vector<std::uint64_t>{};
+    case Dtype::i32: return std::vector<std::int32_t>{};
+    case Dtype::u8: return std::vector<std::uint8_t>{};
+    case Dtype::str: return std::vector<std::string>{};
+  }
+  return std::vector<double>{};
+}
+
+void push(h5::Column& c, Value v) {
+  std::visit(
+      [&](auto& vec) {
+        using E = typename std::decay_t<decltype(vec)>::value_type;
+        if constexpr (std::is_same_v<E, std::int64_t>) vec.push_back(static_cast<std::int64_t>(std::get<double>(v)));
+        else vec.push_back(std::get<E>(std::move(v)));
+      },
+      c);
+}
+
+// HDF5 attributes through the h5 layer are int64; seeds use all 64 bits.
+void set_u64_attr(const h5::Object& o, const char* name, std::uint64_t value) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(o.id(), name, H5T_STD_U64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t w = attr >= 0 ? H5Awrite(attr, H5T_NATIVE_UINT64, &value) : -1;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  if (w < 0) throw InputError(fmt::format("{}: cannot write attribute '{}'", o.path(), name));
+}
+
+}  // namespace
+
+std::vector<h5::Field> summary_fields() {
+  std::vector<h5::Field> f;
+  for (const SummaryColumn& c : summary_columns()) f.push_back(c.field);
+  return f;
 }
 
 std::vector<h5::Field> timing_fields() {
   return {{"case_index", Dtype::u64, "1"}, {"wall_time_s", Dtype::f64, "s"}, {"search_time_s", Dtype::f64, "s"}};
 }
+
+std::vector<LayoutItem> summary_layout() {
+  std::vector<LayoutItem> out;
+  for (const SummaryColumn& c : summary_columns())
+    out.push_back({c.field.name, type_of(c.field.type), c.field.unit, c.description});
+  return out;
+}
+
+std::vector<LayoutItem> timing_layout() {
+  return {{"case_index", "u64", "1", "position of the case in the grid's case list"},
+          {"wall_time_s", "f64", "s", "wall-clock time of the whole case (search and reference run)"},
+          {"search_time_s", "f64", "s", "wall-clock time of the search"}};
+}
+
+std::vector<LayoutItem> root_attribute_layout() {
+  return {
+      {"schema", "string", "", "always \"swerve-dataset\""},
+      {"schema_version", "int64", "", "version of this layout"},
+      {"swerve_version", "string", "", "version of the swerve that wrote the file"},
+      {"swerve_commit", "string", "", "git commit of the swerve that wrote the file"},
+      {"created_utc", "string", "", "ISO 8601 creation time (not reproducible)"},
+      {"settings_json", "string", "", "every resolved solve setting, as JSON"},
+      {"vehicle_json", "string", "", "every vehicle, tyre, switch and actuator parameter, as JSON"},
+      {"grid_toml", "string", "", "the grid file's exact text (\"\" for a single solved case)"},
+      {"grid_name", "string", "", "the grid's name"},
+      {"grid_case_count", "int64", "", "cases in the whole grid"},
+      {"case_selection", "string", "", "the grid's cases this file is for: all, or START:STOP:STEP"},
+      {"case_count", "int64", "", "cases in this file (rows of /summary, groups in /cases)"},
+  };
+}
+
+std::vector<LayoutItem> case_attribute_layout() {
+  return {
+      {"case_index", "int64", "", "position of the case in the grid's case list"},
+      {"speed_kmh", "float64", "km/h", "initial ego speed"},
+      {"surface", "string", "", "road surface"},
+      {"gap_m", "float64", "m", "ego front bumper to obstacle rear at t = 0"},
+      {"obstacle_speed_kmh", "float64", "km/h", "initial obstacle speed"},
+      {"obstacle_decel_mps2", "float64", "m/s^2", "obstacle deceleration"},
+      {"obstacle_offset_m", "float64", "m", "obstacle lateral offset"},
+      {"obstacle_length_m", "float64", "m", "obstacle length"},
+      {"obstacle_width_m", "float64", "m", "obstacle width"},
+      {"outcome", "string", "", "outcome of the best member's reference run"},
+      {"thesis_flag", "int64", "", "the thesis's flag"},
+      {"objective", "float64", "1", "weighted objective"},
+      {"horizon_s", "float64", "s", "simulated time"},
+      {"seed", "uint64", "", "the case's seed"},
+      {"trajectory/@stopped", "int64", "", "1 if the car came to rest"},
+      {"trajectory/@stop_time_s", "float64", "s", "when it came to rest (NaN: it did not)"},
+  };
+}
+
+std::vector<LayoutItem> case_dataset_layout() {
+  std::vector<LayoutItem> out{
+      {"genes", "f64", "1", "best member: [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1], N = steer_points"},
+      {"inputs/t_s", "f64", "s", "time"},
+      {"inputs/steer_rad", "f64", "rad", "commanded road-wheel angle (before actuator limits)"},
+      {"inputs/brake_n", "f64", "N", "commanded total brake force (before actuator limits)"},
+  };
+  for (const SampleColumn& c : sample_columns)
+    out.push_back({"trajectory/" + std::string(c.name), "f64", std::string(c.unit), std::string(c.description)});
+  for (const LayoutItem& h : std::vector<LayoutItem>{
+           {"generation", "u64", "1", "generation (0: the initial population)"},
+           {"best_objective", "f64", "1", "objective of the generation's best member"},
+           {"best_violation", "f64", "m", "violation of the generation's best member (0: feasible)"},
+           {"best_feasible", "u8", "1", "1 if the best member is feasible"},
+           {"dead", "u64", "1", "dead members (thesis flag 4) in the population"},
+           {"evaluations", "u64", "1", "cumulative fitness evaluations"}})
+    out.push_back({"history/" + h.name, h.type, h.unit, h.description});
+  return out;
+}
+
+std::vector<std::string> non_reproducible_paths() { return {"/timing", "/@created_utc"}; }
 
 std::string case_group_name(std::size_t case_index) { return fmt::format("{:06d}", case_index); }
 
@@ -120,7 +311,8 @@ std::string settings_json(const SolveSettings& s) {
   j["horizon_s"] = s.horizon_s ? nlohmann::ordered_json(*s.horizon_s) : nlohmann::ordered_json("estimated");
   j["encoding"] = {{"steer_points", s.steer_points},
                    {"steer_shape", s.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial"},
-                   {"brake_release_s", s.brake_release_s}};
+                   {"brake_release_s", s.brake_release_s},
+                   {"steer_amplitude_factor", s.steer_amplitude_factor}};
   j["optimiser"] = {{"population", d.population},
                     {"generations", d.generations},
                     {"weight_f", d.weight_f},
@@ -136,28 +328,95 @@ std::string settings_json(const SolveSettings& s) {
   j["search_step_s"] = s.search_step_s;
   j["step_s"] = s.step_s;
   j["output_interval_s"] = s.output_interval_s;
+  j["reference_candidates"] = s.reference_candidates;
   j["seed"] = s.seed;
   return j.dump();
 }
 
-void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string& grid_toml) {
+std::string creation_time_utc() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (end != epoch && *end == '\0' && v >= 0) t = static_cast<std::time_t>(v);
+  }
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", tm);
+}
+
+DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h) {
+  DatasetRoot r;
+  r.settings_json = settings_json(s);
+  r.vehicle_json = vehicle_json(s.vehicle);
+  r.header = h;
+  return r;
+}
+
+DatasetRoot read_dataset_root(const h5::File& f) {
   const h5::Group& root = f.root();
+  auto not_ours = [&](std::string_view why) {
+    throw InputError(fmt::format("{}: not a swerve dataset ({})", f.path().string(), why));
+  };
+  if (!root.has_attr("schema")) not_ours("no 'schema' attribute at the root");
+  const std::string schema = root.attr<std::string>("schema");
+  if (schema != dataset_schema_name) not_ours(fmt::format("its schema is '{}'", schema));
+  const std::int64_t version = root.attr<std::int64_t>("schema_version");
+  if (version != dataset_schema_version)
+    throw InputError(fmt::format("{}: dataset schema version {}, this swerve reads version {}", f.path().string(),
+                                 version, dataset_schema_version));
+  DatasetRoot r;
+  r.settings_json = root.attr<std::string>("settings_json");
+  r.vehicle_json = root.attr<std::string>("vehicle_json");
+  r.swerve_version = root.attr<std::string>("swerve_version");
+  r.swerve_commit = root.attr<std::string>("swerve_commit");
+  r.header.grid_toml = root.attr<std::string>("grid_toml");
+  r.header.grid_name = root.attr<std::string>("grid_name");
+  r.header.grid_case_count = static_cast<std::uint64_t>(root.attr<std::int64_t>("grid_case_count"));
+  r.header.case_selection = root.attr<std::string>("case_selection");
+  r.header.created_utc = root.attr<std::string>("created_utc");
+  r.case_count = root.attr<std::int64_t>("case_count");
+  return r;
+}
+
+void begin_dataset(const h5::File& f, const DatasetRoot& r) {
+  const h5::Group& root = f.root();
+  const DatasetHeader& h = r.header;
   root.set_attr("schema", dataset_schema_name);
   root.set_attr("schema_version", dataset_schema_version);
-  root.set_attr("swerve_version", SWERVE_VERSION);
-  root.set_attr("swerve_commit", SWERVE_GIT_COMMIT);
-  root.set_attr("settings_json", settings_json(s));
-  root.set_attr("vehicle_json", vehicle_json(s.vehicle));
-  root.set_attr("grid_toml", grid_toml);
-  h5::TableWriter(root, "summary", summary_fields(), "one row per solved case");
+  root.set_attr("swerve_version", r.swerve_version);
+  root.set_attr("swerve_commit", r.swerve_commit);
+  root.set_attr("created_utc", h.created_utc.empty() ? creation_time_utc() : h.created_utc);
+  root.set_attr("settings_json", r.settings_json);
+  root.set_attr("vehicle_json", r.vehicle_json);
+  root.set_attr("grid_toml", h.grid_toml);
+  root.set_attr("grid_name", h.grid_name);
+  root.set_attr("grid_case_count", h.grid_case_count);
+  root.set_attr("case_selection", h.case_selection);
+  root.set_attr("case_count", std::int64_t{0});
+  h5::TableWriter summary(root, "summary", summary_fields(), "one row per solved case, in case order");
+  std::vector<std::string> descriptions;
+  for (const SummaryColumn& c : summary_columns()) descriptions.emplace_back(c.description);
+  root.open_dataset("summary").set_attr("descriptions", std::span<const std::string>(descriptions));
   h5::TableWriter(root, "timing", timing_fields(), "wall-clock times per case; not reproducible, kept apart");
   root.require_group("cases");
 }
 
+void begin_dataset(const h5::File& f, const SolveSettings& s, const DatasetHeader& h) {
+  begin_dataset(f, dataset_root(s, h));
+}
+
+void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string& grid_toml) {
+  DatasetHeader h;
+  h.grid_toml = grid_toml;
+  begin_dataset(f, s, h);
+}
+
 namespace {
 
-void write_case_group(const h5::Group& g, const SolveResult& r) {
+void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& r) {
   const Obstacle& o = r.spec.obstacle;
+  g.set_attr("case_index", index);
   g.set_attr("speed_kmh", r.spec.speed_mps * 3.6);
   g.set_attr("surface", to_string(r.spec.surface));
   g.set_attr("gap_m", o.gap_m);
@@ -167,8 +426,11 @@ void write_case_group(const h5::Group& g, const SolveResult& r) {
   g.set_attr("obstacle_length_m", o.length_m);
   g.set_attr("obstacle_width_m", o.width_m);
   g.set_attr("outcome", to_string(r.assessment.outcome));
-  g.set_attr("seed", static_cast<std::int64_t>(r.seed));
-  h5::write_column(g, "genes", r.search.best_x, "1", "best member: [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1]");
+  g.set_attr("thesis_flag", std::int64_t{r.assessment.thesis_flag});
+  g.set_attr("objective", r.assessment.objective);
+  g.set_attr("horizon_s", r.horizon_s);
+  set_u64_attr(g, "seed", r.seed);
+  h5::write_column(g, "genes", r.best_genes, "1", "best member: [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1]");
 
   // The decoded commands on the output grid, as the simulator was driven by them.
   const h5::Group in = g.create_group("inputs");
@@ -209,44 +471,24 @@ void write_case_group(const h5::Group& g, const SolveResult& r) {
 void append_cases(const h5::File& f, const std::vector<std::pair<std::size_t, const SolveResult*>>& cases) {
   const h5::Group& root = f.root();
   const h5::Group groups = root.open_group("cases");
-  std::vector<std::uint64_t> idx, evals, gens, seeds;
-  std::vector<std::string> surface, outcome;
-  std::vector<std::uint8_t> success, stopped;
-  std::vector<std::int32_t> flag;
-  std::vector<std::vector<double>> f64(33);
+  const std::vector<SummaryColumn>& columns = summary_columns();
+  std::vector<h5::Column> summary;
+  for (const SummaryColumn& c : columns) summary.push_back(empty_column(c.field.type));
+  std::vector<std::uint64_t> idx;
   std::vector<double> wall, search;
   for (const auto& [index, r] : cases) {
-    write_case_group(groups.create_group(case_group_name(index)), *r);
-    const Obstacle& o = r->spec.obstacle;
-    const RunMetrics& m = r->metrics;
-    const Assessment& a = r->assessment;
+    write_case_group(groups.create_group(case_group_name(index)), index, *r);
+    for (std::size_t k = 0; k < columns.size(); ++k) push(summary[k], columns[k].get(*r, index));
     idx.push_back(index);
-    surface.emplace_back(to_string(r->spec.surface));
-    outcome.emplace_back(to_string(a.outcome));
-    success.push_back(a.outcome == Outcome::success);
-    stopped.push_back(m.stopped);
-    flag.push_back(a.thesis_flag);
-    evals.push_back(r->search.evaluations);
-    gens.push_back(r->search.generations);
-    seeds.push_back(r->seed);
-    const double values[] = {r->spec.speed_mps * 3.6, o.gap_m, o.speed_mps * 3.6, o.decel_mps2, o.lateral_offset_m,
-                             o.length_m, o.width_m, a.objective, a.f_time, a.f_lateral, a.f_position,
-                             a.thesis_objective, a.violation, m.min_clearance_m, m.max_overlap_area_m2,
-                             m.max_road_excess_m, m.peak_ay_mps2, m.peak_beta_rad, m.time_other_lane_s, m.final_y_m,
-                             m.final_lateral_speed_mps, r->horizon_s, r->collision_time_s, r->limits.braking_gap_m,
-                             r->limits.steering_gap_m, r->limits.lane_change_gap_m, r->limits.combined_gap_m,
-                             gap_over_combined_limit(o.gap_m, r->limits)};
-    for (std::size_t k = 0; k < std::size(values); ++k) f64[k].push_back(values[k]);
     wall.push_back(r->wall_time_s);
     search.push_back(r->search_time_s);
   }
-  using V = std::vector<h5::ColumnView>;
-  auto d = [&](std::size_t k) { return h5::ColumnView(std::span<const double>(f64[k])); };
-  const V summary{idx,  d(0),  surface, d(1),  d(2),  d(3),  d(4),  d(5),  d(6),  success, outcome, flag,  d(7),
-                  d(8), d(9),  d(10),   d(11), d(12), d(13), d(14), d(15), d(16), d(17),   d(18),   d(19), d(20),
-                  stopped, d(21), d(22), d(23), d(24), d(25), d(26), d(27), evals, gens, seeds};
-  h5::TableWriter::open(root, "summary").append(summary);
-  h5::TableWriter::open(root, "timing").append(V{idx, wall, search});
+  std::vector<h5::ColumnView> views;
+  for (const h5::Column& c : summary) views.push_back(h5::view(c));
+  h5::TableWriter table = h5::TableWriter::open(root, "summary");
+  table.append(views);
+  h5::TableWriter::open(root, "timing").append({idx, wall, search});
+  root.set_attr("case_count", table.rows());
 }
 
 }  // namespace swerve

@@ -3,12 +3,23 @@
 // HDF5 file holds solved cases, a case or a whole grid alike.
 //
 //   /                 attributes: schema, schema_version, swerve_version, swerve_commit,
-//                     settings_json, vehicle_json, grid_toml (grids), case_count
-//   /summary          compound table, one row per case (parameters, outcome, terms, limits, seed)
+//                     created_utc, settings_json, vehicle_json, grid_toml, grid_name,
+//                     grid_case_count, case_selection, case_count
+//   /summary          compound table, one row per case in case order (parameters,
+//                     outcome, objective terms, motion, limits, search, seed)
 //   /timing           compound table, one row per case: wall and search time (not reproducible)
-//   /cases/NNNNNN/    one group per case: genes, inputs/, trajectory/, history/
+//   /cases/NNNNNN/    one group per case (NNNNNN = case index in the grid): attributes,
+//                     genes, inputs/, trajectory/, history/
+//
+// Everything except /timing and the created_utc attribute depends only on the
+// grid, the settings and the code, so two runs can be compared byte for byte
+// (content_digest in generator/sweep/digest.hpp).
+//
+// The tables below are the one description of the layout: the writer uses
+// them, the schema file is generated from them, and the checker reads files against them.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "generator/io/h5.hpp"
@@ -19,7 +30,25 @@ namespace swerve {
 inline constexpr const char* dataset_schema_name = "swerve-dataset";
 inline constexpr std::int64_t dataset_schema_version = 1;
 
-// The summary table's fields, in order (the schema file lists the same).
+// One attribute, table field or dataset of the layout. `type`: for datasets
+// and table fields one of f64 i64 u64 i32 u8 str; for attributes one of
+// string, int64, uint64, float64.
+struct LayoutItem {
+  std::string name;  // datasets: path relative to the case group ("trajectory/x_m")
+  std::string type;
+  std::string unit;  // "" for strings and for attributes without a unit
+  std::string description;
+};
+
+std::vector<LayoutItem> root_attribute_layout();
+std::vector<LayoutItem> summary_layout();
+std::vector<LayoutItem> timing_layout();
+std::vector<LayoutItem> case_attribute_layout();  // "a/@b": attribute b of subgroup a
+std::vector<LayoutItem> case_dataset_layout();  // every dataset is 1-D
+// Objects whose content is not reproducible: "/timing" and "/@created_utc".
+std::vector<std::string> non_reproducible_paths();
+
+// The summary and timing tables' fields, in order.
 std::vector<h5::Field> summary_fields();
 std::vector<h5::Field> timing_fields();
 
@@ -30,10 +59,38 @@ std::string case_group_name(std::size_t case_index);
 std::string settings_json(const SolveSettings& s);
 std::string vehicle_json(const VehicleConfig& v);
 
+// What a file holds besides its cases.
+struct DatasetHeader {
+  std::string grid_toml;             // "" for a case from `swerve solve`
+  std::string grid_name;
+  std::uint64_t grid_case_count = 1;
+  std::string case_selection = "all";  // the cases of the grid this file is for
+  std::string created_utc;           // "" = now, or $SOURCE_DATE_EPOCH when set
+};
+
+// ISO 8601 UTC time of now, or of $SOURCE_DATE_EPOCH (reproducible builds' convention).
+std::string creation_time_utc();
+
+// The root attributes as stored: what identifies a run (compared by --resume,
+// copied by a merge).
+struct DatasetRoot {
+  std::string settings_json, vehicle_json;
+  std::string swerve_version = SWERVE_VERSION, swerve_commit = SWERVE_GIT_COMMIT;
+  DatasetHeader header;
+  std::int64_t case_count = 0;
+};
+DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h);
+// Throws InputError "FILE: not a swerve dataset (...)" when the schema attributes are
+// missing or name another layout or version.
+DatasetRoot read_dataset_root(const h5::File& f);
+
 // Writes the root attributes and empty tables into a new file.
+void begin_dataset(const h5::File& f, const DatasetRoot& root);
+void begin_dataset(const h5::File& f, const SolveSettings& s, const DatasetHeader& h);
 void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string& grid_toml);
 
-// Appends solved cases: one group each plus their summary and timing rows.
+// Appends solved cases: one group each plus their summary and timing rows,
+// and updates case_count.
 void append_cases(const h5::File& f, const std::vector<std::pair<std::size_t, const SolveResult*>>& cases);
 
 }  // namespace swerve

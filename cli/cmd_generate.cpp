@@ -1,0 +1,121 @@
+// swerve generate: a grid file swept into one HDF5 dataset, resumable.
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "generator/sweep/digest.hpp"
+#include "generator/sweep/estimate.hpp"
+#include "generator/sweep/report.hpp"
+#include "generator/sweep/sweep.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve::cli {
+
+namespace {
+
+// Set by SIGINT/SIGTERM. A signal handler can only talk through a global; this
+// is the one, and nothing but the handler writes it.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  if (stop_signal) {  // a second signal: stop now; the journal is safe at any instant
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  stop_signal = sig;
+}
+
+struct GenerateOptions {
+  std::string grid;
+  std::string output;
+  int threads = 0;
+  bool resume = false, json = false, dry_run = false, quiet = false;
+  std::string cases = "all";
+  std::size_t commit_cases = 16;
+  double commit_interval_s = 30.0;
+};
+
+void run(const GenerateOptions& o) {
+  const Grid grid = read_grid_file(o.grid);
+  SweepOptions so;
+  so.selection = parse_case_selection(o.cases, "--cases");
+  const std::vector<std::size_t> selected = selected_cases(so.selection, grid.cases.size(), "--cases");
+  const std::string selection = canonical_selection(so.selection, grid.cases.size());
+  if (o.threads < 0 || o.threads > 1024) throw InputError(fmt::format("--threads: must be 0-1024 (got {})", o.threads));
+  if (o.commit_cases < 1) throw InputError("--commit-cases: must be at least 1");
+  if (!(o.commit_interval_s > 0.0)) throw InputError("--commit-interval-s: must be > 0");
+  so.threads = o.threads;
+  if (o.dry_run) {
+    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const SweepEstimate e = estimate_sweep(grid, selected, threads);
+    if (o.json) fmt::print("{}\n", plan_json(grid, selection, e).dump(2));
+    else fmt::print("{}", plan_text(grid, selection, e));
+    return;
+  }
+  if (o.output.empty()) throw InputError("-o: the output dataset is required (or use --dry-run)");
+
+  so.resume = o.resume;
+  so.commit_cases = o.commit_cases;
+  so.commit_interval_s = o.commit_interval_s;
+  so.stop_requested = [] { return stop_signal != 0; };
+  std::unique_ptr<ProgressPrinter> progress;
+  if (!o.quiet) {
+    so.on_start = [&](std::function<ProgressCounts()> sample) {
+      progress = std::make_unique<ProgressPrinter>(stderr, ::isatty(STDERR_FILENO) == 1, std::move(sample));
+    };
+    so.on_finish = [&] {
+      if (progress) progress->stop();
+    };
+  }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const SweepReport r = run_sweep(grid, o.output, so);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  progress.reset();
+
+  const std::string digest = r.complete ? content_digest(r.output) : std::string();
+  if (o.json) fmt::print("{}\n", sweep_summary_json(grid, r, digest).dump(2));
+  else fmt::print("{}", sweep_summary_text(grid, r, digest));
+  if (r.interrupted) {
+    std::fflush(stdout);
+    fmt::print(stderr,
+               "swerve: interrupted: {} of {} cases are committed in {}; run the same command with --resume to "
+               "continue\n",
+               r.computed + r.resumed, r.total, r.parts_dir.string());
+    std::fflush(stderr);
+    std::exit(130);
+  }
+}
+
+}  // namespace
+
+void add_generate(CLI::App& app) {
+  auto o = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = app.add_subcommand("generate", "Sweep a grid file into one HDF5 dataset (resumable)");
+  cmd->add_option("grid", o->grid, "grid file (TOML; see grids/ and README)")->required();
+  cmd->add_option("-o,--output", o->output, "dataset to write (.h5, the layout of schema/dataset.md)");
+  cmd->add_option("--threads", o->threads, "cases solved at once (0: every core)")->capture_default_str();
+  cmd->add_flag("--resume", o->resume,
+                "continue an interrupted run from OUTPUT.parts/ (same grid file, settings and build)");
+  cmd->add_flag("--dry-run", o->dry_run, "validate the grid, print the case count and an estimated duration");
+  cmd->add_option("--cases", o->cases, "only these cases: START:STOP[:STEP] of the case indices (e.g. ::50)")
+      ->capture_default_str();
+  cmd->add_option("--commit-cases", o->commit_cases, "cases per committed batch (the most a kill can lose)")
+      ->capture_default_str();
+  cmd->add_option("--commit-interval-s", o->commit_interval_s, "commit a batch at least this often [s]")
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "print the summary as one JSON object");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace swerve::cli

@@ -1,0 +1,38 @@
+// swerve inspect: what a dataset holds, and whether it follows the schema.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "generator/sweep/inspect.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve::cli {
+
+namespace {
+
+struct InspectOptions {
+  std::string file;
+  bool json = false;
+};
+
+void run(const InspectOptions& o) {
+  const DatasetOverview ov = inspect_dataset(o.file);
+  if (o.json) fmt::print("{}\n", overview_json(ov).dump(2));
+  else fmt::print("{}", overview_text(ov));
+  if (!ov.schema.ok())
+    throw InputError(fmt::format("{}: does not follow the dataset schema ({} problem{}, listed above)", o.file,
+                                 ov.schema.problem_count, ov.schema.problem_count == 1 ? "" : "s"));
+}
+
+}  // namespace
+
+void add_inspect(CLI::App& app) {
+  auto o = std::make_shared<InspectOptions>();
+  CLI::App* cmd = app.add_subcommand("inspect", "Summarise a dataset and check it against the schema");
+  cmd->add_option("file", o->file, "dataset (.h5) written by swerve generate or solve")->required();
+  cmd->add_flag("--json", o->json, "print the report as one JSON object");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace swerve::cli

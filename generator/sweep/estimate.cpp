@@ -1,0 +1,82 @@
+#include "generator/sweep/estimate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "generator/manoeuvre/problem.hpp"
+#include "generator/util/random.hpp"
+
+namespace swerve {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+double horizon_of(const CaseSpec& c, const SolveSettings& s) {
+  return s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
+}
+
+}  // namespace
+
+std::size_t evaluation_budget(const DeSettings& de) {
+  const std::size_t full = de.population * (de.generations + 1);
+  return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
+}
+
+SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,
+                             double calibration_s) {
+  const SolveSettings& s = grid.settings;
+  SweepEstimate e;
+  e.cases = cases.size();
+  e.threads = std::max(1, threads);
+  const double budget = static_cast<double>(evaluation_budget(s.de));
+  for (std::size_t i : cases) {
+    const double horizon = horizon_of(grid.cases[i], s);
+    e.search_steps += budget * std::ceil(horizon / s.search_step_s);
+    e.reference_steps += std::ceil(horizon / s.step_s);
+  }
+  if (cases.empty()) return e;
+
+  // Members that never brake run to the horizon: the per-step cost of a full run.
+  const CaseSpec& c = grid.cases[cases.front()];
+  const double horizon = horizon_of(c, s);
+  const EncodingSettings enc = encoding_for(c, s, horizon);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, false);
+  const std::size_t n = problem.dimension(), pop = s.de.population;
+  std::vector<double> members(pop * n);
+  Rng rng(1);
+  for (std::size_t m = 0; m < pop; ++m) {
+    std::span<double> x(members.data() + m * n, n);
+    for (double& g : x) g = rng.uniform();
+    x[n - 1] = 0.0;  // bp1: no brake
+    problem.repair(x);
+  }
+  std::vector<Evaluation> out(pop);
+  double steps = 0.0;
+  const auto t0 = clock_type::now();
+  do {
+    problem.evaluate(members, pop, out);
+    steps += static_cast<double>(pop * problem.steps());
+  } while (seconds_since(t0) < calibration_s);
+  e.search_steps_per_s = steps / seconds_since(t0);
+
+  const Manoeuvre m = decode(std::span<const double>(members.data(), n), enc);
+  const auto t1 = clock_type::now();
+  double ref_steps = 0.0;
+  do {
+    run_reference(c, s, m, horizon);
+    ref_steps += std::ceil(horizon / s.step_s);
+  } while (seconds_since(t1) < calibration_s / 3.0);
+  e.reference_steps_per_s = ref_steps / seconds_since(t1);
+
+  e.upper_bound_s =
+      (e.search_steps / e.search_steps_per_s + e.reference_steps / e.reference_steps_per_s) / e.threads;
+  return e;
+}
+
+}  // namespace swerve

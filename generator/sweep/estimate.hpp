@@ -1,0 +1,32 @@
+#pragma once
+// How long a sweep may take, before running it (--dry-run). The cost of a case
+// is its integration steps: population x (generations + 1) members, each
+// horizon / search_step steps on the SIMD path, plus one reference run of
+// horizon / step_s scalar steps. The speeds of both paths are measured on
+// this machine, now, on the grid's first selected case, for about
+// `calibration_s`. The result is an upper bound: a search that stalls
+// (stall_generations) stops before its generation budget.
+#include <cstddef>
+#include <vector>
+
+#include "generator/sweep/grid.hpp"
+
+namespace swerve {
+
+struct SweepEstimate {
+  std::size_t cases = 0;
+  double search_steps = 0.0;     // every case to its whole budget
+  double reference_steps = 0.0;
+  double search_steps_per_s = 0.0;     // one thread, measured
+  double reference_steps_per_s = 0.0;  // one thread, measured
+  int threads = 1;
+  double upper_bound_s = 0.0;    // assuming linear scaling across threads
+};
+
+// Members a case's search evaluates at most.
+std::size_t evaluation_budget(const DeSettings& de);
+
+SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,
+                             double calibration_s = 0.3);
+
+}  // namespace swerve

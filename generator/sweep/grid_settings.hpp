@@ -1,0 +1,25 @@
+#pragma once
+// The settings sections of a grid file, read strictly into SolveSettings.
+// Anything not given keeps the SolveSettings / DeSettings / ObjectiveSettings
+// default; angles are given in degrees (the name says so) and stored in radians.
+//
+//   [solve]      model, horizon_s (absent: estimated per case), steer_points, steer_shape,
+//                brake_release_s, search_step_s, step_s, output_interval_s, seed
+//   [objective]  kind, lateral_term, weight_time, weight_lateral, weight_position,
+//                body_slip_reference_deg, clearance_margin_m, settle_offset_m,
+//                settle_lateral_speed_mps, settle_heading_deg, thesis_small_overlap_m2,
+//                thesis_far_off_road_m, thesis_penalties = [flag1, flag2, flag3]
+//   [optimiser]  population, generations, weight_f, dither, weight_f_lo, weight_f_hi,
+//                crossover_rate, mutation_rate, death_replacement, stall_generations,
+//                stall_tolerance, max_evaluations
+//   [vehicle] [tyres.*] [switches] [actuators]   as in vehicle files (generator/io/vehicle_toml.hpp)
+#include "generator/io/toml_reader.hpp"
+#include "generator/manoeuvre/solve.hpp"
+
+namespace swerve {
+
+// Reads the sections above from `root` (marking them known) into `s`, then
+// checks the cross-field rules (validate(SolveSettings)); an error there names the file.
+void read_settings_sections(TomlSection& root, SolveSettings& s);
+
+}  // namespace swerve

@@ -1,0 +1,264 @@
+#include "generator/sweep/sweep.hpp"
+
+#include <sys/resource.h>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include "generator/io/atomic_file.hpp"
+#include "generator/sweep/merge.hpp"
+#include "generator/sweep/parts.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Hidden leftovers of killed runs beside OUTPUT: a merge's temporary file and
+// a journal that was being removed. Only called while holding the journal's lock.
+void remove_leftovers(const fs::path& output, const fs::path& parts) {
+  const fs::path dir = output.parent_path().empty() ? fs::path(".") : output.parent_path();
+  const std::string tmp = fmt::format(".{}.tmp.", output.filename().string());
+  const std::string removing = fmt::format(".{}.removing.", parts.filename().string());
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    std::error_code ec;
+    if (name.starts_with(tmp)) fs::remove(e.path(), ec);
+    if (name.starts_with(removing)) fs::remove_all(e.path(), ec);
+  }
+}
+
+// Why a journal or an output file cannot be continued by this run, or "".
+std::string mismatch(const DatasetRoot& found, const DatasetRoot& ours) {
+  if (found.header.grid_toml != ours.header.grid_toml) return "a different grid file (its grid_toml differs)";
+  if (found.settings_json != ours.settings_json) return "different settings (its settings_json differs)";
+  if (found.vehicle_json != ours.vehicle_json) return "a different vehicle (its vehicle_json differs)";
+  if (found.swerve_version != ours.swerve_version || found.swerve_commit != ours.swerve_commit)
+    return fmt::format("another swerve build ({} {}, this is {} {})", found.swerve_version, found.swerve_commit,
+                       ours.swerve_version, ours.swerve_commit);
+  if (found.header.case_selection != ours.header.case_selection)
+    return fmt::format("another case selection ({}, this run: {})", found.header.case_selection,
+                       ours.header.case_selection);
+  return "";
+}
+
+struct Finished {
+  std::size_t index;
+  std::unique_ptr<SolveResult> result;
+};
+
+// Collects finished cases and commits them in batches. Thread-safe.
+class Committer {
+ public:
+  Committer(fs::path dir, const DatasetRoot& root, std::size_t batch, double interval_s)
+      : dir_(std::move(dir)), root_(root), batch_(std::max<std::size_t>(1, batch)), interval_s_(interval_s) {}
+
+  void add(Finished f) {
+    std::vector<Finished> full;
+    {
+      std::lock_guard lock(pending_m_);
+      if (pending_.empty()) oldest_ = clock_type::now();
+      pending_.push_back(std::move(f));
+      const double age = std::chrono::duration<double>(clock_type::now() - oldest_).count();
+      if (pending_.size() >= batch_ || age >= interval_s_) full.swap(pending_);
+    }
+    if (!full.empty()) write(full);
+  }
+
+  void flush() {
+    std::vector<Finished> rest;
+    {
+      std::lock_guard lock(pending_m_);
+      rest.swap(pending_);
+    }
+    if (!rest.empty()) write(rest);
+  }
+
+  std::size_t parts() const { return parts_; }
+
+ private:
+  void write(const std::vector<Finished>& batch) {
+    std::vector<std::pair<std::size_t, const SolveResult*>> cases;
+    for (const Finished& f : batch) cases.emplace_back(f.index, f.result.get());
+    std::lock_guard lock(write_m_);  // HDF5 serialises anyway; one writer keeps part names simple
+    write_part(dir_, root_, cases);
+    ++parts_;
+  }
+
+  fs::path dir_;
+  const DatasetRoot& root_;
+  std::size_t batch_;
+  double interval_s_;
+  std::mutex pending_m_, write_m_;
+  std::vector<Finished> pending_;
+  clock_type::time_point oldest_;
+  std::atomic<std::size_t> parts_{0};
+};
+
+void count_outcome(SweepReport& r, const std::string& outcome) {
+  ++r.outcomes[outcome];
+  if (outcome == to_string(Outcome::success)) ++r.success;
+}
+
+}  // namespace
+
+SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptions& opt) {
+  const auto t0 = clock_type::now();
+  const double cpu0 = cpu_seconds();
+  if (output.extension() != ".h5") throw InputError(fmt::format("-o {}: the dataset must end in .h5", output.string()));
+  if (fs::is_directory(output)) throw InputError(fmt::format("-o {}: is a directory", output.string()));
+  check_writable_directory(output.parent_path());
+
+  SweepReport report;
+  report.output = output;
+  report.parts_dir = parts_dir_for(output);
+  report.threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
+  const std::vector<std::size_t> selected = selected_cases(opt.selection, grid.cases.size(), "--cases");
+  report.total = selected.size();
+
+  DatasetHeader header;
+  header.grid_toml = grid.text;
+  header.grid_name = grid.name;
+  header.grid_case_count = grid.cases.size();
+  header.case_selection = canonical_selection(opt.selection, grid.cases.size());
+  header.created_utc = opt.created_utc;
+  SolveSettings settings = grid.settings;
+  settings.parallel = false;  // the sweep is parallel across cases; a case alone is serial
+  const DatasetRoot root = dataset_root(settings, header);
+
+  const fs::path& parts = report.parts_dir;
+  if (fs::exists(parts)) {
+    if (!opt.resume)
+      throw InputError(fmt::format("'{}' holds the cases of an unfinished run: add --resume to continue it, or "
+                                   "delete the directory to start again",
+                                   parts.string()));
+  } else {
+    if (opt.resume && fs::exists(output)) {
+      const DatasetRoot found = read_dataset_root(h5::File::open_read(output));
+      if (const std::string why = mismatch(found, root); !why.empty())
+        throw InputError(fmt::format("--resume: '{}' was made with {}", output.string(), why));
+      if (static_cast<std::size_t>(found.case_count) == report.total) {
+        const h5::Table summary = h5::read_table(h5::File::open_read(output).root(), "summary");
+        for (const std::string& o : summary.get<std::string>("outcome")) count_outcome(report, o);
+        report.resumed = report.total;
+        report.complete = report.already_complete = true;
+        report.wall_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+        return report;
+      }
+    }
+    create_parts_dir(parts);
+  }
+  PartsLock lock(parts);
+  remove_part_temporaries(parts);
+  remove_leftovers(output, parts);
+
+  // What earlier runs committed.
+  const std::set<std::size_t> wanted(selected.begin(), selected.end());
+  std::set<std::size_t> done;
+  for (const fs::path& p : list_part_files(parts)) {
+    const PartInfo info = read_part(p);
+    if (const std::string why = mismatch(info.root, root); !why.empty())
+      throw InputError(fmt::format("--resume: '{}' was started with {}; delete '{}' to start again", p.string(), why,
+                                   parts.string()));
+    for (std::size_t k = 0; k < info.cases.size(); ++k) {
+      const std::size_t c = info.cases[k];
+      if (!wanted.contains(c))
+        throw InputError(fmt::format("--resume: '{}' holds case {}, which this run does not select", p.string(), c));
+      if (!done.insert(c).second)
+        throw InputError(fmt::format("--resume: case {} is in two part files of '{}'", c, parts.string()));
+      count_outcome(report, info.outcomes[k]);
+    }
+  }
+  report.resumed = done.size();
+  std::vector<std::size_t> missing;
+  for (std::size_t c : selected)
+    if (!done.contains(c)) missing.push_back(c);
+
+  std::atomic<std::size_t> finished{report.resumed}, successes{report.success};
+  std::mutex outcome_m;
+  std::map<std::string, std::size_t> new_outcomes;
+  if (opt.on_start)
+    opt.on_start([&, total = report.total, resumed = report.resumed] {
+      return ProgressCounts{total, finished.load(), resumed, successes.load(),
+                            std::chrono::duration<double>(clock_type::now() - t0).count()};
+    });
+
+  Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
+  bool stopped = false;
+  {
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                      static_cast<std::size_t>(report.threads));
+    tbb::task_group_context ctx;
+    std::atomic<bool> stop_seen{false};
+    try {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, missing.size(), 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t k = range.begin(); k != range.end(); ++k) {
+              if (stop_seen.load() || (opt.stop_requested && opt.stop_requested())) {
+                stop_seen = true;
+                ctx.cancel_group_execution();
+                return;
+              }
+              const std::size_t index = missing[k];
+              auto r = std::make_unique<SolveResult>(solve(grid.cases[index], settings));
+              const std::string outcome(to_string(r->assessment.outcome));
+              if (r->assessment.outcome == Outcome::success) ++successes;
+              {
+                std::lock_guard g(outcome_m);
+                ++new_outcomes[outcome];
+              }
+              committer.add({index, std::move(r)});
+              ++finished;
+            }
+          },
+          tbb::simple_partitioner(), ctx);
+    } catch (...) {
+      committer.flush();  // keep what is finished, then report the failure
+      if (opt.on_finish) opt.on_finish();
+      throw;
+    }
+    committer.flush();
+    stopped = stop_seen.load();
+  }
+  if (opt.on_finish) opt.on_finish();
+  for (const auto& [o, n] : new_outcomes) report.outcomes[o] += n;
+  report.success = successes.load();
+  report.computed = finished.load() - report.resumed;
+  report.parts = committer.parts();
+
+  if (finished.load() == report.total && !stopped) {
+    MergeOptions mo;
+    mo.created_utc = opt.created_utc;
+    merge_datasets(list_part_files(parts), output, mo);
+    remove_parts_dir(parts);
+    report.complete = true;
+  } else {
+    report.interrupted = true;
+  }
+  report.wall_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+  report.cpu_s = cpu_seconds() - cpu0;
+  return report;
+}
+
+}  // namespace swerve

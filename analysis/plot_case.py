@@ -39,13 +39,13 @@ def _road_rows(x_lo, x_hi):
             for k in range(n)]
 
 
-def _draw_road(ax, x_lo, x_hi):
+def _draw_road(ax, x_lo, x_hi, y_lo, y_hi):
     ax.axhspan(sd.RIGHT_EDGE_Y_M, sd.LEFT_EDGE_Y_M, color="0.93", zorder=0)
     for y in (sd.RIGHT_EDGE_Y_M, sd.LEFT_EDGE_Y_M):
         ax.axhline(y, color="0.2", lw=1.6, zorder=1)
     ax.axhline(sd.LANE_DIVIDER_Y_M, color="0.45", lw=1.0, ls=(0, (6, 6)), zorder=1)
     ax.set_xlim(x_lo, x_hi)
-    ax.set_ylim(sd.RIGHT_EDGE_Y_M - 1.0, sd.LEFT_EDGE_Y_M + 1.0)
+    ax.set_ylim(y_lo, y_hi)
     ax.set_aspect("equal", adjustable="box")
     ax.set_ylabel("y [m]")
 
@@ -212,7 +212,7 @@ def _title(case):
 
 def make_figure(ds, case):
     tr = case.trajectory
-    front_m, rear_m, _ = sd.body_geometry_m(ds.vehicle, ds.path)
+    front_m, rear_m, width_m = sd.body_geometry_m(ds.vehicle, ds.path)
     obs_len = float(case.attrs["obstacle_length_m"])
     obs_x = tr.get("obstacle_x_m")
     x_lo = float(np.min(tr["x_m"])) - rear_m - 2.0
@@ -227,7 +227,11 @@ def make_figure(ds, case):
     # the drawing time of this figure.
     left_in, right_in, road_right_in = 0.8, 0.75, 1.1
     road_w = FIG_WIDTH_IN - left_in - road_right_in
-    road_y_m = sd.LEFT_EDGE_Y_M - sd.RIGHT_EDGE_Y_M + 2.0
+    # The road and a metre beside it, or as far as a car that left the road went.
+    reach_m = 0.5 * math.hypot(front_m + rear_m, width_m)
+    y_lo = min(sd.RIGHT_EDGE_Y_M - 1.0, float(np.min(tr["y_m"])) - reach_m - 0.3)
+    y_hi = max(sd.LEFT_EDGE_Y_M + 1.0, float(np.max(tr["y_m"])) + reach_m + 0.3)
+    road_y_m = y_hi - y_lo
     road_h = [road_y_m / (hi - lo) * road_w for lo, hi in rows]
     title_in, road_gap_in, panel_h, panel_gap_in, bottom_in = 0.55, 0.35, 2.6, 0.85, 0.55
     height = title_in + sum(road_h) + road_gap_in * len(rows) + 0.55 + 3 * panel_h + 2 * panel_gap_in + bottom_in
@@ -240,7 +244,7 @@ def make_figure(ds, case):
     road_axes = []
     for (lo, hi), h in zip(rows, road_h):
         ax = fig.add_axes(rect(left_in, top, road_w, h))
-        _draw_road(ax, lo, hi)
+        _draw_road(ax, lo, hi, y_lo, y_hi)
         road_axes.append(ax)
         top += h + road_gap_in
     mappable = _road_view(road_axes, case, ds.vehicle, ds.path)

@@ -106,9 +106,10 @@ def _limit_curves(ax, rows, summary, ds0, surface, key, margin_m):
         gaps = {k: summary[f][rows][order] for k, f in field.items() if f in summary.dtype.names}
     if "combined" in gaps:
         ax.fill_between(v, 0.0, gaps["combined"], color="0.88", zorder=1)
+    sampled = decel != 0.0  # joined per-case values: the markers show where they were computed
     for name, _, colour, style in CURVES:
         if name in gaps:
-            ax.plot(v, gaps[name], color=colour, ls=style, lw=1.4, zorder=2)
+            ax.plot(v, gaps[name], color=colour, ls=style, lw=1.4, zorder=2, marker="." if sampled else None)
     return gaps
 
 

@@ -98,7 +98,7 @@ def cmd_surface(args):
 
 
 def parser():
-    p = argparse.ArgumentParser(prog="swerve_plot", description="Plots of swerve's HDF5 datasets.")
+    p = argparse.ArgumentParser(prog="swerve_plot", description="Plots of swerve's datasets (HDF5) and rulebases (FLL).")
     sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid,surface}")
 
     def common(sp):

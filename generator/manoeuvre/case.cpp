@@ -46,9 +46,10 @@ double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
   const double t_reach = predicted_collision_time_s(c);
   const double closing = std::max(1.0, c.speed_mps - obstacle_speed_mps(c.obstacle, t_reach));
   const double t_pass = (cfg.vehicle.body_length_m() + c.obstacle.length_m) / closing;
-  // Back across a lane width at half the friction limit: accelerate sideways
-  // for half the way, decelerate for the other half.
-  const double t_return = 2.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
+  // Back across a lane width at half the friction limit: the lateral speed
+  // of the swerve must be reversed and then brought to zero, two half lane
+  // changes of 2 sqrt(w / a) each.
+  const double t_return = 4.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
   const double t_settle = 1.5;
   return std::clamp(t_reach + t_pass + t_return + t_settle + cfg.actuators.delay_s, 3.0, 40.0);
 }

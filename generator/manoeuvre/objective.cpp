@@ -110,13 +110,16 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   a.objective = s.weight_time * a.f_time + s.weight_lateral * a.f_lateral + s.weight_position * a.f_position;
 
   // Violations, each in metres (or metres per second): zero exactly on success.
+  // Penetration depth saturates at the overlap of the two widths (~1.8 m), so
+  // unweighted it would let driving straight through the obstacle outrank a
+  // swerve that misses it but ends off-centre: a collision weighs ten times.
   const double clearance_short = std::max(0.0, s.clearance_margin_m - m.min_clearance_m);
   const double road = std::max(0.0, m.max_road_excess_m);
   const double offset = std::max(0.0, std::fabs(m.final_y_m) - s.settle_offset_m);
   const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
   const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad
   const double unresolved = std::max(0.0, m.unresolved_m);
-  a.violation = clearance_short + road + offset + lateral_speed + heading + unresolved;
+  a.violation = 10.0 * clearance_short + road + offset + lateral_speed + heading + unresolved;
 
   if (clearance_short > 0.0) a.outcome = Outcome::collision;
   else if (road > 0.0) a.outcome = Outcome::off_road;

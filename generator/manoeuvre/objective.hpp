@@ -33,7 +33,7 @@ struct ObjectiveSettings {
   double clearance_margin_m = 0.2;
   double settle_offset_m = 0.5;           // |y| at the end, from the ego lane centre
   double settle_lateral_speed_mps = 0.2;  // |dY/dt| at the end
-  double settle_heading_rad = 2.0 * std::numbers::pi / 180.0;
+  double settle_heading_rad = 1.0 * std::numbers::pi / 180.0;  // else the car drifts after the horizon
   // The thesis's flags: a "small" collision or excursion (flag 1) against a
   // large one (flag 4, "death"), and the end lateral speed of flag 2.
   double thesis_small_overlap_m2 = 0.5;

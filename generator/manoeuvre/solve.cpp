@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/util/error.hpp"
+#include "generator/vehicle/tyre.hpp"
 
 namespace swerve {
 
@@ -15,6 +17,8 @@ void validate(const SolveSettings& s) {
   validate(s.de);
   if (s.horizon_s && !(*s.horizon_s > 0.5 && *s.horizon_s <= 120.0))
     throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
+  if (!(s.steer_amplitude_factor >= 0.0 && s.steer_amplitude_factor <= 100.0))
+    throw InputError(fmt::format("steer_amplitude_factor: must be between 0 and 100 (got {:g})", s.steer_amplitude_factor));
   if (!(s.steer_points >= 1 && s.steer_points <= 20))
     throw InputError(fmt::format("steer_points: must be between 1 and 20 (got {})", s.steer_points));
   if (!(s.search_step_s >= 1e-4 && s.search_step_s <= 0.01))
@@ -31,9 +35,15 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   e.steer_shape = s.steer_shape;
   e.horizon_s = horizon_s;
   e.collision_time_s = predicted_collision_time_s(c);
+  const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   e.steer_max_rad = s.vehicle.actuators.steer_max_rad;
-  e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches,
-                                       s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D);
+  if (s.steer_amplitude_factor > 0.0) {
+    const VehicleParams& v = s.vehicle.vehicle;
+    const double at_limit = v.wheelbase_m() * mu * v.gravity_mps2 / (c.speed_mps * c.speed_mps);
+    const double slip_90 = slip_at_force_fraction_rad(s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches), 0.9);
+    e.steer_max_rad = std::min(e.steer_max_rad, s.steer_amplitude_factor * at_limit + slip_90);
+  }
+  e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches, mu);
   e.brake_release_s = s.brake_release_s;
   return e;
 }
@@ -73,11 +83,30 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   r.search = differential_evolution(problem, s.de, r.seed);
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
-  r.manoeuvre = decode(r.search.best_x, enc);
-  ReferenceRun run = run_reference(c, s, r.manoeuvre, r.horizon_s);
-  r.trajectory = std::move(run.trajectory);
-  r.metrics = run.metrics;
-  r.assessment = assess(r.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
+  // The search ranks at the coarse step; the few best members of the final
+  // population are ranked again at the reference step, and the winner there is
+  // the result. A member that just made the clearance margin at 4 ms may miss
+  // it by a millimetre at 1 ms; its runner-up may not.
+  std::vector<std::size_t> order(s.de.population);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return better(r.search.population_evaluations[a], r.search.population_evaluations[b]);
+  });
+  const std::size_t dim = gene_count(enc);
+  bool have = false;
+  for (std::size_t k = 0; k < std::min(s.reference_candidates, order.size()); ++k) {
+    const std::span<const double> genes(r.search.population.data() + order[k] * dim, dim);
+    const Manoeuvre m = decode(genes, enc);
+    ReferenceRun run = run_reference(c, s, m, r.horizon_s);
+    const Assessment a = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
+    if (have && !better(a.evaluation, r.assessment.evaluation)) continue;
+    have = true;
+    r.best_genes.assign(genes.begin(), genes.end());
+    r.manoeuvre = m;
+    r.trajectory = std::move(run.trajectory);
+    r.metrics = run.metrics;
+    r.assessment = a;
+  }
   r.wall_time_s = std::chrono::duration<double>(clock::now() - t0).count();
   return r;
 }

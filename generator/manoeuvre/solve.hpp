@@ -12,6 +12,21 @@
 
 namespace swerve {
 
+// The optimiser budget and operators swerve uses by default, from the
+// convergence study in the README: the thesis's operators, but per-gene
+// mutation 0.02 instead of 0.1 (at 0.1, 7 of 10 trials of an 11-gene member
+// have a gene redrawn at random, which stops the search from refining), F
+// dithered in [0.5, 0.9], and a stall rule of 50 generations.
+inline DeSettings default_de_settings() {
+  DeSettings d;
+  d.population = 40;
+  d.generations = 200;
+  d.mutation_rate = 0.02;
+  d.dither = true;
+  d.stall_generations = 50;
+  return d;
+}
+
 struct SolveSettings {
   Model model = Model::single_track;
   VehicleConfig vehicle;
@@ -20,13 +35,22 @@ struct SolveSettings {
   int steer_points = 5;
   SteerShape steer_shape = SteerShape::clamped_spline;
   double brake_release_s = 0.2;
-  DeSettings de;
+  // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):
+  // the road-wheel angle of a neutral-steer car cornering at the friction
+  // limit, times the factor, plus the slip angle at which the tyre gives 90%
+  // of its peak force. At 90 km/h on dry that is +-7.9 degrees where the
+  // actuator allows 15: steer beyond it only spins the car, and sampling it
+  // wastes most of the search. 0: the actuator's full range (the thesis's).
+  double steer_amplitude_factor = 1.5;
+  DeSettings de = default_de_settings();
   // The search integrates at search_step_s (4 ms: under 7 mm from the
   // reference on every surface, README's convergence study); the best member
   // is then re-simulated at step_s and judged on that run.
   double search_step_s = 0.004;
   double step_s = default_step_s;
   double output_interval_s = 0.01;
+  // How many of the search's best members are re-run at step_s to pick the result.
+  std::size_t reference_candidates = 8;
   std::uint64_t seed = 1;  // the base seed; each case derives its own from it
   bool parallel = true;    // evaluate a generation's members on all cores
 };
@@ -43,6 +67,7 @@ struct SolveResult {
   std::uint64_t seed = 0;
   Limits limits;
   DeResult search;
+  std::vector<double> best_genes;  // the result's genes (re-ranked at the reference step)
   Manoeuvre manoeuvre;
   Trajectory trajectory;  // the best member at the reference step
   RunMetrics metrics;

@@ -2,6 +2,7 @@
 // Actuator limits between the driver's command and the road wheels: steer
 // angle and rate, brake range, and an optional pure delay on both.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -10,12 +11,25 @@
 
 namespace swerve {
 
-// One step of the limits: `previous` is what the wheels had at the start of the step.
-inline Input limit_input(const Input& command, const Input& previous, double steer_max_rad, double steer_step_rad,
-                         double brake_max_n) {
-  const double wanted = std::clamp(command.steer_rad, -steer_max_rad, steer_max_rad);
-  return {previous.steer_rad + std::clamp(wanted - previous.steer_rad, -steer_step_rad, steer_step_rad),
-          std::clamp(command.brake_n, 0.0, brake_max_n)};
+// Where the wheel follows a steer command that moves linearly from c0 to c1
+// over a step of dt, at most `rate` fast: the exact rate-limited follower,
+// starting at d0. (A follower that just clamps each step's change is first
+// order in dt where it catches up with the command, and the heading error
+// that leaves is enough to move a car by a metre over a few seconds.)
+inline double rate_limited(double d0, double c0, double c1, double rate, double dt) {
+  const double slope = (c1 - c0) / dt, e0 = c0 - d0;
+  const double chase = e0 > 0.0 ? rate : e0 < 0.0 ? -rate : (slope > 0.0 ? rate : -rate);
+  if (e0 == 0.0 && std::fabs(slope) <= rate) return c1;  // tracking
+  const double closing = slope - chase;                    // d(c - d)/dt while chasing
+  if (e0 != 0.0 && e0 * closing < 0.0) {
+    const double t_catch = -e0 / closing;
+    if (t_catch < dt) {
+      const double caught = c0 + slope * t_catch;
+      if (std::fabs(slope) <= rate) return c1;
+      return caught + (slope > 0.0 ? rate : -rate) * (dt - t_catch);
+    }
+  }
+  return d0 + chase * dt;
 }
 
 // A delay of whole steps: push the newest command, get the one `length` steps old
@@ -34,6 +48,30 @@ class DelayLine {
  private:
   std::vector<Input> ring_;
   std::size_t head_ = 0;
+};
+
+// The actuators of one vehicle: delay, steer angle and rate limits, brake range.
+struct ActuatorModel {
+  double steer_max_rad, steer_rate_max_radps, brake_max_n, step_s;
+  std::size_t delay_steps;
+};
+
+class Actuator {
+ public:
+  explicit Actuator(const ActuatorModel& m) : delay_(m.delay_steps) {}
+  // The wheels' input at the end of a step, from the driver's wish for that
+  // instant and what the wheels had at its start.
+  Input step(const ActuatorModel& m, const Input& wish, const Input& applied) {
+    const Input cmd = delay_.push(wish);
+    const double c1 = std::clamp(cmd.steer_rad, -m.steer_max_rad, m.steer_max_rad);
+    const double steer = rate_limited(applied.steer_rad, last_steer_, c1, m.steer_rate_max_radps, m.step_s);
+    last_steer_ = c1;
+    return {steer, std::clamp(cmd.brake_n, 0.0, m.brake_max_n)};
+  }
+
+ private:
+  DelayLine delay_;
+  double last_steer_ = 0.0;  // the (delayed, clamped) command at the start of the step
 };
 
 }  // namespace swerve

@@ -33,7 +33,7 @@ class BatchRunner {
 
   double step_s() const { return step_s_; }
   const SingleTrackParams& params() const { return params_; }
-  double brake_max_n() const { return brake_max_n_; }
+  double brake_max_n() const { return actuator_model_.brake_max_n; }
 
   // Simulates members [0, count) for up to `steps` steps, or until every member is done.
   template <class Client>
@@ -45,11 +45,11 @@ class BatchRunner {
 
   Model model_;
   SingleTrackParams params_;
-  double step_s_, steer_max_rad_, steer_step_rad_, brake_max_n_, initial_speed_mps_;
-  std::size_t delay_steps_;
+  double step_s_, initial_speed_mps_;
+  ActuatorModel actuator_model_;
   StepLanesFn kernel_;
   std::vector<double> x_, y_, psi_, vx_, vy_, r_, steer0_, brake0_, steer1_, brake1_, ay_;
-  std::vector<DelayLine> delay_;
+  std::vector<Actuator> actuators_;
   std::vector<unsigned char> stopped_, active_;
 };
 
@@ -66,8 +66,7 @@ void BatchRunner::run(std::size_t count, std::size_t steps, Client& client) {
     for (std::size_t i = 0; i < count; ++i) {
       before[i] = {x_[i], y_[i], psi_[i], vx_[i], vy_[i], r_[i]};
       const Input wish = active_[i] ? client.command(i, t_end) : Input{};
-      const Input next = limit_input(delay_[i].push(wish), {steer0_[i], brake0_[i]}, steer_max_rad_,
-                                     steer_step_rad_, brake_max_n_);
+      const Input next = actuators_[i].step(actuator_model_, wish, {steer0_[i], brake0_[i]});
       steer1_[i] = next.steer_rad;
       brake1_[i] = next.brake_n;
     }

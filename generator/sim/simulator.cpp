@@ -15,20 +15,24 @@ Model parse_model(std::string_view name, std::string_view where) {
   throw InputError(std::string(where) + ": unknown model '" + std::string(name) + "' (expected single-track or point)");
 }
 
+ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, double step_s) {
+  return {cfg.actuators.steer_max_rad, cfg.actuators.steer_rate_max_radps,
+          resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, peak_friction), step_s,
+          static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s))};
+}
+
 Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s)
     : model_(model),
       params_(resolve_single_track(cfg, surface, initial_speed_mps)),
       step_s_(step_s),
-      steer_max_rad_(cfg.actuators.steer_max_rad),
-      steer_step_rad_(cfg.actuators.steer_rate_max_radps * step_s),
-      brake_max_n_(resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, params_.tyre.D)),
-      delay_(static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s))),
+      actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
+      actuator_(actuator_model_),
       stop_time_s_(std::numeric_limits<double>::quiet_NaN()) {
   state_.vx_mps = initial_speed_mps;
 }
 
 void Simulator::step(const Input& command) {
-  const Input next = limit_input(delay_.push(command), applied_, steer_max_rad_, steer_step_rad_, brake_max_n_);
+  const Input next = actuator_.step(actuator_model_, command, applied_);
   if (!stopped_) {
     state_ = rk4_step(state_, applied_, next, step_s_, [this](const State& s, const Input& u, Forces* f) {
       return model_derivative(model_, s, u, params_, f);

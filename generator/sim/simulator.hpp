@@ -22,6 +22,9 @@ inline constexpr double default_step_s = 0.001;
 // the run (it never reverses; the drive that held the initial speed is off).
 inline constexpr double stop_speed_mps = 0.05;
 
+// The actuator limits of a configuration at a given step.
+ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, double step_s);
+
 class Simulator {
  public:
   Simulator(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s);
@@ -44,8 +47,9 @@ class Simulator {
  private:
   Model model_;
   SingleTrackParams params_;
-  double step_s_, steer_max_rad_, steer_step_rad_, brake_max_n_;
-  DelayLine delay_;
+  double step_s_;
+  ActuatorModel actuator_model_;
+  Actuator actuator_;
   State state_{};
   Input applied_{};
   std::size_t steps_ = 0;

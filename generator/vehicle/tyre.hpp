@@ -1,4 +1,6 @@
 #pragma once
+#include <limits>
+
 #include "generator/vehicle/lane_math.hpp"
 #include "generator/vehicle/params.hpp"
 
@@ -10,6 +12,28 @@ template <class T>
 T magic_formula_lateral_n(const T& slip_rad, const T& fz_n, const TyreParams& t) {
   const T ba = t.B * slip_rad;
   return t.D * fz_n * lane::sin(t.C * lane::atan(ba - t.E * (ba - lane::atan(ba))));
+}
+
+// The smallest slip angle at which the lateral force reaches `fraction` of
+// its peak D Fz (bisection on the rising branch; +inf if it never does, as
+// for the thesis's wet curve with C = 1.3 and E = 1 above ~0.965).
+inline double slip_at_force_fraction_rad(const TyreParams& t, double fraction) {
+  double lo = 0.0, hi = 1.5;
+  if (magic_formula_lateral_n(hi, 1.0, t) < fraction * t.D) {
+    // Beyond the peak the curve falls again: search only up to the peak.
+    double peak_alpha = 0.0, peak = 0.0;
+    for (double a = 0.0; a <= 1.5; a += 1e-3) {
+      const double f = magic_formula_lateral_n(a, 1.0, t);
+      if (f > peak) peak = f, peak_alpha = a;
+    }
+    if (peak < fraction * t.D) return std::numeric_limits<double>::infinity();
+    hi = peak_alpha;
+  }
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (magic_formula_lateral_n(mid, 1.0, t) < fraction * t.D ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 }  // namespace swerve

@@ -1,0 +1,141 @@
+// The success-rate study of issue 3 (point 2): cases beyond the braking limit,
+// where steering must do the work, at gaps from 1.0 to 2.0 x the combined
+// brake+steer limit of SPEC §8. Each case is solved on one core (cases run in
+// parallel across cores); prints Markdown tables: success rate per multiple
+// and surface, the smallest multiple solved per speed and surface, and the
+// per-case time and evaluation rate.
+//
+//   bench_band [--quick] [--threads N] [--population P] [--generations G] [--stall S]
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "generator/manoeuvre/solve.hpp"
+
+using namespace swerve;
+
+namespace {
+struct Row {
+  CaseSpec spec;
+  double multiple = 0.0;
+  bool moving = false;
+  bool success = false;
+  bool below_limit = false;
+  double wall_s = 0.0;
+  std::size_t evaluations = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int threads = 2;
+  SolveSettings base;
+  base.parallel = false;
+  for (int i = 1; i < argc; ++i) {
+    auto next = [&] { return std::stod(argv[++i]); };
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--threads")) threads = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--population")) base.de.population = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
+    else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+
+  const std::vector<Surface> surfaces{Surface::dry, Surface::wet, Surface::snow};
+  const std::vector<double> speeds = quick ? std::vector<double>{50, 90, 130} : std::vector<double>{50, 70, 90, 110, 130};
+  std::vector<double> multiples;
+  for (int k = 0; k <= 10; k += quick ? 2 : 1) multiples.push_back(1.0 + 0.1 * k);
+
+  std::vector<Row> rows;
+  for (Surface s : surfaces)
+    for (double kmh : speeds)
+      for (bool moving : {false, true}) {
+        if (quick && moving) continue;
+        CaseSpec c;
+        c.speed_mps = kmh / 3.6;
+        c.surface = s;
+        c.obstacle.speed_mps = moving ? 20.0 / 3.6 : 0.0;
+        const Limits L = case_limits(c, base.vehicle, base.objective.clearance_margin_m);
+        for (double mult : multiples) {
+          c.obstacle.gap_m = mult * L.combined_gap_m;
+          if (c.obstacle.gap_m >= L.braking_gap_m) continue;  // braking alone would do
+          rows.push_back({c, mult, moving});
+        }
+      }
+  fmt::print(stderr, "{} cases\n", rows.size());
+  tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t i) {
+    const SolveResult r = solve(rows[i].spec, base);
+    rows[i].success = r.assessment.outcome == Outcome::success;
+    rows[i].below_limit = rows[i].spec.obstacle.gap_m < r.limits.combined_gap_m;
+    rows[i].wall_s = r.wall_time_s;
+    rows[i].evaluations = r.search.evaluations;
+  });
+
+  fmt::print("\n| gap / combined limit |");
+  for (Surface s : surfaces) fmt::print(" {} |", to_string(s));
+  fmt::print(" all |\n|---|");
+  for (std::size_t k = 0; k <= surfaces.size(); ++k) fmt::print("---|");
+  fmt::print("\n");
+  for (double mult : multiples) {
+    fmt::print("| {:.1f} |", mult);
+    int all_n = 0, all_ok = 0;
+    for (Surface s : surfaces) {
+      int n = 0, ok = 0;
+      for (const Row& r : rows)
+        if (r.spec.surface == s && std::abs(r.multiple - mult) < 1e-9) n++, ok += r.success;
+      all_n += n, all_ok += ok;
+      if (n) fmt::print(" {:.0f}% ({}/{}) |", 100.0 * ok / n, ok, n);
+      else fmt::print(" - |");
+    }
+    fmt::print(" {:.0f}% ({}/{}) |\n", all_n ? 100.0 * all_ok / all_n : 0.0, all_ok, all_n);
+  }
+
+  fmt::print("\nSmallest multiple solved (static / moving 20 km/h obstacle):\n\n| speed km/h |");
+  for (Surface s : surfaces) fmt::print(" {} |", to_string(s));
+  fmt::print("\n|---|");
+  for (std::size_t k = 0; k < surfaces.size(); ++k) fmt::print("---|");
+  fmt::print("\n");
+  for (double kmh : speeds) {
+    fmt::print("| {:g} |", kmh);
+    for (Surface s : surfaces) {
+      std::string cell;
+      for (bool moving : {false, true}) {
+        if (quick && moving) continue;
+        double best = 0.0;
+        bool any = false;
+        for (const Row& r : rows)
+          if (r.spec.surface == s && std::abs(r.spec.speed_mps * 3.6 - kmh) < 1e-9 && r.moving == moving && r.success &&
+              (!any || r.multiple < best))
+            best = r.multiple, any = true;
+        cell += (cell.empty() ? "" : " / ") + (any ? fmt::format("{:.1f}", best) : std::string("none"));
+      }
+      fmt::print(" {} |", cell);
+    }
+    fmt::print("\n");
+  }
+  std::vector<double> walls, rates;
+  int bad = 0;
+  for (const Row& r : rows) {
+    walls.push_back(r.wall_s);
+    rates.push_back(static_cast<double>(r.evaluations) / r.wall_s);
+    bad += r.below_limit && r.success;
+  }
+  fmt::print("\n{} cases; median wall time per case (one core) {:.3f} s; median {:.0f} evaluations/s; "
+             "successes below the physical limit: {}\n",
+             rows.size(), median(walls), median(rates), bad);
+  return bad == 0 ? 0 : 1;
+}

@@ -13,8 +13,9 @@
 // keeps its own early stop (swerve: stall rule; pagmo: ftol/xtol 1e-6), so the
 // evaluations actually used are reported; "swerve DE full" turns the stall
 // rule off and spends the whole budget.
-// Outcome: the best member of each run is re-simulated at the reference step
-// (run_reference + assess), as `swerve solve` does, and judged on that run.
+// Outcome: as `swerve solve` does, the best few members of each run
+// (SolveSettings::reference_candidates) are re-simulated at the reference step
+// (run_reference + assess) and the best of those runs is the result.
 //
 //   bench_pagmo [--quick] [--threads N] [--budgets 1,10]
 //
@@ -215,9 +216,24 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
   pop = algo.evolve(pop);
   job.evaluations = static_cast<std::size_t>(pop.get_problem().get_fevals());
   job.search_best = pop.champion_f()[0];
-  const Manoeuvre m = decode(pop.champion_x(), enc);  // decode repairs
-  const ReferenceRun run = run_reference(c.spec, s, m, horizon_s);
-  job.assessment = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
+  // As solve() does: the best few are ranked again at the reference step.
+  // The champion comes first (CMA-ES's final population need not hold it),
+  // then the final population by fitness.
+  std::vector<pagmo::vector_double> candidates{pop.champion_x()};
+  std::vector<std::size_t> order(pop.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return pop.get_f()[a][0] < pop.get_f()[b][0]; });
+  for (std::size_t k = 0; k < order.size() && candidates.size() < s.reference_candidates; ++k)
+    if (pop.get_x()[order[k]] != pop.champion_x()) candidates.push_back(pop.get_x()[order[k]]);
+  bool have = false;
+  for (const pagmo::vector_double& x : candidates) {
+    const ReferenceRun run = run_reference(c.spec, s, decode(x, enc), horizon_s);  // decode repairs
+    const Assessment a = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
+    if (have && !better(a.evaluation, job.assessment.evaluation)) continue;
+    have = true;
+    job.assessment = a;
+  }
   job.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   job.cpu_s = thread_cpu_s() - c0;
 }

@@ -131,7 +131,11 @@ def main():
     print()
     print("Objective: thesis columns show the thesis's penalised value (weighted sum x flag penalty), comparable "
           "to its table; the defaults column shows swerve's weighted sum (its feasibility ranking decides first "
-          "on success).")
+          "on success); 'dead' is flag 4, which the thesis's scheme does not rank: no live member was found. "
+          "Outcome is swerve's judgement of the reference run: collision = closer than the 0.2 m clearance "
+          "margin (so flag 0 with 'collision' is a near miss), unresolved = neither stopped before nor passed "
+          "the obstacle by the end of the horizon, not-settled = not back in the ego lane, straight and with "
+          "small lateral speed.")
     if "defaults" in columns:
         print()
         print("| case | swerve defaults: horizon s | brake cap | evaluations | wall time s | gap / combined limit |")

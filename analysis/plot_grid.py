@@ -49,16 +49,20 @@ def _merge(datasets):
         if other != margin:
             raise sd.DatasetError(f"{ds.path}: objective.clearance_margin_m {other} differs from {first.path}'s "
                                   f"{margin}; plot them separately")
-    names = first.summary.dtype.names
     for ds in datasets:
         for key in OBSTACLE_KEYS + ("outcome", "objective"):
             if key not in ds.summary.dtype.names:
                 raise sd.DatasetError(f"{ds.path}: /summary has no field '{key}'")
-    rows = [np.asarray(ds.summary[[n for n in names if n in ds.summary.dtype.names]]) for ds in datasets]
-    try:
-        return np.concatenate(rows), float(margin)
-    except (TypeError, ValueError):
-        raise sd.DatasetError("the files' /summary tables have different fields; plot them separately") from None
+    # Columns rather than one structured array: files of different swerve
+    # versions may differ in fields or string widths; the plot needs the common ones.
+    common = [n for n in first.summary.dtype.names if all(n in ds.summary.dtype.names for ds in datasets)]
+    columns = {}
+    for n in common:
+        parts = [ds.summary[n] for ds in datasets]
+        if parts[0].dtype.kind in "SUO":
+            parts = [_text(p) for p in parts]
+        columns[n] = np.concatenate(parts)
+    return columns, float(margin)
 
 
 def _text(a):
@@ -68,7 +72,7 @@ def _text(a):
 def _panels(summary):
     """(surface, obstacle key) -> row indices, surfaces in SPEC order."""
     surfaces = _text(summary["surface"])
-    keys = [tuple(float(summary[k][i]) for k in OBSTACLE_KEYS) for i in range(len(summary))]
+    keys = list(zip(*(summary[k].astype(float).tolist() for k in OBSTACLE_KEYS)))
     present = [s for s in SURFACE_ORDER if s in set(surfaces)] + sorted(set(surfaces) - set(SURFACE_ORDER))
     columns = sorted(set(keys))
     return present, columns, surfaces, keys
@@ -103,7 +107,7 @@ def _limit_curves(ax, rows, summary, ds0, surface, key, margin_m):
         v = speed[order]
         field = {"braking": "braking_gap_m", "steering": "steering_gap_m", "lane_change": "lane_change_gap_m",
                  "combined": "combined_gap_m"}
-        gaps = {k: summary[f][rows][order] for k, f in field.items() if f in summary.dtype.names}
+        gaps = {k: summary[f][rows][order] for k, f in field.items() if f in summary}
     if "combined" in gaps:
         ax.fill_between(v, 0.0, gaps["combined"], color="0.88", zorder=1)
     sampled = decel != 0.0  # joined per-case values: the markers show where they were computed
@@ -115,7 +119,8 @@ def _limit_curves(ax, rows, summary, ds0, surface, key, margin_m):
 
 def make_figure(datasets):
     summary, margin_m = _merge(datasets)
-    if len(summary) == 0:
+    n_cases = len(summary["speed_kmh"])
+    if n_cases == 0:
         raise sd.DatasetError(f"{datasets[0].path}: the dataset holds no cases")
     surfaces_present, columns, surfaces, keys = _panels(summary)
     varying = [len({c[k] for c in columns}) > 1 for k in range(len(OBSTACLE_KEYS))]
@@ -146,12 +151,12 @@ def make_figure(datasets):
     legend_ax = fig.add_axes(rect(0.1, panels_bottom_in + 0.55, width - 0.2, legend_in - 0.1))
     legend_ax.set_axis_off()
     cax = fig.add_axes(rect(width - right_in + 0.2, title_in, 0.18, panels_bottom_in - title_in))
-    per_panel = max(1, len(summary) // max(1, n_rows * n_cols))
+    per_panel = max(1, n_cases // max(1, n_rows * n_cols))
     size = float(np.clip(2500.0 / per_panel, 10.0, 70.0))
     for r, surface in enumerate(surfaces_present):
         for c, key in enumerate(columns):
             ax = axes[r, c]
-            rows = np.array([i for i in range(len(summary)) if surfaces[i] == surface and keys[i] == key], dtype=int)
+            rows = np.array([i for i in range(n_cases) if surfaces[i] == surface and keys[i] == key], dtype=int)
             if rows.size == 0:
                 ax.set_axis_off()
                 continue
@@ -187,7 +192,7 @@ def make_figure(datasets):
     legend_ax.legend(handles=handles, loc="center", ncol=ncol, fontsize=9, frameon=False)
     fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax, label="optimiser objective [1] (successes)")
     files = os.path.basename(datasets[0].path) if len(datasets) == 1 else f"{len(datasets)} files"
-    fig.suptitle(f"success map: {int(np.sum(success))} of {len(summary)} cases solved ({files})\n"
+    fig.suptitle(f"success map: {int(np.sum(success))} of {n_cases} cases solved ({files})\n"
                  f"least gaps of SPEC §8 (clearance margin {margin_m:g} m)", fontsize=11, y=1.0 - 0.12 / height,
                  va="top")
     return fig

@@ -11,6 +11,6 @@ target_compile_definitions(swerve_tests PRIVATE
 add_dependencies(swerve_tests swerve)
 catch_discover_tests(swerve_tests TEST_SPEC "~[slow]" PROPERTIES LABELS unit)
 catch_discover_tests(swerve_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)
-# The plot scripts on real `swerve solve` outputs (Debian's python3 with h5py and matplotlib).
+# The plot scripts on real `swerve solve`/`generate` outputs (Debian's python3 with h5py and matplotlib).
 add_test(NAME analysis_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py $<TARGET_FILE:swerve>)
 set_tests_properties(analysis_plots PROPERTIES LABELS unit)

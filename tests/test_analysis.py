@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""ctest 'analysis_plots': the plot scripts on real `swerve solve` outputs.
+"""ctest 'analysis_plots': the plot scripts on real `swerve solve` and `swerve generate` outputs.
 
-Usage: test_analysis.py SWERVE_BINARY. Solves three quick cases, runs
-analysis/swerve_plot.py on them from an unrelated directory, and checks that
+Usage: test_analysis.py SWERVE_BINARY. Solves one quick case, generates a
+three-case dataset and writes a small FLL rulebase, runs analysis/swerve_plot.py
+on them from an unrelated directory, and checks that
 every image exists and is a complete PNG (or SVG) of a sensible size, that the
 limit curves agree with the per-case values swerve wrote, and that files of the
 wrong kind give one clear error line and exit code 2.
@@ -32,11 +33,27 @@ import swerve_plot  # noqa: E402
 import swerve_limits  # noqa: E402
 
 QUICK = ["--population", "16", "--generations", "20"]
-CASES = {  # name -> solve arguments: a static obstacle, a moving one on wet, a swerve band case on snow
-    "static": ["--speed-kmh", "80", "--gap-m", "30"],
-    "moving": ["--speed-kmh", "60", "--gap-m", "20", "--surface", "wet", "--obstacle-speed-kmh", "20"],
-    "snow": ["--speed-kmh", "50", "--gap-m", "25", "--surface", "snow"],
-}
+STATIC_CASE = ["--speed-kmh", "80", "--gap-m", "30"]  # `swerve solve` file
+# `swerve generate` dataset: an obstacle moving on wet, a static one on snow, one braking to a stop.
+SWEEP_TOML = """name = "analysis test"
+[[cases]]
+speed_kmh = 60
+surface = "wet"
+gap_m = 20
+obstacle_speed_kmh = 20
+[[cases]]
+speed_kmh = 50
+surface = "snow"
+gap_m = 25
+[[cases]]
+speed_kmh = 80
+gap_m = 30
+obstacle_speed_kmh = 30
+obstacle_decel_mps2 = 4
+[optimiser]
+population = 16
+generations = 20
+"""
 # A small Mamdani rulebase in fuzzylite's FLL (shoulders, Gaussians, a trapezoid, two outputs).
 RULEBASE_FLL = """Engine: avoid
 InputVariable: gap_m
@@ -125,32 +142,6 @@ def png_size(path):
     return size if seen_end else None
 
 
-def copy_tree(src, dst):
-    """Group copy by hand: HDF5 1.10.8's H5Ocopy (h5py's Group.copy, h5copy) crashes on a
-    group with dense attribute storage holding a variable-length string, as /cases/NNNNNN are."""
-    for key, value in src.attrs.items():
-        dst.attrs[key] = value
-    for name, item in src.items():
-        if isinstance(item, h5py.Group):
-            copy_tree(item, dst.create_group(name))
-        else:
-            out = dst.create_dataset(name, data=item[()])
-            for key, value in item.attrs.items():
-                out.attrs[key] = value
-
-
-def merged_dataset(sources, target):
-    """Two solve outputs as one two-case dataset (the layout `swerve generate` writes)."""
-    shutil.copy(sources[0], target)
-    with h5py.File(target, "a") as dst, h5py.File(sources[1], "r") as src:
-        copy_tree(src["cases/000000"], dst["cases"].create_group("000001"))
-        row = src["summary"][()]
-        row["case_index"] = 1
-        table = dst["summary"]
-        table.resize((2,))
-        table[1] = row[0]
-
-
 def make_wrong_kind_files(tmp, good):
     files = {}
     files["text"] = os.path.join(tmp, "not_hdf5.h5")
@@ -180,6 +171,8 @@ def check_limits(path):
         _, _, car_width = swerve_data.body_geometry_m(ds.vehicle)
         margin = ds.settings["objective"]["clearance_margin_m"]
         for row in ds.summary:
+            if row["obstacle_decel_mps2"] > 0.0:
+                continue  # no closed form: the grid plot joins swerve's own per-case values
             surface = row["surface"].decode()
             shift = swerve_limits.required_shift_m(car_width, row["obstacle_width_m"], row["obstacle_offset_m"], margin)
             gaps = swerve_limits.limit_gaps_m([row["speed_kmh"]], row["obstacle_speed_kmh"], ds.surface_mu(surface),
@@ -217,31 +210,34 @@ def main():
         elsewhere = os.path.join(tmp, "elsewhere")  # the scripts must not depend on the working directory
         os.makedirs(inputs)
         os.makedirs(elsewhere)
-        case_files = {}
+        static, sweep = os.path.join(inputs, "static.h5"), os.path.join(inputs, "sweep.h5")
+        toml = os.path.join(inputs, "sweep.toml")
+        with open(toml, "w") as f:
+            f.write(SWEEP_TOML)
         with ThreadPoolExecutor(2) as pool:
-            jobs = {name: pool.submit(run, [swerve, "solve", *args, *QUICK, "-o", os.path.join(inputs, name + ".h5")],
-                                      tmp) for name, args in CASES.items()}
+            jobs = {"solve": pool.submit(run, [swerve, "solve", *STATIC_CASE, *QUICK, "-o", static], tmp),
+                    "generate": pool.submit(run, [swerve, "generate", toml, "-o", sweep, "--threads", "1", "--quiet"],
+                                            tmp)}
             for name, job in jobs.items():
                 r = job.result()
-                check(r.returncode == 0, f"swerve solve {name}: exit {r.returncode}: {r.stderr.strip()}")
-                case_files[name] = os.path.join(inputs, name + ".h5")
+                check(r.returncode == 0, f"swerve {name}: exit {r.returncode}: {r.stderr.strip()}")
         if failures:
             return 1
+        case_files = {"static": static, "sweep": sweep}
         rules = os.path.join(inputs, "avoid.fll")
         with open(rules, "w") as f:
             f.write(RULEBASE_FLL)
         check_fll_reader(rules)
-        merged = os.path.join(inputs, "two_cases.h5")
-        merged_dataset([case_files["static"], case_files["moving"]], merged)
         for path in case_files.values():
             check_limits(path)
 
         rel = os.path.relpath(inputs, elsewhere)
         plots = {  # output (relative to elsewhere) -> arguments
             "static_case.png": ["case", os.path.join(rel, "static.h5"), "-o", "static_case.png"],
-            "moving_case.png": ["case", os.path.join(rel, "two_cases.h5"), "--case", "1", "-o", "moving_case.png"],
-            "grid.png": ["grid", *(os.path.join(rel, n + ".h5") for n in CASES), "-o", "grid.png"],
-            "two_cases_grid.svg": ["grid", os.path.join(rel, "two_cases.h5"), "--format", "svg"],  # default name
+            "braking_lead_case.png": ["case", os.path.join(rel, "sweep.h5"), "--case", "2", "-o",
+                                      "braking_lead_case.png"],
+            "grid.png": ["grid", os.path.join(rel, "static.h5"), os.path.join(rel, "sweep.h5"), "-o", "grid.png"],
+            "sweep_grid.svg": ["grid", os.path.join(rel, "sweep.h5"), "--format", "svg"],  # default name
             "surface.png": ["surface", os.path.join(rel, "avoid.fll"), "--inputs", "gap_m", "offset_m",
                             "--fix", "speed_kmh=100", "--swerve", swerve, "-o", "surface.png"],
         }

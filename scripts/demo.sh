@@ -21,7 +21,7 @@ for csv in "$ROOT"/examples/validation/*.csv; do
 done
 # Optimal manoeuvres (swerve solve) and their plots (analysis/, Debian's python3).
 # Showcase cases get the default search; the speed x gap sweep a quicker one.
-echo "== optimal manoeuvres -> $OUT/cases, speed x gap sweep -> $OUT/sweep"
+echo "== optimal manoeuvres -> $OUT/cases, speed x gap sweep -> $OUT/sweep/sweep.h5"
 mkdir -p "$OUT/cases" "$OUT/sweep" "$OUT/plots"
 export SWERVE
 solve_all() {  # stdin: lines "NAME SOLVE-ARGS..."; solves them nproc at a time into $1/NAME.h5 (+ .txt summary)
@@ -35,19 +35,25 @@ brake_dry_50kmh_20m --speed-kmh 50 --gap-m 20
 moving_wet_90kmh_12m --speed-kmh 90 --gap-m 12 --surface wet --obstacle-speed-kmh 30
 swerve_snow_50kmh_25m --speed-kmh 50 --gap-m 25 --surface snow
 EOF
-for surface in dry wet; do
-  for speed in 50 70 90 110; do
-    for gap in 10 15 20 25 30 40; do
-      echo "${surface}_${speed}kmh_${gap}m --speed-kmh $speed --gap-m $gap --surface $surface --population 32 --generations 100"
-    done
-  done
-done | solve_all "$OUT/sweep"
+cat >"$OUT/sweep/sweep.toml" <<'EOF'
+name = "demo sweep"
+description = "speed x gap on dry and wet, quicker search than the default"
+[cases]
+speed_kmh = { start = 50, stop = 110, step = 20 }
+surface = ["dry", "wet"]
+gap_m = [10, 15, 20, 25, 30, 40]
+[optimiser]
+population = 32
+generations = 100
+EOF
+"$SWERVE" generate "$OUT/sweep/sweep.toml" -o "$OUT/sweep/sweep.h5" --quiet >"$OUT/sweep/sweep.txt"
+sed -n '1,2p' "$OUT/sweep/sweep.txt"
 
 echo "== plots -> $OUT/plots"
 PLOT="$ROOT/analysis/swerve_plot.py"
 for name in $SHOWCASE; do printf '%s\0' "$name"; done |
   xargs -0 -P "$(nproc)" -I{} /usr/bin/python3 "$PLOT" case "$OUT/cases/{}.h5" -o "$OUT/plots/{}.png" >/dev/null
-/usr/bin/python3 "$PLOT" grid "$OUT"/sweep/*.h5 -o "$OUT/plots/sweep_grid.png" >/dev/null
+/usr/bin/python3 "$PLOT" grid "$OUT/sweep/sweep.h5" -o "$OUT/plots/sweep_grid.png" >/dev/null
 entries=("sweep_grid.png=speed x gap sweep on dry and wet (population 32, 100 generations) against the physical limits")
 for name in $SHOWCASE; do
   summary="$OUT/cases/$name.txt"

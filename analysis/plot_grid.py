@@ -1,7 +1,7 @@
 """The 'grid' figure: where the optimiser found a manoeuvre, against the physics.
 
-One panel per surface (rows) and obstacle motion (columns: speed, and any other
-obstacle parameter the grid varies). Each case is a marker at (speed, gap):
+One row of panels per surface, one panel per obstacle motion on it (speed, and
+any other obstacle parameter the grid varies). Each case is a marker at (speed, gap):
 successes coloured by the optimiser's objective, failures by outcome. Curves are
 SPEC §8's least gaps for braking alone, steering alone, a full lane change and
 both together; a case below the combined curve cannot be avoided by anything.
@@ -70,19 +70,20 @@ def _text(a):
 
 
 def _panels(summary):
-    """(surface, obstacle key) -> row indices, surfaces in SPEC order."""
+    """Surfaces in SPEC order, each with its own obstacle motions (a row's columns:
+    a lead car braking at a fraction of each surface's friction differs per surface)."""
     surfaces = _text(summary["surface"])
     keys = list(zip(*(summary[k].astype(float).tolist() for k in OBSTACLE_KEYS)))
     present = [s for s in SURFACE_ORDER if s in set(surfaces)] + sorted(set(surfaces) - set(SURFACE_ORDER))
-    columns = sorted(set(keys))
+    columns = {s: sorted({k for k, t in zip(keys, surfaces) if t == s}) for s in present}
     return present, columns, surfaces, keys
 
 
 def _column_title(key, varying):
     speed, decel, offset, length, width = key
     parts = [f"obstacle {speed:g} km/h"]
-    if varying[1]:
-        parts.append(f"braking {decel:g} m/s²")
+    if decel > 0.0:
+        parts[0] += f" braking at {decel:g} m/s²"
     if varying[2]:
         parts.append(f"offset {offset:g} m")
     if varying[3] or varying[4]:
@@ -110,10 +111,15 @@ def _limit_curves(ax, rows, summary, ds0, surface, key, margin_m):
         gaps = {k: summary[f][rows][order] for k, f in field.items() if f in summary}
     if "combined" in gaps:
         ax.fill_between(v, 0.0, gaps["combined"], color="0.88", zorder=1)
-    sampled = decel != 0.0  # joined per-case values: the markers show where they were computed
+    # Joined per-case values show where they were computed; at a single speed
+    # they are short horizontal bars.
+    sampled = decel != 0.0
+    single = sampled and np.ptp(v) == 0.0
     for name, _, colour, style in CURVES:
         if name in gaps:
-            ax.plot(v, gaps[name], color=colour, ls=style, lw=1.4, zorder=2, marker="." if sampled else None)
+            ax.plot(v, gaps[name], color=colour, ls="" if single else style, lw=1.4, zorder=2,
+                    marker=("_" if single else ".") if sampled else None, markersize=28 if single else 6,
+                    markeredgewidth=2.0 if single else 1.0)
     return gaps
 
 
@@ -123,7 +129,8 @@ def make_figure(datasets):
     if n_cases == 0:
         raise sd.DatasetError(f"{datasets[0].path}: the dataset holds no cases")
     surfaces_present, columns, surfaces, keys = _panels(summary)
-    varying = [len({c[k] for c in columns}) > 1 for k in range(len(OBSTACLE_KEYS))]
+    every_key = {c for cs in columns.values() for c in cs}
+    varying = [len({c[k] for c in every_key}) > 1 for k in range(len(OBSTACLE_KEYS))]
     outcome = _text(summary["outcome"])
     success = outcome == "success"
     objective = summary["objective"].astype(float)
@@ -132,7 +139,7 @@ def make_figure(datasets):
                             float(ok_obj.max()) if ok_obj.size and ok_obj.max() > ok_obj.min() else 1.0)
     cmap = cm.viridis
 
-    n_rows, n_cols = len(surfaces_present), len(columns)
+    n_rows, n_cols = len(surfaces_present), max(len(cs) for cs in columns.values())
     # Laid out by hand in inches (constrained layout collapses a one-column grid
     # with a figure-wide legend); the legend gets its own band at the bottom.
     panel_w = max(4.6, 6.2 / n_cols)
@@ -154,12 +161,11 @@ def make_figure(datasets):
     per_panel = max(1, n_cases // max(1, n_rows * n_cols))
     size = float(np.clip(2500.0 / per_panel, 10.0, 70.0))
     for r, surface in enumerate(surfaces_present):
-        for c, key in enumerate(columns):
+        for c in range(len(columns[surface]), n_cols):
+            axes[r, c].set_axis_off()
+        for c, key in enumerate(columns[surface]):
             ax = axes[r, c]
             rows = np.array([i for i in range(n_cases) if surfaces[i] == surface and keys[i] == key], dtype=int)
-            if rows.size == 0:
-                ax.set_axis_off()
-                continue
             _limit_curves(ax, rows, summary, datasets[0], surface, key, margin_m)
             sp, gap = summary["speed_kmh"][rows], summary["gap_m"][rows]
             good = success[rows]

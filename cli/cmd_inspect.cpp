@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "generator/sweep/dataset_schema.hpp"
 #include "generator/sweep/inspect.hpp"
 #include "generator/util/error.hpp"
 
@@ -13,10 +14,15 @@ namespace {
 
 struct InspectOptions {
   std::string file;
-  bool json = false;
+  bool json = false, print_schema = false;
 };
 
 void run(const InspectOptions& o) {
+  if (o.print_schema) {
+    fmt::print("{}\n", dataset_schema_json().dump(2));
+    return;
+  }
+  if (o.file.empty()) throw InputError("inspect: give a dataset file (or --print-schema)");
   const DatasetOverview ov = inspect_dataset(o.file);
   if (o.json) fmt::print("{}\n", overview_json(ov).dump(2));
   else fmt::print("{}", overview_text(ov));
@@ -30,8 +36,10 @@ void run(const InspectOptions& o) {
 void add_inspect(CLI::App& app) {
   auto o = std::make_shared<InspectOptions>();
   CLI::App* cmd = app.add_subcommand("inspect", "Summarise a dataset and check it against the schema");
-  cmd->add_option("file", o->file, "dataset (.h5) written by swerve generate or solve")->required();
+  cmd->add_option("file", o->file, "dataset (.h5) written by swerve generate or solve");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
+  cmd->add_flag("--print-schema", o->print_schema,
+                "print the machine-readable layout (schema/dataset.schema.json) and exit");
   cmd->callback([o] { run(*o); });
 }
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <ctime>
 #include <variant>
@@ -27,6 +28,8 @@ struct SummaryColumn {
   const char* description;
   Value (*get)(const SolveResult& r, std::size_t index);
 };
+
+constexpr const char* timing_description = "wall-clock times per case; not reproducible, kept apart";
 
 std::uint8_t u8(bool b) { return b ? 1 : 0; }
 
@@ -379,7 +382,7 @@ DatasetRoot read_dataset_root(const h5::File& f) {
   return r;
 }
 
-void begin_dataset(const h5::File& f, const DatasetRoot& r) {
+void begin_dataset(const h5::File& f, const DatasetRoot& r, bool timing_table) {
   const h5::Group& root = f.root();
   const DatasetHeader& h = r.header;
   root.set_attr("schema", dataset_schema_name);
@@ -398,8 +401,45 @@ void begin_dataset(const h5::File& f, const DatasetRoot& r) {
   std::vector<std::string> descriptions;
   for (const SummaryColumn& c : summary_columns()) descriptions.emplace_back(c.description);
   root.open_dataset("summary").set_attr("descriptions", std::span<const std::string>(descriptions));
-  h5::TableWriter(root, "timing", timing_fields(), "wall-clock times per case; not reproducible, kept apart");
+  if (timing_table) h5::TableWriter(root, "timing", timing_fields(), timing_description);
   root.require_group("cases");
+}
+
+void write_timing_table(const h5::File& f, const h5::Table& timing) {
+  const auto& idx = timing.get<std::uint64_t>("case_index");
+  const auto& wall = timing.get<double>("wall_time_s");
+  const auto& search = timing.get<double>("search_time_s");
+  struct Row {
+    std::uint64_t case_index;
+    double wall_time_s, search_time_s;
+  };
+  static_assert(sizeof(Row) == 24);
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < idx.size(); ++i) rows.push_back({idx[i], wall[i], search[i]});
+  const hid_t loc = f.root().id();
+  auto check = [&](auto rc, std::string_view what) {
+    if (rc < 0) throw InputError(fmt::format("{}: cannot write /timing: {}", f.path().string(), what));
+    return rc;
+  };
+  const h5::Handle type(check(H5Tcreate(H5T_COMPOUND, sizeof(Row)), "type"), H5Tclose);
+  check(H5Tinsert(type.get(), "case_index", offsetof(Row, case_index), H5T_STD_U64LE), "type");
+  check(H5Tinsert(type.get(), "wall_time_s", offsetof(Row, wall_time_s), H5T_IEEE_F64LE), "type");
+  check(H5Tinsert(type.get(), "search_time_s", offsetof(Row, search_time_s), H5T_IEEE_F64LE), "type");
+  const hsize_t n = rows.size();
+  const h5::Handle space(check(H5Screate_simple(1, &n, nullptr), "shape"), H5Sclose);
+  const h5::Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "properties"), H5Pclose);
+  check(H5Pset_obj_track_times(dcpl.get(), false), "properties");
+  h5::Dataset ds(h5::Handle(
+      check(H5Dcreate2(loc, "timing", type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), "create"),
+      H5Dclose));
+  ds.set_attr("description", timing_description);
+  std::vector<std::string> units;
+  for (const h5::Field& fl : timing_fields()) {
+    units.push_back(fl.unit);
+    ds.set_attr(fl.name + "_unit", fl.unit);
+  }
+  ds.set_attr("units", std::span<const std::string>(units));
+  if (n > 0) check(H5Dwrite(ds.id(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), "values");
 }
 
 void begin_dataset(const h5::File& f, const SolveSettings& s, const DatasetHeader& h) {

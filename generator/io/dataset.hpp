@@ -84,10 +84,17 @@ DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h);
 // missing or name another layout or version.
 DatasetRoot read_dataset_root(const h5::File& f);
 
-// Writes the root attributes and empty tables into a new file.
-void begin_dataset(const h5::File& f, const DatasetRoot& root);
+// Writes the root attributes and empty tables into a new file. With
+// `timing_table` false there is no /timing yet: write_timing_table adds it.
+void begin_dataset(const h5::File& f, const DatasetRoot& root, bool timing_table = true);
 void begin_dataset(const h5::File& f, const SolveSettings& s, const DatasetHeader& h);
 void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string& grid_toml);
+
+// /timing written whole, contiguous and uncompressed, as the last object of a
+// file (a merge does this): the only bytes in which two runs of the same grid
+// then differ are its values (and created_utc unless $SOURCE_DATE_EPOCH fixes it).
+// `timing` has the fields of timing_fields().
+void write_timing_table(const h5::File& f, const h5::Table& timing);
 
 // Appends solved cases: one group each plus their summary and timing rows,
 // and updates case_count.

@@ -17,10 +17,12 @@ namespace swerve {
 
 namespace {
 
+enum class GapKind { metres, over_limit, ttc };
+
 struct Block {
   std::vector<Surface> surfaces;
-  std::vector<double> speeds_kmh, gaps;  // gaps: metres, or factors of the combined limit
-  bool gap_is_factor = false;
+  std::vector<double> speeds_kmh, gaps;  // metres, factors of the combined limit, or seconds to collision
+  GapKind gap_kind = GapKind::metres;
   std::vector<double> obstacle_speeds_kmh, decels_mps2, lengths_m, widths_m, offsets_m;
   bool skip_below_limit = false;
 };
@@ -30,14 +32,21 @@ Block read_block(TomlSection& s) {
   if (!s.has("speed_kmh")) s.fail("speed_kmh", "missing (every block of cases needs the ego speeds)");
   b.speeds_kmh = read_number_axis(s, "speed_kmh", NumberCheck::between(1.0, 250.0), {});
   b.surfaces = read_surface_axis(s, "surface", {Surface::dry});
-  const bool metres = s.has("gap_m"), factor = s.has("gap_over_limit");
-  if (metres == factor)
-    s.fail(metres ? "gap_over_limit" : "gap_m",
-           metres ? "give gap_m or gap_over_limit, not both" : "missing (give gap_m or gap_over_limit)");
-  b.gap_is_factor = factor;
-  b.gaps = factor ? read_number_axis(s, "gap_over_limit", NumberCheck{0.0, 100.0, true}, {})
-                  : read_number_axis(s, "gap_m", NumberCheck{0.0, 10000.0, true}, {});
-  s.node(factor ? "gap_m" : "gap_over_limit");
+  int given = 0;
+  for (const char* k : {"gap_m", "gap_over_limit", "gap_ttc_s"}) given += s.has(k) ? 1 : 0;
+  if (given == 0) s.fail("gap_m", "missing (give gap_m, gap_over_limit or gap_ttc_s)");
+  if (given > 1)
+    s.fail(s.has("gap_ttc_s") ? "gap_ttc_s" : "gap_over_limit", "give one of gap_m, gap_over_limit and gap_ttc_s");
+  if (s.has("gap_over_limit")) {
+    b.gap_kind = GapKind::over_limit;
+    b.gaps = read_number_axis(s, "gap_over_limit", NumberCheck{0.0, 100.0, true}, {});
+  } else if (s.has("gap_ttc_s")) {
+    b.gap_kind = GapKind::ttc;
+    b.gaps = read_number_axis(s, "gap_ttc_s", NumberCheck{0.0, 60.0, true}, {});
+  } else {
+    b.gaps = read_number_axis(s, "gap_m", NumberCheck{0.0, 10000.0, true}, {});
+  }
+  for (const char* k : {"gap_m", "gap_over_limit", "gap_ttc_s"}) s.node(k);
   b.obstacle_speeds_kmh = read_number_axis(s, "obstacle_speed_kmh", NumberCheck::between(0.0, 250.0), {0.0});
   b.decels_mps2 = read_number_axis(s, "obstacle_decel_mps2", NumberCheck::between(0.0, 15.0), {0.0});
   const Obstacle def;
@@ -78,7 +87,9 @@ struct Expansion {
 };
 
 void expand(const Block& b, const TomlSection& s, const SolveSettings& settings, Expansion out) {
-  const char* gap_key = b.gap_is_factor ? "gap_over_limit" : "gap_m";
+  const char* gap_key = b.gap_kind == GapKind::over_limit ? "gap_over_limit"
+                        : b.gap_kind == GapKind::ttc      ? "gap_ttc_s"
+                                                          : "gap_m";
   const double margin = settings.objective.clearance_margin_m;
   for (Surface surface : b.surfaces)
     for (double v_kmh : b.speeds_kmh)
@@ -93,13 +104,21 @@ void expand(const Block& b, const TomlSection& s, const SolveSettings& settings,
                   c.surface = surface;
                   c.obstacle = Obstacle{1.0, length, width, offset, vo_kmh / 3.6, decel};
                   const double combined = case_limits(c, settings.vehicle, margin).combined_gap_m;
-                  if (b.gap_is_factor) {
+                  if (b.gap_kind == GapKind::over_limit) {
                     if (!(combined > 0.0 && std::isfinite(combined)))
-                      s.fail(gap_key, fmt::format("{:g} km/h on {}: the combined limit is {:g} m (the obstacle is "
-                                                  "not in the car's path), so gap_over_limit means nothing; give "
-                                                  "gap_m for this block",
+                      s.fail(gap_key, fmt::format("{:g} km/h on {}: the combined limit is {:g} m (no gap is too "
+                                                  "short: the obstacle is out of the path or braking avoids it "
+                                                  "from any gap), so gap_over_limit means nothing; give gap_m "
+                                                  "for this block",
                                                   v_kmh, to_string(surface), combined));
                     c.obstacle.gap_m = gap * combined;
+                  } else if (b.gap_kind == GapKind::ttc) {
+                    const double closing_mps = (v_kmh - vo_kmh) / 3.6;
+                    if (!(closing_mps > 0.0))
+                      s.fail(gap_key, fmt::format("{:g} km/h against an obstacle at {:g} km/h: no closing speed, so "
+                                                  "gap_ttc_s means nothing; give gap_m for this block",
+                                                  v_kmh, vo_kmh));
+                    c.obstacle.gap_m = gap * closing_mps;
                   } else {
                     c.obstacle.gap_m = gap;
                   }
@@ -152,8 +171,8 @@ Grid parse_grid(std::string_view text, const std::string& file) {
     const Block b = read_block(s);
     total += product_size(b);
     if (total > static_cast<double>(max_grid_cases))
-      s.fail("speed_kmh", fmt::format("the grid has {:g} cases or more, above the limit of {}", total,
-                                      max_grid_cases));
+      s.fail("speed_kmh", fmt::format("the grid has {:.0f} cases{}, more than the limit of {}", total,
+                                      blocks.size() > 1 ? " up to this block" : "", max_grid_cases));
     expand(b, s, g.settings, {g.cases, seen, g.skipped_below_limit});
   }
   g.blocks = blocks.size();

@@ -4,7 +4,8 @@
 // default; angles are given in degrees (the name says so) and stored in radians.
 //
 //   [solve]      model, horizon_s (absent: estimated per case), steer_points, steer_shape,
-//                brake_release_s, search_step_s, step_s, output_interval_s, seed
+//                brake_release_s, steer_amplitude_factor, search_step_s, step_s,
+//                output_interval_s, reference_candidates, seed
 //   [objective]  kind, lateral_term, weight_time, weight_lateral, weight_position,
 //                body_slip_reference_deg, clearance_margin_m, settle_offset_m,
 //                settle_lateral_speed_mps, settle_heading_deg, thesis_small_overlap_m2,

@@ -137,7 +137,7 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
   AtomicOutput out(output);
   {
     h5::File f = h5::File::create(out.temp());
-    begin_dataset(f, root);
+    begin_dataset(f, root, false);
     const h5::Group cases = f.root().open_group("cases");
     FileCache cache(inputs);
     for (const RowRef& r : rows) {
@@ -146,8 +146,11 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
       copy_object(src.root().open_group("cases"), name, cases);
     }
     append_gathered(f.root(), "summary", summaries, rows);
-    append_gathered(f.root(), "timing", timings, timing_rows);
     f.root().set_attr("case_count", rows.size());
+    h5::Table timing;
+    timing.fields = timings.front().fields;
+    for (std::size_t k = 0; k < timing.fields.size(); ++k) timing.columns.push_back(gather(timings, k, timing_rows));
+    write_timing_table(f, timing);
     f.close();
   }
   out.commit();

@@ -15,6 +15,8 @@
 
 namespace swerve {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 void fsync_dir(const fs::path& dir) {

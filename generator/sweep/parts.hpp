@@ -23,19 +23,17 @@
 
 namespace swerve {
 
-namespace fs = std::filesystem;
-
-fs::path parts_dir_for(const fs::path& output);
+std::filesystem::path parts_dir_for(const std::filesystem::path& output);
 
 // Creates the directory (and makes its entry durable).
-void create_parts_dir(const fs::path& dir);
+void create_parts_dir(const std::filesystem::path& dir);
 
 // Exclusive ownership of a parts directory while the object lives. The kernel
 // drops the lock when the process dies, SIGKILL included. Throws InputError
 // when another process holds it.
 class PartsLock {
  public:
-  explicit PartsLock(const fs::path& dir);
+  explicit PartsLock(const std::filesystem::path& dir);
   PartsLock(const PartsLock&) = delete;
   PartsLock& operator=(const PartsLock&) = delete;
   ~PartsLock();
@@ -45,27 +43,27 @@ class PartsLock {
 };
 
 // Part files in name order.
-std::vector<fs::path> list_part_files(const fs::path& dir);
+std::vector<std::filesystem::path> list_part_files(const std::filesystem::path& dir);
 
 // Removes the hidden temporaries of batches that a killed run left unfinished.
-void remove_part_temporaries(const fs::path& dir);
+void remove_part_temporaries(const std::filesystem::path& dir);
 
 struct PartInfo {
-  fs::path path;
+  std::filesystem::path path;
   DatasetRoot root;
   std::vector<std::size_t> cases;      // case indices, as in its summary
   std::vector<std::string> outcomes;   // parallel to cases
 };
 
 // Throws InputError naming the file when it is not a readable swerve dataset.
-PartInfo read_part(const fs::path& path);
+PartInfo read_part(const std::filesystem::path& path);
 
 // Writes one batch atomically; returns its path.
-fs::path write_part(const fs::path& dir, const DatasetRoot& root,
+std::filesystem::path write_part(const std::filesystem::path& dir, const DatasetRoot& root,
                     const std::vector<std::pair<std::size_t, const SolveResult*>>& cases);
 
 // Removes the directory: first renamed out of the way (atomic), so a run
 // killed while deleting never leaves a half-emptied journal that looks live.
-void remove_parts_dir(const fs::path& dir);
+void remove_parts_dir(const std::filesystem::path& dir);
 
 }  // namespace swerve

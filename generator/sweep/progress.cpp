@@ -23,7 +23,7 @@ std::string progress_line(const ProgressCounts& c) {
   const std::size_t computed = c.done - c.resumed;
   if (computed > 0 && c.elapsed_s > 0) {
     const double rate = static_cast<double>(computed) / c.elapsed_s;
-    s += rate >= 0.1 ? fmt::format(", {:.2f} cases/s", rate) : fmt::format(", {:.1f} cases/h", rate * 3600.0);
+    s += rate >= 1.0 ? fmt::format(", {:.2f} cases/s", rate) : fmt::format(", {:.0f} cases/h", rate * 3600.0);
     if (c.done < c.total) s += ", ETA " + format_duration(static_cast<double>(c.total - c.done) / rate);
   }
   return s;

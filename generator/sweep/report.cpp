@@ -42,9 +42,9 @@ nlohmann::ordered_json plan_json(const Grid& g, const std::string& selection, co
 }
 
 std::string plan_text(const Grid& g, const std::string& selection, const SweepEstimate& e) {
-  std::string s = fmt::format("grid      {}{}: {} cases in {} block{}", g.file,
-                              g.name.empty() ? std::string() : fmt::format(" ({})", g.name), g.cases.size(), g.blocks,
-                              g.blocks == 1 ? "" : "s");
+  std::string s = fmt::format("grid      {}{}: {} case{} in {} block{}", g.file,
+                              g.name.empty() ? std::string() : fmt::format(" ({})", g.name), g.cases.size(),
+                              g.cases.size() == 1 ? "" : "s", g.blocks, g.blocks == 1 ? "" : "s");
   if (g.skipped_below_limit) s += fmt::format(", {} skipped below the combined limit", g.skipped_below_limit);
   s += fmt::format("\nselection {}: {} cases\n", selection, e.cases);
   s += fmt::format("settings  {}\n", settings_line(g.settings));

@@ -23,6 +23,8 @@
 
 namespace swerve {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 using clock_type = std::chrono::steady_clock;

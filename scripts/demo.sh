@@ -19,22 +19,13 @@ for csv in "$ROOT"/examples/validation/*.csv; do
       -o "$OUT/validation/${name}_${model}.csv" >/dev/null
   done
 done
-# Optimal manoeuvres (swerve solve) and their plots (analysis/, Debian's python3).
-# Showcase cases get the default search; the speed x gap sweep a quicker one.
-echo "== optimal manoeuvres -> $OUT/cases, speed x gap sweep -> $OUT/sweep/sweep.h5"
-mkdir -p "$OUT/cases" "$OUT/sweep" "$OUT/plots"
-export SWERVE
-solve_all() {  # stdin: lines "NAME SOLVE-ARGS..."; solves them nproc at a time into $1/NAME.h5 (+ .txt summary)
-  DIR=$1 xargs -P "$(nproc)" -L 1 bash -c \
-    'name=$1; shift; "$SWERVE" solve "$@" -o "$DIR/$name.h5" >"$DIR/$name.txt"' _
-}
-SHOWCASE="swerve_dry_80kmh_22m brake_dry_50kmh_20m moving_wet_90kmh_12m swerve_snow_50kmh_25m"
-solve_all "$OUT/cases" <<'EOF'
-swerve_dry_80kmh_22m --speed-kmh 80 --gap-m 22
-brake_dry_50kmh_20m --speed-kmh 50 --gap-m 20
-moving_wet_90kmh_12m --speed-kmh 90 --gap-m 12 --surface wet --obstacle-speed-kmh 30
-swerve_snow_50kmh_25m --speed-kmh 50 --gap-m 25 --surface snow
-EOF
+# Optimal manoeuvres (swerve generate) and their plots (analysis/, Debian's python3):
+# the smoke grid, which later stages train and replay on, and a regular
+# speed x gap sweep for the success map, with a quicker search than the default.
+echo "== grids/smoke.toml -> $OUT/smoke.h5, speed x gap sweep -> $OUT/sweep/sweep.h5"
+mkdir -p "$OUT/sweep" "$OUT/plots"
+"$SWERVE" generate "$ROOT/grids/smoke.toml" -o "$OUT/smoke.h5" --quiet >"$OUT/smoke.txt"
+sed -n '1,2p' "$OUT/smoke.txt"
 cat >"$OUT/sweep/sweep.toml" <<'EOF'
 name = "demo sweep"
 description = "speed x gap on dry and wet, quicker search than the default"
@@ -51,14 +42,19 @@ sed -n '1,2p' "$OUT/sweep/sweep.txt"
 
 echo "== plots -> $OUT/plots"
 PLOT="$ROOT/analysis/swerve_plot.py"
-for name in $SHOWCASE; do printf '%s\0' "$name"; done |
-  xargs -0 -P "$(nproc)" -I{} /usr/bin/python3 "$PLOT" case "$OUT/cases/{}.h5" -o "$OUT/plots/{}.png" >/dev/null
-/usr/bin/python3 "$PLOT" grid "$OUT/sweep/sweep.h5" -o "$OUT/plots/sweep_grid.png" >/dev/null
-entries=("sweep_grid.png=speed x gap sweep on dry and wet (population 32, 100 generations) against the physical limits")
-for name in $SHOWCASE; do
-  summary="$OUT/cases/$name.txt"
-  entries+=("$name.png=$(sed -n '1s/^case *//p' "$summary") — $(sed -n '2s/^outcome *//p' "$summary")")
+# Smoke cases: a stopped car at 80 km/h on dry and on wet, a slower car on dry
+# and on snow, a lead car braking hard; case 15 of the sweep is the README's picture.
+SMOKE_CASES="3 7 9 11 13"
+for n in $SMOKE_CASES; do
+  /usr/bin/python3 "$PLOT" case "$OUT/smoke.h5" --case "$n" -o "$OUT/plots/smoke_case$n.png" >/dev/null
 done
+/usr/bin/python3 "$PLOT" case "$OUT/sweep/sweep.h5" --case 15 -o "$OUT/plots/sweep_case15.png" >/dev/null
+/usr/bin/python3 "$PLOT" grid "$OUT/smoke.h5" -o "$OUT/plots/smoke_grid.png" >/dev/null
+/usr/bin/python3 "$PLOT" grid "$OUT/sweep/sweep.h5" -o "$OUT/plots/sweep_grid.png" >/dev/null
+entries=("smoke_grid.png=grids/smoke.toml: outcomes against the physical limits"
+         "sweep_grid.png=speed x gap sweep on dry and wet (population 32, 100 generations) against the physical limits")
+for n in $SMOKE_CASES; do entries+=("smoke_case$n.png=@$OUT/smoke.h5:$n"); done
+entries+=("sweep_case15.png=@$OUT/sweep/sweep.h5:15")
 /usr/bin/python3 "$ROOT/analysis/make_index.py" "$OUT/plots" --title "swerve demo plots" "${entries[@]}" >/dev/null
 echo "plots: open $OUT/plots/index.html (or read $OUT/plots/index.md)"
 

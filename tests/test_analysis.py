@@ -5,7 +5,8 @@ Usage: test_analysis.py SWERVE_BINARY. Solves one quick case, generates a
 three-case dataset and writes a small FLL rulebase, runs analysis/swerve_plot.py
 on them from an unrelated directory, and checks that
 every image exists and is a complete PNG (or SVG) of a sensible size, that the
-limit curves agree with the per-case values swerve wrote, and that files of the
+limit curves agree with the per-case values swerve wrote, that the demo's index
+links every picture, and that files of the
 wrong kind give one clear error line and exit code 2.
 """
 import contextlib
@@ -28,6 +29,7 @@ import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
 import swerve_data  # noqa: E402
+import make_index  # noqa: E402
 import swerve_fll  # noqa: E402
 import swerve_plot  # noqa: E402
 import swerve_limits  # noqa: E402
@@ -275,6 +277,23 @@ def main():
                     text = f.read()
                 check(text.lstrip().startswith("<?xml") and "<svg" in text and text.rstrip().endswith("</svg>"),
                       f"{out}: not a complete SVG")
+        # The demo's index: every picture linked, a dataset caption resolved, a missing picture refused.
+        pictures = [out for out in plots if out.endswith(".png")]
+        entries = [f"{out}={out}" for out in pictures[1:]]
+        entries.insert(0, f"{pictures[0]}=@{sweep}:2")
+        with contextlib.redirect_stdout(io.StringIO()):
+            code = make_index.main([elsewhere, "--title", "test", *entries])
+        check(code == 0, f"make_index: exit {code}")
+        with open(os.path.join(elsewhere, "index.html")) as f:
+            page = f.read()
+        for out in pictures:
+            check(f'<img src="{out}"' in page, f"index.html does not show {out}")
+        check("sweep.h5 case 2: 80 km/h on dry, gap 30.0 m, obstacle 30 km/h braking at 4 m/s²" in page,
+              "index.html lacks the caption of sweep.h5 case 2")
+        stream = io.StringIO()
+        with contextlib.redirect_stderr(stream):
+            code = make_index.main([elsewhere, "missing.png=x"])
+        check(code == 2 and "no such picture" in stream.getvalue(), f"make_index on a missing picture: {code}")
         leftovers = [n for n in os.listdir(elsewhere) if ".tmp-" in n]
         check(not leftovers, f"temporary files left: {leftovers}")
 

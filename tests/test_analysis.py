@@ -3,11 +3,10 @@
 
 Usage: test_analysis.py SWERVE_BINARY. Solves one quick case, generates a
 three-case dataset and writes a small FLL rulebase, runs analysis/swerve_plot.py
-on them from an unrelated directory, and checks that
-every image exists and is a complete PNG (or SVG) of a sensible size, that the
-limit curves agree with the per-case values swerve wrote, that the demo's index
-links every picture, and that files of the
-wrong kind give one clear error line and exit code 2.
+on them from an unrelated directory, and checks that every image exists and is
+a complete PNG (or SVG) of a sensible size, that the limit curves agree with the
+per-case values swerve wrote, that the demo's index links every picture, and
+that files of the wrong kind give one clear error line and exit code 2.
 """
 import contextlib
 import io

@@ -1,7 +1,8 @@
 #include "generator/sweep/estimate.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <cmath>
 
 #include "generator/manoeuvre/problem.hpp"
@@ -11,10 +12,12 @@ namespace swerve {
 
 namespace {
 
-using clock_type = std::chrono::steady_clock;
-
-double seconds_since(clock_type::time_point t0) {
-  return std::chrono::duration<double>(clock_type::now() - t0).count();
+// CPU time of this thread: what a case costs on a core of its own, whatever
+// else the machine is doing while we measure.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 double horizon_of(const CaseSpec& c, const SolveSettings& s) {
@@ -38,7 +41,7 @@ SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& c
   for (std::size_t i : cases) {
     const double horizon = horizon_of(grid.cases[i], s);
     e.search_steps += budget * std::ceil(horizon / s.search_step_s);
-    e.reference_steps += std::ceil(horizon / s.step_s);
+    e.reference_steps += static_cast<double>(s.reference_candidates) * std::ceil(horizon / s.step_s);
   }
   if (cases.empty()) return e;
 
@@ -58,22 +61,24 @@ SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& c
   }
   std::vector<Evaluation> out(pop);
   double steps = 0.0;
-  const auto t0 = clock_type::now();
+  const double t0 = thread_cpu_s();
   do {
     problem.evaluate(members, pop, out);
     steps += static_cast<double>(pop * problem.steps());
-  } while (seconds_since(t0) < calibration_s);
-  e.search_steps_per_s = steps / seconds_since(t0);
+  } while (thread_cpu_s() - t0 < calibration_s);
+  e.search_steps_per_s = steps / (thread_cpu_s() - t0);
 
   const Manoeuvre m = decode(std::span<const double>(members.data(), n), enc);
-  const auto t1 = clock_type::now();
+  const double t1 = thread_cpu_s();
   double ref_steps = 0.0;
   do {
     run_reference(c, s, m, horizon);
     ref_steps += std::ceil(horizon / s.step_s);
-  } while (seconds_since(t1) < calibration_s / 3.0);
-  e.reference_steps_per_s = ref_steps / seconds_since(t1);
+  } while (thread_cpu_s() - t1 < calibration_s / 3.0);
+  e.reference_steps_per_s = ref_steps / (thread_cpu_s() - t1);
 
+  double load[1];
+  if (getloadavg(load, 1) == 1) e.load_average = load[0];
   e.upper_bound_s =
       (e.search_steps / e.search_steps_per_s + e.reference_steps / e.reference_steps_per_s) / e.threads;
   return e;

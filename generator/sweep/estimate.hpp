@@ -1,11 +1,12 @@
 #pragma once
 // How long a sweep may take, before running it (--dry-run). The cost of a case
 // is its integration steps: population x (generations + 1) members, each
-// horizon / search_step steps on the SIMD path, plus one reference run of
-// horizon / step_s scalar steps. The speeds of both paths are measured on
-// this machine, now, on the grid's first selected case, for about
-// `calibration_s`. The result is an upper bound: a search that stalls
-// (stall_generations) stops before its generation budget.
+// horizon / search_step steps on the SIMD path, plus reference_candidates
+// runs of horizon / step_s scalar steps. The speeds of both paths are
+// measured in CPU time on this machine, now, on the grid's first selected
+// case, for about `calibration_s`: the estimate is for cores the sweep has to
+// itself (a loaded machine takes longer). It is an upper bound: a search that
+// stalls (stall_generations) stops before its generation budget.
 #include <cstddef>
 #include <vector>
 
@@ -20,7 +21,8 @@ struct SweepEstimate {
   double search_steps_per_s = 0.0;     // one thread, measured
   double reference_steps_per_s = 0.0;  // one thread, measured
   int threads = 1;
-  double upper_bound_s = 0.0;    // assuming linear scaling across threads
+  double upper_bound_s = 0.0;    // assuming linear scaling across threads, on idle cores
+  double load_average = -1.0;    // of the machine over the last minute (-1: unknown)
 };
 
 // Members a case's search evaluates at most.

@@ -36,7 +36,7 @@ class FileCache {
       order_.push_front(i);
       return it->second;
     }
-    if (open_.size() >= 64) {
+    if (open_.size() >= 16) {
       open_.erase(order_.back());
       order_.pop_back();
     }

@@ -38,6 +38,7 @@ nlohmann::ordered_json plan_json(const Grid& g, const std::string& selection, co
   j["search_steps_per_s_per_thread"] = e.search_steps_per_s;
   j["reference_steps_per_s_per_thread"] = e.reference_steps_per_s;
   j["estimated_duration_max_s"] = e.upper_bound_s;
+  j["load_average"] = e.load_average;
   return j;
 }
 
@@ -48,11 +49,15 @@ std::string plan_text(const Grid& g, const std::string& selection, const SweepEs
   if (g.skipped_below_limit) s += fmt::format(", {} skipped below the combined limit", g.skipped_below_limit);
   s += fmt::format("\nselection {}: {} cases\n", selection, e.cases);
   s += fmt::format("settings  {}\n", settings_line(g.settings));
-  s += fmt::format("estimate  at most {} on {} thread{} ({:.3g} search steps at {:.2f} M steps/s per thread, "
-                   "measured now, if every case runs its whole budget of {} evaluations; searches that stall "
-                   "stop sooner)\n",
+  s += fmt::format("estimate  at most {} on {} idle thread{}: {:.3g} search steps at {:.2f} M steps/s per thread "
+                   "(measured now in CPU time) if every case runs its whole budget of {} evaluations; searches "
+                   "that stall stop sooner",
                    format_duration(e.upper_bound_s), e.threads, e.threads == 1 ? "" : "s", e.search_steps,
                    e.search_steps_per_s / 1e6, evaluation_budget(g.settings.de));
+  if (e.load_average >= 0)
+    s += fmt::format("; load average now {:.1f}{}", e.load_average,
+                     e.load_average > 0.5 * e.threads ? ", so expect longer" : "");
+  s += "\n";
   s += "grid file is valid\n";
   return s;
 }

@@ -46,6 +46,7 @@
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/util/version.hpp"
 
 using namespace swerve;
 
@@ -342,7 +343,7 @@ int main(int argc, char** argv) {
 
   fmt::print("Commit {}; DE defaults: population {}, generations {}, stall {}; search step {:g} s; {} thread(s); "
              "total {:.0f} s.\n\n",
-             SWERVE_GIT_COMMIT, base.de.population, base.de.generations, base.de.stall_generations,
+             swerve::swerve_commit(), base.de.population, base.de.generations, base.de.stall_generations,
              base.search_step_s, threads, total_s);
   print_call_cost(cases.front(), base);
   for (std::size_t b : budgets) {

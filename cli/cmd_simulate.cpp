@@ -11,6 +11,7 @@
 #include "generator/sim/input_table.hpp"
 #include "generator/sim/simulate.hpp"
 #include "generator/util/error.hpp"
+#include "generator/util/version.hpp"
 
 namespace swerve::cli {
 
@@ -51,8 +52,8 @@ void run(const SimulateOptions& o) {
 
   const Trajectory tr = simulate(model, cfg, sc, st, [&](double t) { return table.at(t); });
   write_trajectory_file(out, tr, [&](const h5::Group& root) {
-    root.set_attr("swerve_version", SWERVE_VERSION);
-    root.set_attr("swerve_commit", SWERVE_GIT_COMMIT);
+    root.set_attr("swerve_version", swerve_version());
+    root.set_attr("swerve_commit", swerve_commit());
     root.set_attr("model", to_string(model));
     root.set_attr("surface", to_string(sc.surface));
     root.set_attr("speed_mps", sc.speed_mps);

@@ -5,11 +5,12 @@
 
 #include "cli/commands.hpp"
 #include "generator/util/error.hpp"
+#include "generator/util/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"swerve: optimal collision-avoidance manoeuvres and a fuzzy controller learnt from them"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", SWERVE_VERSION " (" SWERVE_GIT_COMMIT ")");
+  app.set_version_flag("--version", swerve::swerve_version() + " (" + swerve::swerve_commit() + ")");
   swerve::cli::add_simulate(app);
   swerve::cli::add_solve(app);
   swerve::cli::add_eval(app);

@@ -6,8 +6,9 @@ target_include_directories(swerve_generator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swerve_generator PUBLIC Eigen3::Eigen TBB::tbb fmt::fmt
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
 target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS} ${XSIMD_INCLUDE_DIR})
-target_compile_definitions(swerve_generator PUBLIC
-  SWERVE_VERSION="${PROJECT_VERSION}" SWERVE_GIT_COMMIT="${SWERVE_GIT_COMMIT}")
+# Only version.cpp sees the commit, so a new commit recompiles one file.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SWERVE_VERSION=\"${PROJECT_VERSION}\";SWERVE_GIT_COMMIT=\"${SWERVE_GIT_COMMIT}\"")
 # Files named *_avx2.cpp hold the AVX2 instantiation of the batch kernels; they
 # are only called after a run-time CPU check, so the rest stays baseline x86-64.
 foreach(src ${GENERATOR_SOURCES})

@@ -24,6 +24,7 @@
 
 #include "generator/io/h5.hpp"
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/util/version.hpp"
 
 namespace swerve {
 
@@ -75,7 +76,7 @@ std::string creation_time_utc();
 // copied by a merge).
 struct DatasetRoot {
   std::string settings_json, vehicle_json;
-  std::string swerve_version = SWERVE_VERSION, swerve_commit = SWERVE_GIT_COMMIT;
+  std::string swerve_version = swerve::swerve_version(), swerve_commit = swerve::swerve_commit();
   DatasetHeader header;
   std::int64_t case_count = 0;
 };

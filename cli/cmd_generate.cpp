@@ -39,6 +39,7 @@ struct GenerateOptions {
   int threads = 0;
   bool resume = false, json = false, dry_run = false, quiet = false;
   std::string cases = "all";
+  std::string shard;  // "" = auto when in a Slurm job array, else none
   std::size_t commit_cases = 16;
   double commit_interval_s = 30.0;
 };
@@ -47,8 +48,16 @@ void run(const GenerateOptions& o) {
   const Grid grid = read_grid_file(o.grid);
   SweepOptions so;
   so.selection = parse_case_selection(o.cases, "--cases");
-  const std::vector<std::size_t> selected = selected_cases(so.selection, grid.cases.size(), "--cases");
-  const std::string selection = canonical_selection(so.selection, grid.cases.size());
+  std::vector<std::size_t> selected = selected_cases(so.selection, grid.cases.size(), "--cases");
+  std::string selection = canonical_selection(so.selection, grid.cases.size());
+  so.shard = resolve_shard(o.shard, SlurmArrayEnv::from_environment(), "--shard");
+  std::optional<ShardBalance> balance;
+  if (so.shard) {
+    const auto shards = partition_cases(grid, selected, so.shard->count);
+    balance = shard_balance(grid, shards);
+    selected = shards[so.shard->index];
+    selection += fmt::format(", shard {}", shard_label(so.shard));
+  }
   if (o.threads < 0 || o.threads > 1024) throw InputError(fmt::format("--threads: must be 0-1024 (got {})", o.threads));
   if (o.commit_cases < 1) throw InputError("--commit-cases: must be at least 1");
   if (!(o.commit_interval_s > 0.0)) throw InputError("--commit-interval-s: must be > 0");
@@ -56,8 +65,10 @@ void run(const GenerateOptions& o) {
   if (o.dry_run) {
     const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const SweepEstimate e = estimate_sweep(grid, selected, threads);
-    if (o.json) fmt::print("{}\n", plan_json(grid, selection, e).dump(2));
-    else fmt::print("{}", plan_text(grid, selection, e));
+    nlohmann::ordered_json plan = plan_json(grid, selection, e);
+    if (balance) add_shard_plan(plan, *so.shard, *balance);
+    if (o.json) fmt::print("{}\n", plan.dump(2));
+    else fmt::print("{}{}", plan_text(grid, selection, e), balance ? shard_plan_text(*so.shard, *balance) : "");
     return;
   }
   if (o.output.empty()) throw InputError("-o: the output dataset is required (or use --dry-run)");
@@ -109,6 +120,9 @@ void add_generate(CLI::App& app) {
   cmd->add_flag("--dry-run", o->dry_run, "validate the grid, print the case count and an estimated duration");
   cmd->add_option("--cases", o->cases, "only these cases: START:STOP[:STEP] of the case indices (e.g. ::50)")
       ->capture_default_str();
+  cmd->add_option("--shard", o->shard,
+                  "only shard K of N (0-based) of the cases, balanced by expected cost; auto: from "
+                  "SLURM_ARRAY_TASK_ID/COUNT (the default inside a Slurm job array); none");
   cmd->add_option("--commit-cases", o->commit_cases, "cases per committed batch (the most a kill can lose)")
       ->capture_default_str();
   cmd->add_option("--commit-interval-s", o->commit_interval_s, "commit a batch at least this often [s]")

@@ -11,5 +11,6 @@ void add_solve(CLI::App& app);
 void add_eval(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_inspect(CLI::App& app);
+void add_merge(CLI::App& app);
 
 }  // namespace swerve::cli

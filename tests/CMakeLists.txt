@@ -14,3 +14,9 @@ catch_discover_tests(swerve_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERT
 # The plot scripts on real `swerve solve`/`generate` outputs (Debian's python3 with h5py and matplotlib).
 add_test(NAME analysis_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py $<TARGET_FILE:swerve>)
 set_tests_properties(analysis_plots PROPERTIES LABELS unit)
+# A single-node Slurm cluster started by the test itself: the smoke grid as a
+# 4-task job array, merged, equal to the unsharded run. Label `slurm`, not
+# `unit`: it needs root and Slurm's packages (scripts/install-slurm.sh); .ci/run
+# runs it after the unit tests. Exit 77 (no Slurm here) counts as skipped.
+add_test(NAME slurm_array COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_array.sh $<TARGET_FILE:swerve>)
+set_tests_properties(slurm_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)

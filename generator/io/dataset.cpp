@@ -204,6 +204,7 @@ std::vector<LayoutItem> root_attribute_layout() {
       {"grid_name", "string", "", "the grid's name"},
       {"grid_case_count", "int64", "", "cases in the whole grid"},
       {"case_selection", "string", "", "the grid's cases this file is for: all, or START:STOP:STEP"},
+      {"shard", "string", "", "all, or K/N: shard K (0-based) of N of the selection (swerve generate --shard)"},
       {"case_count", "int64", "", "cases in this file (rows of /summary, groups in /cases)"},
   };
 }
@@ -377,6 +378,8 @@ DatasetRoot read_dataset_root(const h5::File& f) {
   r.header.grid_name = root.attr<std::string>("grid_name");
   r.header.grid_case_count = static_cast<std::uint64_t>(root.attr<std::int64_t>("grid_case_count"));
   r.header.case_selection = root.attr<std::string>("case_selection");
+  // Files written before shards existed hold every case of their selection.
+  r.header.shard = root.has_attr("shard") ? root.attr<std::string>("shard") : std::string("all");
   r.header.created_utc = root.attr<std::string>("created_utc");
   r.case_count = root.attr<std::int64_t>("case_count");
   return r;
@@ -396,6 +399,7 @@ void begin_dataset(const h5::File& f, const DatasetRoot& r, bool timing_table) {
   root.set_attr("grid_name", h.grid_name);
   root.set_attr("grid_case_count", h.grid_case_count);
   root.set_attr("case_selection", h.case_selection);
+  root.set_attr("shard", h.shard);
   root.set_attr("case_count", std::int64_t{0});
   h5::TableWriter summary(root, "summary", summary_fields(), "one row per solved case, in case order");
   std::vector<std::string> descriptions;

@@ -4,7 +4,7 @@
 //
 //   /                 attributes: schema, schema_version, swerve_version, swerve_commit,
 //                     created_utc, settings_json, vehicle_json, grid_toml, grid_name,
-//                     grid_case_count, case_selection, case_count
+//                     grid_case_count, case_selection, shard, case_count
 //   /summary          compound table, one row per case in case order (parameters,
 //                     outcome, objective terms, motion, limits, search, seed)
 //   /timing           compound table, one row per case: wall and search time (not reproducible)
@@ -66,6 +66,7 @@ struct DatasetHeader {
   std::string grid_name;
   std::uint64_t grid_case_count = 1;
   std::string case_selection = "all";  // the cases of the grid this file is for
+  std::string shard = "all";           // "K/N": only shard K of N of those (generator/sweep/shard.hpp)
   std::string created_utc;           // "" = now, or $SOURCE_DATE_EPOCH when set
 };
 

@@ -31,17 +31,22 @@ std::size_t evaluation_budget(const DeSettings& de) {
   return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
 }
 
+CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
+  const double horizon = horizon_of(c, s);
+  return {evaluation_budget(s.de) * static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s)),
+          s.reference_candidates * static_cast<std::uint64_t>(std::ceil(horizon / s.step_s))};
+}
+
 SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,
                              double calibration_s) {
   const SolveSettings& s = grid.settings;
   SweepEstimate e;
   e.cases = cases.size();
   e.threads = std::max(1, threads);
-  const double budget = static_cast<double>(evaluation_budget(s.de));
   for (std::size_t i : cases) {
-    const double horizon = horizon_of(grid.cases[i], s);
-    e.search_steps += budget * std::ceil(horizon / s.search_step_s);
-    e.reference_steps += static_cast<double>(s.reference_candidates) * std::ceil(horizon / s.step_s);
+    const CaseSteps steps = case_steps(grid.cases[i], s);
+    e.search_steps += static_cast<double>(steps.search);
+    e.reference_steps += static_cast<double>(steps.reference);
   }
   if (cases.empty()) return e;
 

@@ -8,6 +8,7 @@
 // itself (a loaded machine takes longer). It is an upper bound: a search that
 // stalls (stall_generations) stops before its generation budget.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "generator/sweep/grid.hpp"
@@ -27,6 +28,14 @@ struct SweepEstimate {
 
 // Members a case's search evaluates at most.
 std::size_t evaluation_budget(const DeSettings& de);
+
+// Integration steps a case takes at most: its expected cost, exact integers
+// (so a partition by cost, shard.hpp, is the same on every machine).
+struct CaseSteps {
+  std::uint64_t search = 0;     // evaluation_budget x ceil(horizon / search_step_s), SIMD path
+  std::uint64_t reference = 0;  // reference_candidates x ceil(horizon / step_s), scalar path
+};
+CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s);
 
 SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,
                              double calibration_s = 0.3);

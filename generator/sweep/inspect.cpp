@@ -75,6 +75,7 @@ nlohmann::ordered_json overview_json(const DatasetOverview& o) {
   j["grid_name"] = o.root.header.grid_name;
   j["grid_case_count"] = o.root.header.grid_case_count;
   j["case_selection"] = o.root.header.case_selection;
+  j["shard"] = o.root.header.shard;
   j["cases"] = o.cases;
   j["outcomes"] = o.outcomes;
   SuccessRate all;
@@ -101,8 +102,9 @@ std::string overview_text(const DatasetOverview& o) {
   std::string s = fmt::format("file      {}: {} v{}, written by swerve {} ({}) at {}\n", o.path.string(),
                               dataset_schema_name, dataset_schema_version, o.root.swerve_version,
                               o.root.swerve_commit, h.created_utc);
-  s += fmt::format("grid      {}: {} cases of {} (selection {})\n", h.grid_name.empty() ? "(unnamed)" : h.grid_name,
-                   o.cases, h.grid_case_count, h.case_selection);
+  s += fmt::format("grid      {}: {} cases of {} (selection {}{})\n", h.grid_name.empty() ? "(unnamed)" : h.grid_name,
+                   o.cases, h.grid_case_count, h.case_selection,
+                   h.shard == "all" ? "" : fmt::format(", shard {}", h.shard));
   SuccessRate all;
   std::string counts;
   for (const auto& [name, n] : o.outcomes) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 #include <list>
 #include <map>
 #include <tuple>
@@ -10,6 +11,8 @@
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/dataset.hpp"
 #include "generator/sweep/h5_copy.hpp"
+#include "generator/sweep/selection.hpp"
+#include "generator/sweep/shard.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -92,7 +95,7 @@ void append_gathered(const h5::Group& root, std::string_view name, const std::ve
 }
 
 void check_same_run(const DatasetRoot& a, const DatasetRoot& b, const fs::path& pa, const fs::path& pb,
-                    bool selection_must_match) {
+                    bool selection_must_match, bool shard_must_match) {
   auto differ = [&](std::string_view what) {
     throw InputError(fmt::format("cannot merge '{}' and '{}': they differ in {}", pa.string(), pb.string(), what));
   };
@@ -106,6 +109,68 @@ void check_same_run(const DatasetRoot& a, const DatasetRoot& b, const fs::path& 
     differ("the grid (grid_name, grid_case_count)");
   if (selection_must_match && a.header.case_selection != b.header.case_selection)
     differ("case_selection (give the merged file's selection explicitly)");
+  if (shard_must_match && a.header.shard != b.header.shard)
+    differ(fmt::format("shard ({} and {}: join shards with `swerve merge`)", a.header.shard, b.header.shard));
+}
+
+// "3, 7, 12 and 40 more"
+std::string list_cases(const std::vector<std::size_t>& cases) {
+  std::string s;
+  const std::size_t shown = std::min<std::size_t>(cases.size(), 10);
+  for (std::size_t k = 0; k < shown; ++k) s += fmt::format("{}{}", k ? ", " : "", cases[k]);
+  if (cases.size() > shown) s += fmt::format(" and {} more", cases.size() - shown);
+  return s;
+}
+
+// Shards of one partition, each once; returns the shards none of the inputs is.
+std::vector<Shard> check_shards(const std::vector<DatasetRoot>& roots, const std::vector<fs::path>& inputs) {
+  std::map<std::size_t, std::size_t> by_index;  // K -> input
+  std::optional<std::size_t> count_input;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    const std::string& label = roots[i].header.shard;
+    if (label == "all") continue;
+    const Shard sh = parse_shard(label, fmt::format("{}: attribute shard", inputs[i].string()));
+    if (count_input && sh.count != count)
+      throw InputError(fmt::format("cannot merge: '{}' is shard {} but '{}' is shard {}: shards of different "
+                                   "partitions (N)",
+                                   inputs[*count_input].string(), roots[*count_input].header.shard,
+                                   inputs[i].string(), label));
+    count = sh.count;
+    count_input = i;
+    if (auto [it, fresh] = by_index.emplace(sh.index, i); !fresh)
+      throw InputError(fmt::format("cannot merge: shard {} is given twice, as '{}' and '{}'", label,
+                                   inputs[it->second].string(), inputs[i].string()));
+  }
+  std::vector<Shard> absent;
+  for (std::size_t k = 0; count_input && k < count; ++k)
+    if (!by_index.contains(k)) absent.push_back({k, count});
+  return absent;
+}
+
+// Every case of the selection, each once (duplicates are caught before).
+void check_coverage(const DatasetRoot& root, const std::vector<RowRef>& rows, const std::vector<Shard>& absent,
+                    const fs::path& output) {
+  const DatasetHeader& h = root.header;
+  const std::vector<std::size_t> wanted =
+      selected_cases(parse_case_selection(h.case_selection, "case_selection"), h.grid_case_count, "case_selection");
+  std::vector<std::size_t> have, missing, extra;
+  for (const RowRef& r : rows) have.push_back(r.case_index);
+  std::set_difference(wanted.begin(), wanted.end(), have.begin(), have.end(), std::back_inserter(missing));
+  std::set_difference(have.begin(), have.end(), wanted.begin(), wanted.end(), std::back_inserter(extra));
+  if (!extra.empty())
+    throw InputError(fmt::format("cannot merge into '{}': case{} {} {} not in the selection '{}' of {} cases",
+                                 output.string(), extra.size() == 1 ? "" : "s", list_cases(extra),
+                                 extra.size() == 1 ? "is" : "are", h.case_selection, h.grid_case_count));
+  if (missing.empty()) return;
+  std::string shards;
+  for (const Shard& s : absent) shards += fmt::format("{}{}", shards.empty() ? "" : ", ", shard_label(s));
+  throw InputError(fmt::format("cannot merge into '{}': {}{}case{} {} ({} of the {} cases of selection '{}') {} in "
+                               "no input",
+                               output.string(), shards.empty() ? "" : "missing shard",
+                               shards.empty() ? "" : fmt::format("{} {}: ", absent.size() == 1 ? "" : "s", shards),
+                               missing.size() == 1 ? "" : "s", list_cases(missing), missing.size(), wanted.size(),
+                               h.case_selection, missing.size() == 1 ? "is" : "are"));
 }
 
 }  // namespace
@@ -113,15 +178,17 @@ void check_same_run(const DatasetRoot& a, const DatasetRoot& b, const fs::path& 
 MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& output, const MergeOptions& options) {
   if (inputs.empty()) throw InputError(fmt::format("nothing to merge into '{}'", output.string()));
   std::vector<h5::Table> summaries, timings;
-  DatasetRoot root;
+  std::vector<DatasetRoot> roots;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const h5::File f = h5::File::open_read(inputs[i]);
-    DatasetRoot r = read_dataset_root(f);
-    if (i == 0) root = r;
-    else check_same_run(root, r, inputs.front(), inputs[i], !options.case_selection);
+    roots.push_back(read_dataset_root(f));
+    if (i > 0) check_same_run(roots.front(), roots[i], inputs.front(), inputs[i], !options.case_selection,
+                              !options.complete);
     summaries.push_back(h5::read_table(f.root(), "summary"));
     timings.push_back(h5::read_table(f.root(), "timing"));
   }
+  DatasetRoot root = roots.front();
+  const std::vector<Shard> absent = options.complete ? check_shards(roots, inputs) : std::vector<Shard>{};
   const std::vector<RowRef> rows = sorted_rows(summaries, inputs, "summary");
   const std::vector<RowRef> timing_rows = sorted_rows(timings, inputs, "timing");
   for (std::size_t k = 1; k < rows.size(); ++k)
@@ -131,8 +198,12 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
   if (timing_rows.size() != rows.size())
     throw InputError(fmt::format("cannot merge into '{}': the inputs' /timing and /summary row counts differ",
                                  output.string()));
-
   if (options.case_selection) root.header.case_selection = *options.case_selection;
+  if (options.complete) {
+    check_coverage(root, rows, absent, output);
+    root.header.shard = "all";
+  }
+
   root.header.created_utc = options.created_utc;
   AtomicOutput out(output);
   {

@@ -17,6 +17,11 @@ struct MergeOptions {
   std::optional<std::string> case_selection;
   // The merged file's created_utc; default: now (or $SOURCE_DATE_EPOCH).
   std::string created_utc;
+  // `swerve merge`: the inputs are shards (or any split) of one run that
+  // together must hold every case of their selection exactly once; the result
+  // is the whole selection (shard "all"), the file an unsharded run writes.
+  // Otherwise (a run's own journal) the inputs must be of one shard, kept.
+  bool complete = false;
 };
 
 struct MergeResult {
@@ -26,7 +31,9 @@ struct MergeResult {
 
 // Writes `output` atomically. Throws InputError when an input is unreadable,
 // the inputs were made from different grids, settings or swerve builds, or a
-// case appears in two inputs.
+// case appears in two inputs; with `complete`, also when a shard is missing
+// or given twice, the shards are of different partitions (N), or a case of
+// the selection is in no input; the message names the shards and cases.
 MergeResult merge_datasets(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& output,
                            const MergeOptions& options = {});
 

@@ -62,11 +62,27 @@ std::string plan_text(const Grid& g, const std::string& selection, const SweepEs
   return s;
 }
 
+void add_shard_plan(nlohmann::ordered_json& plan, const Shard& shard, const ShardBalance& b) {
+  plan["shard"] = shard_label(shard);
+  plan["shards"] = shard.count;
+  plan["shard_cost_steps"] = b.cost.at(shard.index);
+  plan["shard_balance_max_over_mean"] = b.max_over_mean;
+  plan["shard_balance_min_over_mean"] = b.min_over_mean;
+}
+
+std::string shard_plan_text(const Shard& shard, const ShardBalance& b) {
+  return fmt::format("shards    {} by expected cost (integration steps): max/mean {:.4f}, min/mean {:.4f}; shard {} "
+                     "costs {:.3g} steps\n",
+                     shard.count, b.max_over_mean, b.min_over_mean, shard_label(shard),
+                     static_cast<double>(b.cost.at(shard.index)));
+}
+
 nlohmann::ordered_json sweep_summary_json(const Grid& g, const SweepReport& r, const std::string& digest) {
   nlohmann::ordered_json j;
   j["grid"] = g.file;
   j["name"] = g.name;
   j["output"] = r.output.string();
+  j["shard"] = r.shard;
   j["complete"] = r.complete;
   j["interrupted"] = r.interrupted;
   j["cases"] = r.total;
@@ -87,8 +103,9 @@ nlohmann::ordered_json sweep_summary_json(const Grid& g, const SweepReport& r, c
 
 std::string sweep_summary_text(const Grid& g, const SweepReport& r, const std::string& digest) {
   const std::size_t finished = r.computed + r.resumed;
-  std::string s = fmt::format("grid      {}: {} cases ({} computed now, {} from an earlier run)\n", g.file, r.total,
-                              r.computed, r.resumed);
+  std::string s = fmt::format("grid      {}: {} cases{} ({} computed now, {} from an earlier run)\n", g.file,
+                              r.total, r.shard == "all" ? "" : fmt::format(" of shard {}", r.shard), r.computed,
+                              r.resumed);
   s += fmt::format("outcomes  {} of {} succeeded ({:.1f}%)", r.success, finished,
                    finished ? 100.0 * static_cast<double>(r.success) / static_cast<double>(finished) : 0.0);
   for (const auto& [o, n] : r.outcomes)

@@ -61,6 +61,8 @@ std::string mismatch(const DatasetRoot& found, const DatasetRoot& ours) {
   if (found.header.case_selection != ours.header.case_selection)
     return fmt::format("another case selection ({}, this run: {})", found.header.case_selection,
                        ours.header.case_selection);
+  if (found.header.shard != ours.header.shard)
+    return fmt::format("another shard ({}, this run: {})", found.header.shard, ours.header.shard);
   return "";
 }
 
@@ -135,14 +137,17 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
   report.output = output;
   report.parts_dir = parts_dir_for(output);
   report.threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
-  const std::vector<std::size_t> selected = selected_cases(opt.selection, grid.cases.size(), "--cases");
+  std::vector<std::size_t> selected = selected_cases(opt.selection, grid.cases.size(), "--cases");
+  if (opt.shard) selected = partition_cases(grid, selected, opt.shard->count).at(opt.shard->index);
   report.total = selected.size();
+  report.shard = shard_label(opt.shard);
 
   DatasetHeader header;
   header.grid_toml = grid.text;
   header.grid_name = grid.name;
   header.grid_case_count = grid.cases.size();
   header.case_selection = canonical_selection(opt.selection, grid.cases.size());
+  header.shard = shard_label(opt.shard);
   header.created_utc = opt.created_utc;
   SolveSettings settings = grid.settings;
   settings.parallel = false;  // the sweep is parallel across cases; a case alone is serial

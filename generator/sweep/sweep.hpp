@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "generator/sweep/grid.hpp"
 #include "generator/sweep/progress.hpp"
 #include "generator/sweep/selection.hpp"
+#include "generator/sweep/shard.hpp"
 
 namespace swerve {
 
@@ -22,6 +24,7 @@ struct SweepOptions {
   int threads = 0;  // 0: every core
   bool resume = false;
   CaseSelection selection;
+  std::optional<Shard> shard;  // only this shard of the selection (shard.hpp)
   // A batch is committed when it holds commit_cases cases or its oldest case
   // finished commit_interval_s ago: the work a kill can lose.
   std::size_t commit_cases = 16;
@@ -37,7 +40,8 @@ struct SweepOptions {
 
 struct SweepReport {
   std::filesystem::path output, parts_dir;
-  std::size_t total = 0;     // selected cases
+  std::string shard = "all";  // shard_label()
+  std::size_t total = 0;     // selected cases (of the shard)
   std::size_t resumed = 0;   // found committed by an earlier run
   std::size_t computed = 0;  // solved and committed by this run
   std::size_t success = 0;   // over resumed + computed

@@ -12,5 +12,6 @@ void add_eval(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_inspect(CLI::App& app);
 void add_merge(CLI::App& app);
+void add_replay(CLI::App& app);
 
 }  // namespace swerve::cli

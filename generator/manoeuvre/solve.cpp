@@ -48,7 +48,9 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   return e;
 }
 
-ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s) {
+ReferenceRun run_driver(const CaseSpec& c, const SolveSettings& s, double horizon_s,
+                        const std::function<Input(double)>& command,
+                        const std::function<void(const Simulator&)>& each_step) {
   const Scenario sc = c.scenario();
   SimSettings st;
   st.step_s = s.step_s;
@@ -56,14 +58,19 @@ ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Mano
   st.output_interval_s = s.output_interval_s;
   MetricsAccumulator acc(sc, s.vehicle.vehicle, horizon_s);
   ReferenceRun run;
-  run.trajectory = simulate(
-      s.model, s.vehicle, sc, st, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; },
-      [&](const Simulator& sim) { acc.add(sim.time_s(), sim.state(), sim.forces().ay_mps2, sim.step_s()); });
+  run.trajectory = simulate(s.model, s.vehicle, sc, st, command, [&](const Simulator& sim) {
+    if (each_step) each_step(sim);
+    acc.add(sim.time_s(), sim.state(), sim.forces().ay_mps2, sim.step_s());
+  });
   const Sample& end = run.trajectory.samples.back();
   acc.finish(end.t_s, State{end.x_m, end.y_m, end.psi_rad, end.vx_mps, end.vy_mps, end.r_radps},
              run.trajectory.stopped);
   run.metrics = acc.metrics();
   return run;
+}
+
+ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s) {
+  return run_driver(c, s, horizon_s, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; });
 }
 
 SolveResult solve(const CaseSpec& c, const SolveSettings& s) {

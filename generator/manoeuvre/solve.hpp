@@ -86,4 +86,11 @@ struct ReferenceRun {
 };
 ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s);
 
+// Any driver at the reference step, measured the same way: `command(t)` is its
+// wish for time t; `each_step`, when given, sees the simulator at the start of
+// every step before the metrics do (a closed-loop driver senses there).
+ReferenceRun run_driver(const CaseSpec& c, const SolveSettings& s, double horizon_s,
+                        const std::function<Input(double)>& command,
+                        const std::function<void(const Simulator&)>& each_step = {});
+
 }  // namespace swerve

@@ -146,6 +146,12 @@ void hash_object(Hasher& h, hid_t parent, const std::string& name, const std::st
 
 }  // namespace
 
+std::string text_digest(std::string_view text) {
+  Hasher h;
+  h.text(text);
+  return h.hex();
+}
+
 std::string content_digest(const std::filesystem::path& file) {
   const h5::File f = h5::File::open_read(file);  // clear errors for missing or damaged files
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

@@ -8,10 +8,14 @@
 // cryptographic hash.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace swerve {
 
 // 32 hex digits. Throws InputError when the file cannot be read.
 std::string content_digest(const std::filesystem::path& file);
+
+// The same 128-bit fingerprint of a text (32 hex digits): a cache key.
+std::string text_digest(std::string_view text);
 
 }  // namespace swerve

@@ -1,0 +1,121 @@
+// swerve replay: a fuzzy rulebase driven in closed loop through a grid's
+// scenarios, scored against the optimiser and against full braking.
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "fuzzy/closed_loop.hpp"
+#include "fuzzy/fll.hpp"
+#include "generator/io/atomic_file.hpp"
+#include "generator/replay/replay_file.hpp"
+#include "generator/replay/replay_report.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReplayCliOptions {
+  std::string rules, scenarios, output, cache;
+  int threads = 0;
+  bool json = false, quiet = false, no_cache = false;
+  ClosedLoopSettings loop;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", path));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A rulebase file is FLL text; say so clearly for an HDF5 file or a grid
+// given in its place, before the FLL parser reports a confusing first line.
+void check_rulebase_kind(const std::string& path, const std::string& text) {
+  if (text.starts_with("\x89HDF\r\n\x1a\n"))
+    throw InputError(fmt::format("{}: is an HDF5 file, not a rulebase (give the .fll file swerve fit writes)", path));
+  if (text.find("Engine:") == std::string::npos)
+    throw InputError(fmt::format("{}: not an FLL rulebase (no 'Engine:' line; give the .fll file swerve fit writes)",
+                                 path));
+}
+
+void run(const ReplayCliOptions& o) {
+  const fs::path out(o.output);
+  if (out.extension() != ".h5") throw InputError(fmt::format("-o {}: the replay file must end in .h5", o.output));
+  if (fs::is_directory(out)) throw InputError(fmt::format("-o {}: is a directory", o.output));
+  check_writable_directory(out.parent_path());
+
+  const std::string fll = read_text(o.rules);
+  check_rulebase_kind(o.rules, fll);
+  const fuzzy::Engine engine = fuzzy::read_fll(fll, o.rules);
+  const fuzzy::FeatureBinding binding = fuzzy::bind_features(engine, o.rules);
+  const Grid grid = read_grid_file(o.scenarios);
+  validate(o.loop, grid.settings.step_s);
+
+  ReplayOptions ro;
+  ro.threads = o.threads;
+  ro.loop = o.loop;
+  if (!o.no_cache)
+    ro.cache_dir = o.cache.empty() ? out.parent_path() / (out.stem().string() + ".optimiser-cache") : fs::path(o.cache);
+  std::unique_ptr<ProgressPrinter> progress;
+  if (!o.quiet && ::isatty(STDERR_FILENO) == 1) {  // a live line on a terminal; nothing in logs
+    ro.on_start = [&](std::function<ProgressCounts()> sample) {
+      progress = std::make_unique<ProgressPrinter>(stderr, true, std::move(sample));
+    };
+    ro.on_finish = [&] {
+      if (progress) progress->stop();
+    };
+  }
+  const ReplayRun run = run_replay(grid, fuzzy::fuzzy_controller_factory(engine, binding), ro);
+  progress.reset();
+
+  ReplayHeader h;
+  h.rulebase_file = o.rules;
+  h.rulebase_fll = fll;
+  h.feature_names.assign(fuzzy::feature_names.begin(), fuzzy::feature_names.end());
+  h.scenarios_toml = grid.text;
+  h.grid_name = grid.name;
+  h.settings = grid.settings;
+  h.settings.parallel = false;
+  h.loop = o.loop;
+  write_replay_file(out, h, run);
+
+  const ReplayFigures f = replay_figures(run);
+  if (o.json) fmt::print("{}\n", replay_figures_json(f, out.string()).dump(2));
+  else fmt::print("{}", replay_figures_text(f, out.string()));
+}
+
+}  // namespace
+
+void add_replay(CLI::App& app) {
+  auto o = std::make_shared<ReplayCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "Drive a fuzzy rulebase in closed loop through a grid's scenarios; compare optimiser and brake-only");
+  cmd->add_option("rules", o->rules, "rulebase (.fll from swerve fit)")->required();
+  cmd->add_option("scenarios", o->scenarios, "scenario grid (TOML, the format of swerve generate)")->required();
+  cmd->add_option("-o,--output", o->output, "replay file to write (.h5, schema swerve-replay)")->required();
+  cmd->add_option("--threads", o->threads, "scenarios run at once (0: every core)")->capture_default_str();
+  cmd->add_option("--control-rate-hz", o->loop.control_rate_hz, "controller evaluations per second (commands held between)")
+      ->capture_default_str();
+  cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();
+  cmd->add_option("--sensor-noise", o->loop.sensor_noise,
+                  "sensing noise as a multiple of the standard deviations in README (0: exact)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->loop.seed, "sensor-noise seed (each scenario derives its own)")->capture_default_str();
+  cmd->add_option("--cache", o->cache, "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");
+  cmd->add_flag("--no-cache", o->no_cache, "always run the optimiser, store nothing");
+  cmd->add_flag("--json", o->json, "print the figures as one JSON object");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace swerve::cli

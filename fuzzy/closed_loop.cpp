@@ -1,0 +1,87 @@
+#include "fuzzy/closed_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "generator/util/error.hpp"
+
+namespace swerve::fuzzy {
+
+namespace {
+
+std::string known_features() {
+  std::string s;
+  for (std::string_view n : feature_names) s += fmt::format("{}{}", s.empty() ? "" : ", ", n);
+  return s;
+}
+
+}  // namespace
+
+FeatureBinding bind_features(const Engine& engine, const std::string& file) {
+  FeatureBinding b;
+  for (const InputVariable& in : engine.inputs()) {
+    std::size_t k = 0;
+    while (k < feature_count && feature_names[k] != in.name) ++k;
+    if (k == feature_count)
+      throw InputError(fmt::format("{}: input variable '{}' is not a feature replay can sense (the features are: {})",
+                                   file, in.name, known_features()));
+    for (std::size_t j : b.input_feature)
+      if (j == k) throw InputError(fmt::format("{}: input variable '{}' appears twice", file, in.name));
+    b.input_feature.push_back(k);
+  }
+  const auto& outs = engine.outputs();
+  auto find = [&](std::string_view name) {
+    for (std::size_t i = 0; i < outs.size(); ++i)
+      if (outs[i].name == name) return i;
+    throw InputError(fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {})", file,
+                                 name, output_names[0], output_names[1]));
+  };
+  b.steer_output = find(output_names[0]);
+  b.brake_output = find(output_names[1]);
+  if (outs.size() != output_count)
+    throw InputError(fmt::format("{}: {} output variables; a controller rulebase has exactly {} and {}", file,
+                                 outs.size(), output_names[0], output_names[1]));
+  return b;
+}
+
+FuzzyController::FuzzyController(const Engine& engine, FeatureBinding binding)
+    : engine_(engine),
+      binding_(std::move(binding)),
+      ws_(engine.make_workspace()),
+      in_(engine.inputs().size()),
+      out_(engine.outputs().size()) {}
+
+void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
+  sc_ = sc;
+  vehicle_ = cfg.vehicle;
+  friction_ = cfg.surfaces.tyre(sc.surface, cfg.switches).D;
+  side_ = evasion_side(sc, cfg.vehicle);
+  ws_.restart();
+}
+
+Input FuzzyController::command(double t_s, const State& sensed, double* log) {
+  const Features f = features(sensed, sense_obstacle(sc_, vehicle_, t_s), sc_.road, vehicle_, friction_, side_);
+  for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
+  engine_.process(in_.data(), out_.data(), ws_);
+  if (log) {
+    for (std::size_t k = 0; k < feature_count; ++k) log[k] = f[k];
+    log[feature_count] = side_sign(side_);
+  }
+  // An output no rule fired for, with no finite default, is NaN: no demand
+  // then (no steer, no brake) rather than a NaN that would poison the model.
+  const double steer = out_[binding_.steer_output], brake = out_[binding_.brake_output];
+  return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
+}
+
+std::vector<std::string> FuzzyController::log_names() const {
+  std::vector<std::string> n(feature_names.begin(), feature_names.end());
+  n.emplace_back("side");
+  return n;
+}
+
+ControllerFactory fuzzy_controller_factory(const Engine& engine, FeatureBinding binding) {
+  return [&engine, binding] { return std::make_unique<FuzzyController>(engine, binding); };
+}
+
+}  // namespace swerve::fuzzy

@@ -1,0 +1,34 @@
+#pragma once
+// A closed-loop driver as replay sees it: at each control instant it is told
+// what the car senses and answers with a steer and brake wish, which is held
+// until the next instant. The fuzzy controller (fuzzy/closed_loop.hpp) is one;
+// the tests build others. One instance drives one scenario (it may keep state,
+// e.g. the side it chose at t = 0); a factory makes one per scenario so runs
+// in parallel share nothing.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "generator/sim/scenario.hpp"
+#include "generator/vehicle/params.hpp"
+#include "generator/vehicle/state.hpp"
+
+namespace swerve {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Once, before the first command, with the scenario as sensed at t = 0.
+  virtual void start(const Scenario& sc, const VehicleConfig& cfg) = 0;
+  // The wish for the coming control period, from the sensed state at time t
+  // (t only places the obstacle, which the car senses; it is not an input).
+  // `log`, when given, receives log_names().size() values (the features).
+  virtual Input command(double t_s, const State& sensed, double* log) = 0;
+  // Names (with units) of the values command() logs.
+  virtual std::vector<std::string> log_names() const { return {}; }
+};
+
+using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
+
+}  // namespace swerve

@@ -1,0 +1,165 @@
+#include "generator/replay/replay_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
+namespace swerve {
+
+namespace {
+
+bool ok(const DriverRun& d) { return d.assessment.outcome == Outcome::success; }
+
+void count(SuccessCounts& c, const ScenarioResult& r) {
+  ++c.scenarios;
+  c.fuzzy += ok(r.controller);
+  c.optimiser += ok(r.optimiser.run);
+  c.brake += ok(r.brake);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string band_name(std::size_t b) {
+  const double lo = speed_band_edges_kmh[b], hi = speed_band_edges_kmh[b + 1];
+  if (lo <= 0.0) return fmt::format("< {:g} km/h", hi);
+  if (hi >= 1e9) return fmt::format(">= {:g} km/h", lo);
+  return fmt::format("{:g}-{:g} km/h", lo, hi);
+}
+
+std::string pct(std::size_t k, std::size_t n) {
+  return n == 0 ? std::string("-") : fmt::format("{:.1f}%", 100.0 * static_cast<double>(k) / static_cast<double>(n));
+}
+
+nlohmann::ordered_json rate(std::size_t k, std::size_t n) {
+  if (n == 0) return nullptr;
+  return static_cast<double>(k) / static_cast<double>(n);
+}
+
+nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nullptr; }
+
+}  // namespace
+
+ReplayFigures replay_figures(const ReplayRun& run) {
+  ReplayFigures f;
+  f.overall.push_back({"all"});
+  constexpr std::size_t bands = std::size(speed_band_edges_kmh) - 1;
+  for (Surface s : {Surface::dry, Surface::wet, Surface::snow, Surface::ice}) {
+    SuccessCounts c{std::string(to_string(s))};
+    for (const ScenarioResult& r : run.scenarios)
+      if (r.spec.surface == s) count(c, r);
+    if (c.scenarios) f.by_surface.push_back(c);
+  }
+  for (std::size_t b = 0; b < bands; ++b) {
+    SuccessCounts c{band_name(b)};
+    for (const ScenarioResult& r : run.scenarios) {
+      const double v = r.spec.speed_mps * 3.6;
+      if (v >= speed_band_edges_kmh[b] && v < speed_band_edges_kmh[b + 1]) count(c, r);
+    }
+    if (c.scenarios) f.by_speed.push_back(c);
+  }
+  std::vector<double> ratio, ay_f, ay_o;
+  for (const ScenarioResult& r : run.scenarios) {
+    count(f.overall[0], r);
+    const bool fz = ok(r.controller), op = ok(r.optimiser.run), br = ok(r.brake);
+    f.optimiser_successes += op;
+    f.fuzzy_among_optimiser += op && fz;
+    f.brake_successes += br;
+    f.fuzzy_among_brake += br && fz;
+    if (fz && op) {
+      ++f.both_success;
+      ay_f.push_back(r.controller.metrics.peak_ay_mps2);
+      ay_o.push_back(r.optimiser.run.metrics.peak_ay_mps2);
+      ratio.push_back(r.controller.metrics.peak_ay_mps2 / r.optimiser.run.metrics.peak_ay_mps2);
+    }
+    f.fuzzy_cpu_s += r.timing.fuzzy_cpu_s;
+    f.optimiser_cached += r.timing.optimiser_cached;
+  }
+  f.median_peak_ay_ratio = median(ratio);
+  f.median_peak_ay_fuzzy_mps2 = median(ay_f);
+  f.median_peak_ay_optimiser_mps2 = median(ay_o);
+  f.scenarios_per_cpu_s = f.fuzzy_cpu_s > 0.0 ? static_cast<double>(run.scenarios.size()) / f.fuzzy_cpu_s : 0.0;
+  f.wall_s = run.wall_s;
+  f.cpu_s = run.cpu_s;
+  f.threads = run.threads;
+  return f;
+}
+
+std::string replay_figures_text(const ReplayFigures& f, const std::string& output) {
+  std::string s;
+  auto table = [&](const char* title, const std::vector<SuccessCounts>& rows) {
+    s += fmt::format("{:<16} {:>9} {:>8} {:>10} {:>11}\n", title, "scenarios", "fuzzy", "optimiser", "brake-only");
+    for (const SuccessCounts& c : rows)
+      s += fmt::format("{:<16} {:>9} {:>8} {:>10} {:>11}\n", c.group, c.scenarios, pct(c.fuzzy, c.scenarios),
+                       pct(c.optimiser, c.scenarios), pct(c.brake, c.scenarios));
+  };
+  s += "success rate\n";
+  table("", f.overall);
+  table("by surface", f.by_surface);
+  table("by speed", f.by_speed);
+  s += fmt::format("fuzzy succeeds in {} of the {} scenarios the optimiser solves ({}), in {} of the {} brake-only "
+                   "solves ({})\n",
+                   f.fuzzy_among_optimiser, f.optimiser_successes, pct(f.fuzzy_among_optimiser, f.optimiser_successes),
+                   f.fuzzy_among_brake, f.brake_successes, pct(f.fuzzy_among_brake, f.brake_successes));
+  if (f.both_success)
+    s += fmt::format("peak lateral acceleration where both succeed ({} scenarios): median ratio fuzzy/optimiser "
+                     "{:.3f}; medians {:.2f} vs {:.2f} m/s^2\n",
+                     f.both_success, f.median_peak_ay_ratio, f.median_peak_ay_fuzzy_mps2,
+                     f.median_peak_ay_optimiser_mps2);
+  else
+    s += "peak lateral acceleration: no scenario where both fuzzy and optimiser succeed\n";
+  s += fmt::format("closed loop: {:.1f} scenarios per CPU second ({:.3f} s CPU for {}); optimiser: {} of {} from the "
+                   "cache\n",
+                   f.scenarios_per_cpu_s, f.fuzzy_cpu_s, f.overall[0].scenarios, f.optimiser_cached,
+                   f.overall[0].scenarios);
+  s += fmt::format("{} threads, {:.1f} s wall, {:.1f} s CPU; wrote {}\n", f.threads, f.wall_s, f.cpu_s, output);
+  return s;
+}
+
+nlohmann::ordered_json replay_figures_json(const ReplayFigures& f, const std::string& output) {
+  auto rows = [](const std::vector<SuccessCounts>& v) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const SuccessCounts& c : v)
+      a.push_back({{"group", c.group},
+                   {"scenarios", c.scenarios},
+                   {"fuzzy_successes", c.fuzzy},
+                   {"optimiser_successes", c.optimiser},
+                   {"brake_successes", c.brake},
+                   {"fuzzy_success_rate", rate(c.fuzzy, c.scenarios)},
+                   {"optimiser_success_rate", rate(c.optimiser, c.scenarios)},
+                   {"brake_success_rate", rate(c.brake, c.scenarios)}});
+    return a;
+  };
+  nlohmann::ordered_json j;
+  j["output"] = output;
+  j["scenarios"] = f.overall[0].scenarios;
+  j["overall"] = rows(f.overall)[0];
+  j["by_surface"] = rows(f.by_surface);
+  j["by_speed"] = rows(f.by_speed);
+  j["fuzzy_among_optimiser_successes"] = {{"optimiser_successes", f.optimiser_successes},
+                                          {"fuzzy_successes", f.fuzzy_among_optimiser},
+                                          {"rate", rate(f.fuzzy_among_optimiser, f.optimiser_successes)}};
+  j["fuzzy_among_brake_successes"] = {{"brake_successes", f.brake_successes},
+                                      {"fuzzy_successes", f.fuzzy_among_brake},
+                                      {"rate", rate(f.fuzzy_among_brake, f.brake_successes)}};
+  j["peak_ay"] = {{"scenarios_both_succeed", f.both_success},
+                  {"median_ratio_fuzzy_over_optimiser", number(f.median_peak_ay_ratio)},
+                  {"median_fuzzy_mps2", number(f.median_peak_ay_fuzzy_mps2)},
+                  {"median_optimiser_mps2", number(f.median_peak_ay_optimiser_mps2)}};
+  j["timing"] = {{"closed_loop_cpu_s", f.fuzzy_cpu_s},
+                 {"closed_loop_scenarios_per_cpu_s", f.scenarios_per_cpu_s},
+                 {"optimiser_from_cache", f.optimiser_cached},
+                 {"threads", f.threads},
+                 {"wall_s", f.wall_s},
+                 {"cpu_s", f.cpu_s}};
+  return j;
+}
+
+}  // namespace swerve

@@ -10,9 +10,10 @@
 # Resources per task (override any of them on the sbatch command line):
 #   --cpus-per-task  cases solved at once (--threads); a case is serial, so a
 #                    task uses up to this many cores fully. 4 by default.
-#   --mem-per-cpu    a solving thread holds one case (its population, trajectory
-#                    and history) and the task a committed batch at a time: tens
-#                    of MB per thread; 512M leaves a wide margin.
+#   --mem-per-cpu    a thread holds one case (population, trajectory, history)
+#                    and the task one batch of committed cases: a whole task
+#                    peaks at about 21 MB (measured, 2 threads, smoke and band
+#                    cases), so 256M per CPU is a wide margin.
 #   --time           the task's share of the grid: `swerve generate GRID
 #                    --dry-run --shard 0/N --threads C` prints an upper bound
 #                    for one shard (shards are balanced to within a few %).
@@ -22,7 +23,7 @@
 # submitting shell's environment).
 #SBATCH --job-name=swerve-generate
 #SBATCH --cpus-per-task=4
-#SBATCH --mem-per-cpu=512M
+#SBATCH --mem-per-cpu=256M
 #SBATCH --time=04:00:00
 #SBATCH --requeue
 set -euo pipefail

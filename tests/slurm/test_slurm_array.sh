@@ -31,10 +31,23 @@ t0=$(date +%s.%N)
 
 work=$(mktemp -d /tmp/swerve-slurm.XXXXXX)
 chmod 755 "$work"
-pids=()
+single_pid=
 cleanup() {
   local rc=$?
-  # Our daemons only, by the pids they wrote.
+  if [ -n "${single_pid:-}" ]; then
+    kill "$single_pid" 2>/dev/null || true
+    wait "$single_pid" 2>/dev/null || true
+  fi
+  # Jobs first (a failure can leave tasks running): cancelled through our own
+  # slurmctld (SLURM_CONF), waited for, so no slurmstepd or swerve outlives us.
+  if [ -s "$work/slurmctld.pid" ] && kill -0 "$(cat "$work/slurmctld.pid")" 2>/dev/null; then
+    scancel --quiet --full --user=root 2>/dev/null || true
+    for _ in $(seq 100); do
+      [ -z "$(squeue -h -t PD,CF,R,CG,S 2>/dev/null)" ] && break
+      sleep 0.2
+    done
+  fi
+  # Then our daemons, by the pids they wrote.
   for f in "$work"/slurmd.pid "$work"/slurmctld.pid "$work"/munge/munged.pid; do
     if [ -s "$f" ]; then kill "$(cat "$f")" 2>/dev/null || true; fi
   done
@@ -128,8 +141,11 @@ merge=$(sed -n 's/^merge job \([0-9]*\):.*/\1/p' <<<"$submitted")
 [ -n "$array" ] && [ -n "$merge" ] || fail "submit.sh printed no job ids"
 
 # The unsharded run meanwhile, on the same cores.
-"$swerve" generate "$src/grids/smoke.toml" -o "$work/single.h5" --quiet >"$work/single.out" ||
-  fail "the unsharded run failed"
+# In the background, so that a signal to this script is handled at once.
+"$swerve" generate "$src/grids/smoke.toml" -o "$work/single.h5" --quiet >"$work/single.out" &
+single_pid=$!
+wait "$single_pid" || fail "the unsharded run failed"
+single_pid=
 
 for _ in $(seq 600); do
   [ -z "$(squeue -h -j "$array,$merge" -t PD,CF,R,CG,S 2>/dev/null)" ] && break

@@ -38,26 +38,26 @@ def _json_attr(path, f, name):
         raise DatasetError(f"{path}: root attribute '{name}' is not valid JSON ({e.msg})") from None
 
 
-def open_dataset(path):
-    """Opens a swerve dataset read-only after checking it is one; returns the h5py.File."""
+def open_dataset(path, schema_name=SCHEMA_NAME, schema_version=SCHEMA_VERSION, writer="swerve solve or generate"):
+    """Opens a swerve file read-only after checking its schema (a dataset by default); returns the h5py.File."""
     if not os.path.exists(path):
         raise DatasetError(f"{path}: no such file")
     if os.path.isdir(path):
         raise DatasetError(f"{path}: is a directory, expected a swerve dataset (.h5)")
     if not h5py.is_hdf5(path):
-        raise DatasetError(f"{path}: not an HDF5 file (expected a swerve dataset written by swerve solve or generate)")
+        raise DatasetError(f"{path}: not an HDF5 file (expected a {schema_name} file written by {writer})")
     f = h5py.File(path, "r")
     try:
         if "schema" not in f.attrs:
             hint = " (it looks like a 'swerve simulate' output: a trajectory, not solved cases)" \
                 if "trajectory" in f else ""
-            raise DatasetError(f"{path}: HDF5 file without the root attribute schema='{SCHEMA_NAME}'{hint}")
+            raise DatasetError(f"{path}: HDF5 file without the root attribute schema='{schema_name}'{hint}")
         schema = _text(f.attrs["schema"])
-        if schema != SCHEMA_NAME:
-            raise DatasetError(f"{path}: root attribute schema is '{schema}', expected '{SCHEMA_NAME}'")
+        if schema != schema_name:
+            raise DatasetError(f"{path}: root attribute schema is '{schema}', expected '{schema_name}'")
         version = int(f.attrs.get("schema_version", -1))
-        if version != SCHEMA_VERSION:
-            raise DatasetError(f"{path}: schema_version {version} is not the one these scripts read ({SCHEMA_VERSION})")
+        if version != schema_version:
+            raise DatasetError(f"{path}: schema_version {version} is not the one these scripts read ({schema_version})")
         for group in ("summary", "cases"):
             if group not in f:
                 raise DatasetError(f"{path}: /{group} is missing")
@@ -170,3 +170,74 @@ def body_geometry_m(vehicle, path="vehicle_json"):
                 float(v["body_width_m"]))
     except KeyError as e:
         raise DatasetError(f"{path}: vehicle_json has no vehicle.{e.args[0]}") from None
+
+
+# ---- swerve replay files (generator/replay/replay_file.hpp) ----------------------
+
+REPLAY_SCHEMA_NAME = "swerve-replay"
+REPLAY_SCHEMA_VERSION = 1
+DRIVERS = ("fuzzy", "optimiser", "brake")
+
+
+@dataclass
+class Replay:
+    """A `swerve replay` file: the summary (numpy structured array) and the vehicle."""
+    path: str
+    summary: np.ndarray
+    vehicle: dict
+    file: h5py.File = field(repr=False)
+
+    @property
+    def case_indices(self):
+        return [int(i) for i in self.summary["case_index"]]
+
+    def close(self):
+        self.file.close()
+
+
+def load_replay(path):
+    f = open_dataset(path, REPLAY_SCHEMA_NAME, REPLAY_SCHEMA_VERSION, "swerve replay")
+    try:
+        summary = f["summary"][()]
+        needed = ["case_index", "speed_kmh", "surface", "gap_m"] + [f"{d}_success" for d in DRIVERS]
+        for name in needed:
+            if summary.dtype.names is None or name not in summary.dtype.names:
+                raise DatasetError(f"{path}: /summary has no field '{name}'")
+        return Replay(path, summary, _json_attr(path, f, "vehicle_json"), f)
+    except BaseException:
+        f.close()
+        raise
+
+
+@dataclass
+class ReplayCase:
+    """One scenario of a replay file: its attributes and each driver's trajectory."""
+    index: int
+    attrs: dict
+    trajectories: dict  # driver -> columns
+    controls: dict      # the fuzzy controller's commands and features
+    summary: np.void
+
+
+def load_replay_case(rp, case_index=None):
+    indices = rp.case_indices
+    if not indices:
+        raise DatasetError(f"{rp.path}: the replay file holds no scenarios")
+    if case_index is None:
+        case_index = indices[0]
+    if case_index not in indices:
+        raise DatasetError(f"{rp.path}: --case {case_index}: no such scenario (the file holds {len(indices)}, "
+                           f"indices {indices[0]}..{indices[-1]})")
+    name = f"{case_index:06d}"
+    if name not in rp.file["cases"]:
+        raise DatasetError(f"{rp.path}: /cases/{name} is missing although /summary lists scenario {case_index}")
+    g = rp.file["cases"][name]
+    attrs = {k: (_text(v) if isinstance(v, (bytes, str)) else v) for k, v in g.attrs.items()}
+    trajectories = {}
+    for d in DRIVERS:
+        if d not in g:
+            raise DatasetError(f"{rp.path}: /cases/{name}/{d} is missing")
+        trajectories[d] = _columns(rp.path, g[d], "trajectory", ("t_s", "x_m", "y_m", "psi_rad", "steer_rad",
+                                                                 "brake_n", "ay_mps2", "obstacle_x_m"))
+    controls = _columns(rp.path, g["fuzzy"], "controls", ("t_s", "steer_cmd_rad", "brake_cmd_n"))
+    return ReplayCase(case_index, attrs, trajectories, controls, rp.summary[indices.index(case_index)])

@@ -10,6 +10,9 @@
   swerve_plot.py surface RULES.fll [--inputs X Y] [--fix NAME=VALUE]... [--swerve BIN]
       membership functions and control surfaces of a fuzzy rulebase (evaluated
       by `swerve eval`)
+  swerve_plot.py replay FILE [--case N] [-o OUT] [--format png|svg]
+      a `swerve replay` file: fuzzy vs optimiser vs brake-only paths and signals
+      for one scenario, and success-rate bars by surface and speed
 
 A file of the wrong kind gives one line `swerve_plot: error: ...` and exit code 2.
 """
@@ -97,9 +100,21 @@ def cmd_surface(args):
     _save(plot_surface.make_figure(rulebase, swerve, args.inputs, args.fix), path, fmt, args.dpi)
 
 
+def cmd_replay(args):
+    rp = sd.load_replay(args.file)
+    try:
+        case = sd.load_replay_case(rp, args.case)
+        stem = os.path.splitext(os.path.basename(args.file))[0]
+        path, fmt = _output_path(args, f"{stem}_replay{case.index:06d}")
+        import plot_replay
+        _save(plot_replay.make_figure(rp, case), path, fmt, args.dpi)
+    finally:
+        rp.close()
+
+
 def parser():
     p = argparse.ArgumentParser(prog="swerve_plot", description="Plots of swerve's datasets (HDF5) and rulebases (FLL).")
-    sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid,surface}")
+    sub = p.add_subparsers(dest="kind", required=True, metavar="{case,grid,surface,replay}")
 
     def common(sp):
         sp.add_argument("-o", "--output", help="output file (default: derived from the input, in the current directory)")
@@ -125,6 +140,12 @@ def parser():
     s.add_argument("--swerve", help="the swerve binary that evaluates the rulebase (default: $SWERVE, PATH, build/)")
     common(s)
     s.set_defaults(run=cmd_surface)
+
+    r = sub.add_parser("replay", help="a swerve replay file: three drivers on one scenario, success rates")
+    r.add_argument("file", help="a `swerve replay` output (.h5)")
+    r.add_argument("--case", type=int, help="case_index of the scenario to draw (default: the file's first)")
+    common(r)
+    r.set_defaults(run=cmd_replay)
     return p
 
 

@@ -55,6 +55,22 @@ obstacle_decel_mps2 = 4
 population = 16
 generations = 20
 """
+# `swerve replay` scenarios (a stopped car 0.3 m off centre, a moving one on wet) for the replay plot.
+REPLAY_TOML = """name = "analysis replay test"
+[[cases]]
+speed_kmh = 70
+gap_over_limit = 1.8
+obstacle_offset_m = 0.3
+[[cases]]
+speed_kmh = 60
+surface = "wet"
+gap_over_limit = 2.0
+obstacle_speed_kmh = 15
+[optimiser]
+population = 16
+generations = 20
+"""
+REPLAY_RULES = os.path.join(ROOT, "examples", "replay", "hand_lane_change.fll")
 # A small Mamdani rulebase in fuzzylite's FLL (shoulders, Gaussians, a trapezoid, two outputs).
 RULEBASE_FLL = """Engine: avoid
 InputVariable: gap_m
@@ -215,10 +231,15 @@ def main():
         toml = os.path.join(inputs, "sweep.toml")
         with open(toml, "w") as f:
             f.write(SWEEP_TOML)
+        replay, replay_toml = os.path.join(inputs, "replay.h5"), os.path.join(inputs, "replay.toml")
+        with open(replay_toml, "w") as f:
+            f.write(REPLAY_TOML)
         with ThreadPoolExecutor(2) as pool:
             jobs = {"solve": pool.submit(run, [swerve, "solve", *STATIC_CASE, *QUICK, "-o", static], tmp),
                     "generate": pool.submit(run, [swerve, "generate", toml, "-o", sweep, "--threads", "1", "--quiet"],
-                                            tmp)}
+                                            tmp),
+                    "replay": pool.submit(run, [swerve, "replay", REPLAY_RULES, replay_toml, "-o", replay, "--threads",
+                                                "1", "--no-cache"], tmp)}
             for name, job in jobs.items():
                 r = job.result()
                 check(r.returncode == 0, f"swerve {name}: exit {r.returncode}: {r.stderr.strip()}")
@@ -238,6 +259,7 @@ def main():
             "braking_lead_case.png": ["case", os.path.join(rel, "sweep.h5"), "--case", "2", "-o",
                                       "braking_lead_case.png"],
             "grid.png": ["grid", os.path.join(rel, "static.h5"), os.path.join(rel, "sweep.h5"), "-o", "grid.png"],
+            "replay.png": ["replay", os.path.join(rel, "replay.h5"), "--case", "1", "-o", "replay.png"],
             "sweep_grid.svg": ["grid", os.path.join(rel, "sweep.h5"), "--format", "svg"],  # default name
             "surface.png": ["surface", os.path.join(rel, "avoid.fll"), "--inputs", "gap_m", "offset_m",
                             "--fix", "speed_kmh=100", "--swerve", swerve, "-o", "surface.png"],
@@ -303,6 +325,13 @@ def main():
         attempts = [(sub, kind) for kind in wrong for sub in ("case", "grid")
                     if not (sub == "grid" and kind == "no_trajectory")]  # the grid reads only /summary
         attempts.append(("case --case 7", "static"))
+        wrong.update({"dataset_as_replay": case_files["static"], "replay_as_dataset": replay})
+        expect.update({"dataset_as_replay": "schema is 'swerve-dataset', expected 'swerve-replay'",
+                       "replay_as_dataset": "schema is 'swerve-replay', expected 'swerve-dataset'"})
+        attempts += [("replay", "dataset_as_replay"), ("replay", "text"), ("case", "replay_as_dataset"),
+                     ("replay --case 9", "replay_as_replay")]
+        wrong["replay_as_replay"] = replay
+        expect["replay_as_replay"] = "--case 9: no such scenario"
         bad_rules = os.path.join(tmp, "bad_rule.fll")
         with open(bad_rules, "w") as f:
             f.write(RULEBASE_FLL.replace("gap_m is far", "gap_m is farther"))

@@ -456,19 +456,23 @@ void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string&
   begin_dataset(f, s, h);
 }
 
-namespace {
-
-void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& r) {
-  const Obstacle& o = r.spec.obstacle;
+void write_case_parameters(const h5::Group& g, std::size_t index, const CaseSpec& c) {
+  const Obstacle& o = c.obstacle;
   g.set_attr("case_index", index);
-  g.set_attr("speed_kmh", r.spec.speed_mps * 3.6);
-  g.set_attr("surface", to_string(r.spec.surface));
+  g.set_attr("speed_kmh", c.speed_mps * 3.6);
+  g.set_attr("surface", to_string(c.surface));
   g.set_attr("gap_m", o.gap_m);
   g.set_attr("obstacle_speed_kmh", o.speed_mps * 3.6);
   g.set_attr("obstacle_decel_mps2", o.decel_mps2);
   g.set_attr("obstacle_offset_m", o.lateral_offset_m);
   g.set_attr("obstacle_length_m", o.length_m);
   g.set_attr("obstacle_width_m", o.width_m);
+}
+
+namespace {
+
+void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& r) {
+  write_case_parameters(g, index, r.spec);
   g.set_attr("outcome", to_string(r.assessment.outcome));
   g.set_attr("thesis_flag", std::int64_t{r.assessment.thesis_flag});
   g.set_attr("objective", r.assessment.objective);

@@ -98,6 +98,10 @@ void begin_dataset(const h5::File& f, const SolveSettings& s, const std::string&
 // `timing` has the fields of timing_fields().
 void write_timing_table(const h5::File& f, const h5::Table& timing);
 
+// The case's parameters as attributes of its group (case_index, speed_kmh,
+// surface, gap_m, obstacle_*), as every case group of the layout carries them.
+void write_case_parameters(const h5::Group& g, std::size_t index, const CaseSpec& c);
+
 // Appends solved cases: one group each plus their summary and timing rows,
 // and updates case_count.
 void append_cases(const h5::File& f, const std::vector<std::pair<std::size_t, const SolveResult*>>& cases);

@@ -234,16 +234,7 @@ void write_replay_file(const std::filesystem::path& path, const ReplayHeader& h,
     const h5::Group cases = root.create_group("cases");
     for (const ScenarioResult& r : run.scenarios) {
       const h5::Group g = cases.create_group(case_group_name(r.index));
-      const Obstacle& o = r.spec.obstacle;
-      g.set_attr("case_index", r.index);
-      g.set_attr("speed_kmh", r.spec.speed_mps * 3.6);
-      g.set_attr("surface", to_string(r.spec.surface));
-      g.set_attr("gap_m", o.gap_m);
-      g.set_attr("obstacle_speed_kmh", o.speed_mps * 3.6);
-      g.set_attr("obstacle_decel_mps2", o.decel_mps2);
-      g.set_attr("obstacle_offset_m", o.lateral_offset_m);
-      g.set_attr("obstacle_length_m", o.length_m);
-      g.set_attr("obstacle_width_m", o.width_m);
+      write_case_parameters(g, r.index, r.spec);
       g.set_attr("horizon_s", r.horizon_s);
       for (std::size_t k = 0; k < 3; ++k) {
         const h5::Group d = g.create_group(driver_names[k]);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,9 +28,18 @@ struct Row {
   bool moving = false;
   bool success = false;
   bool below_limit = false;
+  Outcome outcome = Outcome::success;
   double wall_s = 0.0;
+  double cpu_s = 0.0;
   std::size_t evaluations = 0;
 };
+
+// CPU time of this thread: a case's cost on a core of its own, whatever else runs.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -41,15 +51,18 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   bool quick = false;
   int threads = 2;
+  std::size_t every = 1;
   SolveSettings base;
   base.parallel = false;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return std::stod(argv[++i]); };
     if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--every")) every = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--threads")) threads = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--population")) base.de.population = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
     else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
   }
@@ -76,9 +89,17 @@ int main(int argc, char** argv) {
           rows.push_back({c, mult, moving});
         }
       }
+  if (every > 1) {
+    std::vector<Row> kept;
+    for (std::size_t i = 0; i < rows.size(); i += every) kept.push_back(rows[i]);
+    rows = std::move(kept);
+  }
   fmt::print(stderr, "{} cases\n", rows.size());
   tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t i) {
+    const double cpu0 = thread_cpu_s();
     const SolveResult r = solve(rows[i].spec, base);
+    rows[i].cpu_s = thread_cpu_s() - cpu0;
+    rows[i].outcome = r.assessment.outcome;
     rows[i].success = r.assessment.outcome == Outcome::success;
     rows[i].below_limit = rows[i].spec.obstacle.gap_m < r.limits.combined_gap_m;
     rows[i].wall_s = r.wall_time_s;
@@ -127,15 +148,26 @@ int main(int argc, char** argv) {
     }
     fmt::print("\n");
   }
-  std::vector<double> walls, rates;
+  std::vector<double> walls, cpus, rates;
+  std::map<std::string, int> outcomes;
   int bad = 0;
   for (const Row& r : rows) {
     walls.push_back(r.wall_s);
-    rates.push_back(static_cast<double>(r.evaluations) / r.wall_s);
+    cpus.push_back(r.cpu_s);
+    rates.push_back(static_cast<double>(r.evaluations) / r.cpu_s);
+    outcomes[std::string(to_string(r.outcome))]++;
     bad += r.below_limit && r.success;
   }
-  fmt::print("\n{} cases; median wall time per case (one core) {:.3f} s; median {:.0f} evaluations/s; "
-             "successes below the physical limit: {}\n",
-             rows.size(), median(walls), median(rates), bad);
+  fmt::print("\nFailures at 1.5 x the combined limit and above:\n");
+  for (const Row& r : rows)
+    if (!r.success && r.multiple >= 1.5 - 1e-9)
+      fmt::print("  {} {:g} km/h, obstacle {:g} km/h, {:.1f} x ({:.1f} m): {}\n", to_string(r.spec.surface),
+                 r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple, r.spec.obstacle.gap_m,
+                 to_string(r.outcome));
+  fmt::print("\noutcomes:");
+  for (const auto& [name, n] : outcomes) fmt::print(" {} {}", name, n);
+  fmt::print("\n{} cases; median per case (one core): wall {:.3f} s, CPU {:.3f} s; median {:.0f} evaluations per "
+             "CPU second; successes below the physical limit: {}\n",
+             rows.size(), median(walls), median(cpus), median(rates), bad);
   return bad == 0 ? 0 : 1;
 }

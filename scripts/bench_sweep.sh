@@ -2,7 +2,7 @@
 # The sweep figures of the README ("Sweep figures"), measured on this machine:
 #   1. grids/smoke.toml with 1 and 2 threads, REPEAT times each: wall and CPU
 #      time, the median speed-up, and whether every file has the same content;
-#   2. a 200-case slice of grids/band.toml (every 7th case) on 2 threads:
+#   2. a 200-case slice of grids/band.toml (every 53rd case) on 2 threads:
 #      cases per hour, CPU seconds per case, and the band grid's estimated time;
 #   3. peak RSS of a 1,000-case run (small budget) against a 100-case run of
 #      the same cases: memory must not grow with the grid;
@@ -47,10 +47,10 @@ echo "  median wall: 1 thread $w1 s, 2 threads $w2 s: speed-up $(echo "scale=2; 
   "distinct content digests over all runs: $digests"
 
 if [ "$SKIP_BAND" != "--skip-band" ]; then
-  echo "== 2. band.toml: 200-case slice (--cases ::7) on 2 threads"
+  echo "== 2. band.toml: 200-case slice (--cases ::53) on 2 threads"
   "$SWERVE" generate "$ROOT/grids/band.toml" --dry-run | sed -n '1p;4p'
   l=$(load)
-  run band_slice "$ROOT/grids/band.toml" --cases ::7 --threads 2
+  run band_slice "$ROOT/grids/band.toml" --cases ::53 --threads 2
   read -r wall user sys rss <"$OUT/band_slice.time"
   n=$(field "$OUT/band_slice.json" cases)
   total=$("$SWERVE" generate "$ROOT/grids/band.toml" --dry-run --json | /usr/bin/python3 -c \

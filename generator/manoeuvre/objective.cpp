@@ -101,20 +101,42 @@ void MetricsAccumulator::finish(double t_s, const State& s, bool stopped) {
   }
 }
 
+namespace {
+
+double f_time(const RunMetrics& m) { return m.duration_s > 0.0 ? m.time_other_lane_s / m.duration_s : 0.0; }
+
+double f_lateral(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2) {
+  return s.lateral_term == LateralTerm::acceleration ? m.peak_ay_mps2 / gravity_mps2
+                                                     : m.peak_beta_rad / s.body_slip_reference_rad;
+}
+
+// Penetration depth saturates at the overlap of the two widths (~1.8 m), so
+// unweighted it would let driving straight through the obstacle outrank a
+// swerve that misses it but ends off-centre: a collision weighs ten times.
+double clearance_shortfall_m(const RunMetrics& m, const ObjectiveSettings& s) {
+  return std::max(0.0, s.clearance_margin_m - m.min_clearance_m);
+}
+
+double road_violation_m(const RunMetrics& m) { return std::max(0.0, m.max_road_excess_m); }
+
+}  // namespace
+
+Evaluation running_lower_bound(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2) {
+  const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2) +
+                           s.weight_position * 0.0;
+  return {objective, 10.0 * clearance_shortfall_m(m, s) + road_violation_m(m), false};
+}
+
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {
   Assessment a;
-  a.f_time = m.duration_s > 0.0 ? m.time_other_lane_s / m.duration_s : 0.0;
-  a.f_lateral = s.lateral_term == LateralTerm::acceleration ? m.peak_ay_mps2 / gravity_mps2
-                                                            : m.peak_beta_rad / s.body_slip_reference_rad;
+  a.f_time = f_time(m);
+  a.f_lateral = f_lateral(m, s, gravity_mps2);
   a.f_position = std::fabs(m.final_y_m) / lane_width_m;
   a.objective = s.weight_time * a.f_time + s.weight_lateral * a.f_lateral + s.weight_position * a.f_position;
 
   // Violations, each in metres (or metres per second): zero exactly on success.
-  // Penetration depth saturates at the overlap of the two widths (~1.8 m), so
-  // unweighted it would let driving straight through the obstacle outrank a
-  // swerve that misses it but ends off-centre: a collision weighs ten times.
-  const double clearance_short = std::max(0.0, s.clearance_margin_m - m.min_clearance_m);
-  const double road = std::max(0.0, m.max_road_excess_m);
+  const double clearance_short = clearance_shortfall_m(m, s);
+  const double road = road_violation_m(m);
   const double offset = std::max(0.0, std::fabs(m.final_y_m) - s.settle_offset_m);
   const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
   const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad

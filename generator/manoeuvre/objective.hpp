@@ -100,4 +100,12 @@ struct Assessment {
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m);
 
+// For a run still in progress, an evaluation that the finished run's
+// feasibility evaluation (assess(...).evaluation) can only equal or exceed, in
+// objective and in violation: the terms that only grow during a run (time in
+// the other lane, peak lateral term, clearance shortfall, road excess), the
+// end terms taken as zero. Same arithmetic as assess(), so the bound holds in
+// floating point too. Only for ObjectiveKind::feasibility.
+Evaluation running_lower_bound(const RunMetrics& so_far, const ObjectiveSettings& s, double gravity_mps2);
+
 }  // namespace swerve

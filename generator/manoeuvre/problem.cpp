@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <optional>
 
 #include "generator/sim/batch_runner.hpp"
 
@@ -17,9 +18,24 @@ struct SearchClient {
   std::span<const Manoeuvre> manoeuvres;
   std::span<MetricsAccumulator> metrics;
   double step_s;
+  // With incumbents (one per member, feasibility objective only), a member
+  // is stopped as soon as running_lower_bound() proves it cannot beat its
+  // own; cut[i] then holds that bound, which is its evaluation.
+  std::span<const Evaluation> incumbents;
+  const ObjectiveSettings* objective = nullptr;
+  double gravity_mps2 = 0.0;
+  std::vector<std::optional<Evaluation>> cut;
+
   Input command(std::size_t i, double t) { return {manoeuvres[i].steer_rad(t), manoeuvres[i].brake_n(t)}; }
   bool observe(std::size_t i, const LaneSample& s) {
     metrics[i].add(s.t_s, s.state, s.ay_mps2, step_s);
+    if (!incumbents.empty()) {
+      const Evaluation bound = running_lower_bound(metrics[i].metrics(), *objective, gravity_mps2);
+      if (cannot_beat(bound, incumbents[i])) {
+        cut[i] = bound;
+        return false;
+      }
+    }
     // A car at rest before a still obstacle: nothing can change any more.
     return !(s.stopped && metrics[i].rest_is_static(s.t_s, s.state));
   }
@@ -44,7 +60,7 @@ std::pair<std::vector<double>, std::vector<double>> ManoeuvreProblem::get_bounds
 }
 
 void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size_t first, std::size_t count,
-                                      std::span<MemberResult> out) const {
+                                      std::span<const Evaluation> incumbents, std::span<MemberResult> out) const {
   const std::size_t n = dimension();
   std::vector<Manoeuvre> manoeuvres;
   std::vector<MetricsAccumulator> metrics;
@@ -57,21 +73,33 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
   }
   BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_);
   SearchClient client{manoeuvres, metrics, step_s_};
+  if (!incumbents.empty() && objective_.kind == ObjectiveKind::feasibility) {
+    client.incumbents = incumbents.subspan(first, count);
+    client.objective = &objective_;
+    client.gravity_mps2 = cfg_.vehicle.gravity_mps2;
+    client.cut.resize(count);
+  }
   runner.run(count, steps_, client);
   for (std::size_t i = 0; i < count; ++i) {
     out[first + i].metrics = metrics[i].metrics();
     out[first + i].assessment =
         assess(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, scenario_.road.lane_width_m);
+    if (!client.cut.empty() && client.cut[i]) out[first + i].assessment.evaluation = *client.cut[i];
   }
 }
 
 std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members,
                                                              std::size_t count) const {
+  return simulate_members(members, count, {});
+}
+
+std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members, std::size_t count,
+                                                             std::span<const Evaluation> incumbents) const {
   std::vector<MemberResult> out(count);
   const std::size_t chunks = (count + chunk_members - 1) / chunk_members;
   auto run_chunk = [&](std::size_t c) {
     const std::size_t first = c * chunk_members;
-    simulate_chunk(members, first, std::min(chunk_members, count - first), out);
+    simulate_chunk(members, first, std::min(chunk_members, count - first), incumbents, out);
   };
   if (parallel_) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -86,6 +114,12 @@ std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const dou
 void ManoeuvreProblem::evaluate(std::span<const double> members, std::size_t count,
                                 std::span<Evaluation> out) const {
   const std::vector<MemberResult> results = simulate_members(members, count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = results[i].assessment.evaluation;
+}
+
+void ManoeuvreProblem::evaluate_against(std::span<const double> members, std::size_t count,
+                                        std::span<const Evaluation> incumbents, std::span<Evaluation> out) const {
+  const std::vector<MemberResult> results = simulate_members(members, count, incumbents.first(count));
   for (std::size_t i = 0; i < count; ++i) out[i] = results[i].assessment.evaluation;
 }
 

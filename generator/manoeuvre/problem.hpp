@@ -27,6 +27,10 @@ class ManoeuvreProblem {
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const;
   void repair(std::span<double> x) const { swerve::repair(x, encoding_); }
   void evaluate(std::span<const double> members, std::size_t count, std::span<Evaluation> out) const;
+  // With the feasibility objective, stops simulating a member once it cannot
+  // beat its incumbent (optim/problem.hpp); the thesis objective ignores them.
+  void evaluate_against(std::span<const double> members, std::size_t count, std::span<const Evaluation> incumbents,
+                        std::span<Evaluation> out) const;
 
   // The same simulation with everything it measured, for any number of members.
   std::vector<MemberResult> simulate_members(std::span<const double> members, std::size_t count) const;
@@ -35,8 +39,10 @@ class ManoeuvreProblem {
   std::size_t steps() const { return steps_; }
 
  private:
+  std::vector<MemberResult> simulate_members(std::span<const double> members, std::size_t count,
+                                             std::span<const Evaluation> incumbents) const;
   void simulate_chunk(std::span<const double> members, std::size_t first, std::size_t count,
-                      std::span<MemberResult> out) const;
+                      std::span<const Evaluation> incumbents, std::span<MemberResult> out) const;
 
   Model model_;
   VehicleConfig cfg_;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "generator/manoeuvre/problem.hpp"
+#include "generator/manoeuvre/seeds.hpp"
 #include "generator/util/error.hpp"
 #include "generator/vehicle/tyre.hpp"
 
@@ -29,6 +30,17 @@ void validate(const SolveSettings& s) {
     throw InputError(fmt::format("output_interval_s: must be between step_s and 1 s (got {:g})", s.output_interval_s));
 }
 
+namespace {
+
+// Road-wheel angle of a neutral-steer car cornering at the friction limit.
+double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
+  const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
+  const VehicleParams& v = s.vehicle.vehicle;
+  return v.wheelbase_m() * mu * v.gravity_mps2 / (c.speed_mps * c.speed_mps);
+}
+
+}  // namespace
+
 EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double horizon_s) {
   EncodingSettings e;
   e.steer_points = s.steer_points;
@@ -38,10 +50,8 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   e.steer_max_rad = s.vehicle.actuators.steer_max_rad;
   if (s.steer_amplitude_factor > 0.0) {
-    const VehicleParams& v = s.vehicle.vehicle;
-    const double at_limit = v.wheelbase_m() * mu * v.gravity_mps2 / (c.speed_mps * c.speed_mps);
     const double slip_90 = slip_at_force_fraction_rad(s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches), 0.9);
-    e.steer_max_rad = std::min(e.steer_max_rad, s.steer_amplitude_factor * at_limit + slip_90);
+    e.steer_max_rad = std::min(e.steer_max_rad, s.steer_amplitude_factor * friction_limit_steer_rad(c, s) + slip_90);
   }
   e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches, mu);
   e.brake_release_s = s.brake_release_s;
@@ -87,7 +97,12 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
 
   const EncodingSettings enc = encoding_for(c, s, r.horizon_s);
   const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, s.parallel);
-  r.search = differential_evolution(problem, s.de, r.seed);
+  std::vector<double> seeds;
+  if (s.warm_start) {
+    seeds = manoeuvre_seeds(c, enc, friction_limit_steer_rad(c, s));
+    seeds.resize(std::min(seeds.size(), s.de.population * gene_count(enc)));
+  }
+  r.search = differential_evolution(problem, s.de, r.seed, seeds);
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
   // The search ranks at the coarse step; the few best members of the final

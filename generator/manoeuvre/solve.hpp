@@ -43,6 +43,8 @@ struct SolveSettings {
   // wastes most of the search. 0: the actuator's full range (the thesis's).
   double steer_amplitude_factor = 1.5;
   DeSettings de = default_de_settings();
+  // Start the search from manoeuvre_seeds() (seeds.hpp) as well as random members.
+  bool warm_start = true;
   // The search integrates at search_step_s (4 ms: under 7 mm from the
   // reference on every surface, README's convergence study); the best member
   // is then re-simulated at step_s and judged on that run.

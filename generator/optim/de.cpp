@@ -45,7 +45,7 @@ class Run {
  public:
   Run(const detail::DeProblemView& problem, const DeSettings& s, std::uint64_t seed)
       : p_(problem), s_(s), rng_(seed), n_(s.population), d_(problem.dimension),
-        pop_(n_ * d_), batch_(n_ * d_), evals_(n_), batch_evals_(n_), fresh_(n_, 0) {}
+        pop_(n_ * d_), batch_(n_ * d_), evals_(n_), batch_evals_(n_), incumbents_(n_), fresh_(n_, 0) {}
 
   DeResult operator()(std::span<const double> initial) {
     const std::size_t seeded = initial.size() / d_;
@@ -161,7 +161,12 @@ class Run {
         build_trial(i, has_best ? best : rng_.index(n_), u);
       }
     }
-    p_.evaluate(batch_, n_, batch_evals_);
+    if (p_.evaluate_against) {
+      for (std::size_t i = 0; i < n_; ++i) incumbents_[i] = fresh_[i] ? Evaluation{0.0, 0.0, true} : evals_[i];
+      p_.evaluate_against(batch_, n_, incumbents_, batch_evals_);
+    } else {
+      p_.evaluate(batch_, n_, batch_evals_);
+    }
     std::size_t replaced = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       if (fresh_[i] || better(batch_evals_[i], evals_[i])) {
@@ -193,7 +198,7 @@ class Run {
   Rng rng_;
   std::size_t n_, d_;
   std::vector<double> pop_, batch_;
-  std::vector<Evaluation> evals_, batch_evals_;
+  std::vector<Evaluation> evals_, batch_evals_, incumbents_;
   std::vector<char> fresh_;
   DeResult result_;
 };

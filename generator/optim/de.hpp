@@ -14,7 +14,9 @@
 //     clip   into the bounds, then problem.repair(U) if the problem has one;
 //   or, if member i is dead and was picked for death replacement at the end of
 //   the previous generation, a fresh random (repaired) member instead of a trial.
-// All `population` rows are evaluated in ONE evaluate() call. Then each trial
+// All `population` rows are evaluated in ONE evaluate() call (evaluate_against()
+// with the parents as incumbents, if the problem has it: trials that cannot
+// replace their parent may then be cut short). Then each trial
 // replaces its parent only if better(trial, parent) (ties keep the parent);
 // a fresh member replaces its dead parent unconditionally. Finally every dead
 // member is picked for replacement in the next batch with probability
@@ -86,6 +88,9 @@ struct DeProblemView {
   std::size_t dimension = 0;
   std::vector<double> lower, upper;
   std::function<void(std::span<const double>, std::size_t, std::span<Evaluation>)> evaluate;
+  // may be empty; see IncumbentAwareProblem
+  std::function<void(std::span<const double>, std::size_t, std::span<const Evaluation>, std::span<Evaluation>)>
+      evaluate_against;
   std::function<void(std::span<double>)> repair;  // may be empty
 };
 DeResult run_differential_evolution(const DeProblemView& problem, const DeSettings& settings, std::uint64_t seed,
@@ -107,6 +112,10 @@ DeResult differential_evolution(const P& problem, const DeSettings& settings, st
   view.evaluate = [&problem](std::span<const double> m, std::size_t n, std::span<Evaluation> out) {
     problem.evaluate(m, n, out);
   };
+  if constexpr (IncumbentAwareProblem<P>) {
+    view.evaluate_against = [&problem](std::span<const double> m, std::size_t n, std::span<const Evaluation> inc,
+                                       std::span<Evaluation> out) { problem.evaluate_against(m, n, inc, out); };
+  }
   if constexpr (RepairableProblem<P>) {
     view.repair = [&problem](std::span<double> x) { problem.repair(x); };
   }

@@ -54,4 +54,13 @@ inline bool improves(const Evaluation& now, const Evaluation& before, double tol
   return less_nan_last(now.objective + tolerance, before.objective);  // violations tied
 }
 
+// Whether a member whose objective and violation will end at least as large
+// as `lower_bound`'s can no longer be better() than `incumbent`, whatever the
+// rest of its evaluation brings. Strict comparisons: a tie is never cut.
+inline bool cannot_beat(const Evaluation& lower_bound, const Evaluation& incumbent) noexcept {
+  if (incumbent.dead || lower_bound.dead) return false;
+  if (feasible(incumbent)) return lower_bound.violation > 0.0 || lower_bound.objective > incumbent.objective;
+  return lower_bound.violation > incumbent.violation;
+}
+
 }  // namespace swerve

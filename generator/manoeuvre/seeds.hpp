@@ -1,0 +1,28 @@
+#pragma once
+// Warm starts for a case's search: a few members built from the case alone,
+// shaped like the manoeuvre every successful solution resembles (out of the
+// lane, past the obstacle, back, straightened). A uniform random population
+// rarely contains one whose steer lobes alternate in the right order, and at
+// tight gaps DE spends its budget finding that order instead of refining it.
+//
+// The steer window starts at t = 0 and ends at a multiple of the predicted
+// collision time; its knots follow the out-and-back template
+//   g(u) = sin(4 pi u) for u < 1/2,  -sin(4 pi u) after
+// (lateral acceleration out, straighten, back, straighten), scaled to a
+// fraction of the friction-limited steer angle, on the side away from the
+// obstacle's offset (left when centred). Some seeds brake at the same time,
+// some do not. Seeds depend only on the case and the encoding, so a case's
+// result still depends on nothing else.
+#include <vector>
+
+#include "generator/manoeuvre/case.hpp"
+#include "generator/manoeuvre/encoding.hpp"
+
+namespace swerve {
+
+// Row-major seeds x gene_count(encoding), every row repaired.
+// `friction_steer_rad`: the road-wheel angle of a car cornering at the
+// friction limit at the case's speed.
+std::vector<double> manoeuvre_seeds(const CaseSpec& c, const EncodingSettings& encoding, double friction_steer_rad);
+
+}  // namespace swerve

@@ -1,0 +1,125 @@
+// The two things that make a case's search cheaper or surer without changing
+// what it means: warm-start seeds and cutting runs that cannot win.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "generator/manoeuvre/problem.hpp"
+#include "generator/manoeuvre/seeds.hpp"
+#include "generator/manoeuvre/solve.hpp"
+#include "generator/util/random.hpp"
+
+using namespace swerve;
+
+namespace {
+
+CaseSpec tight_case(double offset_m = 0.0) {
+  CaseSpec c;
+  c.speed_mps = 90.0 / 3.6;
+  c.surface = Surface::wet;
+  c.obstacle.gap_m = 24.0;
+  c.obstacle.lateral_offset_m = offset_m;
+  return c;
+}
+
+// The same problem without evaluate_against(): DE then evaluates every trial in full.
+struct WithoutCut {
+  const ManoeuvreProblem& p;
+  std::size_t dimension() const { return p.dimension(); }
+  auto get_bounds() const { return p.get_bounds(); }
+  void repair(std::span<double> x) const { p.repair(x); }
+  void evaluate(std::span<const double> m, std::size_t n, std::span<Evaluation> out) const { p.evaluate(m, n, out); }
+};
+static_assert(IncumbentAwareProblem<ManoeuvreProblem>);
+static_assert(!IncumbentAwareProblem<WithoutCut>);
+
+}  // namespace
+
+TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, away from the obstacle's offset",
+          "[solve][seeds]") {
+  const SolveSettings s;
+  for (double offset : {0.0, 0.6, -0.6}) {
+    const CaseSpec c = tight_case(offset);
+    const double horizon = estimate_horizon_s(c, s.vehicle);
+    const EncodingSettings e = encoding_for(c, s, horizon);
+    const std::size_t n = gene_count(e);
+    const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+    REQUIRE(seeds.size() % n == 0);
+    REQUIRE(seeds.size() / n >= 4);
+    REQUIRE(seeds.size() / n <= s.de.population);
+    const double side = offset > 0.0 ? -1.0 : 1.0;
+    for (std::size_t k = 0; k < seeds.size() / n; ++k) {
+      std::vector<double> g(seeds.begin() + static_cast<std::ptrdiff_t>(k * n),
+                            seeds.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+      std::vector<double> again = g;
+      repair(again, e);
+      REQUIRE(again == g);
+      const Manoeuvre m = decode(g, e);
+      CHECK(m.steer_start_s() == 0.0);
+      CHECK(m.steer_rad(m.steer_end_s() + 0.01) == 0.0);
+      // First lobe towards the evasion side, the return lobe the other way.
+      const double w = m.steer_end_s() - m.steer_start_s();
+      CHECK(side * m.steer_rad(m.steer_start_s() + w / 8) > 0.0);
+      CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
+    }
+  }
+}
+
+TEST_CASE("cut: a trial stopped early would not have beaten its parent; one that would is exact", "[solve][cut]") {
+  const SolveSettings s;
+  const CaseSpec c = tight_case();
+  const double horizon = estimate_horizon_s(c, s.vehicle);
+  const EncodingSettings e = encoding_for(c, s, horizon);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const std::size_t n = p.dimension(), count = 48;
+  Rng rng(7);
+  std::vector<double> members(count * n), parents(count * n);
+  for (double& g : members) g = rng.uniform();
+  for (double& g : parents) g = rng.uniform();
+  // Some seeds among the parents, so some incumbents are feasible.
+  const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+  std::copy(seeds.begin(), seeds.end(), parents.begin());
+  for (std::size_t i = 0; i < count; ++i) {
+    repair(std::span<double>(members).subspan(i * n, n), e);
+    repair(std::span<double>(parents).subspan(i * n, n), e);
+  }
+  std::vector<Evaluation> exact(count), incumbents(count), against(count);
+  p.evaluate(members, count, exact);
+  p.evaluate(parents, count, incumbents);
+  incumbents[count - 1] = Evaluation{0.0, 0.0, true};  // a dead incumbent asks for the exact value
+  p.evaluate_against(members, count, incumbents, against);
+  std::size_t wins = 0, cut = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    INFO("member " << i);
+    if (better(exact[i], incumbents[i])) {
+      ++wins;
+      CHECK(against[i].objective == exact[i].objective);
+      CHECK(against[i].violation == exact[i].violation);
+    } else {
+      CHECK_FALSE(better(against[i], incumbents[i]));
+      cut += against[i].objective != exact[i].objective || against[i].violation != exact[i].violation;
+    }
+  }
+  CHECK(wins > 0);
+  CHECK(cut > 0);  // the test exercises the cut, not only the full runs
+}
+
+TEST_CASE("cut: the search gives bit-identical results with and without it", "[solve][cut]") {
+  SolveSettings s;
+  s.de.population = 24;
+  s.de.generations = 30;
+  const CaseSpec c = tight_case();
+  const double horizon = estimate_horizon_s(c, s.vehicle);
+  const EncodingSettings e = encoding_for(c, s, horizon);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+  const DeResult a = differential_evolution(p, s.de, 11, seeds);
+  const DeResult b = differential_evolution(WithoutCut{p}, s.de, 11, seeds);
+  REQUIRE(a.population == b.population);
+  REQUIRE(a.history.size() == b.history.size());
+  for (std::size_t g = 0; g < a.history.size(); ++g) {
+    REQUIRE(a.history[g].best_objective == b.history[g].best_objective);
+    REQUIRE(a.history[g].best_violation == b.history[g].best_violation);
+  }
+}

@@ -58,8 +58,8 @@ std::vector<double> cached_genes(const fs::path& file, const CaseSpec& c, const 
 
 std::string optimiser_cache_key(const CaseSpec& c, const SolveSettings& s) {
   const Obstacle& o = c.obstacle;
-  return text_digest(fmt::format("swerve {} optimiser reference\ncase {:a} {} {:a} {:a} {:a} {:a} {:a} {:a}\n{}\n{}",
-                                 swerve_version(), c.speed_mps, to_string(c.surface), o.gap_m, o.length_m, o.width_m,
+  return text_digest(fmt::format("swerve {} {} optimiser reference\ncase {:a} {} {:a} {:a} {:a} {:a} {:a} {:a}\n{}\n{}",
+                                 swerve_version(), swerve_commit(), c.speed_mps, to_string(c.surface), o.gap_m, o.length_m, o.width_m,
                                  o.lateral_offset_m, o.speed_mps, o.decel_mps2, settings_json(s),
                                  vehicle_json(s.vehicle)));
 }

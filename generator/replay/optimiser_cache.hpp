@@ -6,7 +6,8 @@
 // A cache entry is DIR/<key>.h5, exactly the file `swerve solve -o` writes
 // (the dataset layout, one case: `swerve_plot.py case` reads it). The key is a
 // digest of the case, the resolved settings and vehicle, and the swerve
-// version. A hit re-simulates the stored genes at the reference step (a few
+// version and commit (another build may search differently: its references
+// are its own). A hit re-simulates the stored genes at the reference step (a few
 // ms) and uses the entry only if that run reproduces the stored outcome and
 // minimum clearance to the bit; otherwise (other physics, a damaged file) the
 // case is solved again and the entry replaced. Entries are written atomically.

@@ -13,5 +13,6 @@ void add_generate(CLI::App& app);
 void add_inspect(CLI::App& app);
 void add_merge(CLI::App& app);
 void add_replay(CLI::App& app);
+void add_fit(CLI::App& app);
 
 }  // namespace swerve::cli

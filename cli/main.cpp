@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   swerve::cli::add_inspect(app);
   swerve::cli::add_merge(app);
   swerve::cli::add_replay(app);
+  swerve::cli::add_fit(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

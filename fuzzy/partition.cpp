@@ -27,13 +27,24 @@ std::vector<Term> uniform_partition(double minimum, double maximum, std::size_t 
     throw InputError(fmt::format("partition range [{}, {}] must be finite with minimum < maximum",
                                  minimum, maximum));
   }
-  const auto names = partition_term_names(n);
   // Centres computed from the ends, so the last is exactly `maximum`.
   std::vector<double> c(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double f = static_cast<double>(k) / static_cast<double>(n - 1);
     c[k] = k + 1 == n ? maximum : minimum + f * (maximum - minimum);
   }
+  return partition_from_centres(c);
+}
+
+std::vector<Term> partition_from_centres(const std::vector<double>& c) {
+  const std::size_t n = c.size();
+  if (n < 2) throw InputError(fmt::format("a partition needs at least 2 terms, got {}", n));
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (!(std::isfinite(c[k]) && std::isfinite(c[k + 1]) && c[k] < c[k + 1])) {
+      throw InputError(fmt::format("partition centres must be finite and increasing, got {} then {}", c[k], c[k + 1]));
+    }
+  }
+  const auto names = partition_term_names(n);
   std::vector<Term> terms;
   terms.push_back({names[0], Trapezoid{-infinity, -infinity, c[0], c[1]}});
   for (std::size_t k = 1; k + 1 < n; ++k) terms.push_back({names[k], Triangle{c[k - 1], c[k], c[k + 1]}});

@@ -17,6 +17,11 @@ std::vector<std::string> partition_term_names(std::size_t term_count);
 // term_count >= 2, minimum < maximum (InputError otherwise).
 std::vector<Term> uniform_partition(double minimum, double maximum, std::size_t term_count);
 
+// The same shape of partition on given centres (increasing, at least 2):
+// neighbours cross at 0.5 between their centres, the ends are shoulders.
+// What tuning moves when it moves a uniform partition's centres.
+std::vector<Term> partition_from_centres(const std::vector<double>& centres);
+
 // Index of the first term of highest membership at x (Wang–Mendel's "the set
 // in which the sample has the highest membership"); writes that membership.
 std::size_t best_term(const std::vector<Term>& terms, double x, double& membership_out);

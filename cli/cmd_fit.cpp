@@ -1,0 +1,204 @@
+// swerve fit: a Mamdani controller fitted from a dataset's successful cases,
+// written as FLL (and FIS/FCL), with the training set beside it.
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "fuzzy/fcl.hpp"
+#include "fuzzy/fis.hpp"
+#include "fuzzy/fit.hpp"
+#include "fuzzy/fll.hpp"
+#include "fuzzy/training_set.hpp"
+#include "generator/io/atomic_file.hpp"
+#include "generator/util/error.hpp"
+
+namespace swerve::cli {
+
+namespace {
+
+struct FitCliOptions {
+  std::string input;
+  std::string output;
+  std::string formats = "fll";
+  std::size_t terms = 5;
+  double heldout_fraction = 0.2;
+  std::uint64_t seed = 1;
+  std::size_t tune_generations = 30;
+  std::size_t tune_population = 20;
+  double sample_interval_s = 0.05;
+  int threads = 0;
+  bool json = false, quiet = false;
+};
+
+std::vector<std::string> parse_formats(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string f; std::getline(ss, f, ',');) {
+    if (f != "fll" && f != "fis" && f != "fcl") {
+      throw InputError(fmt::format("--formats: unknown format '{}' (give a comma-separated list of fll, fis, fcl)", f));
+    }
+    if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  }
+  if (out.empty()) throw InputError("--formats: no format given");
+  return out;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw InputError(fmt::format("{}: cannot write", file.string()));
+}
+
+nlohmann::ordered_json figures_json(const fuzzy::ErrorFigures& e) {
+  return {{"samples", e.samples}, {"rmse_steer_rad", e.rmse_steer_rad}, {"rmse_brake_n", e.rmse_brake_n},
+          {"coverage", e.coverage}};
+}
+
+void run(const FitCliOptions& o) {
+  const std::vector<std::string> formats = parse_formats(o.formats);
+  const std::filesystem::path fll(o.output);
+  if (fll.extension() != ".fll") throw InputError(fmt::format("-o {}: the rulebase file must end in .fll", o.output));
+  if (o.threads < 0 || o.threads > 1024) throw InputError(fmt::format("--threads: must be 0-1024 (got {})", o.threads));
+  if (!(o.heldout_fraction >= 0.0 && o.heldout_fraction < 1.0))
+    throw InputError(fmt::format("--heldout-fraction: must be in [0, 1) (got {})", o.heldout_fraction));
+  if (!(o.sample_interval_s > 0.0)) throw InputError("--sample-interval-s: must be > 0");
+  check_writable_directory(fll.parent_path());
+  // Every output is staged first and committed only once all are written.
+  std::vector<std::unique_ptr<AtomicOutput>> outputs;
+  const auto stage = [&](const std::string& ext) {
+    std::filesystem::path p = fll;
+    p.replace_extension(ext);
+    outputs.push_back(std::make_unique<AtomicOutput>(p));
+    return outputs.back().get();
+  };
+  const bool live = !o.quiet && ::isatty(STDERR_FILENO) == 1;
+  const auto note = [&](const std::string& s) {
+    if (live) fmt::print(stderr, "swerve fit: {}\n", s);
+  };
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
+
+  const double cpu0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  const auto wall0 = std::chrono::steady_clock::now();
+  fuzzy::TrainingSet set;
+  const bool from_training_set = fuzzy::is_training_set_file(o.input);
+  if (from_training_set) {
+    note("reading the training set " + o.input + " (its stored split is used)");
+    set = fuzzy::read_training_set(o.input);
+  } else {
+    note("extracting training samples from " + o.input);
+    fuzzy::TrainingOptions to;
+    to.heldout_fraction = o.heldout_fraction;
+    to.seed = o.seed;
+    to.sample_interval_s = o.sample_interval_s;
+    set = fuzzy::extract_training_set(o.input, to);
+  }
+  fuzzy::FitOptions fo;
+  fo.terms = o.terms;
+  fo.seed = o.seed;
+  fo.tune_generations = o.tune_generations;
+  fo.tune_population = o.tune_population;
+  note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
+                   set.cases.size(), o.tune_generations));
+  const fuzzy::FitResult fit = fuzzy::fit_controller(set, fo);
+  const fuzzy::FitReport& r = fit.report;
+  const double cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  std::vector<std::string> written;
+  for (const std::string& f : formats) {
+    const std::string text = f == "fll" ? fuzzy::to_fll(fit.engine) : f == "fis" ? fuzzy::to_fis(fit.engine) : fuzzy::to_fcl(fit.engine);
+    AtomicOutput* out = stage("." + f);
+    write_text(out->temp(), text);
+    written.push_back(out->final_path().string());
+  }
+  AtomicOutput* train = stage(".train.h5");
+  fuzzy::write_training_set(train->temp(), set);
+  written.push_back(train->final_path().string());
+  for (auto& out : outputs) out->commit();
+
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["input"] = o.input;
+    j["from_training_set"] = from_training_set;
+    j["source_case_count"] = set.source_case_count;
+    j["successful_cases"] = set.cases.size();
+    j["training_cases"] = r.training_cases;
+    j["heldout_cases"] = r.heldout_cases;
+    j["training_samples"] = r.training_samples;
+    j["heldout_samples"] = r.heldout_samples;
+    j["features"] = std::vector<std::string>(fuzzy::feature_names.begin(), fuzzy::feature_names.end());
+    j["terms"] = o.terms;
+    j["rule_count"] = r.rule_count;
+    j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
+                        {"fitness", r.baseline_fitness}};
+    j["tuned"] = {{"training", figures_json(r.tuned_training)}, {"heldout", figures_json(r.tuned_heldout)},
+                  {"fitness", r.tuned_fitness}, {"generations", r.tune_generations}, {"evaluations", r.tune_evaluations}};
+    j["time"] = {{"cpu_s", cpu_s}, {"wall_s", wall_s}, {"wang_mendel_cpu_s", r.wang_mendel_cpu_s},
+                 {"tune_cpu_s", r.tune_cpu_s}, {"tune_wall_s", r.tune_wall_s}};
+    j["written"] = written;
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
+             o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
+             r.heldout_samples);
+  fmt::print("rules: {} ({} terms on each of {} inputs); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count,
+             o.terms, fuzzy::feature_count, 100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
+  fmt::print("RMSE                       steer [rad]    brake [N]\n");
+  const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
+    fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
+  };
+  row("Wang-Mendel, held back", r.baseline_heldout);
+  row("tuned, held back", r.tuned_heldout);
+  row("Wang-Mendel, training", r.baseline_training);
+  row("tuned, training", r.tuned_training);
+  fmt::print("tuning: {} generations, {} evaluations, fitness {:.6g} -> {:.6g}\n", r.tune_generations,
+             r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
+  fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
+             r.wang_mendel_cpu_s, r.tune_cpu_s);
+  fmt::print("wrote {}\n", fmt::join(written, " "));
+}
+
+}  // namespace
+
+void add_fit(CLI::App& app) {
+  auto o = std::make_shared<FitCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "fit", "Fit a Mamdani fuzzy controller (Wang-Mendel + DE tuning) from a dataset's successful cases; writes "
+             "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
+  cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")->required();
+  cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();
+  cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl")->capture_default_str();
+  cmd->add_option("--terms", o->terms, "fuzzy sets per variable")->capture_default_str();
+  cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the split and the tuning")->capture_default_str();
+  cmd->add_option("--tune-generations", o->tune_generations, "DE generations tuning the membership functions (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--tune-population", o->tune_population, "DE population of the tuning")->capture_default_str();
+  cmd->add_option("--sample-interval-s", o->sample_interval_s, "time between training samples of a trajectory [s]")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "threads of the tuning (0: every core)")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print the report as one JSON object");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace swerve::cli

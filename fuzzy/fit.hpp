@@ -1,0 +1,73 @@
+#pragma once
+// Fitting the controller: Wang–Mendel on the training split of a TrainingSet,
+// then tuning of the membership functions (every input term's and every
+// output term's centre) with the project's DE to cut the error on the
+// training split; the held-back cases measure both.
+//
+// Partitions: each input N triangles on [q, 1 - q] quantiles of its training
+// values, shoulders at the ends (values beyond saturate); each output N
+// symmetric triangles on [min, max] of its training values (steer symmetric
+// about 0, so an odd N has a "straight" term centred on 0; brake from 0), in
+// a range widened by 2.5 term spacings so that a lone rule's centroid is its
+// term's centre and the end terms reach the data's extremes. Empty rule cells:
+// where no rule fires, steer 0 (straight) and brake 0 — never NaN.
+//
+// Tuning genes: one per term centre, each moving that centre within ±0.4 of
+// the baseline spacing (so centres stay ordered); the baseline (all 0.5) is a
+// seeded member, and DE's replacement is greedy, so tuning never ends worse on
+// the training split than Wang–Mendel. The rules themselves (which term each
+// cell concludes) stay those of Wang–Mendel.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "fuzzy/engine.hpp"
+#include "fuzzy/training_set.hpp"
+
+namespace swerve::fuzzy {
+
+struct FitOptions {
+  std::size_t terms = 5;              // per variable, >= 2
+  double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
+  std::size_t tune_generations = 30;  // 0: Wang–Mendel only
+  std::size_t tune_population = 20;
+  std::size_t tune_samples = 4000;    // training samples the tuning fitness uses (evenly strided)
+  std::uint64_t seed = 1;
+  std::string engine_name = "swerve_fuzzy";
+};
+
+struct ErrorFigures {
+  std::size_t samples = 0;
+  double rmse_steer_rad = 0.0;
+  double rmse_brake_n = 0.0;
+  double coverage = 0.0;  // fraction of samples for which some rule fires
+};
+
+struct FitReport {
+  std::size_t training_cases = 0, heldout_cases = 0;
+  std::size_t training_samples = 0, heldout_samples = 0;
+  std::size_t rule_count = 0;
+  ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
+  ErrorFigures tuned_training, tuned_heldout;        // after tuning
+  double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
+  std::size_t tune_generations = 0, tune_evaluations = 0;
+  double wang_mendel_cpu_s = 0.0, tune_cpu_s = 0.0;    // process CPU time (all threads)
+  double wang_mendel_wall_s = 0.0, tune_wall_s = 0.0;
+};
+
+struct FitResult {
+  Engine baseline;  // Wang–Mendel
+  Engine engine;    // tuned (== baseline's numbers when tune_generations == 0)
+  FitReport report;
+};
+
+// InputError when the training split is empty or the options are invalid.
+FitResult fit_controller(const TrainingSet& set, const FitOptions& options);
+
+// RMSE and coverage of `engine` over the samples with mask[i] == want
+// (an empty mask selects all samples).
+ErrorFigures evaluate_engine(const Engine& engine, const TrainingSet& set, std::span<const std::uint8_t> mask,
+                             std::uint8_t want);
+
+}  // namespace swerve::fuzzy

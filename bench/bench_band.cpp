@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
+    else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
     else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
   }

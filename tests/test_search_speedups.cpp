@@ -123,3 +123,25 @@ TEST_CASE("cut: the search gives bit-identical results with and without it", "[s
     REQUIRE(a.history[g].best_violation == b.history[g].best_violation);
   }
 }
+
+TEST_CASE("restarts: a search with no feasible member runs again, and its record counts both", "[solve][restarts]") {
+  SolveSettings s;
+  s.de.population = 16;
+  s.de.generations = 10;
+  CaseSpec c = tight_case();
+  const Limits L = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+  c.obstacle.gap_m = 0.8 * L.combined_gap_m;  // hopeless: no search finds a feasible member
+  s.restarts = 0;
+  const SolveResult once = solve(c, s);
+  s.restarts = 2;
+  const SolveResult thrice = solve(c, s);
+  REQUIRE_FALSE(feasible(once.search.best));
+  CHECK(thrice.search.evaluations > 2 * once.search.evaluations);
+  REQUIRE(thrice.search.history.size() == thrice.search.generations + 1);
+  CHECK(thrice.search.history.back().evaluations == thrice.search.evaluations);
+  for (std::size_t g = 1; g < thrice.search.history.size(); ++g) {
+    CHECK(thrice.search.history[g].generation == g);
+    CHECK(thrice.search.history[g].evaluations > thrice.search.history[g - 1].evaluations);
+  }
+  CHECK(thrice.assessment.outcome != Outcome::success);
+}

@@ -317,7 +317,8 @@ std::string settings_json(const SolveSettings& s) {
                    {"steer_shape", s.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial"},
                    {"brake_release_s", s.brake_release_s},
                    {"steer_amplitude_factor", s.steer_amplitude_factor},
-                   {"warm_start", s.warm_start}};
+                   {"warm_start", s.warm_start},
+                   {"restarts", s.restarts}};
   j["optimiser"] = {{"population", d.population},
                     {"generations", d.generations},
                     {"weight_f", d.weight_f},

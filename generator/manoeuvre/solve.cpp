@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/seeds.hpp"
 #include "generator/util/error.hpp"
+#include "generator/util/random.hpp"
 #include "generator/vehicle/tyre.hpp"
 
 namespace swerve {
@@ -20,6 +22,8 @@ void validate(const SolveSettings& s) {
     throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
   if (!(s.steer_amplitude_factor >= 0.0 && s.steer_amplitude_factor <= 100.0))
     throw InputError(fmt::format("steer_amplitude_factor: must be between 0 and 100 (got {:g})", s.steer_amplitude_factor));
+  if (!(s.restarts >= 0 && s.restarts <= 10))
+    throw InputError(fmt::format("restarts: must be between 0 and 10 (got {})", s.restarts));
   if (!(s.steer_points >= 1 && s.steer_points <= 20))
     throw InputError(fmt::format("steer_points: must be between 1 and 20 (got {})", s.steer_points));
   if (!(s.search_step_s >= 1e-4 && s.search_step_s <= 0.01))
@@ -37,6 +41,19 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   const VehicleParams& v = s.vehicle.vehicle;
   return v.wheelbase_m() * mu * v.gravity_mps2 / (c.speed_mps * c.speed_mps);
+}
+
+// `into` becomes the record of both searches, one after the other: its
+// history goes on with `next`'s generations and evaluations counted on.
+void append_history(DeResult& into, const DeResult& next) {
+  const std::size_t generations = into.generations + 1, evaluations = into.evaluations;
+  for (DeGeneration g : next.history) {
+    g.generation += generations;
+    g.evaluations += evaluations;
+    into.history.push_back(g);
+  }
+  into.generations += next.generations + 1;
+  into.evaluations += next.evaluations;
 }
 
 }  // namespace
@@ -103,6 +120,20 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
     seeds.resize(std::min(seeds.size(), s.de.population * gene_count(enc)));
   }
   r.search = differential_evolution(problem, s.de, r.seed, seeds);
+  // A search that found no feasible member has usually converged on the wrong
+  // side of a constraint; a fresh population from another seed often does not.
+  for (int k = 1; k <= s.restarts && !feasible(r.search.best); ++k) {
+    const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{static_cast<double>(k)});
+    DeResult again = differential_evolution(problem, s.de, seed, seeds);
+    append_history(r.search, again);
+    if (better(again.best, r.search.best)) {
+      again.history = std::move(r.search.history);
+      again.evaluations = r.search.evaluations;
+      again.generations = r.search.generations;
+      again.death_replacements += r.search.death_replacements;
+      r.search = std::move(again);
+    }
+  }
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
   // The search ranks at the coarse step; the few best members of the final

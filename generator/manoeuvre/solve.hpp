@@ -45,6 +45,12 @@ struct SolveSettings {
   DeSettings de = default_de_settings();
   // Start the search from manoeuvre_seeds() (seeds.hpp) as well as random members.
   bool warm_start = true;
+  // Searches run again from a fresh population (another seed derived from the
+  // case's) while none has found a feasible member, at most this many times.
+  // Off by default: in the quick band study one restart (with 18 seeds) solved
+  // 19 of 45 cases instead of 18 for 1.7x the median CPU time (README,
+  // "Optimiser figures").
+  int restarts = 0;
   // The search integrates at search_step_s (4 ms: under 7 mm from the
   // reference on every surface, README's convergence study); the best member
   // is then re-simulated at step_s and judged on that run.

@@ -50,6 +50,7 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   s.read("brake_release_s", out.brake_release_s, NumberCheck::between(0.0, 10.0));
   s.read("steer_amplitude_factor", out.steer_amplitude_factor, NumberCheck::between(0.0, 100.0));
   s.read("warm_start", out.warm_start);
+  s.read("restarts", out.restarts, NumberCheck::between(0, 10));
   read_count(s, "reference_candidates", out.reference_candidates, 1, 100000);
   s.read("search_step_s", out.search_step_s, NumberCheck::between(1e-4, 0.01));
   s.read("step_s", out.step_s, NumberCheck::between(1e-5, 0.01));

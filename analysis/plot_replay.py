@@ -40,7 +40,7 @@ def _bars(ax, groups, title):
         xs = [i + (k - 1) * width for i in range(len(groups))]
         ax.bar(xs, [g[2][k] for g in groups], width, color=COLOURS[d], label=LABELS[d])
     ax.set_xticks(range(len(groups)))
-    ax.set_xticklabels([f"{g[0]}\n({g[1]})" for g in groups])
+    ax.set_xticklabels([f"{g[0]}\n({g[1]})" for g in groups], fontsize=8)
     ax.set_ylim(0, 105)
     ax.set_ylabel("success [%]")
     ax.set_title(title)

@@ -48,15 +48,9 @@ sed -n '1,2p;/^  .*held back/p;/^fit time/p' "$OUT/fit.txt"
 
 # Closed-loop replay of the fitted rulebase on held-out scenarios (grids/heldout_smoke.toml:
 # off every training grid's points), against the optimiser and full braking.
-REPLAY=0
-if [ -f "$OUT/rules.fll" ]; then
-  echo "== swerve replay $OUT/rules.fll on grids/heldout_smoke.toml -> $OUT/replay.h5"
-  "$SWERVE" replay "$OUT/rules.fll" "$ROOT/grids/heldout_smoke.toml" -o "$OUT/replay.h5" >"$OUT/replay.txt"
-  sed -n '1,3p;/^fuzzy succeeds/p;/^peak lateral/p' "$OUT/replay.txt"
-  REPLAY=1
-else
-  echo "== swerve replay: skipped ($OUT/rules.fll is missing: the fit step writes it)"
-fi
+echo "== swerve replay $OUT/rules.fll on grids/heldout_smoke.toml -> $OUT/replay.h5"
+"$SWERVE" replay "$OUT/rules.fll" "$ROOT/grids/heldout_smoke.toml" -o "$OUT/replay.h5" >"$OUT/replay.txt"
+sed -n '1,3p;/^fuzzy succeeds/p;/^peak lateral/p' "$OUT/replay.txt"
 
 echo "== plots -> $OUT/plots"
 PLOT="$ROOT/analysis/swerve_plot.py"
@@ -73,12 +67,10 @@ entries=("smoke_grid.png=grids/smoke.toml: outcomes against the physical limits"
          "sweep_grid.png=speed x gap sweep on dry and wet (population 32, 100 generations) against the physical limits")
 for n in $SMOKE_CASES; do entries+=("smoke_case$n.png=@$OUT/smoke.h5:$n"); done
 entries+=("sweep_case15.png=@$OUT/sweep/sweep.h5:15")
-if [ "$REPLAY" = 1 ]; then
-  for n in 0 3; do
-    /usr/bin/python3 "$PLOT" replay "$OUT/replay.h5" --case "$n" -o "$OUT/plots/replay_case$n.png" >/dev/null
-    entries+=("replay_case$n.png=replay of $OUT/rules.fll on held-out scenario $n: fuzzy vs optimiser vs brake-only")
-  done
-fi
+for n in 0 3; do
+  /usr/bin/python3 "$PLOT" replay "$OUT/replay.h5" --case "$n" -o "$OUT/plots/replay_case$n.png" >/dev/null
+  entries+=("replay_case$n.png=replay of $OUT/rules.fll on held-out scenario $n: fuzzy vs optimiser vs brake-only")
+done
 /usr/bin/python3 "$ROOT/analysis/make_index.py" "$OUT/plots" --title "swerve demo plots" "${entries[@]}" >/dev/null
 echo "plots: open $OUT/plots/index.html (or read $OUT/plots/index.md)"
 

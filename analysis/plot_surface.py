@@ -90,7 +90,7 @@ def _membership_panel(ax, variable, kind, held=None):
     ax.grid(True, alpha=0.3)
 
 
-def make_figure(rulebase, swerve, chosen=None, fixed=None):
+def make_figure(rulebase, swerve, chosen=None, fixed=None, samples=None):
     ia, ib, values = resolve_inputs(rulebase, chosen, fixed)
     va, vb = rulebase.inputs[ia], rulebase.inputs[ib]
     ga = np.linspace(va.minimum, va.maximum, GRID_POINTS)
@@ -122,6 +122,16 @@ def make_figure(rulebase, swerve, chosen=None, fixed=None):
         Z = out[:, k].reshape(A.shape)
         surf = ax.plot_surface(A, B, Z, cmap=cm.viridis, linewidth=0.2, edgecolor="0.3", antialiased=True,
                                vmin=v.minimum, vmax=v.maximum)
+        if samples is not None and va.name in samples.feature_names and vb.name in samples.feature_names \
+                and v.name in samples.output_names:
+            # Every training sample, whatever its other inputs: the surface is one slice of them.
+            fa, fb = samples.feature_names.index(va.name), samples.feature_names.index(vb.name)
+            o = samples.outputs[:, samples.output_names.index(v.name)]
+            inside = ((samples.features[:, fa] >= va.minimum) & (samples.features[:, fa] <= va.maximum) &
+                      (samples.features[:, fb] >= vb.minimum) & (samples.features[:, fb] <= vb.maximum))
+            ax.scatter(samples.features[inside, fa], samples.features[inside, fb], o[inside], s=1.5, c="red",
+                       alpha=0.35, depthshade=False, label=f"training samples ({int(inside.sum())})")
+            ax.legend(loc="upper left", fontsize=8)
         ax.set_xlabel(va.name, labelpad=8)
         ax.set_ylabel(vb.name, labelpad=8)
         ax.set_zlabel(v.name, labelpad=8)

@@ -241,3 +241,31 @@ def load_replay_case(rp, case_index=None):
                                                                  "brake_n", "ay_mps2", "obstacle_x_m"))
     controls = _columns(rp.path, g["fuzzy"], "controls", ("t_s", "steer_cmd_rad", "brake_cmd_n"))
     return ReplayCase(case_index, attrs, trajectories, controls, rp.summary[indices.index(case_index)])
+
+
+@dataclass
+class TrainingSet:
+    """The samples a rulebase was fitted on (swerve fit's .train.h5), side-normalised."""
+    path: str
+    feature_names: list
+    output_names: list
+    features: np.ndarray  # samples x features
+    outputs: np.ndarray   # samples x outputs
+    heldout: np.ndarray   # 1 where the sample's case was held back
+
+
+def load_training_set(path):
+    if not os.path.exists(path):
+        raise DatasetError(f"{path}: no such file")
+    if not h5py.is_hdf5(path):
+        raise DatasetError(f"{path}: not an HDF5 file (expected a swerve-training-set file written by swerve fit)")
+    with h5py.File(path, "r") as f:
+        schema = _text(f.attrs["schema"]) if "schema" in f.attrs else None
+        if schema != "swerve-training-set":
+            raise DatasetError(f"{path}: root attribute schema is '{schema}', expected 'swerve-training-set'")
+        for name in ("features", "outputs", "heldout"):
+            if name not in f:
+                raise DatasetError(f"{path}: /{name} is missing")
+        return TrainingSet(path, [_text(x) for x in f.attrs["feature_names"]],
+                           [_text(x) for x in f.attrs["output_names"]], f["features"][()], f["outputs"][()],
+                           f["heldout"][()])

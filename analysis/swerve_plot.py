@@ -96,8 +96,11 @@ def cmd_surface(args):
     import plot_surface
     swerve = plot_surface.find_swerve(args.swerve)
     stem = os.path.splitext(os.path.basename(args.file))[0]
+    # swerve fit writes its training set beside the rulebase: overlay it unless told otherwise.
+    samples_path = args.samples or os.path.splitext(args.file)[0] + ".train.h5"
+    samples = sd.load_training_set(samples_path) if (args.samples or os.path.exists(samples_path)) else None
     path, fmt = _output_path(args, f"{stem}_surface")
-    _save(plot_surface.make_figure(rulebase, swerve, args.inputs, args.fix), path, fmt, args.dpi)
+    _save(plot_surface.make_figure(rulebase, swerve, args.inputs, args.fix, samples), path, fmt, args.dpi)
 
 
 def cmd_replay(args):
@@ -138,6 +141,8 @@ def parser():
     s.add_argument("--fix", action="append", metavar="NAME=VALUE",
                    help="value of an input not on the surface (default: the middle of its range); repeatable")
     s.add_argument("--swerve", help="the swerve binary that evaluates the rulebase (default: $SWERVE, PATH, build/)")
+    s.add_argument("--samples", help="training set to overlay (swerve fit's .train.h5; default: the one beside "
+                   "the rulebase, if any)")
     common(s)
     s.set_defaults(run=cmd_surface)
 

@@ -4,7 +4,7 @@
 #      time, the median speed-up, and whether every file has the same content;
 #   2. a 200-case slice of grids/band.toml (every 53rd case) on 2 threads:
 #      cases per hour, CPU seconds per case, and the band grid's estimated time;
-#   3. peak RSS of a 1,000-case run (small budget) against a 100-case run of
+#   3. peak RSS of a 4,000-case run (small budget) against a 100-case run of
 #      the same cases: memory must not grow with the grid;
 #   4. the kill-and-resume trial (>= 10 SIGKILLs, each followed by --resume).
 # The machine may be shared: the load average is printed beside every figure.
@@ -62,7 +62,7 @@ if [ "$SKIP_BAND" != "--skip-band" ]; then
     "success $(field "$OUT/band_slice.json" success) of $n"
 fi
 
-echo "== 3. peak RSS: 1,000 cases against 100 of the same kind (population 8, 3 generations)"
+echo "== 3. peak RSS: 4,000 cases against 100 of the same kind (population 8, 3 generations)"
 cat >"$OUT/rss.toml" <<'EOF'
 name = "rss"
 [cases]

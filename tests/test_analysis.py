@@ -250,6 +250,15 @@ def main():
         with open(rules, "w") as f:
             f.write(RULEBASE_FLL)
         check_fll_reader(rules)
+        # A training set beside the rulebase (as swerve fit writes it) is overlaid on the surfaces.
+        with h5py.File(os.path.join(inputs, "avoid.train.h5"), "w") as f:
+            f.attrs["schema"] = "swerve-training-set"
+            f.attrs["feature_names"] = ["gap_m", "speed_kmh", "offset_m"]
+            f.attrs["output_names"] = ["steer_rad", "brake_n"]
+            rng = np.random.default_rng(1)
+            f["features"] = np.column_stack([rng.uniform(0, 60, 50), rng.uniform(30, 130, 50), rng.uniform(-2, 2, 50)])
+            f["outputs"] = np.column_stack([rng.uniform(-0.2, 0.2, 50), rng.uniform(0, 16000, 50)])
+            f["heldout"] = np.zeros(50, dtype=np.uint8)
         for path in case_files.values():
             check_limits(path)
 
@@ -339,7 +348,10 @@ def main():
         expect.update({"dataset_as_rules": "not an FLL rulebase", "bad_rule": "farther",
                        "rules_as_dataset": "not an HDF5 file"})
         attempts += [(f"surface --swerve {swerve}", "dataset_as_rules"), (f"surface --swerve {swerve}", "bad_rule"),
-                     ("case", "rules_as_dataset")]
+                     ("case", "rules_as_dataset"),
+                     (f"surface {rules} --swerve {swerve} --samples", "dataset_as_samples")]
+        expect["dataset_as_samples"] = "expected 'swerve-training-set'"
+        wrong["dataset_as_samples"] = case_files["static"]
         for number, (sub, kind) in enumerate(attempts):
             path = wrong.get(kind, case_files["static"])
             out = os.path.join(elsewhere, f"wrong_{kind}_{number}.png")

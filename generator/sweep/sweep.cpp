@@ -19,6 +19,7 @@
 #include "generator/io/atomic_file.hpp"
 #include "generator/sweep/merge.hpp"
 #include "generator/sweep/parts.hpp"
+#include "generator/sweep/shard.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -197,9 +198,15 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     }
   }
   report.resumed = done.size();
-  std::vector<std::size_t> missing;
+  // The cases still to solve, longest expected first: the last to finish are
+  // then short ones, and no core idles at the end while another runs a long
+  // case. A case's result does not depend on when it runs.
+  std::vector<std::pair<std::uint64_t, std::size_t>> by_cost;
   for (std::size_t c : selected)
-    if (!done.contains(c)) missing.push_back(c);
+    if (!done.contains(c)) by_cost.emplace_back(case_cost(grid.cases[c], settings), c);
+  std::stable_sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::size_t> missing;
+  for (const auto& [cost, c] : by_cost) missing.push_back(c);
 
   std::atomic<std::size_t> finished{report.resumed}, successes{report.success};
   std::mutex outcome_m;
@@ -218,10 +225,12 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     tbb::task_group_context ctx;
     std::atomic<bool> stop_seen{false};
     try {
+      // One worker per thread, each taking the next case in that order.
+      std::atomic<std::size_t> next{0};
       tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, missing.size(), 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t k = range.begin(); k != range.end(); ++k) {
+          0, report.threads,
+          [&](int) {
+            for (std::size_t k; (k = next++) < missing.size();) {
               if (stop_seen.load() || (opt.stop_requested && opt.stop_requested())) {
                 stop_seen = true;
                 ctx.cancel_group_execution();

@@ -12,12 +12,12 @@
 
 #include <algorithm>
 #include <cstring>
-#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/util/cpu_time.hpp"
 
 using namespace swerve;
 
@@ -33,13 +33,6 @@ struct Row {
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
 };
-
-// CPU time of this thread: a case's cost on a core of its own, whatever else runs.
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;

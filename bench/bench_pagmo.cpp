@@ -47,6 +47,7 @@
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/version.hpp"
+#include "generator/util/cpu_time.hpp"
 
 using namespace swerve;
 
@@ -124,12 +125,6 @@ struct Job {
   double wall_s = 0.0;
   double cpu_s = 0.0;  // this thread's CPU time: what the job cost, however loaded the machine
 };
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 CaseSpec make_case(double kmh, Surface s, double obstacle_kmh, double obstacle_decel) {
   CaseSpec c;

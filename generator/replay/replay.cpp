@@ -10,8 +10,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <ctime>
 
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -23,13 +23,6 @@ double process_cpu_s() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-// CPU time of the calling thread: a TBB task stays on its thread while it runs.
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace

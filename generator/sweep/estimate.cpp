@@ -2,23 +2,15 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <ctime>
 #include <cmath>
 
 #include "generator/manoeuvre/problem.hpp"
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/random.hpp"
 
 namespace swerve {
 
 namespace {
-
-// CPU time of this thread: what a case costs on a core of its own, whatever
-// else the machine is doing while we measure.
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double horizon_of(const CaseSpec& c, const SolveSettings& s) {
   return s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));

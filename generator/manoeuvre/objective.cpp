@@ -122,8 +122,8 @@ double road_violation_m(const RunMetrics& m) { return std::max(0.0, m.max_road_e
 }  // namespace
 
 Evaluation running_lower_bound(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2) {
-  const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2) +
-                           s.weight_position * 0.0;
+  // assess() adds weight_position * f_position >= 0 to this same sum.
+  const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2);
   return {objective, 10.0 * clearance_shortfall_m(m, s) + road_violation_m(m), false};
 }
 

@@ -44,8 +44,8 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
 }
 
 // `into` becomes the record of both searches, one after the other: its
-// history goes on with `next`'s generations and evaluations counted on.
-void append_history(DeResult& into, const DeResult& next) {
+// history goes on with `next`'s generations, and its counters count both.
+void append_record(DeResult& into, const DeResult& next) {
   const std::size_t generations = into.generations + 1, evaluations = into.evaluations;
   for (DeGeneration g : next.history) {
     g.generation += generations;
@@ -54,6 +54,16 @@ void append_history(DeResult& into, const DeResult& next) {
   }
   into.generations += next.generations + 1;
   into.evaluations += next.evaluations;
+  into.death_replacements += next.death_replacements;
+}
+
+// `into` takes what `next` ended with: its best member, why it stopped, its final population.
+void take_outcome(DeResult& into, DeResult&& next) {
+  into.best_x = std::move(next.best_x);
+  into.best = next.best;
+  into.stop = next.stop;
+  into.population = std::move(next.population);
+  into.population_evaluations = std::move(next.population_evaluations);
 }
 
 }  // namespace
@@ -125,14 +135,9 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   for (int k = 1; k <= s.restarts && !feasible(r.search.best); ++k) {
     const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{static_cast<double>(k)});
     DeResult again = differential_evolution(problem, s.de, seed, seeds);
-    append_history(r.search, again);
-    if (better(again.best, r.search.best)) {
-      again.history = std::move(r.search.history);
-      again.evaluations = r.search.evaluations;
-      again.generations = r.search.generations;
-      again.death_replacements += r.search.death_replacements;
-      r.search = std::move(again);
-    }
+    const bool improved = better(again.best, r.search.best);
+    append_record(r.search, again);
+    if (improved) take_outcome(r.search, std::move(again));
   }
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 

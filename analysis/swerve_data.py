@@ -38,8 +38,10 @@ def _json_attr(path, f, name):
         raise DatasetError(f"{path}: root attribute '{name}' is not valid JSON ({e.msg})") from None
 
 
-def open_dataset(path, schema_name=SCHEMA_NAME, schema_version=SCHEMA_VERSION, writer="swerve solve or generate"):
-    """Opens a swerve file read-only after checking its schema (a dataset by default); returns the h5py.File."""
+def open_dataset(path, schema_name=SCHEMA_NAME, schema_version=SCHEMA_VERSION, writer="swerve solve or generate",
+                 groups=("summary", "cases")):
+    """Opens a swerve file read-only after checking its schema (a dataset by default) and that it has
+    `groups` (groups or datasets); returns the h5py.File."""
     if not os.path.exists(path):
         raise DatasetError(f"{path}: no such file")
     if os.path.isdir(path):
@@ -58,7 +60,7 @@ def open_dataset(path, schema_name=SCHEMA_NAME, schema_version=SCHEMA_VERSION, w
         version = int(f.attrs.get("schema_version", -1))
         if version != schema_version:
             raise DatasetError(f"{path}: schema_version {version} is not the one these scripts read ({schema_version})")
-        for group in ("summary", "cases"):
+        for group in groups:
             if group not in f:
                 raise DatasetError(f"{path}: /{group} is missing")
         return f
@@ -255,17 +257,7 @@ class TrainingSet:
 
 
 def load_training_set(path):
-    if not os.path.exists(path):
-        raise DatasetError(f"{path}: no such file")
-    if not h5py.is_hdf5(path):
-        raise DatasetError(f"{path}: not an HDF5 file (expected a swerve-training-set file written by swerve fit)")
-    with h5py.File(path, "r") as f:
-        schema = _text(f.attrs["schema"]) if "schema" in f.attrs else None
-        if schema != "swerve-training-set":
-            raise DatasetError(f"{path}: root attribute schema is '{schema}', expected 'swerve-training-set'")
-        for name in ("features", "outputs", "heldout"):
-            if name not in f:
-                raise DatasetError(f"{path}: /{name} is missing")
+    with open_dataset(path, "swerve-training-set", 1, "swerve fit", groups=("features", "outputs", "heldout")) as f:
         return TrainingSet(path, [_text(x) for x in f.attrs["feature_names"]],
                            [_text(x) for x in f.attrs["output_names"]], f["features"][()], f["outputs"][()],
                            f["heldout"][()])

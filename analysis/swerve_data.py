@@ -137,16 +137,23 @@ TRAJECTORY_COLUMNS = ("t_s", "x_m", "y_m", "psi_rad", "vx_mps", "vy_mps", "steer
                       "ay_mps2", "beta_rad")
 
 
+def pick_case_index(path, indices, case_index, what, holder):
+    """`case_index` if the file lists it, the first when None; a DatasetError naming the --case otherwise."""
+    if not indices:
+        raise DatasetError(f"{path}: the {holder} holds no {what}s")
+    if case_index is None:
+        return indices[0]
+    if case_index not in indices:
+        listed = f"{indices[0]}..{indices[-1]}" if len(indices) > 1 else f"{indices[0]}"
+        raise DatasetError(f"{path}: --case {case_index}: no such {what} (the file holds {len(indices)}, "
+                           f"indices {listed})")
+    return case_index
+
+
 def load_case(ds, case_index=None):
     """The case with that case_index, or the file's first case when None."""
     indices = ds.case_indices
-    if not indices:
-        raise DatasetError(f"{ds.path}: the dataset holds no cases")
-    if case_index is None:
-        case_index = indices[0]
-    if case_index not in indices:
-        listed = f"{indices[0]}..{indices[-1]}" if len(indices) > 1 else f"{indices[0]}"
-        raise DatasetError(f"{ds.path}: --case {case_index}: no such case (the file holds {len(indices)}, indices {listed})")
+    case_index = pick_case_index(ds.path, indices, case_index, "case", "dataset")
     row = ds.summary[indices.index(case_index)]
     name = f"{case_index:06d}"
     if name not in ds.file["cases"]:
@@ -223,13 +230,7 @@ class ReplayCase:
 
 def load_replay_case(rp, case_index=None):
     indices = rp.case_indices
-    if not indices:
-        raise DatasetError(f"{rp.path}: the replay file holds no scenarios")
-    if case_index is None:
-        case_index = indices[0]
-    if case_index not in indices:
-        raise DatasetError(f"{rp.path}: --case {case_index}: no such scenario (the file holds {len(indices)}, "
-                           f"indices {indices[0]}..{indices[-1]})")
+    case_index = pick_case_index(rp.path, indices, case_index, "scenario", "replay file")
     name = f"{case_index:06d}"
     if name not in rp.file["cases"]:
         raise DatasetError(f"{rp.path}: /cases/{name} is missing although /summary lists scenario {case_index}")

@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--threads N] [--population P] [--generations G] [--stall S]
+//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -32,6 +32,7 @@ struct Row {
   double wall_s = 0.0;
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
+  int first_feasible_generation = -1;  // of the search history; -1: never
 };
 
 double median(std::vector<double> v) {
@@ -45,12 +46,17 @@ int main(int argc, char** argv) {
   bool quick = false;
   int threads = 2;
   std::size_t every = 1;
+  double min_multiple = 0.0;
+  bool per_case = false;
   SolveSettings base;
   base.parallel = false;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return std::stod(argv[++i]); };
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--every")) every = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--min-multiple")) min_multiple = next();
+    else if (!std::strcmp(argv[i], "--seed")) base.seed = static_cast<std::uint64_t>(next());
+    else if (!std::strcmp(argv[i], "--per-case")) per_case = true;
     else if (!std::strcmp(argv[i], "--threads")) threads = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--population")) base.de.population = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
@@ -80,6 +86,7 @@ int main(int argc, char** argv) {
         for (double mult : multiples) {
           c.obstacle.gap_m = mult * L.combined_gap_m;
           if (c.obstacle.gap_m >= L.braking_gap_m) continue;  // braking alone would do
+          if (mult < min_multiple - 1e-9) continue;
           rows.push_back({c, mult, moving});
         }
       }
@@ -98,7 +105,18 @@ int main(int argc, char** argv) {
     rows[i].below_limit = rows[i].spec.obstacle.gap_m < r.limits.combined_gap_m;
     rows[i].wall_s = r.wall_time_s;
     rows[i].evaluations = r.search.evaluations;
+    for (const DeGeneration& g : r.search.history)
+      if (g.best_feasible) {
+        rows[i].first_feasible_generation = static_cast<int>(g.generation);
+        break;
+      }
   });
+  if (per_case)
+    for (const Row& r : rows)
+      fmt::print("case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} first feasible at generation {}, {} evaluations, "
+                 "{:.2f} CPU s\n",
+                 to_string(r.spec.surface), r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple,
+                 to_string(r.outcome), r.first_feasible_generation, r.evaluations, r.cpu_s);
 
   fmt::print("\n| gap / combined limit |");
   for (Surface s : surfaces) fmt::print(" {} |", to_string(s));

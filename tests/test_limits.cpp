@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "generator/manoeuvre/case.hpp"
 #include "generator/manoeuvre/limits.hpp"
 #include "generator/util/error.hpp"
 
@@ -64,10 +65,37 @@ TEST_CASE("limits: the SPEC's worked numbers on dry tarmac", "[limits]") {
   CHECK(combined > 0.8 * steering_only_gap_m(in));
 }
 
-TEST_CASE("limits: required shift", "[limits]") {
-  CHECK(required_shift_m(1.83, 1.8, 0.0, 0.0) == Approx(1.815));
-  CHECK(required_shift_m(1.83, 1.8, -0.5, 0.2) == Approx(1.515));
-  CHECK(required_shift_m(1.83, 1.8, 3.5, 0.2) == 0.0);
+TEST_CASE("limits: the passing side and its shift stay on the road", "[limits]") {
+  VehicleConfig cfg;
+  cfg.vehicle.body_width_m = 1.83;
+  CaseSpec c;
+  c.speed_mps = 25.0;
+  c.obstacle.width_m = 1.8;
+  const auto at = [&](double offset_m, double margin_m) {
+    c.obstacle.lateral_offset_m = offset_m;
+    return passing_shift(c, cfg, margin_m);
+  };
+  // Centred: both sides need 1.815 m, but the right one leaves the road; left.
+  CHECK(at(0.0, 0.0).side == PassSide::left);
+  CHECK(at(0.0, 0.0).shift_m == Approx(1.815));
+  // 0.5 m to the right: the left shift is the smaller, and it fits.
+  CHECK(at(-0.5, 0.2).side == PassSide::left);
+  CHECK(at(-0.5, 0.2).shift_m == Approx(1.515));
+  // 0.6 m to the left: 1.415 m to the right would put the car's right side at
+  // -2.33 m, beyond the edge at -1.75 m; the left takes 2.615 m and fits.
+  CHECK(at(0.6, 0.2).side == PassSide::left);
+  CHECK(at(0.6, 0.2).shift_m == Approx(2.615));
+  // 1.5 m to the left: 0.515 m to the right fits (the car's right side at
+  // -1.43 m) and is smaller than the left's 3.515 m.
+  CHECK(at(1.5, 0.2).side == PassSide::right);
+  CHECK(at(1.5, 0.2).shift_m == Approx(0.515));
+  // Clear of the path on the right: no shift at all.
+  CHECK(at(-3.5, 0.2).shift_m == 0.0);
+  // The limits use it: an obstacle 0.6 m left needs the longer left shift.
+  c.obstacle.lateral_offset_m = 0.6;
+  const double left_limit = case_limits(c, cfg, 0.2).combined_gap_m;
+  c.obstacle.lateral_offset_m = -0.6;
+  CHECK(left_limit > case_limits(c, cfg, 0.2).combined_gap_m);
 }
 
 TEST_CASE("limits: static obstacle closed forms, with and without delay", "[limits]") {

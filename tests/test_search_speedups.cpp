@@ -36,7 +36,7 @@ static_assert(!IncumbentAwareProblem<WithoutCut>);
 
 }  // namespace
 
-TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, away from the obstacle's offset",
+TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards the side the car passes on",
           "[solve][seeds]") {
   const SolveSettings s;
   for (double offset : {0.0, 0.6, -0.6}) {
@@ -44,11 +44,14 @@ TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, away fro
     const double horizon = estimate_horizon_s(c, s.vehicle);
     const EncodingSettings e = encoding_for(c, s, horizon);
     const std::size_t n = gene_count(e);
-    const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+    const PassSide pass = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
+    // The right of an obstacle 0.6 m left of centre is too narrow for the car: left in all three.
+    CHECK(pass == PassSide::left);
+    const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, pass);
     REQUIRE(seeds.size() % n == 0);
     REQUIRE(seeds.size() / n >= 4);
     REQUIRE(seeds.size() / n <= s.de.population);
-    const double side = offset > 0.0 ? -1.0 : 1.0;
+    const double side = side_sign(pass);
     for (std::size_t k = 0; k < seeds.size() / n; ++k) {
       std::vector<double> g(seeds.begin() + static_cast<std::ptrdiff_t>(k * n),
                             seeds.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
@@ -78,7 +81,7 @@ TEST_CASE("cut: a trial stopped early would not have beaten its parent; one that
   for (double& g : members) g = rng.uniform();
   for (double& g : parents) g = rng.uniform();
   // Some seeds among the parents, so some incumbents are feasible.
-  const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+  const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, PassSide::left);
   std::copy(seeds.begin(), seeds.end(), parents.begin());
   for (std::size_t i = 0; i < count; ++i) {
     repair(std::span<double>(members).subspan(i * n, n), e);
@@ -113,7 +116,7 @@ TEST_CASE("cut: the search gives bit-identical results with and without it", "[s
   const double horizon = estimate_horizon_s(c, s.vehicle);
   const EncodingSettings e = encoding_for(c, s, horizon);
   const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
-  const std::vector<double> seeds = manoeuvre_seeds(c, e, 0.05);
+  const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, PassSide::left);
   const DeResult a = differential_evolution(p, s.de, 11, seeds);
   const DeResult b = differential_evolution(WithoutCut{p}, s.de, 11, seeds);
   REQUIRE(a.population == b.population);

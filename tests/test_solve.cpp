@@ -142,6 +142,20 @@ TEST_CASE("an easy case is solved", "[solve]") {
   REQUIRE(r.search.history.size() == r.search.generations + 1);
 }
 
+TEST_CASE("an obstacle left of the lane centre is passed on the left, where the car fits", "[solve]") {
+  // The right of it is the shorter way round but leaves the road; the search
+  // once started there (its seeds steered away from the offset) and failed
+  // even where braking alone would have done.
+  CaseSpec c = static_case(90, 40);
+  c.obstacle.lateral_offset_m = 0.6;
+  const SolveResult r = solve(c, small_budget());
+  CHECK(r.assessment.outcome == Outcome::success);
+  CHECK(r.metrics.final_y_m > -0.5);
+  double max_y = 0.0;
+  for (const Sample& p : r.trajectory.samples) max_y = std::max(max_y, p.y_m);
+  CHECK(max_y > 2.0);  // out to the left, past the obstacle
+}
+
 TEST_CASE("below the combined physical limit nothing is ever a success", "[solve]") {
   for (Surface s : {Surface::dry, Surface::wet, Surface::snow}) {
     for (double kmh : {60.0, 100.0}) {

@@ -31,8 +31,22 @@ double predicted_collision_time_s(const CaseSpec& c);
 // lane with a lateral acceleration of half the friction limit, and settle.
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg);
 
-// SPEC §8's limits for the case; the lateral shift uses the car's width, the
-// obstacle's width and offset, and the success clearance margin.
+// The side of the obstacle the car passes on, and the lateral shift of its
+// centre that clears the obstacle by the margin there. A side counts only if
+// the car, so shifted, still fits on the road: with the obstacle 0.6 m left of
+// the lane centre the shift to the right is the smaller, but it puts the car
+// beyond the right edge. Of the sides that fit, the smaller shift (left on a
+// tie); if neither fits, the smaller shift anyway, so the limits built on it
+// stay lower bounds (no success can beat them: every success is on the road).
+enum class PassSide { left, right };
+struct PassingShift {
+  PassSide side = PassSide::left;
+  double shift_m = 0.0;  // >= 0; 0 when the obstacle is clear of the car's path
+};
+PassingShift passing_shift(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m);
+inline double side_sign(PassSide s) { return s == PassSide::left ? 1.0 : -1.0; }  // + left, as y
+
+// SPEC §8's limits for the case, with the lateral shift of passing_shift().
 Limits case_limits(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m);
 
 // The case's own seed: derived from the base seed and every case parameter,

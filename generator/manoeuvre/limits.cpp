@@ -100,12 +100,6 @@ void require(bool ok, const char* field, const char* what, double got) {
 
 }  // namespace
 
-double required_shift_m(double car_width_m, double obstacle_width_m, double obstacle_offset_m,
-                        double margin_m) {
-  return std::max(
-      0.0, 0.5 * car_width_m + 0.5 * obstacle_width_m + margin_m - std::abs(obstacle_offset_m));
-}
-
 void validate(const LimitInputs& in) {
   const auto ok = [](double x) { return std::isfinite(x) && x >= 0.0; };
   require(ok(in.v0_mps), "v0_mps", "finite and >= 0", in.v0_mps);

@@ -13,15 +13,9 @@ struct LimitInputs {
   double a_obj_mps2 = 0.0;     // obstacle deceleration to a stop, >= 0 (0 = constant speed)
   double mu = 1.0;             // friction coefficient (the surface's Pacejka D), >= 0
   double gravity_mps2 = 9.81;  // > 0
-  double s_m = 0.0;            // required lateral shift, see required_shift_m; >= 0
+  double s_m = 0.0;            // required lateral shift (case.hpp's passing_shift); >= 0
   double delay_s = 0.0;        // reaction/actuator delay: ego holds its speed, no steer
 };
-
-// Lateral shift that clears the obstacle: half the car's width + half the
-// obstacle's + a margin − |lateral offset of the obstacle from the ego lane
-// centre|, clamped at 0 (an obstacle already clear of the path needs no shift).
-double required_shift_m(double car_width_m, double obstacle_width_m, double obstacle_offset_m,
-                        double margin_m);
 
 // Throws InputError naming the field when an input is negative, NaN or infinite
 // (gravity must be > 0). Every function below calls it.

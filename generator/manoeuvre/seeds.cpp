@@ -15,11 +15,11 @@ double out_and_back(double u) {
 
 }  // namespace
 
-std::vector<double> manoeuvre_seeds(const CaseSpec& c, const EncodingSettings& e, double friction_steer_rad) {
+std::vector<double> manoeuvre_seeds(const EncodingSettings& e, double friction_steer_rad, PassSide pass_side) {
   const GeneLayout g = gene_layout(e);
   const double collision = e.collision_time_s / e.horizon_s;  // P, a fraction of T; inf if none
   const double reach = std::isfinite(collision) ? std::clamp(collision, 0.02, 0.5) : 0.25;
-  const double side = c.obstacle.lateral_offset_m > 0.0 ? -1.0 : 1.0;
+  const double side = side_sign(pass_side);
 
   // Window ends (multiples of the collision time), steer amplitudes (of the
   // friction-limited angle) and brake levels (of the brake cap): the search

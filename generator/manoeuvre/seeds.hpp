@@ -9,8 +9,8 @@
 // collision time; its knots follow the out-and-back template
 //   g(u) = sin(4 pi u) for u < 1/2,  -sin(4 pi u) after
 // (lateral acceleration out, straighten, back, straighten), scaled to a
-// fraction of the friction-limited steer angle, on the side away from the
-// obstacle's offset (left when centred). Some seeds brake at the same time,
+// fraction of the friction-limited steer angle, on the side the car passes
+// the obstacle (passing_shift: the smaller shift that stays on the road). Some seeds brake at the same time,
 // some do not. Seeds depend only on the case and the encoding, so a case's
 // result still depends on nothing else.
 #include <vector>
@@ -23,6 +23,6 @@ namespace swerve {
 // Row-major seeds x gene_count(encoding), every row repaired.
 // `friction_steer_rad`: the road-wheel angle of a car cornering at the
 // friction limit at the case's speed.
-std::vector<double> manoeuvre_seeds(const CaseSpec& c, const EncodingSettings& encoding, double friction_steer_rad);
+std::vector<double> manoeuvre_seeds(const EncodingSettings& encoding, double friction_steer_rad, PassSide side);
 
 }  // namespace swerve

@@ -126,7 +126,8 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, s.parallel);
   std::vector<double> seeds;
   if (s.warm_start) {
-    seeds = manoeuvre_seeds(c, enc, friction_limit_steer_rad(c, s));
+    const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
+    seeds = manoeuvre_seeds(enc, friction_limit_steer_rad(c, s), side);
     seeds.resize(std::min(seeds.size(), s.de.population * gene_count(enc)));
   }
   r.search = differential_evolution(problem, s.de, r.seed, seeds);

@@ -22,6 +22,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # xsimd is header-only; its CMake package drags in a link to xtl, which Debian ships headers-only.
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+include(cmake/sanitize.cmake)
 
 # The git commit goes into every dataset so a file names the code that made it.
 execute_process(COMMAND git rev-parse --short=12 HEAD

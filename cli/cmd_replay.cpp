@@ -5,9 +5,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "fuzzy/closed_loop.hpp"
@@ -30,32 +28,13 @@ struct ReplayCliOptions {
   ClosedLoopSettings loop;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read the file", path));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A rulebase file is FLL text; say so clearly for an HDF5 file or a grid
-// given in its place, before the FLL parser reports a confusing first line.
-void check_rulebase_kind(const std::string& path, const std::string& text) {
-  if (text.starts_with("\x89HDF\r\n\x1a\n"))
-    throw InputError(fmt::format("{}: is an HDF5 file, not a rulebase (give the .fll file swerve fit writes)", path));
-  if (text.find("Engine:") == std::string::npos)
-    throw InputError(fmt::format("{}: not an FLL rulebase (no 'Engine:' line; give the .fll file swerve fit writes)",
-                                 path));
-}
-
 void run(const ReplayCliOptions& o) {
   const fs::path out(o.output);
   if (out.extension() != ".h5") throw InputError(fmt::format("-o {}: the replay file must end in .h5", o.output));
   if (fs::is_directory(out)) throw InputError(fmt::format("-o {}: is a directory", o.output));
   check_writable_directory(out.parent_path());
 
-  const std::string fll = read_text(o.rules);
-  check_rulebase_kind(o.rules, fll);
+  const std::string fll = fuzzy::read_fll_text(o.rules);
   const fuzzy::Engine engine = fuzzy::read_fll(fll, o.rules);
   const fuzzy::FeatureBinding binding = fuzzy::bind_features(engine, o.rules);
   const Grid grid = read_grid_file(o.scenarios);
@@ -64,8 +43,10 @@ void run(const ReplayCliOptions& o) {
   ReplayOptions ro;
   ro.threads = o.threads;
   ro.loop = o.loop;
-  if (!o.no_cache)
+  if (!o.no_cache) {
     ro.cache_dir = o.cache.empty() ? out.parent_path() / (out.stem().string() + ".optimiser-cache") : fs::path(o.cache);
+    check_creatable_directory(ro.cache_dir);  // before the first search, not after it
+  }
   std::unique_ptr<ProgressPrinter> progress;
   if (!o.quiet && ::isatty(STDERR_FILENO) == 1) {  // a live line on a terminal; nothing in logs
     ro.on_start = [&](std::function<ProgressCounts()> sample) {

@@ -16,3 +16,13 @@ void add_replay(CLI::App& app);
 void add_fit(CLI::App& app);
 
 }  // namespace swerve::cli
+
+namespace swerve::cli {
+
+// CLI11's message for a command-line error, made one line and specific (an
+// unknown subcommand is named as such rather than "A subcommand is required").
+std::string parse_error_text(const CLI::App& app, int argc, char** argv, const CLI::ParseError& e);
+// "swerve simulate --help lists the options", for the subcommand that was parsed.
+std::string help_hint(const CLI::App& app);
+
+}  // namespace swerve::cli

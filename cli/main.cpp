@@ -22,7 +22,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with exit code 0; everything else is
+    // bad input like any other: one line, exit 2.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    fmt::print(stderr, "swerve: error: {} ({})\n", swerve::cli::parse_error_text(app, argc, argv, e),
+               swerve::cli::help_hint(app));
+    return 2;
   } catch (const swerve::InputError& e) {
     fmt::print(stderr, "swerve: error: {}\n", e.what());
     return 2;

@@ -334,13 +334,23 @@ Engine read_fll(std::string_view text, std::string_view filename) {
   return FllReader(filename).read(text);
 }
 
-Engine read_fll_file(const std::string& path) {
+std::string read_fll_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::ostringstream out;
+  out << in.rdbuf();
   if (in.bad()) throw InputError(fmt::format("{}: cannot read file", path));
-  return read_fll(text.str(), path);
+  std::string text = out.str();
+  // Say so for an HDF5 file or a grid given in its place, before the parser
+  // reports a confusing first line (or quotes binary bytes).
+  if (text.starts_with("\x89HDF\r\n\x1a\n"))
+    throw InputError(fmt::format("{}: is an HDF5 file, not a rulebase (give the .fll file swerve fit writes)", path));
+  if (text.find("Engine:") == std::string::npos)
+    throw InputError(fmt::format("{}: not an FLL rulebase (no 'Engine:' line; give the .fll file swerve fit writes)",
+                                 path));
+  return text;
 }
+
+Engine read_fll_file(const std::string& path) { return read_fll(read_fll_text(path), path); }
 
 }  // namespace swerve::fuzzy

@@ -19,6 +19,9 @@ std::string to_fll(const Engine& engine);
 Engine read_fll(std::string_view text, std::string_view filename);
 
 // Reads the file; an unreadable file is an InputError naming it.
+// The text of an FLL file; throws InputError if it cannot be read or is plainly
+// not FLL (an HDF5 file, no 'Engine:' line).
+std::string read_fll_text(const std::string& path);
 Engine read_fll_file(const std::string& path);
 
 }  // namespace swerve::fuzzy

@@ -1,25 +1,17 @@
 // Real `swerve generate` processes killed at random moments (SIGKILL: no
 // chance to clean up) and resumed: the final file must equal an uninterrupted
 // run's, with no case lost or repeated. SIGINT must stop cleanly with a hint.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 
 #include <chrono>
-#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "generator/io/h5.hpp"
 #include "generator/util/random.hpp"
+#include "test_process.hpp"
 #include "test_sweep_fixture.hpp"
-
-extern char** environ;
 
 using namespace swerve;
 namespace fs = std::filesystem;
@@ -29,37 +21,15 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
-// swerve generate GRID -o OUT ARGS..., stdout and stderr to files, creation time fixed.
+// swerve generate GRID -o OUT ARGS..., stdout and stderr to `log`, creation time fixed.
 pid_t spawn_generate(const fs::path& grid, const fs::path& out, const std::vector<std::string>& extra,
                      const fs::path& log) {
-  std::vector<std::string> args{SWERVE_BINARY, "generate", grid.string(), "-o", out.string(), "--quiet"};
+  std::vector<std::string> args{"generate", grid.string(), "-o", out.string(), "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env{"SOURCE_DATE_EPOCH=946684800"};
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "SOURCE_DATE_EPOCH=", 18) != 0) env.emplace_back(*e);
-  std::vector<char*> envp;
-  for (std::string& e : env) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, SWERVE_BINARY, &fa, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&fa);
-  REQUIRE(rc == 0);
-  return pid;
+  return test::spawn_swerve(args, log);
 }
 
-int wait_status(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return status;
-}
+using test::wait_status;
 
 double run_to_end(const fs::path& grid, const fs::path& out, const std::vector<std::string>& extra,
                   const fs::path& log) {

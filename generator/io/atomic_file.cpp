@@ -1,6 +1,7 @@
 #include "generator/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -53,6 +54,14 @@ void check_writable_directory(const std::filesystem::path& dir_in) {
   ::unlink(probe.c_str());
 }
 
+void check_creatable_directory(const std::filesystem::path& dir_in) {
+  std::filesystem::path dir = dir_in.empty() ? std::filesystem::path(".") : dir_in;
+  std::error_code ec;
+  while (!std::filesystem::exists(dir, ec) && dir.has_relative_path() && dir != dir.parent_path())
+    dir = dir.parent_path().empty() ? std::filesystem::path(".") : dir.parent_path();
+  check_writable_directory(dir);
+}
+
 AtomicOutput::AtomicOutput(std::filesystem::path final_path) : final_(std::move(final_path)) {
   if (final_.filename().empty()) throw InputError(fmt::format("output path '{}' names no file", final_.string()));
   std::error_code ec;
@@ -61,6 +70,26 @@ AtomicOutput::AtomicOutput(std::filesystem::path final_path) : final_(std::move(
   check_writable_directory(final_.parent_path());
   temp_ = final_.parent_path() / fmt::format(".{}.tmp.{}", final_.filename().string(), ::getpid());
   std::filesystem::remove(temp_, ec);  // stale, from a killed process that had our pid
+  remove_stale_temporaries(final_);
+}
+
+void remove_stale_temporaries(const std::filesystem::path& final_path) {
+  const std::filesystem::path dir = dir_of(final_path);
+  const std::string prefix = fmt::format(".{}.tmp.", final_path.filename().string());
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    // Only a writer that no longer exists: a live one (another run writing the
+    // same file, or an unrelated process that reused the pid) is left alone.
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code rm;
+      std::filesystem::remove(it->path(), rm);
+    }
+  }
 }
 
 AtomicOutput::~AtomicOutput() {

@@ -20,6 +20,19 @@ namespace swerve {
 // read-only mounts and gives root no special pass). "" means ".".
 void check_writable_directory(const std::filesystem::path& dir);
 
+// For a directory a run will create (a cache): if it exists it must pass
+// check_writable_directory, otherwise its nearest existing ancestor must. So
+// a run fails before its work, not after it, and creates nothing to check.
+void check_creatable_directory(const std::filesystem::path& dir);
+
+// Removes the temporary files of `final_path` left by writers that were
+// killed (SIGKILL, power loss) before they could commit or clean up: those
+// whose process no longer exists. Called by AtomicOutput's constructor, so a
+// rerun after a kill leaves no half-written file behind. On a file system
+// shared by several machines a pid means nothing elsewhere; two machines must
+// not write the same final path (Slurm tasks each write their own part).
+void remove_stale_temporaries(const std::filesystem::path& final_path);
+
 class AtomicOutput {
  public:
   // Checks the directory; throws InputError if final_path is a directory.

@@ -16,6 +16,27 @@ namespace {
 // Called at every entry point because the setting is per thread.
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
+// No HDF5 clean-up at exit: every file swerve writes is closed explicitly
+// before it is committed, and HDF5 1.10's atexit handler crashes (SIGSEGV in
+// H5F__close_cb) on a file whose flush failed, e.g. on a full disk, turning a
+// clear error into a segfault. Must run before any other HDF5 call: a static
+// initialiser, so before main() (no other static initialiser calls HDF5).
+[[maybe_unused]] const bool no_atexit = [] { return H5dont_atexit() >= 0; }();
+
+// One line from an HDF5 error description: the library's own may span lines
+// and, for a failed system call, lists buffers and offsets around the one
+// thing a user needs, e.g. "file write failed: No space left on device".
+std::string one_line_reason(std::string desc) {
+  if (const auto at = desc.find("error message = '"); at != std::string::npos) {
+    const auto start = at + 17, end = desc.find('\'', start);
+    const std::string message = desc.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    desc = desc.substr(0, desc.find(':')) + ": " + message;
+  }
+  for (char& c : desc)
+    if (c == '\n' || c == '\r') c = ' ';
+  return desc;
+}
+
 // The outermost and innermost descriptions of the current error stack, e.g.
 // "unable to open file: truncated file: eof = 1024, ...". Must run before any
 // other HDF5 call, which would clear the stack.
@@ -27,8 +48,8 @@ std::string hdf5_reason() {
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, walk, &descs);
   if (descs.empty()) return "unknown HDF5 error";
-  if (descs.size() == 1 || descs.front() == descs.back()) return descs.front();
-  return descs.front() + ": " + descs.back();
+  if (descs.size() == 1 || descs.front() == descs.back()) return one_line_reason(descs.front());
+  return one_line_reason(descs.front()) + ": " + one_line_reason(descs.back());
 }
 
 // "file.h5:/group/object" for messages.

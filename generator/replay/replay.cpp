@@ -1,7 +1,5 @@
 #include "generator/replay/replay.hpp"
 
-#include <sys/resource.h>
-
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -15,17 +13,6 @@
 #include "generator/util/error.hpp"
 
 namespace swerve {
-
-namespace {
-
-double process_cpu_s() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-}  // namespace
 
 ReplayRun run_replay(const Grid& grid, const ControllerFactory& make_controller, const ReplayOptions& opt) {
   using clock = std::chrono::steady_clock;

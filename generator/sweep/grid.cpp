@@ -188,6 +188,8 @@ Grid read_grid_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in.good() && !in.eof()) throw InputError(fmt::format("{}: cannot read the grid file", path));
+  if (text.view().starts_with("\x89HDF\r\n\x1a\n"))  // a dataset given in its place
+    throw InputError(fmt::format("{}: is an HDF5 file, not a grid file (TOML)", path));
   return parse_grid(text.str(), path);
 }
 

@@ -1,7 +1,5 @@
 #include "generator/sweep/sweep.hpp"
 
-#include <sys/resource.h>
-
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -19,6 +17,7 @@
 #include "generator/sweep/merge.hpp"
 #include "generator/sweep/parts.hpp"
 #include "generator/sweep/shard.hpp"
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -28,13 +27,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using clock_type = std::chrono::steady_clock;
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 // Hidden leftovers of killed runs beside OUTPUT: a merge's temporary file and
 // a journal that was being removed. Only called while holding the journal's lock.
@@ -128,7 +120,7 @@ void count_outcome(SweepReport& r, const std::string& outcome) {
 
 SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptions& opt) {
   const auto t0 = clock_type::now();
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = process_cpu_s();
   if (output.extension() != ".h5") throw InputError(fmt::format("-o {}: the dataset must end in .h5", output.string()));
   if (fs::is_directory(output)) throw InputError(fmt::format("-o {}: is a directory", output.string()));
   check_writable_directory(output.parent_path());
@@ -248,6 +240,15 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
             }
           },
           tbb::simple_partitioner(), ctx);
+    } catch (const InputError& e) {  // e.g. the disk is full: say where the finished cases are
+      try {
+        committer.flush();  // keep what is finished, if there is still room
+      } catch (const InputError&) {
+      }
+      if (opt.on_finish) opt.on_finish();
+      throw InputError(fmt::format("{}; the cases committed so far are in '{}': run the same command with --resume "
+                                   "once the cause is fixed",
+                                   e.what(), parts.string()));
     } catch (...) {
       committer.flush();  // keep what is finished, then report the failure
       if (opt.on_finish) opt.on_finish();
@@ -265,14 +266,20 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
   if (finished.load() == report.total && !stopped) {
     MergeOptions mo;
     mo.created_utc = opt.created_utc;
-    merge_datasets(list_part_files(parts), output, mo);
+    try {
+      merge_datasets(list_part_files(parts), output, mo);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}; every case is committed in '{}': run the same command with --resume once the "
+                                   "cause is fixed",
+                                   e.what(), parts.string()));
+    }
     remove_parts_dir(parts);
     report.complete = true;
   } else {
     report.interrupted = true;
   }
   report.wall_s = std::chrono::duration<double>(clock_type::now() - t0).count();
-  report.cpu_s = cpu_seconds() - cpu0;
+  report.cpu_s = process_cpu_s() - cpu0;
   return report;
 }
 

@@ -2,6 +2,8 @@
 // CPU time of the calling thread: what a piece of work cost on a core of its
 // own, whatever else the machine is doing (a TBB task stays on its thread
 // while it runs).
+#include <sys/resource.h>
+
 #include <ctime>
 
 namespace swerve {
@@ -10,6 +12,14 @@ inline double thread_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// CPU time of the whole process (every thread, user and system) so far.
+inline double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 }  // namespace swerve

@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SWERVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SWERVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SWERVE_WITH_PAGMO "Build the pagmo2 comparison benchmark (benchmark-only dependency)" ON)
+option(SWERVE_FUZZ "Build the libFuzzer targets fuzz/fuzz_* (clang; everything built with ASan + UBSan)" OFF)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -33,15 +34,30 @@ if(NOT SWERVE_GIT_COMMIT)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SWERVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWERVE_FUZZ=ON needs clang (libFuzzer): configure a fresh build directory with "
+                        "CC=clang CXX=clang++ (found ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER})")
+  endif()
+  # Coverage and sanitizers in every library the targets link, so the fuzzer
+  # sees swerve's branches; any UBSan report aborts (a finding, not a warning).
+  # -O1 and line tables only: a sanitized build of the whole library is slow to compile.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(generator)
 add_subdirectory(fuzzy)
-add_subdirectory(cli)
+if(NOT SWERVE_FUZZ)  # a fuzz build is the libraries and fuzz/ only
+  add_subdirectory(cli)
+endif()
+add_subdirectory(fuzz)
 
-if(SWERVE_BUILD_TESTS)
+if(SWERVE_BUILD_TESTS AND NOT SWERVE_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(SWERVE_BUILD_BENCH)
+if(SWERVE_BUILD_BENCH AND NOT SWERVE_FUZZ)
   add_subdirectory(bench)
 endif()

@@ -6,9 +6,8 @@
 
 #include "cli/options.hpp"
 #include "generator/io/atomic_file.hpp"
-#include "generator/io/csv.hpp"
+#include "generator/io/input_csv.hpp"
 #include "generator/io/trajectory_io.hpp"
-#include "generator/sim/input_table.hpp"
 #include "generator/sim/simulate.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/version.hpp"
@@ -36,19 +35,11 @@ void run(const SimulateOptions& o) {
   const std::filesystem::path out(o.output);
   check_writable_directory(out.parent_path());
 
-  const CsvTable csv = read_numeric_csv(o.inputs, {"t_s", "steer_rad", "brake_n"},
-                                        {.reject_unknown_columns = true, .strictly_increasing = {"t_s"}});
-  const InputTable table{csv.column("t_s"), csv.column("steer_rad"), csv.column("brake_n")};
-  for (std::size_t k = 0; k < table.brake_n.size(); ++k)
-    if (table.brake_n[k] < 0.0)
-      throw InputError(fmt::format("{}: row {}: brake_n must be >= 0 (got {})", o.inputs, k + 1, table.brake_n[k]));
+  const InputTable table = read_input_csv(o.inputs);
   SimSettings st;
   st.step_s = o.step_s;
   st.output_interval_s = o.output_interval_s;
-  st.duration_s = o.duration_s.value_or(table.t_s.back());
-  if (!(st.duration_s > 0.0 && st.duration_s <= 600.0))
-    throw InputError(fmt::format("--duration-s: must be in (0, 600] s (got {}; without the flag it is the "
-                                 "last row's time)", st.duration_s));
+  st.duration_s = simulate_duration_s(table, o.duration_s);
 
   const Trajectory tr = simulate(model, cfg, sc, st, [&](double t) { return table.at(t); });
   write_trajectory_file(out, tr, [&](const h5::Group& root) {

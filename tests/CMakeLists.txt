@@ -5,7 +5,7 @@ include(Catch)
 # by tests/CMakeLists (see below) and run with `ctest -L slow`.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(swerve_tests ${TEST_SOURCES})
-target_link_libraries(swerve_tests PRIVATE swerve_generator swerve_fuzzy Catch2::Catch2)
+target_link_libraries(swerve_tests PRIVATE swerve_generator swerve_fuzzy swerve_fuzz_entry Catch2::Catch2)
 target_compile_definitions(swerve_tests PRIVATE
   SWERVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWERVE_BINARY="$<TARGET_FILE:swerve>")
 add_dependencies(swerve_tests swerve)

@@ -181,7 +181,7 @@ TEST_CASE("grid: every kind of mistake gets one line naming the file, the line a
       {ok + "[solve]\nmodel = \"double-track\"\n",
        "g.toml:5: key 'solve.model': unknown value 'double-track' (expected one of: single-track, point)"},
       {ok + "[solve]\nhorizon_s = 1000\n", "g.toml:5: key 'solve.horizon_s': must be between 0.5 and 120 (got 1000)"},
-      {ok + "[vehicle]\nmass_kg = -5\n", "g.toml:5: key 'vehicle.mass_kg': must be > 0 (got -5)"},
+      {ok + "[vehicle]\nmass_kg = -5\n", "g.toml:5: key 'vehicle.mass_kg': must be between 100 and 50000 (got -5)"},
       {ok + "[optimiser]\nweight_f_lo = 0.9\nweight_f_hi = 0.5\n",
        "g.toml:5: key 'optimiser.weight_f_lo': must not exceed weight_f_hi"},
       {"speed_kmh = [50]\n", "g.toml:1: key 'cases': missing (a grid needs a [cases] table or [[cases]] blocks)"},

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -66,19 +67,28 @@ CsvTable read_numeric_csv(const std::filesystem::path& path, const std::vector<s
                                  std::filesystem::exists(path, ec) ? "unreadable" : "no such file"));
   }
   if (std::filesystem::is_directory(path)) throw InputError(file + ": is a directory, not a CSV file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file + ": read error");
+  return parse_numeric_csv(text.str(), file, required_columns, options);
+}
 
+CsvTable parse_numeric_csv(std::string_view input, const std::string& file,
+                           const std::vector<std::string>& required_columns, const CsvOptions& options) {
   CsvTable table;
   std::vector<std::string> required = required_columns;
   for (const std::string& c : options.strictly_increasing)
     if (std::find(required.begin(), required.end(), c) == required.end()) required.push_back(c);
   std::vector<bool> increasing;
 
-  std::string line;
   std::size_t line_no = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
+  // Lines as std::getline splits them: at '\n', the last one without it.
+  for (std::size_t pos = 0; pos < input.size();) {
+    const std::size_t nl = input.find('\n', pos);
+    std::string_view text = input.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? input.size() : nl + 1;
     ++line_no;
-    std::string_view text(line);
     if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
     if (line_no == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     if (trim(text).empty()) continue;
@@ -128,7 +138,6 @@ CsvTable read_numeric_csv(const std::filesystem::path& path, const std::vector<s
       col.push_back(v);
     }
   }
-  if (in.bad()) throw InputError(file + ": read error");
   if (!have_header) throw InputError(file + ": empty file (no header line)");
   if (table.rows() == 0) throw InputError(fmt::format("{}: header but no data rows", file));
   return table;

@@ -33,6 +33,9 @@ struct CsvOptions {
 
 CsvTable read_numeric_csv(const std::filesystem::path& path, const std::vector<std::string>& required_columns,
                           const CsvOptions& options = {});
+// The same on text already read; `file` names it in messages.
+CsvTable parse_numeric_csv(std::string_view text, const std::string& file,
+                           const std::vector<std::string>& required_columns, const CsvOptions& options = {});
 
 // Writes through AtomicOutput. Names must be non-empty, unique, without commas,
 // quotes, line breaks or surrounding spaces, and columns of equal length

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "generator/io/h5_global_heap.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::h5 {
@@ -553,6 +554,14 @@ hid_t open_existing(const std::filesystem::path& path, unsigned flags) {
   Handle fapl = file_apl(path);
   hid_t f = H5Fopen(path.c_str(), flags, fapl.get());
   if (f < 0) fail_path(path, "cannot open HDF5 file (damaged or truncated?)");
+  // After the open, which names a truncated file as such; before any read:
+  // libhdf5 1.10.8 crashes or hangs on a damaged global heap.
+  try {
+    check_global_heaps(path);
+  } catch (...) {
+    H5Fclose(f);
+    throw;
+  }
   return f;
 }
 }  // namespace

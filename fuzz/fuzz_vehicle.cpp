@@ -1,0 +1,11 @@
+// libFuzzer target: the bytes as a file given to swerve (fuzz/entry_points.hpp: vehicle_input).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz/entry_points.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  swerve::fuzz::vehicle_input(std::string_view(reinterpret_cast<const char*>(data), size));
+  return 0;
+}

@@ -93,14 +93,18 @@ done
 run_target() {
   local t=$1 log="$WORK/$1/last.log" scratch dict=() mode=()
   [ -f "fuzz/dict/$t.dict" ] && dict=(-dict="fuzz/dict/$t.dict")  # the format's keywords
-  # h5: libhdf5 1.10.8 itself crashes and hangs on some damaged files (global
-  # heap, H5HG_read; fuzz/README.md), so the run goes on past them in child
-  # processes, keeping each input; and it leaks on damaged object headers
+  # h5: libhdf5 1.10.8 itself can abort on some damaged files (dense link
+  # storage; fuzz/README.md), so the run goes on past such inputs in child
+  # processes, keeping each; and it leaks on damaged object headers
   # (H5O_protect), which is not swerve's to fix, so leak checks are off there.
-  [ "$t" = h5 ] && mode=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -detect_leaks=0)
+  local asan=${ASAN_OPTIONS:-}
+  if [ "$t" = h5 ]; then
+    mode=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -detect_leaks=0)
+    asan="detect_leaks=0${asan:+:$asan}"  # also at a child's exit, or each one counts as a crash
+  fi
   scratch=$(mktemp -d /dev/shm/swerve-fuzz-XXXXXX 2>/dev/null || mktemp -d)
   # -rss_limit_mb: libFuzzer's default (2 GB) is the machine's share; -timeout: hangs are findings.
-  SWERVE_FUZZ_SCRATCH="$scratch" nice -n 10 "$BUILD/fuzz/fuzz_$t" -max_total_time="$SECONDS_PER_TARGET" \
+  ASAN_OPTIONS="$asan" SWERVE_FUZZ_SCRATCH="$scratch" nice -n 10 "$BUILD/fuzz/fuzz_$t" -max_total_time="$SECONDS_PER_TARGET" \
     -timeout="$TIMEOUT_S" -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$WORK/$t/findings/" \
     "${dict[@]}" "${mode[@]}" "$WORK/$t/corpus" "$(seed_dir "$t")" >"$log" 2>&1 || true
   rm -rf "$scratch"

@@ -262,33 +262,32 @@ TEST_CASE("every command that writes refuses a read-only output directory before
     fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
   }
   const std::string src = SWERVE_SOURCE_DIR;
-  const std::string band = src + "/grids/band.toml";  // 10,692 cases: hours of work, if it started
+  // 16 cases: about 15 CPU seconds of work, if it started (a refusal takes milliseconds).
+  const std::string smoke = src + "/grids/smoke.toml";
   const fs::path csv = write_text(tmp / "in.csv", "t_s,steer_rad,brake_n\n0,0,0\n1,0.01,0\n");
   const fs::path tiny = write_text(tmp / "tiny.toml", test::tiny_grid(1));
   timed_run({"generate", tiny.string(), "-o", (tmp / "tiny.h5").string(), "--quiet"}, tmp / "log");
   const std::string rules = src + "/examples/replay/hand_lane_change.fll";
   const std::vector<std::vector<std::string>> commands{
-      {"generate", band, "-o", (ro / "band.h5").string()},
+      {"generate", smoke, "-o", (ro / "smoke.h5").string()},
       {"solve", "--speed-kmh", "90", "--gap-m", "25", "-o", (ro / "case.h5").string()},
       {"simulate", "--speed-kmh", "80", "--inputs", csv.string(), "-o", (ro / "out.csv").string()},
       {"fit", (tmp / "tiny.h5").string(), "-o", (ro / "rules.fll").string()},
-      {"replay", rules, band, "-o", (ro / "replay.h5").string()},
-      {"replay", rules, band, "-o", (tmp / "replay.h5").string(), "--cache", (ro / "cache").string()},
+      {"replay", rules, smoke, "-o", (ro / "replay.h5").string()},
+      {"replay", rules, smoke, "-o", (tmp / "replay.h5").string(), "--cache", (ro / "cache").string()},
       {"merge", "-o", (ro / "merged.h5").string(), (tmp / "tiny.h5").string()},
   };
   for (const auto& c : commands) {
     std::string line;
     for (const auto& a : c) line += a + " ";
     INFO(line);
-    const auto t0 = clock_type::now();
-    const int code = test::run_swerve(c, tmp / "log");
-    const double wall = seconds_since(t0);
+    const test::Finished run = test::run_swerve_timed(c, tmp / "log");
     const std::string log = test::slurp(tmp / "log");
     INFO(log);
-    CHECK(code == 2);
+    CHECK(run.exit_code == 2);
     CHECK(std::count(log.begin(), log.end(), '\n') == 1);
     CHECK_THAT(log, Catch::StartsWith("swerve: error: output directory '") && Catch::Contains("not writable"));
-    CHECK(wall < 5.0);  // refused before the work (band.toml alone would take hours)
+    CHECK(run.cpu_s < 1.0);  // refused before the work: CPU time, whatever the machine's load
     CHECK_FALSE(fs::exists(tmp / "replay.h5"));
   }
   CHECK(fs::is_empty(ro));

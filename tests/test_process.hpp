@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,6 +50,22 @@ inline int wait_status(pid_t pid) {
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   return status;
+}
+
+// Runs swerve ARGS to the end; returns its exit code and the CPU time it used.
+struct Finished {
+  int exit_code;  // -1 if a signal ended it
+  double cpu_s;   // user + system
+};
+inline Finished run_swerve_timed(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  const pid_t pid = spawn_swerve(args, log);
+  int status = 0;
+  rusage u{};
+  while (::wait4(pid, &status, 0, &u) < 0 && errno == EINTR) {
+  }
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+              1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec)};
 }
 
 // Runs swerve ARGS to the end; returns its exit code (-1 if a signal ended it).

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Builds swerve with a sanitizer in a build directory of its own and runs tests under it:
+#   scripts/sanitize.sh asan   ASan + UBSan (any report fails the test): the whole `unit` suite
+#                              but the Python plot test (it only runs the same swerve binary
+#                              through matplotlib, minutes under ASan for nothing new)
+#   scripts/sanitize.sh tsan   TSan: the tests whose code runs on TBB threads (sweep, kill and
+#                              resume, shard, merge, replay, solve's parallel population, fit)
+# Extra arguments go to ctest (e.g. -R 'sweep'). BUILD_DIR (default build-asan / build-tsan);
+# JOBS (default 2) for the build and the tests. Exit status: ctest's.
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+kind=${1:-}
+shift || true
+case "$kind" in
+  asan) sanitizer=address ;;
+  tsan) sanitizer=thread ;;
+  *) echo "usage: scripts/sanitize.sh asan|tsan [ctest arguments]" >&2; exit 2 ;;
+esac
+BUILD=${BUILD_DIR:-$ROOT/build-$kind}
+JOBS=${JOBS:-2}
+launcher=()
+# ccache when installed (a developer machine), unless SWERVE_NO_CCACHE=1 (to time a cold build as CI sees it).
+if command -v ccache >/dev/null && [ "${SWERVE_NO_CCACHE:-}" != 1 ]; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+# Benches and pagmo are not tested here: build only what the tests run.
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSWERVE_SANITIZE="$sanitizer" \
+  -DSWERVE_BUILD_BENCH=OFF -DSWERVE_WITH_PAGMO=OFF "${launcher[@]}" >/dev/null
+cmake --build "$BUILD" -j"$JOBS" --target swerve swerve_tests
+
+# halt_on_error: the first report ends the process with a failure, so ctest sees it.
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+if [ "$kind" = asan ]; then
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:${ASAN_OPTIONS:-}"
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit -E '^analysis_plots$' "$@"
+else
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/scripts/tsan.supp:${TSAN_OPTIONS:-}"
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit \
+    -R '(sweep|kill|shard|merge|replay|solve|fit|parallel|thread)' -E '^analysis_plots$' "$@"
+fi

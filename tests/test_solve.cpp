@@ -80,6 +80,12 @@ TEST_CASE("objective terms and the success conditions", "[solve]") {
   off.max_road_excess_m = 0.05;
   CHECK(assess(off, s, 9.81, 3.5).outcome == Outcome::off_road);
   CHECK(better(assess(off, s, 9.81, 3.5).evaluation, g.evaluation));
+  // Leaving the road weighs as much as a collision: a swerve to the wrong side,
+  // clear of the obstacle but 1.5 m off the road, ranks below a graze.
+  RunMetrics wrong_side = clean_run();
+  wrong_side.max_road_excess_m = 1.5;
+  CHECK(assess(wrong_side, s, 9.81, 3.5).violation == Approx(10.0 * 1.5));
+  CHECK(better(g.evaluation, assess(wrong_side, s, 9.81, 3.5).evaluation));
   RunMetrics drift = clean_run();
   drift.final_psi_rad = 0.05;
   CHECK(assess(drift, s, 9.81, 3.5).outcome == Outcome::not_settled);

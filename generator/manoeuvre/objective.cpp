@@ -119,12 +119,18 @@ double clearance_shortfall_m(const RunMetrics& m, const ObjectiveSettings& s) {
 
 double road_violation_m(const RunMetrics& m) { return std::max(0.0, m.max_road_excess_m); }
 
+// Leaving the road weighs as much as a collision. At one weight a swerve to
+// the wrong side, 1.5 m off the road but clear of the obstacle, outranked a
+// swerve to the right side that still touched it, and the search settled in
+// that hopeless basin; off-road failures vanished from the band study at ten.
+constexpr double kCollisionWeight = 10.0, kRoadWeight = 10.0;
+
 }  // namespace
 
 Evaluation running_lower_bound(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2) {
   // assess() adds weight_position * f_position >= 0 to this same sum.
   const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2);
-  return {objective, 10.0 * clearance_shortfall_m(m, s) + road_violation_m(m), false};
+  return {objective, kCollisionWeight * clearance_shortfall_m(m, s) + kRoadWeight * road_violation_m(m), false};
 }
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {
@@ -141,7 +147,7 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
   const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad
   const double unresolved = std::max(0.0, m.unresolved_m);
-  a.violation = 10.0 * clearance_short + road + offset + lateral_speed + heading + unresolved;
+  a.violation = kCollisionWeight * clearance_short + kRoadWeight * road + offset + lateral_speed + heading + unresolved;
 
   if (clearance_short > 0.0) a.outcome = Outcome::collision;
   else if (road > 0.0) a.outcome = Outcome::off_road;

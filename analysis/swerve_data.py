@@ -258,7 +258,7 @@ class TrainingSet:
 
 
 def load_training_set(path):
-    with open_dataset(path, "swerve-training-set", 1, "swerve fit", groups=("features", "outputs", "heldout")) as f:
+    with open_dataset(path, "swerve-training-set", 2, "swerve fit", groups=("features", "outputs", "heldout")) as f:
         return TrainingSet(path, [_text(x) for x in f.attrs["feature_names"]],
                            [_text(x) for x in f.attrs["output_names"]], f["features"][()], f["outputs"][()],
                            f["heldout"][()])

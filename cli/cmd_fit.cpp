@@ -19,12 +19,15 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "fuzzy/closed_loop_tune.hpp"
 #include "fuzzy/fcl.hpp"
 #include "fuzzy/fis.hpp"
 #include "fuzzy/fit.hpp"
 #include "fuzzy/fll.hpp"
 #include "fuzzy/training_set.hpp"
 #include "generator/io/atomic_file.hpp"
+#include "generator/sweep/grid.hpp"
+#include "generator/sweep/selection.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -35,6 +38,8 @@ struct FitCliOptions {
   std::string input;
   std::string output;
   std::string formats = "fll";
+  std::string inputs;  // empty: the default inputs
+  std::string outputs = "fraction";
   std::size_t terms = 5;
   double heldout_fraction = 0.2;
   std::uint64_t seed = 1;
@@ -43,6 +48,12 @@ struct FitCliOptions {
   double sample_interval_s = 0.05;
   int threads = 0;
   bool json = false, quiet = false;
+  std::string closed_loop_grid;  // empty: no closed-loop tuning
+  std::string closed_loop_cases = "all";
+  std::size_t closed_loop_generations = 20;
+  std::size_t closed_loop_population = 20;
+  bool closed_loop_rules = false;
+  bool fill_cells = false;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -79,6 +90,18 @@ void run(const FitCliOptions& o) {
     throw InputError(fmt::format("--heldout-fraction: must be in [0, 1) (got {})", o.heldout_fraction));
   if (!(o.sample_interval_s > 0.0)) throw InputError("--sample-interval-s: must be > 0");
   check_writable_directory(fll.parent_path());
+  // The closed-loop scenarios are read before any work, so a bad file fails fast.
+  std::optional<Grid> tune_grid;
+  if (!o.closed_loop_grid.empty()) {
+    tune_grid = read_grid_file(o.closed_loop_grid);
+    const auto picked = selected_cases(parse_case_selection(o.closed_loop_cases, "--closed-loop-cases"),
+                                       tune_grid->cases.size(), "--closed-loop-cases");
+    std::vector<CaseSpec> cases;
+    for (std::size_t i : picked) cases.push_back(tune_grid->cases[i]);
+    tune_grid->cases = std::move(cases);
+  } else if (o.closed_loop_cases != "all") {
+    throw InputError("--closed-loop-cases: needs --closed-loop-tune SCENARIOS.toml");
+  }
   // Every output is staged first and committed only once all are written.
   std::vector<std::unique_ptr<AtomicOutput>> outputs;
   const auto stage = [&](const std::string& ext) {
@@ -110,14 +133,31 @@ void run(const FitCliOptions& o) {
     set = fuzzy::extract_training_set(o.input, to);
   }
   fuzzy::FitOptions fo;
+  fo.inputs = o.inputs.empty() ? fuzzy::default_fit_inputs() : fuzzy::parse_fit_inputs(o.inputs, "--inputs");
+  if (o.outputs != "fraction" && o.outputs != "absolute")
+    throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
+  fo.fraction_outputs = o.outputs == "fraction";
   fo.terms = o.terms;
+  fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;
   fo.tune_generations = o.tune_generations;
   fo.tune_population = o.tune_population;
   note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
                    set.cases.size(), o.tune_generations));
-  const fuzzy::FitResult fit = fuzzy::fit_controller(set, fo);
+  fuzzy::FitResult fit = fuzzy::fit_controller(set, fo);
   const fuzzy::FitReport& r = fit.report;
+  std::optional<fuzzy::ClosedLoopTuneResult> cl;
+  if (tune_grid) {
+    fuzzy::ClosedLoopTuneOptions co;
+    co.generations = o.closed_loop_generations;
+    co.population = o.closed_loop_population;
+    co.seed = o.seed;
+    co.consequents = o.closed_loop_rules;
+    note(fmt::format("closed-loop tuning on {} scenarios of {} ({} generations of {})", tune_grid->cases.size(),
+                     o.closed_loop_grid, co.generations, co.population));
+    cl = fuzzy::tune_closed_loop(fit.layout, fit.rules, fit.genes, *tune_grid, co);
+    fit.engine = cl->engine;
+  }
   const double cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -133,6 +173,8 @@ void run(const FitCliOptions& o) {
   written.push_back(train->final_path().string());
   for (auto& out : outputs) out->commit();
 
+  std::vector<std::string> input_names;
+  for (const auto& in : fit.engine.inputs()) input_names.push_back(in.name);
   if (o.json) {
     nlohmann::ordered_json j;
     j["input"] = o.input;
@@ -143,7 +185,7 @@ void run(const FitCliOptions& o) {
     j["heldout_cases"] = r.heldout_cases;
     j["training_samples"] = r.training_samples;
     j["heldout_samples"] = r.heldout_samples;
-    j["features"] = std::vector<std::string>(fuzzy::feature_names.begin(), fuzzy::feature_names.end());
+    j["inputs"] = input_names;
     j["terms"] = o.terms;
     j["rule_count"] = r.rule_count;
     j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
@@ -152,6 +194,13 @@ void run(const FitCliOptions& o) {
                   {"fitness", r.tuned_fitness}, {"generations", r.tune_generations}, {"evaluations", r.tune_evaluations}};
     j["time"] = {{"cpu_s", cpu_s}, {"wall_s", wall_s}, {"wang_mendel_cpu_s", r.wang_mendel_cpu_s},
                  {"tune_cpu_s", r.tune_cpu_s}, {"tune_wall_s", r.tune_wall_s}};
+    if (cl)
+      j["closed_loop"] = {{"scenarios_file", o.closed_loop_grid},      {"cases", o.closed_loop_cases},
+                          {"scenarios", cl->start.scenarios},          {"start_cost", cl->start.cost},
+                          {"start_successes", cl->start.successes},    {"tuned_cost", cl->tuned.cost},
+                          {"tuned_successes", cl->tuned.successes},    {"generations", cl->generations},
+                          {"evaluations", cl->evaluations},            {"cpu_s", cl->cpu_s},
+                          {"wall_s", cl->wall_s}};
     j["written"] = written;
     fmt::print("{}\n", j.dump(2));
     return;
@@ -159,8 +208,8 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  fmt::print("rules: {} ({} terms on each of {} inputs); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count,
-             o.terms, fuzzy::feature_count, 100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
+  fmt::print("rules: {} ({} terms on each of the inputs {}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count,
+             o.terms, fmt::join(input_names, ", "), 100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -171,6 +220,11 @@ void run(const FitCliOptions& o) {
   row("tuned, training", r.tuned_training);
   fmt::print("tuning: {} generations, {} evaluations, fitness {:.6g} -> {:.6g}\n", r.tune_generations,
              r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
+  if (cl)
+    fmt::print("closed-loop tuning on {} scenarios of {}: {} generations, {} evaluations; successes {} -> {}, cost "
+               "{:.6g} -> {:.6g}; {:.1f} s CPU\n",
+               cl->start.scenarios, o.closed_loop_grid, cl->generations, cl->evaluations, cl->start.successes,
+               cl->tuned.successes, cl->start.cost, cl->tuned.cost, cl->cpu_s);
   fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
              r.wang_mendel_cpu_s, r.tune_cpu_s);
   fmt::print("wrote {}\n", fmt::join(written, " "));
@@ -186,6 +240,13 @@ void add_fit(CLI::App& app) {
   cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")->required();
   cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();
   cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl")->capture_default_str();
+  cmd->add_option("--inputs", o->inputs,
+                  "comma-separated features the rulebase reads (default: brake_ratio,phase,lateral_error_m,"
+                  "lateral_speed_mps,speed_mps,friction)");
+  cmd->add_option("--outputs", o->outputs,
+                  "fraction: steer_fraction, brake_fraction (of the friction-limited steer angle and mu m g at the "
+                  "sensed speed); absolute: steer_rad, brake_n")
+      ->capture_default_str();
   cmd->add_option("--terms", o->terms, "fuzzy sets per variable")->capture_default_str();
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
       ->capture_default_str();
@@ -196,6 +257,19 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--sample-interval-s", o->sample_interval_s, "time between training samples of a trajectory [s]")
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "threads of the tuning (0: every core)")->capture_default_str();
+  cmd->add_option("--closed-loop-tune", o->closed_loop_grid,
+                  "then tune the term centres by DE against closed-loop outcomes on this grid's scenarios "
+                  "(training scenarios, never the held-out ones)");
+  cmd->add_option("--closed-loop-cases", o->closed_loop_cases, "only these scenarios: START:STOP[:STEP]")
+      ->capture_default_str();
+  cmd->add_option("--closed-loop-generations", o->closed_loop_generations, "DE generations of the closed-loop tuning")
+      ->capture_default_str();
+  cmd->add_option("--closed-loop-population", o->closed_loop_population, "DE population of the closed-loop tuning")
+      ->capture_default_str();
+  cmd->add_flag("--closed-loop-rules", o->closed_loop_rules,
+               "the closed-loop tuning also chooses every rule's conclusions (not only the term centres)");
+  cmd->add_flag("--fill-cells", o->fill_cells,
+                "give every cell of the input grid a rule (the nearest fitted rule's conclusions); <= 4096 cells");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   cmd->callback([o] { run(*o); });

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "generator/util/error.hpp"
+#include "generator/vehicle/tyre.hpp"
 
 namespace swerve::fuzzy {
 
@@ -31,17 +32,18 @@ FeatureBinding bind_features(const Engine& engine, const std::string& file) {
     b.input_feature.push_back(k);
   }
   const auto& outs = engine.outputs();
-  auto find = [&](std::string_view name) {
+  const auto index = [&](std::string_view name) {
     for (std::size_t i = 0; i < outs.size(); ++i)
       if (outs[i].name == name) return i;
-    throw InputError(fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {})", file,
-                                 name, output_names[0], output_names[1]));
+    return outs.size();
   };
-  b.steer_output = find(output_names[0]);
-  b.brake_output = find(output_names[1]);
-  if (outs.size() != output_count)
-    throw InputError(fmt::format("{}: {} output variables; a controller rulebase has exactly {} and {}", file,
-                                 outs.size(), output_names[0], output_names[1]));
+  b.fractions = index(fraction_output_names[0]) < outs.size();
+  const auto& names = b.fractions ? fraction_output_names : output_names;
+  b.steer_output = index(names[0]);
+  b.brake_output = index(names[1]);
+  if (outs.size() != output_count || b.steer_output == outs.size() || b.brake_output == outs.size())
+    throw InputError(fmt::format("{}: a controller rulebase has exactly the outputs {} and {}, or {} and {}", file,
+                                 output_names[0], output_names[1], fraction_output_names[0], fraction_output_names[1]));
   return b;
 }
 
@@ -55,7 +57,9 @@ FuzzyController::FuzzyController(const Engine& engine, FeatureBinding binding)
 void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   sc_ = sc;
   vehicle_ = cfg.vehicle;
-  friction_ = cfg.surfaces.tyre(sc.surface, cfg.switches).D;
+  const TyreParams tyre = cfg.surfaces.tyre(sc.surface, cfg.switches);
+  friction_ = tyre.D;
+  slip_90_rad_ = slip_at_force_fraction_rad(tyre, 0.9);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
 }
@@ -70,7 +74,8 @@ Input FuzzyController::command(double t_s, const State& sensed, double* log) {
   }
   // An output no rule fired for, with no finite default, is NaN: no demand
   // then (no steer, no brake) rather than a NaN that would poison the model.
-  const double steer = out_[binding_.steer_output], brake = out_[binding_.brake_output];
+  const OutputScales k = binding_.fractions ? output_scales(sensed.vx_mps, friction_, slip_90_rad_, vehicle_) : OutputScales{};
+  const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
   return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
 }
 

@@ -7,7 +7,8 @@
 //
 // The rulebase's inputs are matched to the features BY NAME: every input
 // must be one of feature_names (any order; a rulebase may use a subset), and
-// the outputs must be exactly steer_rad and brake_n. Anything else is an
+// the outputs must be exactly steer_rad and brake_n, or steer_fraction and
+// brake_fraction (fractions of output_scales at the sensed speed and surface). Anything else is an
 // InputError naming the file and the variable.
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ namespace swerve::fuzzy {
 struct FeatureBinding {
   std::vector<std::size_t> input_feature;  // per engine input: index into feature_names
   std::size_t steer_output = 0, brake_output = 1;
+  bool fractions = false;  // outputs steer_fraction/brake_fraction (times output_scales) instead of rad/N
 };
 
 // Throws InputError "FILE: ..." when the engine's variables do not fit.
@@ -44,7 +46,7 @@ class FuzzyController final : public Controller {
   std::vector<double> in_, out_;
   Scenario sc_;
   VehicleParams vehicle_;
-  double friction_ = 1.0;
+  double friction_ = 1.0, slip_90_rad_ = 0.0;
   Side side_ = Side::left;
 };
 

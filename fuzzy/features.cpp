@@ -11,7 +11,9 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
   if (!scenario.obstacle) return {};
   const Obstacle& o = *scenario.obstacle;
   const Rect r = obstacle_rect(o, vehicle, scenario.road, t_s);
-  return {true, r.centre_x_m - r.half_length_m, r.centre_y_m, 2.0 * r.half_width_m, obstacle_speed_mps(o, t_s)};
+  const double speed_mps = obstacle_speed_mps(o, t_s);
+  return {true,         r.centre_x_m - r.half_length_m, r.centre_y_m, 2.0 * r.half_width_m, 2.0 * r.half_length_m,
+          speed_mps,    speed_mps > 0.0 ? o.decel_mps2 : 0.0};
 }
 
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
@@ -28,7 +30,46 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   f[5] = ego.vx_mps;
   f[6] = friction;
   f[7] = obstacle.present ? sign * (obstacle.centre_y_m - lane_y) : 0.0;
+
+  const double margin = feature_clearance_margin_m, gap = f[0], closing = f[1];
+  // Braking: needed deceleration over mu g.
+  double need_mps2 = 0.0;
+  if (obstacle.present && gap <= margin) {
+    need_mps2 = brake_ratio_cap * friction * vehicle.gravity_mps2;
+  } else if (obstacle.present && closing > 0.0) {
+    const double room = gap - margin;
+    need_mps2 = closing * closing / (2.0 * room);
+    if (obstacle.decel_mps2 > 0.0) {  // the obstacle stops too: the ego must stop within its stopping point
+      const double v = std::max(0.0, dx_dt);
+      const double ob_stop_m = obstacle.speed_mps * obstacle.speed_mps / (2.0 * obstacle.decel_mps2);
+      need_mps2 = std::max(need_mps2, v * v / (2.0 * (room + ob_stop_m)));
+    }
+  }
+  f[8] = std::min(brake_ratio_cap, need_mps2 / (std::max(friction, 1e-3) * vehicle.gravity_mps2));
+  f[9] = !obstacle.present || closing <= 0.0 ? time_to_collision_cap_s
+                                             : std::clamp(gap / closing, 0.0, time_to_collision_cap_s);
+  // Across the road, side-normalised (+ towards the evasion side).
+  const double half_w = 0.5 * vehicle.body_width_m;
+  const double y_n = f[2];
+  const double ob_far_edge = f[7] + 0.5 * obstacle.width_m;  // the obstacle's edge on the evasion side
+  f[10] = obstacle.present ? ob_far_edge + margin + half_w - y_n : -y_n;
+  double phase = 2.0;
+  if (obstacle.present) {
+    const double rear_gap = obstacle.rear_x_m + obstacle.length_m + margin - (ego.x_m - vehicle.cg_to_rear_bumper_m());
+    phase = gap > 0.0 ? 0.0 : rear_gap > 0.0 ? 1.0 : 2.0;
+  }
+  f[11] = phase;
+  // The evasion side's road edge, side-normalised, and the free corridor's middle.
+  const double edge_n = side == Side::left ? road.left_edge_y_m - lane_y : lane_y - road.right_edge_y_m;
+  const double target = phase < 2.0 ? 0.5 * (ob_far_edge + edge_n) : 0.0;
+  f[12] = target - y_n;
   return f;
+}
+
+OutputScales output_scales(double speed_mps, double friction, double slip_90_rad, const VehicleParams& v) {
+  const double speed = std::max(speed_mps, 1.0);
+  return {std::min(steer_scale_cap_rad, v.wheelbase_m() * friction * v.gravity_mps2 / (speed * speed) + slip_90_rad),
+          friction * v.mass_kg * v.gravity_mps2};
 }
 
 Side evasion_side(const Scenario& scenario, const VehicleParams& vehicle) {

@@ -41,14 +41,36 @@ struct SensedObstacle {
   double rear_x_m = 0.0;    // rear face position along the road
   double centre_y_m = 0.0;  // centre across the road
   double width_m = 0.0;
+  double length_m = 0.0;
   double speed_mps = 0.0;   // along +x
+  double decel_mps2 = 0.0;  // >= 0 while it brakes (a radar's range-rate derivative), 0 once stopped
 };
 
 // Where the scenario's obstacle is at time t (obstacle_rect, obstacle_speed_mps).
 SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& vehicle, double t_s);
 
-// The inputs of the rulebase, in this order (the FLL input variable names).
-inline constexpr std::size_t feature_count = 8;
+// The inputs a rulebase may use, in this order (the FLL input variable
+// names; a rulebase uses any subset, `swerve fit --inputs` picks it). The
+// first eight are the raw sensed state; the last five fold the physics of
+// the decision into one number each, so that few rules can say it:
+//  - brake_ratio: the deceleration needed to stop (or fall back to the
+//    obstacle's speed) short of the obstacle by the clearance margin, over
+//    the tyres' mu g: below 1 braking alone suffices, above it the car must
+//    steer. Against a braking obstacle the larger of the relative-speed
+//    answer and the "both stop" answer (the obstacle's stopping distance
+//    added to the gap). Capped at brake_ratio_cap once the front is within
+//    the margin of the obstacle's rear (braking can no longer help).
+//  - time_to_collision_s: gap over closing speed, 0 once alongside, capped.
+//  - clearance_needed_m: how far the car's body must still move towards the
+//    evasion side for its near side to clear the obstacle's far edge by the
+//    margin (< 0: it is clear).
+//  - phase: 0 before the obstacle (front behind its rear), 1 alongside, 2
+//    past (rear ahead of its front by the margin): the moment the target
+//    lane switches back.
+//  - lateral_error_m: target minus CG y, side-normalised; the target is the
+//    middle of the free corridor between the obstacle and the road edge on
+//    the evasion side until the car is past, then the ego lane centre.
+inline constexpr std::size_t feature_count = 13;
 inline constexpr std::array<std::string_view, feature_count> feature_names{
     "gap_m",              // obstacle rear minus ego front bumper along the road; < 0 once alongside/past
     "closing_speed_mps",  // ego dX/dt minus obstacle speed (> 0: closing)
@@ -58,14 +80,49 @@ inline constexpr std::array<std::string_view, feature_count> feature_names{
     "speed_mps",          // ego body-frame forward speed vx
     "friction",           // peak friction coefficient of the surface (Pacejka D)
     "obstacle_offset_m",  // obstacle centre y from the ego lane centre, side-normalised
+    "brake_ratio",          // needed deceleration / (mu g)
+    "time_to_collision_s",  // gap / closing speed
+    "clearance_needed_m",   // lateral distance still to move to clear the obstacle's edge + margin
+    "phase",                // 0 before, 1 alongside, 2 past the obstacle
+    "lateral_error_m",      // target y minus y: free corridor's middle until past, then the ego lane
 };
-inline constexpr std::array<std::string_view, feature_count> feature_units{"m", "m/s", "m", "rad", "m/s", "m/s", "1", "m"};
+inline constexpr std::array<std::string_view, feature_count> feature_units{"m", "m/s", "m", "rad", "m/s", "m/s", "1", "m",
+                                                                           "1", "s", "m", "1", "m"};
+
+// The eight raw features, the input set of rulebases fitted before the
+// physical features existed.
+inline constexpr std::size_t raw_feature_count = 8;
+
+// Success needs this clearance (ObjectiveSettings' default margin); the
+// physical features measure distances to the obstacle grown by it.
+inline constexpr double feature_clearance_margin_m = 0.2;
+inline constexpr double brake_ratio_cap = 3.0;
+inline constexpr double time_to_collision_cap_s = 10.0;
 
 // The outputs, in this order: road-wheel steer towards the evasion side
 // (side-normalised: > 0 steers towards it), total brake force demand.
 inline constexpr std::size_t output_count = 2;
 inline constexpr std::array<std::string_view, output_count> output_names{"steer_rad", "brake_n"};
 inline constexpr std::array<std::string_view, output_count> output_units{"rad", "N"};
+
+// The same outputs normalised by what the physics allows at this speed and
+// surface (output_scales), so one rule means the same manoeuvre at 50 and at
+// 130 km/h, on dry and on snow. A steer fraction of 1 is the road-wheel angle
+// of a neutral-steer car cornering at the friction limit, L mu g / v^2, plus
+// the slip angle at which the tyre gives 90% of its peak force (the span the
+// optimiser searches with its default amplitude factor of 1; capped at
+// steer_scale_cap_rad, the default actuator's 15 degrees): on snow and ice
+// the slip angle is most of the steer. A brake fraction of 1 is the force
+// that decelerates the car at mu g.
+inline constexpr std::array<std::string_view, output_count> fraction_output_names{"steer_fraction", "brake_fraction"};
+inline constexpr double steer_scale_cap_rad = 15.0 * 3.14159265358979323846 / 180.0;
+
+struct OutputScales {
+  double steer_rad = 1.0;  // steer_rad = steer_fraction * steer_rad scale
+  double brake_n = 1.0;
+};
+// `slip_90_rad`: slip_at_force_fraction_rad(tyre, 0.9) of the surface (once per scenario: it is a search).
+OutputScales output_scales(double speed_mps, double friction, double slip_90_rad, const VehicleParams& vehicle);
 
 // Gap reported when there is no obstacle: far beyond any rule's range.
 inline constexpr double no_obstacle_gap_m = 1000.0;

@@ -21,13 +21,23 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/term_layout.hpp"
 #include "fuzzy/training_set.hpp"
 
 namespace swerve::fuzzy {
 
 struct FitOptions {
+  // The features the rulebase reads (indices into feature_names, in this
+  // order); empty: default_fit_inputs().
+  std::vector<std::size_t> inputs;
+  // Outputs steer_fraction/brake_fraction (fractions of output_scales) instead of steer_rad/brake_n.
+  bool fraction_outputs = true;
+  // Give every cell of the input grid a rule (fill_empty_cells): at most 4,096 cells.
+  bool fill_cells = false;
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
@@ -60,13 +70,24 @@ struct FitResult {
   Engine baseline;  // Wang–Mendel
   Engine engine;    // tuned (== baseline's numbers when tune_generations == 0)
   FitReport report;
+  // What further tuning starts from: engine == build_engine(layout, rules, genes).
+  TermLayout layout;
+  Engine rules;
+  std::vector<double> genes;
 };
+
+// The features a fit uses unless told otherwise.
+std::vector<std::size_t> default_fit_inputs();
+
+// "a,b,c" -> feature indices; InputError naming `option` for an unknown or repeated name.
+std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option);
 
 // InputError when the training split is empty or the options are invalid.
 FitResult fit_controller(const TrainingSet& set, const FitOptions& options);
 
 // RMSE and coverage of `engine` over the samples with mask[i] == want
-// (an empty mask selects all samples).
+// (an empty mask selects all samples). The engine's inputs are matched to
+// the features by name.
 ErrorFigures evaluate_engine(const Engine& engine, const TrainingSet& set, std::span<const std::uint8_t> mask,
                              std::uint8_t want);
 

@@ -14,6 +14,7 @@
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
 #include "generator/util/version.hpp"
+#include "generator/vehicle/tyre.hpp"
 
 namespace swerve::fuzzy {
 namespace {
@@ -40,6 +41,7 @@ const std::vector<T>& column(const h5::Table& t, std::string_view name, const st
 struct DatasetVehicle {
   VehicleParams vehicle;
   double friction[4] = {1.0, 0.82, 0.3, 0.1};  // Pacejka D by Surface
+  double slip_90_rad[4] = {0.0, 0.0, 0.0, 0.0};  // slip_at_force_fraction_rad(tyre, 0.9) by Surface
 };
 
 DatasetVehicle parse_vehicle(const std::string& text, const std::filesystem::path& file) {
@@ -55,7 +57,16 @@ DatasetVehicle parse_vehicle(const std::string& text, const std::filesystem::pat
     p.front_overhang_m = v.at("front_overhang_m");
     p.rear_overhang_m = v.at("rear_overhang_m");
     p.body_width_m = v.at("body_width_m");
-    for (Surface s : all_surfaces) out.friction[static_cast<int>(s)] = j.at("tyres").at(std::string(to_string(s))).at("D");
+    for (Surface s : all_surfaces) {
+      const auto& t = j.at("tyres").at(std::string(to_string(s)));
+      TyreParams tyre;
+      tyre.B = t.at("B");
+      tyre.C = t.at("C");
+      tyre.D = t.at("D");
+      tyre.E = t.at("E");
+      out.friction[static_cast<int>(s)] = tyre.D;
+      out.slip_90_rad[static_cast<int>(s)] = slip_at_force_fraction_rad(tyre, 0.9);
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: root attribute vehicle_json is not the expected JSON ({})", file.string(), e.what()));
   }
@@ -195,6 +206,9 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
       set.features.insert(set.features.end(), feats[i].begin(), feats[i].end());
       set.outputs.push_back(side_sign(side) * steer[i]);
       set.outputs.push_back(brake[i]);
+      const OutputScales k = output_scales(vx[i], mu, dv.slip_90_rad[static_cast<int>(sc.surface)], dv.vehicle);
+      set.output_scales.push_back(k.steer_rad);
+      set.output_scales.push_back(k.brake_n);
       set.case_index.push_back(index[r]);
       set.heldout.push_back(held ? 1 : 0);
       set.time_s.push_back(t[i]);
@@ -243,6 +257,12 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
                                  "side-normalised outputs (steer towards the evasion side, brake), one row per sample", big);
     outs.set_attr("columns", std::span<const std::string>(on));
     outs.set_attr("units", std::span<const std::string>(ou));
+    auto scales = h5::write_matrix(r, "output_scales", s.output_scales, s.count(), output_count, "1",
+                                   "per sample, what steer_fraction and brake_fraction are fractions of: L mu g / v^2 "
+                                   "(capped at 15 deg) and mu m g (fuzzy/features.hpp output_scales)", big);
+    const std::vector<std::string> scale_units{"rad", "N"};
+    scales.set_attr("columns", std::span<const std::string>(on));
+    scales.set_attr("units", std::span<const std::string>(scale_units));
     h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)", big);
     h5::write_column(r, "heldout", s.heldout, "1", "1: the sample's case is held back from training", big);
     h5::write_column(r, "time_s", s.time_s, "s", "time of the sample in its case (bookkeeping, not a feature)", big);
@@ -269,6 +289,8 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   const auto outs = h5::read_matrix<double>(r, "outputs");
   s.features = feats.values;
   s.outputs = outs.values;
+  const auto scales = h5::read_matrix<double>(r, "output_scales");
+  s.output_scales = scales.values;
   s.case_index = h5::read_column<std::uint64_t>(r, "case_index");
   s.heldout = h5::read_column<std::uint8_t>(r, "heldout");
   s.time_s = h5::read_column<double>(r, "time_s");
@@ -277,6 +299,7 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   s.case_heldout = h5::read_column<std::uint8_t>(r, "cases/heldout");
   const std::size_t n = s.case_index.size();
   if (feats.cols != feature_count || outs.cols != output_count || feats.rows != n || outs.rows != n ||
+      scales.cols != output_count || scales.rows != n ||
       s.heldout.size() != n || s.time_s.size() != n || s.case_side.size() != s.cases.size() ||
       s.case_heldout.size() != s.cases.size())
     throw InputError(fmt::format("{}: training set arrays have inconsistent shapes", file.string()));

@@ -24,7 +24,7 @@
 namespace swerve::fuzzy {
 
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
-inline constexpr std::int64_t training_set_schema_version = 1;
+inline constexpr std::int64_t training_set_schema_version = 2;  // 2: thirteen features (the physical five added)
 
 struct TrainingOptions {
   double sample_interval_s = 0.05;
@@ -37,6 +37,7 @@ struct TrainingSet {
   // Per sample (row-major count x feature_count / output_count).
   std::vector<double> features;
   std::vector<double> outputs;
+  std::vector<double> output_scales;  // count x 2: output_scales() of the sample (steer rad, brake N)
   std::vector<std::uint64_t> case_index;
   std::vector<std::uint8_t> heldout;  // 1: sample of a held-back case
   std::vector<double> time_s;         // where in its case the sample was taken: bookkeeping, NOT an input
@@ -73,7 +74,8 @@ bool is_training_set_file(const std::filesystem::path& file);
 //   /@schema = "swerve-training-set", /@schema_version, /@feature_names, /@feature_units,
 //   /@output_names, /@output_units, /@side_rule, /@source_*, /@sample_interval_s,
 //   /@settled_tail_s, /@heldout_fraction, /@seed
-//   /features  (count x 8, f64; per-column units in @units)   /outputs (count x 2)
+//   /features  (count x feature_count, f64; per-column units in @units)   /outputs (count x 2)
+//   /output_scales (count x 2: what steer_fraction and brake_fraction are fractions of)
 //   /case_index, /heldout, /time_s  (per sample)
 //   /cases/case_index, /cases/side, /cases/heldout  (per successful case)
 void write_training_set(const std::filesystem::path& file, const TrainingSet& set);

@@ -104,4 +104,50 @@ Engine wang_mendel(const std::vector<FitVariable>& inputs, const std::vector<Fit
   return Engine(options.engine_name, std::move(in_vars), std::move(out_vars), {std::move(block)});
 }
 
+Engine fill_empty_cells(const Engine& engine, std::size_t max_cells) {
+  const auto& in = engine.inputs();
+  std::size_t cells = 1;
+  for (const auto& v : in) {
+    cells *= v.terms.size();
+    if (cells > max_cells)
+      throw InputError(fmt::format("filling every rule cell: more than {} cells (fewer inputs or terms)", max_cells));
+  }
+  const RuleBlock& block = engine.rule_blocks().at(0);
+  // Each rule's cell (term per input).
+  std::vector<std::vector<std::size_t>> known;
+  for (const Rule& r : block.rules) {
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> cell(in.size(), none);
+    for (const Token& t : r.antecedent) {
+      if (t.kind == Token::Kind::disjunction || (t.kind == Token::Kind::proposition && t.proposition.negated))
+        throw InputError("filling every rule cell: a rule is not a conjunction of one term per input");
+      if (t.kind == Token::Kind::proposition) cell[t.proposition.input] = t.proposition.term;
+    }
+    for (std::size_t j : cell)
+      if (j == none) throw InputError("filling every rule cell: a rule does not name every input");
+    known.push_back(std::move(cell));
+  }
+  if (known.empty()) throw InputError("filling every rule cell: no rule to take conclusions from");
+  RuleBlock filled = block;
+  filled.rules.clear();
+  std::vector<std::size_t> cell(in.size(), 0);
+  for (std::size_t c = 0; c < cells; ++c) {
+    std::size_t rest = c;
+    for (std::size_t j = in.size(); j-- > 0;) {
+      cell[j] = rest % in[j].terms.size();
+      rest /= in[j].terms.size();
+    }
+    std::size_t best = 0, best_d = static_cast<std::size_t>(-1);
+    for (std::size_t r = 0; r < known.size() && best_d > 0; ++r) {
+      std::size_t d = 0;
+      for (std::size_t j = 0; j < in.size(); ++j) d += cell[j] > known[r][j] ? cell[j] - known[r][j] : known[r][j] - cell[j];
+      if (d < best_d) best = r, best_d = d;
+    }
+    std::vector<Proposition> props;
+    for (std::size_t j = 0; j < in.size(); ++j) props.push_back({j, cell[j], false});
+    filled.rules.push_back(conjunction_rule(props, block.rules[best].consequent, block.rules[best].weight));
+  }
+  return Engine(engine.name(), in, engine.outputs(), {filled}, engine.description());
+}
+
 }  // namespace swerve::fuzzy

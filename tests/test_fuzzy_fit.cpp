@@ -21,7 +21,8 @@ namespace {
 constexpr std::size_t terms = 3;
 constexpr double steer_max = 0.2, brake_max = 8000.0;
 
-using Cell = std::array<std::size_t, fz::feature_count>;
+// The table is over the eight raw features (the physical five stay 0 and unused).
+using Cell = std::array<std::size_t, fz::raw_feature_count>;
 
 // Feature j's term k centre: features span [j, j + 2] so every column differs.
 double centre(std::size_t j, std::size_t k) { return static_cast<double>(j) + static_cast<double>(k); }
@@ -57,11 +58,13 @@ fz::TrainingSet synthetic_set(std::vector<Cell>& cells) {
   for (const Cell& c : cells) {
     for (double off : {0.0, 0.1}) {
       for (std::size_t j = 0; j < fz::feature_count; ++j) {
-        const double dir = c[j] + 1 == terms ? -1.0 : 1.0;  // stay inside the range
-        s.features.push_back(centre(j, c[j]) + dir * off);
+        const double dir = j < c.size() && c[j] + 1 == terms ? -1.0 : 1.0;  // stay inside the range
+        s.features.push_back(j < c.size() ? centre(j, c[j]) + dir * off : 0.0);
       }
       s.outputs.push_back(steer_value(table_steer(c)));
       s.outputs.push_back(brake_value(table_brake(c)));
+      s.output_scales.push_back(1.0);
+      s.output_scales.push_back(1.0);
       s.case_index.push_back(i % 10);
       s.heldout.push_back(0);
       s.time_s.push_back(0.05 * static_cast<double>(i));
@@ -71,12 +74,20 @@ fz::TrainingSet synthetic_set(std::vector<Cell>& cells) {
   return s;
 }
 
+// The raw features and absolute outputs, as the table is written in.
+fz::FitOptions raw_options() {
+  fz::FitOptions o;
+  for (std::size_t j = 0; j < fz::raw_feature_count; ++j) o.inputs.push_back(j);
+  o.fraction_outputs = false;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("fit: Wang-Mendel on samples of a known rule table recovers the table", "[fuzzy][fit]") {
   std::vector<Cell> cells;
   const fz::TrainingSet set = synthetic_set(cells);
-  fz::FitOptions o;
+  fz::FitOptions o = raw_options();
   o.terms = terms;
   o.range_quantile = 0.0;
   o.tune_generations = 0;
@@ -101,14 +112,14 @@ TEST_CASE("fit: Wang-Mendel on samples of a known rule table recovers the table"
   // At a cell's centre only its rule fires, and the output is its term's centre.
   fz::Engine e = fit.engine;
   for (const Cell& c : cells) {
-    std::vector<double> x(fz::feature_count);
+    std::vector<double> x(fz::raw_feature_count);
     for (std::size_t j = 0; j < x.size(); ++j) x[j] = centre(j, c[j]);
     const auto y = e.process(x);
     CHECK(y[0] == Approx(steer_value(table_steer(c))).margin(0.01 * steer_max));
     CHECK(y[1] == Approx(brake_value(table_brake(c))).margin(0.01 * brake_max));
   }
   // An empty cell answers the defaults (straight, no brake), not NaN.
-  std::vector<double> empty(fz::feature_count);
+  std::vector<double> empty(fz::raw_feature_count);
   bool found_empty = false;
   for (std::size_t trial = 0; trial < 6561 && !found_empty; ++trial) {
     Cell c;
@@ -129,12 +140,12 @@ TEST_CASE("fit: tuning never ends worse than Wang-Mendel and is deterministic", 
   fz::TrainingSet set = synthetic_set(cells);
   // Blur the outputs so the fixed partition is no longer exact and tuning has something to do.
   for (std::size_t i = 0; i < set.count(); ++i) {
-    set.outputs[2 * i] += 0.03 * std::sin(3.0 * set.features[8 * i]);
-    set.outputs[2 * i + 1] += 900.0 * std::cos(set.features[8 * i + 5]);
+    set.outputs[2 * i] += 0.03 * std::sin(3.0 * set.features[fz::feature_count * i]);
+    set.outputs[2 * i + 1] += 900.0 * std::cos(set.features[fz::feature_count * i + 5]);
   }
   set.case_heldout[3] = 1;
   for (std::size_t i = 0; i < set.count(); ++i) set.heldout[i] = set.case_index[i] == 3 ? 1 : 0;
-  fz::FitOptions o;
+  fz::FitOptions o = raw_options();
   o.terms = terms;
   o.tune_generations = 6;
   o.tune_population = 8;
@@ -150,7 +161,7 @@ TEST_CASE("fit: tuning never ends worse than Wang-Mendel and is deterministic", 
   fz::Engine e = a.engine;
   std::mt19937_64 rng(3);
   for (int n = 0; n < 200; ++n) {
-    std::vector<double> x(fz::feature_count);
+    std::vector<double> x(fz::raw_feature_count);
     for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::uniform_real_distribution<double>(j - 5.0, j + 7.0)(rng);
     for (double v : e.process(x)) CHECK(std::isfinite(v));
   }

@@ -90,12 +90,13 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
   CHECK(report["tuned"]["fitness"].get<double>() <= report["wang_mendel"]["fitness"].get<double>());
   for (const char* f : {"rules.fll", "rules.fis", "rules.fcl", "rules.train.h5"}) CHECK(fs::exists(dir / f));
 
-  // The rulebase's inputs are the features, in order.
+  // The rulebase's inputs are the default features, in order; outputs the fractions.
   fz::Engine engine = fz::read_fll_file((dir / "rules.fll").string());
-  REQUIRE(engine.inputs().size() == fz::feature_count);
-  for (std::size_t j = 0; j < fz::feature_count; ++j) CHECK(engine.inputs()[j].name == fz::feature_names[j]);
-  CHECK(engine.outputs().at(0).name == "steer_rad");
-  CHECK(engine.outputs().at(1).name == "brake_n");
+  const auto inputs = fz::default_fit_inputs();
+  REQUIRE(engine.inputs().size() == inputs.size());
+  for (std::size_t j = 0; j < inputs.size(); ++j) CHECK(engine.inputs()[j].name == fz::feature_names[inputs[j]]);
+  CHECK(engine.outputs().at(0).name == "steer_fraction");
+  CHECK(engine.outputs().at(1).name == "brake_fraction");
   CHECK(engine.rule_count() == report["rule_count"].get<std::size_t>());
 
   // fuzzylite evaluates each written file as our engine does.

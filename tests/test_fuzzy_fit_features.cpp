@@ -55,6 +55,9 @@ TEST_CASE("features: a mirrored case gives the same side-normalised features", "
   const auto fr = fz::features(mirrored(s), fz::sense_obstacle(right, v, 1.3), right.road, v, 0.82, fz::Side::right);
   for (std::size_t i = 0; i < fz::feature_count; ++i) {
     INFO(fz::feature_names[i]);
+    // The road is not symmetric (the other lane is on the left): the free
+    // corridor's middle, lateral_error_m's target, differs between the sides.
+    if (fz::feature_names[i] == "lateral_error_m") continue;
     CHECK(fr[i] == Approx(fl[i]).margin(1e-12));
   }
   // Unnormalised (same side), the lateral features change sign.
@@ -113,4 +116,104 @@ TEST_CASE("features: side rule takes the wider corridor, left on ties", "[fuzzy]
   const auto f = fz::features(some_state(), fz::sense_obstacle(none, v, 0.0), none.road, v, 1.0, fz::Side::left);
   CHECK(f[0] == fz::no_obstacle_gap_m);
   CHECK(f[1] == Approx(23.0 * std::cos(0.07) + 0.4 * std::sin(0.07)));
+}
+
+namespace {
+
+// Ego at the origin of its lane, straight, at `speed`; a stopped obstacle `gap_m` ahead.
+State straight_at(double speed_mps) {
+  State s;
+  s.vx_mps = speed_mps;
+  return s;
+}
+
+Scenario obstacle_ahead(double gap_m, double offset_m, double speed_mps = 0.0, double decel_mps2 = 0.0) {
+  Scenario sc;
+  Obstacle o;
+  o.gap_m = gap_m;
+  o.lateral_offset_m = offset_m;
+  o.speed_mps = speed_mps;
+  o.decel_mps2 = decel_mps2;
+  sc.obstacle = o;
+  return sc;
+}
+
+std::size_t index_of(std::string_view name) {
+  std::size_t k = 0;
+  while (k < fz::feature_count && fz::feature_names[k] != name) ++k;
+  REQUIRE(k < fz::feature_count);
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("features: the braking ratio is v^2 / (2 (gap - margin) mu g)", "[fuzzy][fit]") {
+  const VehicleParams v;
+  const double mu = 0.82, speed = 25.0, gap = 40.0;
+  const Scenario sc = obstacle_ahead(gap, 0.0);
+  const auto f = fz::features(straight_at(speed), fz::sense_obstacle(sc, v, 0.0), sc.road, v, mu, fz::Side::left);
+  const double want = speed * speed / (2.0 * (gap - fz::feature_clearance_margin_m) * mu * v.gravity_mps2);
+  CHECK(f[index_of("brake_ratio")] == Approx(want).epsilon(1e-12));
+  CHECK(f[index_of("time_to_collision_s")] == Approx(gap / speed).epsilon(1e-12));
+  // A moving obstacle: the closing speed counts.
+  const Scenario slow = obstacle_ahead(gap, 0.0, 10.0);
+  const auto g = fz::features(straight_at(speed), fz::sense_obstacle(slow, v, 0.0), slow.road, v, mu, fz::Side::left);
+  CHECK(g[index_of("brake_ratio")] == Approx(15.0 * 15.0 / (2.0 * (gap - 0.2) * mu * v.gravity_mps2)).epsilon(1e-12));
+  CHECK(g[index_of("time_to_collision_s")] == Approx(gap / 15.0).epsilon(1e-12));
+  // A braking lead: the ego must stop within the lead's stopping point, which here needs more than the relative answer.
+  const Scenario braking = obstacle_ahead(gap, 0.0, 10.0, 6.0);
+  const auto b = fz::features(straight_at(speed), fz::sense_obstacle(braking, v, 0.0), braking.road, v, mu, fz::Side::left);
+  const double both_stop = speed * speed / (2.0 * (gap - 0.2 + 10.0 * 10.0 / (2.0 * 6.0)));
+  REQUIRE(both_stop > 15.0 * 15.0 / (2.0 * (gap - 0.2)));
+  CHECK(b[index_of("brake_ratio")] == Approx(both_stop / (mu * v.gravity_mps2)).epsilon(1e-12));
+  // Opening: nothing to brake for; within the margin: capped.
+  const auto away = fz::features(straight_at(5.0), fz::sense_obstacle(slow, v, 0.0), slow.road, v, mu, fz::Side::left);
+  CHECK(away[index_of("brake_ratio")] == 0.0);
+  CHECK(away[index_of("time_to_collision_s")] == fz::time_to_collision_cap_s);
+  State close = straight_at(speed);
+  close.x_m = gap - 0.1;
+  CHECK(fz::features(close, fz::sense_obstacle(sc, v, 0.0), sc.road, v, mu, fz::Side::left)[index_of("brake_ratio")] ==
+        fz::brake_ratio_cap);
+}
+
+TEST_CASE("features: clearance needed, phase and the lateral target", "[fuzzy][fit]") {
+  const VehicleParams v;
+  const double offset = 0.3;
+  const Scenario sc = obstacle_ahead(30.0, offset);
+  State s = straight_at(20.0);
+  s.y_m = 0.7;
+  const auto ob = fz::sense_obstacle(sc, v, 0.0);
+  const auto f = fz::features(s, ob, sc.road, v, 1.0, fz::Side::left);
+  // The car's right side must reach the obstacle's left edge + margin.
+  const double edge = offset + 0.5 * 1.8;
+  CHECK(f[index_of("clearance_needed_m")] == Approx(edge + 0.2 + 0.5 * v.body_width_m - 0.7).epsilon(1e-12));
+  CHECK(f[index_of("phase")] == 0.0);
+  // Before the obstacle the target is the free corridor's middle (obstacle edge to the left road edge at 5.25 m).
+  CHECK(f[index_of("lateral_error_m")] == Approx(0.5 * (edge + 5.25) - 0.7).epsilon(1e-12));
+  // Alongside: front past the obstacle's rear, rear not past its front.
+  State along = s;
+  along.x_m = 30.0 + v.cg_to_front_bumper_m() + 1.0;
+  CHECK(fz::features(along, ob, sc.road, v, 1.0, fz::Side::left)[index_of("phase")] == 1.0);
+  // Past (rear beyond the obstacle's front + margin): back to the ego lane centre.
+  State past = s;
+  past.x_m = v.cg_to_front_bumper_m() + 30.0 + 4.5 + 0.2 + v.cg_to_rear_bumper_m() + 0.01;
+  const auto p = fz::features(past, ob, sc.road, v, 1.0, fz::Side::left);
+  CHECK(p[index_of("phase")] == 2.0);
+  CHECK(p[index_of("lateral_error_m")] == Approx(-0.7).epsilon(1e-12));
+  // A right evasion measures towards the right edge (side-normalised).
+  const Scenario left_ob = obstacle_ahead(30.0, 3.5);
+  State r = s;
+  r.y_m = -0.4;
+  const auto fr = fz::features(r, fz::sense_obstacle(left_ob, v, 0.0), left_ob.road, v, 1.0, fz::Side::right);
+  const double edge_r = -3.5 + 0.9;  // the obstacle's right edge, mirrored
+  CHECK(fr[index_of("clearance_needed_m")] == Approx(edge_r + 0.2 + 0.5 * v.body_width_m - 0.4).epsilon(1e-12));
+  CHECK(fr[index_of("lateral_error_m")] == Approx(0.5 * (edge_r + 1.75) - 0.4).epsilon(1e-12));
+}
+
+TEST_CASE("features: output scales are the friction-limited steer angle and mu m g", "[fuzzy][fit]") {
+  const VehicleParams v;
+  const auto k = fz::output_scales(30.0, 0.82, 0.05, v);
+  CHECK(k.steer_rad == Approx(v.wheelbase_m() * 0.82 * v.gravity_mps2 / 900.0 + 0.05).epsilon(1e-12));
+  CHECK(k.brake_n == Approx(0.82 * v.mass_kg * v.gravity_mps2).epsilon(1e-12));
+  CHECK(fz::output_scales(0.0, 1.0, 0.1, v).steer_rad == fz::steer_scale_cap_rad);  // standing: the actuator's angle
 }

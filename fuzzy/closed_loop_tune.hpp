@@ -1,0 +1,63 @@
+#pragma once
+// Closed-loop tuning of a fitted rulebase, as MATLAB's tunefis with a custom
+// cost: the project's DE moves the term centres (fuzzy/term_layout.hpp)
+// to make the controller DRIVE better on training scenarios, not to fit the
+// optimiser's samples better. Each member's rulebase drives every scenario
+// (replay's run_closed_loop: same model, actuators, control rate, assess()),
+// and its cost is the mean over the scenarios of the optimiser's own
+// feasibility ranking turned into one number:
+//   success: the objective f (the gentle-manoeuvre terms, < failure_floor)
+//   failure: failure_floor + v / (1 + v), v the violation
+// so a success always costs less than any failure, a failure less the closer
+// it comes (bounded, so one hopeless scenario cannot outweigh the others),
+// and among successes the gentler one wins.
+//
+// With `consequents`, the genes also choose every rule's conclusions.
+// The starting genes are a seeded member and DE's replacement is greedy: the
+// tuned rulebase never costs more on the tuning scenarios than the start.
+// Members are evaluated in parallel (TBB), each scenario serially within a
+// member, so the result does not depend on the thread count.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fuzzy/engine.hpp"
+#include "fuzzy/term_layout.hpp"
+#include "generator/replay/closed_loop.hpp"
+#include "generator/sweep/grid.hpp"
+
+namespace swerve::fuzzy {
+
+// Above any successful run's objective (f_time, f_lat, f_pos are each well below 1 for a success).
+inline constexpr double failure_floor = 1.0;
+
+struct ClosedLoopScore {
+  double cost = 0.0;  // mean over the scenarios
+  std::size_t scenarios = 0, successes = 0;
+};
+
+// The rulebase driving every case of `grid` at the grid's settings.
+ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const ClosedLoopSettings& loop);
+
+struct ClosedLoopTuneOptions {
+  std::size_t generations = 20;
+  std::size_t population = 20;
+  std::uint64_t seed = 1;
+  bool consequents = false;  // also tune every rule's conclusions (TermLayout::consequent_rules)
+  ClosedLoopSettings loop;
+};
+
+struct ClosedLoopTuneResult {
+  Engine engine;
+  std::vector<double> genes;
+  ClosedLoopScore start, tuned;
+  std::size_t generations = 0, evaluations = 0;
+  double cpu_s = 0.0, wall_s = 0.0;  // process CPU (all threads) and wall time of the tuning
+};
+
+// InputError for an empty grid or invalid settings.
+ClosedLoopTuneResult tune_closed_loop(const TermLayout& layout, const Engine& rules, std::span<const double> start_genes,
+                                      const Grid& scenarios, const ClosedLoopTuneOptions& options);
+
+}  // namespace swerve::fuzzy

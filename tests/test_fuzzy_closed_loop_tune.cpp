@@ -1,0 +1,133 @@
+// Closed-loop tuning (swerve fit --closed-loop-tune): a small deterministic
+// run lowers the closed-loop cost on a few scenarios, never ends above its
+// start, and gives the same rulebase whatever the thread count; filling the
+// empty rule cells takes the nearest fitted rule's conclusions.
+#include <catch2/catch.hpp>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fuzzy/closed_loop_tune.hpp"
+#include "fuzzy/fit.hpp"
+#include "fuzzy/fll.hpp"
+#include "fuzzy/wang_mendel.hpp"
+#include "generator/util/error.hpp"
+
+using namespace swerve;
+namespace fz = swerve::fuzzy;
+
+namespace {
+
+std::size_t index_of(std::string_view name) {
+  return static_cast<std::size_t>(std::find(fz::feature_names.begin(), fz::feature_names.end(), name) -
+                                  fz::feature_names.begin());
+}
+
+// Samples of a timid lane-change law on the physical features (steer a
+// fraction towards the target, damped by the lateral speed; brake when braking
+// alone suffices): a real fit through the real engine, which drives but not
+// well, so tuning has something to improve.
+fz::TrainingSet law_samples() {
+  fz::TrainingSet s;
+  const std::size_t br = index_of("brake_ratio"), le = index_of("lateral_error_m"), vy = index_of("lateral_speed_mps");
+  std::size_t n = 0;
+  for (double ratio = 0.0; ratio <= 3.0; ratio += 0.25)
+    for (double e = -4.0; e <= 4.0; e += 0.5)
+      for (double v = -3.0; v <= 3.0; v += 0.5) {
+        fz::Features f{};
+        f[br] = ratio;
+        f[le] = e;
+        f[vy] = v;
+        s.features.insert(s.features.end(), f.begin(), f.end());
+        const bool steer = ratio > 1.0;
+        s.outputs.push_back(steer ? std::clamp(0.08 * e - 0.1 * v, -0.4, 0.4) : 0.0);
+        s.outputs.push_back(steer ? 0.0 : 1.0);
+        s.output_scales.insert(s.output_scales.end(), {1.0, 1.0});
+        s.case_index.push_back(n % 5);
+        s.heldout.push_back(0);
+        s.time_s.push_back(0.0);
+        ++n;
+      }
+  for (std::uint64_t c = 0; c < 5; ++c) {
+    s.cases.push_back(c);
+    s.case_side.push_back(0);
+    s.case_heldout.push_back(0);
+  }
+  return s;
+}
+
+fz::FitResult law_fit() {
+  fz::FitOptions o;
+  o.inputs = {index_of("brake_ratio"), index_of("lateral_error_m"), index_of("lateral_speed_mps")};
+  o.terms = 3;
+  o.range_quantile = 0.0;
+  o.tune_generations = 0;
+  return fz::fit_controller(law_samples(), o);
+}
+
+Grid three_scenarios() {
+  return parse_grid(R"(name = "tune-test"
+[[cases]]
+speed_kmh = [60, 90]
+surface = "dry"
+gap_over_limit = 1.6
+[[cases]]
+speed_kmh = 50
+surface = "wet"
+gap_over_limit = 2.5
+)",
+                    "tune-test.toml");
+}
+
+}  // namespace
+
+TEST_CASE("closed-loop tuning lowers the closed-loop cost and is the same on 1 and 2 threads", "[fuzzy][fit]") {
+  const fz::FitResult fit = law_fit();
+  REQUIRE(fit.engine.outputs().at(0).name == "steer_fraction");
+  const Grid grid = three_scenarios();
+  fz::ClosedLoopTuneOptions o;
+  o.generations = 4;
+  o.population = 6;
+  o.seed = 5;
+  const auto run = [&](std::size_t threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return fz::tune_closed_loop(fit.layout, fit.rules, fit.genes, grid, o);
+  };
+  const fz::ClosedLoopTuneResult one = run(1), two = run(2);
+  CHECK(one.start.scenarios == 3);
+  CHECK(one.evaluations == 6 * 5);
+  // The start is the fitted rulebase, scored as closed_loop_score scores it.
+  const fz::ClosedLoopScore start = fz::closed_loop_score(fit.engine, grid, o.loop);
+  CHECK(one.start.cost == start.cost);
+  CHECK(one.start.successes == start.successes);
+  CHECK(one.tuned.cost < one.start.cost);
+  CHECK(one.tuned.cost == fz::closed_loop_score(one.engine, grid, o.loop).cost);
+  CHECK(fz::to_fll(one.engine) == fz::to_fll(two.engine));
+  CHECK(one.tuned.cost == two.tuned.cost);
+  // Rules tuned too: a longer gene vector, still never above the start.
+  o.consequents = true;
+  o.generations = 2;
+  const fz::ClosedLoopTuneResult rules = run(2);
+  CHECK(rules.tuned.cost <= rules.start.cost);
+  CHECK(rules.start.cost == start.cost);
+}
+
+TEST_CASE("filling the empty rule cells takes the nearest fitted rule's conclusions", "[fuzzy][fit]") {
+  // Two inputs of three terms; rules only in the corners (0,0) and (2,2).
+  const std::vector<double> in{0.0, 0.0, 2.0, 2.0}, out{-1.0, 1.0};
+  const fz::Engine e = fz::wang_mendel({{"a", 0.0, 2.0, 3}, {"b", 0.0, 2.0, 3}}, {{"y", -1.0, 1.0, 3, 0.0}}, in, out);
+  REQUIRE(e.rule_count() == 2);
+  const fz::Engine f = fz::fill_empty_cells(e);
+  REQUIRE(f.rule_count() == 9);
+  const auto& rules = f.rule_blocks().at(0).rules;
+  for (std::size_t c = 0; c < 9; ++c) {
+    const std::size_t a = c / 3, b = c % 3;
+    // Cell order, first input slowest.
+    CHECK(rules[c].antecedent.at(0).proposition.term == a);
+    // Nearest corner by term steps; (0,2), (1,1) and (2,0) are tied and take the first rule, (0,0).
+    const std::size_t want = a + b > 2 ? 2 : 0;
+    CHECK(rules[c].consequent.at(0).term == want);
+  }
+  CHECK_THROWS_AS(fz::fill_empty_cells(e, 8), InputError);
+}

@@ -37,13 +37,22 @@ FeatureBinding bind_features(const Engine& engine, const std::string& file) {
       if (outs[i].name == name) return i;
     return outs.size();
   };
-  b.fractions = index(fraction_output_names[0]) < outs.size();
+  b.fractions = index(fraction_output_names[0]) < outs.size() || index(fraction_output_names[1]) < outs.size();
   const auto& names = b.fractions ? fraction_output_names : output_names;
-  b.steer_output = index(names[0]);
-  b.brake_output = index(names[1]);
-  if (outs.size() != output_count || b.steer_output == outs.size() || b.brake_output == outs.size())
-    throw InputError(fmt::format("{}: a controller rulebase has exactly the outputs {} and {}, or {} and {}", file,
-                                 output_names[0], output_names[1], fraction_output_names[0], fraction_output_names[1]));
+  const auto find = [&](std::string_view name) {
+    const std::size_t i = index(name);
+    if (i == outs.size())
+      throw InputError(fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {}, or {} and {})",
+                                   file, name, output_names[0], output_names[1], fraction_output_names[0],
+                                   fraction_output_names[1]));
+    return i;
+  };
+  b.steer_output = find(names[0]);
+  b.brake_output = find(names[1]);
+  if (outs.size() != output_count)
+    throw InputError(fmt::format("{}: {} output variables; a controller rulebase has exactly {} and {} (or {} and {})",
+                                 file, outs.size(), names[0], names[1], fraction_output_names[0],
+                                 fraction_output_names[1]));
   return b;
 }
 

@@ -15,10 +15,14 @@ namespace fz = swerve::fuzzy;
 
 // Counts heap allocations so a test can show process() makes none. (GCC
 // cannot see that this new and delete pair up through malloc/free.)
+// Not under AddressSanitizer: its own operator new still serves some
+// allocations, which this delete would free() (alloc-dealloc-mismatch).
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::atomic<long> allocation_count{0};
 }
+#ifndef __SANITIZE_ADDRESS__
+constexpr bool counting_allocations = true;
 void* operator new(std::size_t n) {
   allocation_count.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -26,6 +30,9 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#else
+constexpr bool counting_allocations = false;
+#endif
 
 namespace {
 
@@ -151,6 +158,7 @@ TEST_CASE("process() allocates nothing and workspaces are independent", "[fuzzy]
     REQUIRE(y1 == y2);
   }
   CHECK(allocation_count.load() == before);
+  if (!counting_allocations) WARN("allocations not counted under AddressSanitizer");
 
   // Interleaving a second workspace does not disturb the first one's state.
   fz::Workspace fresh = e.make_workspace();

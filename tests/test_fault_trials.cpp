@@ -5,6 +5,7 @@
 #include <sys/mount.h>
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 
 #include <algorithm>
 #include <chrono>
@@ -227,7 +228,17 @@ TEST_CASE("generate: a full disk is one clear line, and --resume completes the r
   }
   const fs::path out = disk.dir / "data.h5";
   const std::vector<std::string> args{"generate", grid.string(), "-o", out.string(), "--quiet", "--commit-cases", "2"};
+  // Under ASan: the part file whose flush failed cannot be closed (closing
+  // flushes again), and swerve exits without H5close (HDF5's exit handler
+  // crashed on that file), so libhdf5 still holds its cache at exit and
+  // LeakSanitizer would turn the exit code 2 into 1. That memory goes with the
+  // process; leak checks are off for this one run only.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_before = asan ? asan : "";
+  ::setenv("ASAN_OPTIONS", (asan_before + ":detect_leaks=0").c_str(), 1);
   const int code = test::run_swerve(args, tmp / "log");
+  if (asan) ::setenv("ASAN_OPTIONS", asan_before.c_str(), 1);
+  else ::unsetenv("ASAN_OPTIONS");
   const std::string log = test::slurp(tmp / "log");
   INFO(log);
   CHECK(code == 2);

@@ -17,7 +17,11 @@ option(SWERVE_FUZZ "Build the libFuzzer targets fuzz/fuzz_* (clang; everything b
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+# The C API only: swerve uses no C++ HDF5 class, and linking libhdf5_cpp
+# registers its own exit-time H5close, which crashes (SIGSEGV in
+# H5F__close_cb) on a file whose flush failed, e.g. on a full disk, even
+# with H5dont_atexit (generator/io/h5.cpp).
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -57,21 +57,18 @@ double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
 PassingShift passing_shift(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m) {
   const Road road = c.scenario().road;
   const double car_w = cfg.vehicle.body_width_m;
-  const double centre_y = ego_lane_centre_y_m(road) + c.obstacle.lateral_offset_m;
+  const double start_y = ego_lane_centre_y_m(road);
+  const double centre_y = start_y + c.obstacle.lateral_offset_m;
   // Car centre positions that just clear the obstacle by the margin on each side.
   const double half = 0.5 * car_w + 0.5 * c.obstacle.width_m + clearance_margin_m;
   const double left_y = centre_y + half, right_y = centre_y - half;
-  const double start_y = ego_lane_centre_y_m(road);
   const PassingShift left{PassSide::left, std::max(0.0, left_y - start_y)};
   const PassingShift right{PassSide::right, std::max(0.0, start_y - right_y)};
   // A zero shift keeps the car where it starts, on the road.
   const bool left_fits = left.shift_m == 0.0 || left_y + 0.5 * car_w <= road.left_edge_y_m;
   const bool right_fits = right.shift_m == 0.0 || right_y - 0.5 * car_w >= road.right_edge_y_m;
-  const PassingShift& smaller = right.shift_m < left.shift_m ? right : left;
-  if (left_fits && right_fits) return smaller;
-  if (left_fits) return left;
-  if (right_fits) return right;
-  return smaller;
+  if (left_fits != right_fits) return left_fits ? left : right;
+  return right.shift_m < left.shift_m ? right : left;
 }
 
 Limits case_limits(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m) {

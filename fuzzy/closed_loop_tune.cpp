@@ -2,10 +2,13 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <string_view>
 
 #include "fuzzy/closed_loop.hpp"
+#include "fuzzy/features.hpp"
 #include "generator/optim/de.hpp"
 #include "generator/util/error.hpp"
 
@@ -40,6 +43,28 @@ double wall_seconds() {
 
 }  // namespace
 
+double lateral_shortfall_fraction(const ControlLog& log) {
+  const auto column = [&](std::string_view name) {
+    return static_cast<std::size_t>(std::find(log.names.begin(), log.names.end(), name) - log.names.begin());
+  };
+  const std::size_t w = log.names.size(), gap = column("gap_m"), need = column("clearance_needed_m"),
+                    phase = column("phase");
+  if (log.t_s.empty() || gap == w || need == w || phase == w) return 0.0;
+  const double full_m = log.values[need];  // the shift needed at the first control instant
+  if (!(full_m > 0.0)) return 0.0;
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < log.t_s.size(); ++i) {
+    const double* row = log.values.data() + i * w;
+    if (row[phase] < 2.0 && row[gap] <= feature_clearance_margin_m) worst_m = std::max(worst_m, row[need]);
+  }
+  return std::clamp(worst_m / full_m, 0.0, 1.0);
+}
+
+double scenario_cost(const Assessment& a, double shortfall_fraction) {
+  if (a.outcome == Outcome::success) return a.objective;
+  return failure_floor + 0.5 * (a.violation / (1.0 + a.violation) + shortfall_fraction);
+}
+
 ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const ClosedLoopSettings& loop) {
   SolveSettings settings = grid.settings;
   settings.parallel = false;
@@ -48,9 +73,9 @@ ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const 
   double sum = 0.0;
   for (const CaseSpec& c : grid.cases) {
     const double horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
-    const Assessment a = run_closed_loop(c, settings, horizon_s, controller, loop).assessment;
-    const bool ok = a.outcome == Outcome::success;
-    sum += ok ? a.objective : failure_floor + a.violation / (1.0 + a.violation);
+    const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, loop);
+    const bool ok = run.assessment.outcome == Outcome::success;
+    sum += scenario_cost(run.assessment, ok ? 0.0 : lateral_shortfall_fraction(run.controls));
     score.successes += ok ? 1 : 0;
     ++score.scenarios;
   }

@@ -5,12 +5,18 @@
 // optimiser's samples better. Each member's rulebase drives every scenario
 // (replay's run_closed_loop: same model, actuators, control rate, assess()),
 // and its cost is the mean over the scenarios of the optimiser's own
-// feasibility ranking turned into one number:
+// feasibility ranking turned into one number, plus how far sideways the car
+// still had to go where it reached the obstacle:
 //   success: the objective f (the gentle-manoeuvre terms, < failure_floor)
-//   failure: failure_floor + v / (1 + v), v the violation
+//   failure: failure_floor + (v / (1 + v) + lateral_shortfall_fraction) / 2,
+//            v the violation
 // so a success always costs less than any failure, a failure less the closer
 // it comes (bounded, so one hopeless scenario cannot outweigh the others),
-// and among successes the gentler one wins.
+// and among successes the gentler one wins. The shortfall term is what
+// teaches the swerve: by the violation alone (the clearance shortfall, i.e.
+// the penetration depth) braking straight into the obstacle and stopping a
+// little way into it outranks a swerve that misses by half a car width, so a
+// tuning started from a braking controller had no slope towards steering.
 //
 // With `consequents`, the genes also choose every rule's conclusions.
 // The starting genes are a seeded member and DE's replacement is greedy: the
@@ -31,6 +37,16 @@ namespace swerve::fuzzy {
 
 // Above any successful run's objective (f_time, f_lat, f_pos are each well below 1 for a success).
 inline constexpr double failure_floor = 1.0;
+
+// The sideways shift still missing where the car came within the clearance
+// margin of the obstacle (before it was past), as a fraction of the shift
+// needed at the start: 1 for braking straight into it, 0 for a car that never
+// came near it or was clear sideways by then. From the controller's log of
+// features (clearance_needed_m, gap_m, phase); 0 for a log without them.
+double lateral_shortfall_fraction(const ControlLog& log);
+
+// One scenario's cost (see above): the objective on success.
+double scenario_cost(const Assessment& a, double shortfall_fraction);
 
 struct ClosedLoopScore {
   double cost = 0.0;  // mean over the scenarios

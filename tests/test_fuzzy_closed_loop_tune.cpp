@@ -3,11 +3,13 @@
 // start, and gives the same rulebase whatever the thread count; filling the
 // empty rule cells takes the nearest fitted rule's conclusions.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "fuzzy/closed_loop.hpp"
 #include "fuzzy/closed_loop_tune.hpp"
 #include "fuzzy/fit.hpp"
 #include "fuzzy/fll.hpp"
@@ -130,4 +132,72 @@ TEST_CASE("filling the empty rule cells takes the nearest fitted rule's conclusi
     CHECK(rules[c].consequent.at(0).term == want);
   }
   CHECK_THROWS_AS(fz::fill_empty_cells(e, 8), InputError);
+}
+
+namespace {
+
+// A one-rule controller: the same steer and brake fractions whatever it senses.
+fz::Engine constant_controller(double steer_fraction, double brake_fraction) {
+  return fz::read_fll(fmt::format(R"(Engine: constant
+InputVariable: brake_ratio
+  range: 0 3
+  term: always Trapezoid -inf -inf inf inf
+OutputVariable: steer_fraction
+  range: -1 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  term: s Triangle {0} {1} {2}
+OutputVariable: brake_fraction
+  range: -1 2
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  term: b Triangle {3} {4} {5}
+RuleBlock: rules
+  conjunction: Minimum
+  implication: Minimum
+  rule: if brake_ratio is always then steer_fraction is s and brake_fraction is b
+)",
+                                  steer_fraction - 0.1, steer_fraction, steer_fraction + 0.1, brake_fraction - 0.1,
+                                  brake_fraction, brake_fraction + 0.1),
+                      "constant.fll");
+}
+
+}  // namespace
+
+TEST_CASE("the closed-loop cost ranks a partial swerve above braking straight into the obstacle", "[fuzzy][fit]") {
+  // 100 km/h on dry at 1.3 x the combined limit: braking alone cannot stop in time.
+  const Grid grid = parse_grid(R"(name = "short"
+[[cases]]
+speed_kmh = 100
+surface = "dry"
+gap_over_limit = 1.3
+)",
+                               "short.toml");
+  const CaseSpec& c = grid.cases.at(0);
+  const double horizon_s = estimate_horizon_s(c, grid.settings.vehicle);
+  const auto drive = [&](const fz::Engine& e) {
+    fz::FuzzyController controller(e, fz::bind_features(e, "constant.fll"));
+    return run_closed_loop(c, grid.settings, horizon_s, controller, {});
+  };
+  const fz::Engine brake = constant_controller(0.0, 1.0), swerve = constant_controller(0.15, 0.3);
+  const DriverRun straight = drive(brake), partial = drive(swerve);
+  REQUIRE(straight.assessment.outcome == Outcome::collision);
+  REQUIRE(partial.assessment.outcome != Outcome::success);
+  // Straight on, the car is as far from clearing it when it arrives as at the start.
+  const double straight_short = fz::lateral_shortfall_fraction(straight.controls);
+  const double partial_short = fz::lateral_shortfall_fraction(partial.controls);
+  CHECK(straight_short == Approx(1.0));
+  CHECK(partial_short < 0.9);
+  // By the violation alone (the old cost) braking straight ranks better: the reason for the shortfall term.
+  CHECK(straight.assessment.violation < partial.assessment.violation);
+  CHECK(fz::scenario_cost(partial.assessment, partial_short) < fz::scenario_cost(straight.assessment, straight_short));
+  // Every failure costs more than any success; a success costs its objective.
+  Assessment ok;
+  ok.objective = 0.4;
+  CHECK(fz::scenario_cost(ok, 1.0) == 0.4);
+  CHECK(fz::scenario_cost(partial.assessment, 0.0) > fz::failure_floor);
+  // Without the features in the log there is no shortfall to measure.
+  CHECK(fz::lateral_shortfall_fraction(ControlLog{}) == 0.0);
 }

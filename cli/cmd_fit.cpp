@@ -40,6 +40,7 @@ struct FitCliOptions {
   std::string formats = "fll";
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
+  std::string structure = "wang-mendel";
   std::size_t terms = 5;
   double heldout_fraction = 0.2;
   std::uint64_t seed = 1;
@@ -133,7 +134,13 @@ void run(const FitCliOptions& o) {
     set = fuzzy::extract_training_set(o.input, to);
   }
   fuzzy::FitOptions fo;
-  fo.inputs = o.inputs.empty() ? fuzzy::default_fit_inputs() : fuzzy::parse_fit_inputs(o.inputs, "--inputs");
+  if (o.structure != "wang-mendel" && o.structure != "tracking")
+    throw InputError(fmt::format("--structure: '{}' is neither 'wang-mendel' nor 'tracking'", o.structure));
+  fo.tracking = o.structure == "tracking";
+  if (fo.tracking && !o.inputs.empty())
+    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fmt::join(fuzzy::tracking_inputs, ",")));
+  fo.inputs = o.inputs.empty() ? (fo.tracking ? fuzzy::tracking_fit_inputs() : fuzzy::default_fit_inputs())
+                               : fuzzy::parse_fit_inputs(o.inputs, "--inputs");
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
   fo.fraction_outputs = o.outputs == "fraction";
@@ -188,6 +195,10 @@ void run(const FitCliOptions& o) {
     j["inputs"] = input_names;
     j["terms"] = o.terms;
     j["rule_count"] = r.rule_count;
+    j["structure"] = o.structure;
+    if (r.tracking)
+      j["tracking_law"] = {{"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m}, {"brake_stop", r.law.brake_stop},
+                           {"brake_evade", r.law.brake_evade}, {"brake_past", r.law.brake_past}};
     j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
                         {"fitness", r.baseline_fitness}};
     j["tuned"] = {{"training", figures_json(r.tuned_training)}, {"heldout", figures_json(r.tuned_heldout)},
@@ -208,8 +219,17 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  fmt::print("rules: {} ({} terms on each of the inputs {}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count,
-             o.terms, fmt::join(input_names, ", "), 100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
+  const std::string terms_text = r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
+                                                           "lateral_error_m and lateral_speed_mps",
+                                                           o.terms)
+                                            : fmt::format("{} terms on each of the inputs {}", o.terms,
+                                                          fmt::join(input_names, ", "));
+  fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
+             100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
+  if (r.tracking)
+    fmt::print("tracking law (fitted): steer fraction = {:.4g} e - {:.4g} v; brake fraction {:.3g} while braking "
+               "suffices, {:.3g} evading, {:.3g} past\n",
+               r.law.kp_per_m, r.law.kd_s_per_m, r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -246,6 +266,10 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--outputs", o->outputs,
                   "fraction: steer_fraction, brake_fraction (of the friction-limited steer angle and mu m g at the "
                   "sensed speed); absolute: steer_rad, brake_n")
+      ->capture_default_str();
+  cmd->add_option("--structure", o->structure,
+                  "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
+                  "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps)")
       ->capture_default_str();
   cmd->add_option("--terms", o->terms, "fuzzy sets per variable")->capture_default_str();
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")

@@ -118,6 +118,12 @@ std::vector<std::size_t> default_fit_inputs() {
   return {8, 11, 12, 4, 5, 6};  // brake_ratio, phase, lateral_error_m, lateral_speed_mps, speed_mps, friction
 }
 
+std::vector<std::size_t> tracking_fit_inputs() {
+  std::string list;
+  for (std::string_view n : tracking_inputs) list += (list.empty() ? "" : ",") + std::string(n);
+  return parse_fit_inputs(list, "tracking inputs");
+}
+
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option) {
   std::vector<std::size_t> out;
   std::size_t pos = 0;
@@ -158,6 +164,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
       y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
   }
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
+  if (o.tracking && inputs != tracking_fit_inputs())
+    throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", fmt::join(tracking_inputs, ",")));
 
   const double cpu0 = cpu_seconds(), wall0 = wall_seconds();
   TermLayout L;
@@ -194,7 +202,17 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   WangMendelOptions wm;
   wm.engine_name = o.engine_name;
   wm.resolution = 100;  // what FIS and FCL can express
-  const Engine wm_engine = wang_mendel(in_vars, out_vars, x, y, wm);
+  std::vector<double> cell_x, cell_y;
+  if (o.tracking) {  // phase and brake_ratio on their fixed axes; rules from the law at every cell centre
+    rep.tracking = true;
+    rep.law = fit_tracking_law(x, y);
+    L.inputs[0] = {0.0, 2.0, 3};
+    L.inputs[1] = {tracking_ratio_low, tracking_ratio_high, 2};
+    for (std::size_t j = 0; j < 2; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};
+    tracking_cell_samples(rep.law, L.inputs, cell_x, cell_y);
+  }
+  const Engine wm_engine = o.tracking ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm)
+                                      : wang_mendel(in_vars, out_vars, x, y, wm);
   // Same rules, outputs on symmetric triangles in the widened range.
   std::vector<OutputVariable> outs = wm_engine.outputs();
   for (std::size_t k = 0; k < outs.size(); ++k) {
@@ -202,7 +220,10 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     outs[k].maximum = L.outputs[k].hi + output_margin * L.outputs[k].spacing();
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
-               "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a left evasion");
+               o.tracking ? "Mamdani controller fitted by swerve fit (a PD tracking law fitted to the samples, tuned by DE); "
+                            "inputs side-normalised to a left evasion"
+                          : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
+                            "left evasion");
   if (o.fill_cells) rules = fill_empty_cells(rules);
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);

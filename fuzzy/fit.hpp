@@ -26,6 +26,7 @@
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/term_layout.hpp"
+#include "fuzzy/tracking_law.hpp"
 #include "fuzzy/training_set.hpp"
 
 namespace swerve::fuzzy {
@@ -38,6 +39,9 @@ struct FitOptions {
   bool fraction_outputs = true;
   // Give every cell of the input grid a rule (fill_empty_cells): at most 4,096 cells.
   bool fill_cells = false;
+  // The rules say a PD tracking law fitted to the samples (fuzzy/tracking_law.hpp)
+  // instead of Wang–Mendel's; inputs must then be tracking_inputs (tracking_fit_inputs()).
+  bool tracking = false;
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
@@ -58,6 +62,8 @@ struct FitReport {
   std::size_t training_cases = 0, heldout_cases = 0;
   std::size_t training_samples = 0, heldout_samples = 0;
   std::size_t rule_count = 0;
+  bool tracking = false;
+  TrackingLaw law;  // with tracking: the fitted law
   ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;        // after tuning
   double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
@@ -78,6 +84,9 @@ struct FitResult {
 
 // The features a fit uses unless told otherwise.
 std::vector<std::size_t> default_fit_inputs();
+
+// The feature indices of tracking_inputs.
+std::vector<std::size_t> tracking_fit_inputs();
 
 // "a,b,c" -> feature indices; InputError naming `option` for an unknown or repeated name.
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option);

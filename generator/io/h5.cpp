@@ -497,17 +497,33 @@ Dataset Group::open_dataset(std::string_view path) const {
                         H5Dclose));
 }
 
-std::vector<std::string> Group::children() const {
+std::vector<std::string> link_names(hid_t group) {
   quiet();
   std::vector<std::string> names;
   auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
     static_cast<std::vector<std::string>*>(data)->emplace_back(name);
     return 0;
   };
-  check(H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), id(),
+  check(H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect, &names), group,
         "cannot list group");
+  std::sort(names.begin(), names.end());  // byte order, as HDF5's name index (strcmp)
   return names;
 }
+
+std::vector<std::string> attribute_names(hid_t object) {
+  quiet();
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  check(H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect, &names), object,
+        "cannot list attributes");
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> Group::children() const { return link_names(id()); }
 
 // ---- Dataset ---------------------------------------------------------------
 

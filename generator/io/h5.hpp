@@ -136,6 +136,17 @@ class Group : public Object {
   explicit Group(Handle h) : Object(std::move(h)) {}  // adopts an open group id
 };
 
+// The link names of an open group, in name order (what Group::children() returns), for
+// code that walks raw ids. Walks the links in storage order and sorts the names itself:
+// in libhdf5 1.10 any listing in name order (H5Lget_name_by_idx, H5Literate with
+// H5_ITER_INC) first builds a table of the links, and when a damaged link heap makes that
+// build fail part-way, freeing the table frees unset pointers (crashes found by fuzz_h5).
+// The storage-order walk decodes one link at a time and stops with an error instead.
+std::vector<std::string> link_names(hid_t group);
+// The attribute names of an open object, in name order, the same way and for the same reason
+// (more than 8 attributes live in a fractal heap too).
+std::vector<std::string> attribute_names(hid_t object);
+
 class Dataset : public Object {
  public:
   Dataset() = default;

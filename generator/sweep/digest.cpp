@@ -91,15 +91,10 @@ void hash_values(Hasher& h, hid_t type, hid_t space, Read read, Reclaim reclaim,
 
 void hash_attributes(Hasher& h, hid_t obj, const std::string& path, const std::set<std::string>& skip,
                      const std::filesystem::path& file) {
-  H5O_info_t info;
-  if (H5Oget_info2(obj, &info, H5O_INFO_NUM_ATTRS) < 0) fail(file, path);
-  for (hsize_t i = 0; i < info.num_attrs; ++i) {
-    Ids a{H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    if (a.id < 0) fail(file, path + " attributes");
-    const ssize_t len = H5Aget_name(a.id, 0, nullptr);
-    std::string name(static_cast<std::size_t>(len > 0 ? len : 0), '\0');
-    H5Aget_name(a.id, name.size() + 1, name.data());
+  for (const std::string& name : h5::attribute_names(obj)) {
     if (skip.contains((path == "/" ? "/@" : path + "/@") + name)) continue;
+    Ids a{H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose};
+    if (a.id < 0) fail(file, path + "@" + name);
     Ids type{H5Aget_type(a.id), H5Tclose};
     Ids space{H5Aget_space(a.id), H5Sclose};
     h.text("@" + name);
@@ -131,14 +126,8 @@ void hash_object(Hasher& h, hid_t parent, const std::string& name, const std::st
         [&](hid_t mem, void* buf) { H5Dvlen_reclaim(mem, space.id, H5P_DEFAULT, buf); }, file, path);
   } else if (info.type == H5O_TYPE_GROUP) {
     h.text("group");
-    H5G_info_t g;
-    if (H5Gget_info(obj.id, &g) < 0) fail(file, path);
-    for (hsize_t i = 0; i < g.nlinks; ++i) {
-      const ssize_t len = H5Lget_name_by_idx(obj.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-      std::string child(static_cast<std::size_t>(len > 0 ? len : 0), '\0');
-      H5Lget_name_by_idx(obj.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, child.data(), child.size() + 1, H5P_DEFAULT);
+    for (const std::string& child : h5::link_names(obj.id))
       hash_object(h, obj.id, child, (path == "/" ? "/" : path + "/") + child, skip, file);
-    }
   } else {
     h.text("other");
   }

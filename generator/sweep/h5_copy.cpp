@@ -60,15 +60,8 @@ void move_values(hid_t type, hid_t space, Read read, Write write, const std::str
 }
 
 void copy_attributes(hid_t src, hid_t dst, const std::string& path) {
-  H5O_info_t info;
-  must(H5Oget_info2(src, &info, H5O_INFO_NUM_ATTRS), path, "cannot list the attributes");
-  for (hsize_t i = 0; i < info.num_attrs; ++i) {
-    Id a(must(H5Aopen_by_idx(src, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT), path,
-              "cannot open an attribute"),
-         H5Aclose);
-    const ssize_t len = H5Aget_name(a.id, 0, nullptr);
-    std::string name(static_cast<std::size_t>(len > 0 ? len : 0), '\0');
-    H5Aget_name(a.id, name.size() + 1, name.data());
+  for (const std::string& name : h5::attribute_names(src)) {
+    Id a(must(H5Aopen(src, name.c_str(), H5P_DEFAULT), path, "cannot open an attribute"), H5Aclose);
     const std::string apath = path + "@" + name;
     Id type(must(H5Aget_type(a.id), apath, "type"), H5Tclose);
     Id space(must(H5Aget_space(a.id), apath, "shape"), H5Sclose);

@@ -41,6 +41,7 @@ struct FitCliOptions {
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
   std::string structure = "wang-mendel";
+  std::string tracking_law;  // empty: fitted
   std::size_t terms = 5;
   double heldout_fraction = 0.2;
   std::uint64_t seed = 1;
@@ -134,12 +135,17 @@ void run(const FitCliOptions& o) {
     set = fuzzy::extract_training_set(o.input, to);
   }
   fuzzy::FitOptions fo;
-  if (o.structure != "wang-mendel" && o.structure != "tracking")
-    throw InputError(fmt::format("--structure: '{}' is neither 'wang-mendel' nor 'tracking'", o.structure));
-  fo.tracking = o.structure == "tracking";
+  if (o.structure != "wang-mendel" && o.structure != "tracking" && o.structure != "tracking-heading")
+    throw InputError(fmt::format("--structure: '{}' is none of 'wang-mendel', 'tracking', 'tracking-heading'", o.structure));
+  fo.tracking = o.structure != "wang-mendel";
+  fo.tracking_heading = o.structure == "tracking-heading";
   if (fo.tracking && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fmt::join(fuzzy::tracking_inputs, ",")));
-  fo.inputs = o.inputs.empty() ? (fo.tracking ? fuzzy::tracking_fit_inputs() : fuzzy::default_fit_inputs())
+    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(fo.tracking_heading)));
+  if (!o.tracking_law.empty()) {
+    if (!fo.tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
+    fo.tracking_law = fuzzy::parse_tracking_law(o.tracking_law, "--tracking-law");
+  }
+  fo.inputs = o.inputs.empty() ? (fo.tracking ? fuzzy::tracking_fit_inputs(fo.tracking_heading) : fuzzy::default_fit_inputs())
                                : fuzzy::parse_fit_inputs(o.inputs, "--inputs");
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
@@ -197,7 +203,8 @@ void run(const FitCliOptions& o) {
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
     if (r.tracking)
-      j["tracking_law"] = {{"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m}, {"brake_stop", r.law.brake_stop},
+      j["tracking_law"] = {{"given", !o.tracking_law.empty()}, {"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m},
+                           {"kh_per_rad", r.law.kh_per_rad}, {"brake_stop", r.law.brake_stop},
                            {"brake_evade", r.law.brake_evade}, {"brake_past", r.law.brake_past}};
     j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
                         {"fitness", r.baseline_fitness}};
@@ -220,16 +227,17 @@ void run(const FitCliOptions& o) {
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
   const std::string terms_text = r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
-                                                           "lateral_error_m and lateral_speed_mps",
-                                                           o.terms)
+                                                           "lateral_error_m, lateral_speed_mps{}",
+                                                           o.terms, fo.tracking_heading ? ", heading_rad" : "")
                                             : fmt::format("{} terms on each of the inputs {}", o.terms,
                                                           fmt::join(input_names, ", "));
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
   if (r.tracking)
-    fmt::print("tracking law (fitted): steer fraction = {:.4g} e - {:.4g} v; brake fraction {:.3g} while braking "
-               "suffices, {:.3g} evading, {:.3g} past\n",
-               r.law.kp_per_m, r.law.kd_s_per_m, r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
+    fmt::print("tracking law ({}): steer fraction = {:.4g} e - {:.4g} v - {:.4g} heading; brake fraction {:.3g} while "
+               "braking suffices, {:.3g} evading, {:.3g} past\n",
+               o.tracking_law.empty() ? "fitted" : "given", r.law.kp_per_m, r.law.kd_s_per_m, r.law.kh_per_rad,
+               r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -269,8 +277,12 @@ void add_fit(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--structure", o->structure,
                   "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
-                  "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps)")
+                  "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps); tracking-heading: "
+                  "the same law damping the heading too (+ heading_rad)")
       ->capture_default_str();
+  cmd->add_option("--tracking-law", o->tracking_law,
+                  "the tracking law's kp,kd,kh,stop,evade,past (steer fractions per m, per m/s, per rad; brake "
+                  "fractions) instead of fitting them");
   cmd->add_option("--terms", o->terms, "fuzzy sets per variable")->capture_default_str();
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
       ->capture_default_str();

@@ -118,10 +118,15 @@ std::vector<std::size_t> default_fit_inputs() {
   return {8, 11, 12, 4, 5, 6};  // brake_ratio, phase, lateral_error_m, lateral_speed_mps, speed_mps, friction
 }
 
-std::vector<std::size_t> tracking_fit_inputs() {
+std::string tracking_input_list(bool heading) {
   std::string list;
-  for (std::string_view n : tracking_inputs) list += (list.empty() ? "" : ",") + std::string(n);
-  return parse_fit_inputs(list, "tracking inputs");
+  for (std::size_t k = 0; k < tracking_input_count(heading); ++k)
+    list += (list.empty() ? "" : ",") + std::string(tracking_inputs[k]);
+  return list;
+}
+
+std::vector<std::size_t> tracking_fit_inputs(bool heading) {
+  return parse_fit_inputs(tracking_input_list(heading), "tracking inputs");
 }
 
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option) {
@@ -164,8 +169,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
       y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
   }
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
-  if (o.tracking && inputs != tracking_fit_inputs())
-    throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", fmt::join(tracking_inputs, ",")));
+  if (o.tracking && inputs != tracking_fit_inputs(o.tracking_heading))
+    throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", tracking_input_list(o.tracking_heading)));
 
   const double cpu0 = cpu_seconds(), wall0 = wall_seconds();
   TermLayout L;
@@ -205,7 +210,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   std::vector<double> cell_x, cell_y;
   if (o.tracking) {  // phase and brake_ratio on their fixed axes; rules from the law at every cell centre
     rep.tracking = true;
-    rep.law = fit_tracking_law(x, y);
+    rep.law = o.tracking_law ? *o.tracking_law : fit_tracking_law(x, y, o.tracking_heading);
     L.inputs[0] = {0.0, 2.0, 3};
     L.inputs[1] = {tracking_ratio_low, tracking_ratio_high, 2};
     for (std::size_t j = 0; j < 2; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};

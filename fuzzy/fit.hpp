@@ -19,6 +19,7 @@
 // cell concludes) stay those of Wang–Mendel.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -40,8 +41,10 @@ struct FitOptions {
   // Give every cell of the input grid a rule (fill_empty_cells): at most 4,096 cells.
   bool fill_cells = false;
   // The rules say a PD tracking law fitted to the samples (fuzzy/tracking_law.hpp)
-  // instead of Wang–Mendel's; inputs must then be tracking_inputs (tracking_fit_inputs()).
+  // instead of Wang–Mendel's; inputs must then be tracking_fit_inputs(tracking_heading).
   bool tracking = false;
+  bool tracking_heading = false;             // the law damps the heading too (a fifth input)
+  std::optional<TrackingLaw> tracking_law;   // given instead of fitted
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
@@ -85,8 +88,9 @@ struct FitResult {
 // The features a fit uses unless told otherwise.
 std::vector<std::size_t> default_fit_inputs();
 
-// The feature indices of tracking_inputs.
-std::vector<std::size_t> tracking_fit_inputs();
+// The feature indices of the tracking structure's inputs (with or without heading_rad).
+std::vector<std::size_t> tracking_fit_inputs(bool heading = false);
+std::string tracking_input_list(bool heading);  // "phase,brake_ratio,..." 
 
 // "a,b,c" -> feature indices; InputError naming `option` for an unknown or repeated name.
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option);

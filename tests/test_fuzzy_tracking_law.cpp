@@ -19,7 +19,7 @@ std::size_t index_of(std::string_view name) {
                                   fz::feature_names.begin());
 }
 
-const fz::TrackingLaw known{0.3, 0.2, 0.9, 0.4, 0.6};
+const fz::TrackingLaw known{0.3, 0.2, 0.0, 0.9, 0.4, 0.6};
 
 // Samples of `known` over every regime, as a training set of five cases.
 fz::TrainingSet known_samples() {
@@ -63,14 +63,14 @@ TEST_CASE("tracking: the law's gains and brake fractions come back from its own 
     y.push_back(s.outputs[2 * i]);
     y.push_back(s.outputs[2 * i + 1]);
   }
-  const fz::TrackingLaw law = fz::fit_tracking_law(x, y);
+  const fz::TrackingLaw law = fz::fit_tracking_law(x, y, false);
   CHECK(law.kp_per_m == Approx(known.kp_per_m));
   CHECK(law.kd_s_per_m == Approx(known.kd_s_per_m));
   CHECK(law.brake_stop == Approx(known.brake_stop));
   CHECK(law.brake_evade == Approx(known.brake_evade));
   CHECK(law.brake_past == Approx(known.brake_past));
   // No evasion sample: nothing to fit the gains on.
-  CHECK_THROWS_AS(fz::fit_tracking_law(std::vector<double>{0.0, 0.5, 1.0, 0.0}, std::vector<double>{0.0, 1.0}),
+  CHECK_THROWS_AS(fz::fit_tracking_law(std::vector<double>{0.0, 0.5, 1.0, 0.0}, std::vector<double>{0.0, 1.0}, false),
                   InputError);
 }
 
@@ -110,4 +110,29 @@ TEST_CASE("tracking: the fitted rulebase says the law in every cell", "[fuzzy][f
   // Other inputs are refused.
   o.inputs = fz::default_fit_inputs();
   CHECK_THROWS_AS(fz::fit_controller(known_samples(), o), InputError);
+}
+
+TEST_CASE("tracking: with heading the third gain comes back too, and a given law is read", "[fuzzy][fit]") {
+  const fz::TrackingLaw law{0.25, 0.15, 1.5, 1.0, 0.0, 0.2};
+  std::vector<double> x, y;
+  for (double e = -3.0; e <= 3.0; e += 1.0)
+    for (double v = -2.0; v <= 2.0; v += 1.0)
+      for (double psi = -0.2; psi <= 0.2; psi += 0.1) {
+        const double row[5] = {0.0, 2.0, e, v, psi};
+        x.insert(x.end(), row, row + 5);
+        const auto cmd = fz::tracking_command(law, 0.0, 2.0, e, v, psi);
+        y.insert(y.end(), cmd.begin(), cmd.end());
+      }
+  const fz::TrackingLaw back = fz::fit_tracking_law(x, y, true);
+  CHECK(back.kp_per_m == Approx(law.kp_per_m));
+  CHECK(back.kd_s_per_m == Approx(law.kd_s_per_m));
+  CHECK(back.kh_per_rad == Approx(law.kh_per_rad));
+  CHECK(back.brake_evade == Approx(law.brake_evade));
+  CHECK(fz::tracking_fit_inputs(true).size() == 5);
+  const fz::TrackingLaw given = fz::parse_tracking_law("0.2,0.1,2,1,0,0", "--tracking-law");
+  CHECK(given.kp_per_m == 0.2);
+  CHECK(given.kh_per_rad == 2.0);
+  CHECK(given.brake_stop == 1.0);
+  CHECK_THROWS_AS(fz::parse_tracking_law("0.2,0.1,2,1,0", "--tracking-law"), InputError);
+  CHECK_THROWS_AS(fz::parse_tracking_law("0.2,0.1,2,1,0,x", "--tracking-law"), InputError);
 }

@@ -10,7 +10,8 @@
 #                              TSan then reports TBB's own synchronisation as races (it did, in
 #                              solve's parallel population). TBB_TSAN_DIR: an existing build.
 # Extra arguments go to ctest (e.g. -R 'sweep'). BUILD_DIR (default build-asan / build-tsan);
-# JOBS (default 2) for the build and the tests. Exit status: ctest's.
+# JOBS (default 2) for the build and the tests; EXCLUDE: a regex of more tests to leave out
+# (.ci/sanitize's shorter CI run). Exit status: ctest's.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 kind=${1:-}
@@ -44,12 +45,12 @@ cmake --build "$BUILD" -j"$JOBS" --target swerve swerve_tests
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 if [ "$kind" = asan ]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:${ASAN_OPTIONS:-}"
-  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit -E '^analysis_plots$' "$@"
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit -E "^analysis_plots\$${EXCLUDE:+|$EXCLUDE}" "$@"
 else
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/scripts/tsan.supp:${TSAN_OPTIONS:-}"
   # The instrumented libtbb must be the one loaded (its RUNPATH is set by CMake; check it).
   ldd "$BUILD/tests/swerve_tests" | grep -q "$TBB_TSAN_DIR/lib/libtbb" ||
     { echo "sanitize.sh: swerve_tests does not load the TSan libtbb of $TBB_TSAN_DIR" >&2; exit 1; }
   ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit \
-    -R '(sweep|kill|shard|merge|replay|solve|fit|parallel|thread)' -E '^analysis_plots$' "$@"
+    -R '(sweep|kill|shard|merge|replay|solve|fit|parallel|thread)' -E "^analysis_plots\$${EXCLUDE:+|$EXCLUDE}" "$@"
 fi

@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S]
+//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -61,9 +61,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--population")) base.de.population = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--stall-tolerance")) base.de.stall_tolerance = next();
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc) base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
     else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));

@@ -16,7 +16,7 @@ namespace {
 struct SolveOptions {
   CaseOptions c;
   SolveSettings s;
-  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline";
+  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots;
   std::optional<double> brake_max_n;
   std::string output;
   bool json = false;
@@ -35,6 +35,7 @@ void run(SolveOptions& o) {
   if (o.steer_shape != "spline" && o.steer_shape != "polynomial")
     throw InputError(fmt::format("--steer-shape: unknown shape '{}' (expected spline or polynomial)", o.steer_shape));
   o.s.steer_shape = o.steer_shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
+  if (!o.steer_knots.empty()) o.s.steer_knots = parse_steer_knots(o.steer_knots, "--steer-knots");
   const CaseSpec spec{sc.speed_mps, sc.surface, *sc.obstacle};
   validate(spec);
   validate(o.s);
@@ -71,6 +72,10 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--steer-points", s.steer_points, "steer knots N (the thesis's steer order)")->capture_default_str();
   cmd->add_option("--steer-shape", o->steer_shape, "spline (clamped cubic) or polynomial (the thesis's)")
       ->capture_default_str();
+  cmd->add_option("--steer-knots", o->steer_knots,
+                  fmt::format("where the steer knots sit: uniform (SPEC 4) or phase (half before the collision "
+                              "time, half after; default {})",
+                              to_string(SolveSettings{}.steer_knots)));
   cmd->add_option("--population", s.de.population, "DE population size")->capture_default_str();
   cmd->add_option("--generations", s.de.generations, "DE generation budget")->capture_default_str();
   cmd->add_option("--stall-generations", s.de.stall_generations,

@@ -13,10 +13,12 @@ using namespace swerve;
 
 namespace {
 
-EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int points = 5) {
+EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int points = 5,
+                          SteerKnots knots = SteerKnots::uniform) {
   EncodingSettings s;
   s.steer_points = points;
   s.steer_shape = shape;
+  s.steer_knots = knots;
   s.horizon_s = 10.0;
   s.collision_time_s = 4.0;  // P = 0.4
   s.steer_max_rad = 0.26;
@@ -37,6 +39,15 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 const SteerShape kShapes[] = {SteerShape::clamped_spline, SteerShape::thesis_polynomial};
+const SteerKnots kKnots[] = {SteerKnots::uniform, SteerKnots::phase};
+
+// Where knot k of N should sit, from the rule in encoding.hpp.
+double expected_knot_s(const EncodingSettings& s, double st1, double st2, int k) {
+  const double u = static_cast<double>(k) / (s.steer_points + 1);
+  const double t1 = st1 * s.horizon_s, t2 = st2 * s.horizon_s, p = s.collision_time_s;
+  if (s.steer_knots == SteerKnots::uniform || s.steer_shape == SteerShape::thesis_polynomial) return t1 + u * (t2 - t1);
+  return u <= 0.5 ? t1 + 2 * u * (p - t1) : p + (2 * u - 1) * (t2 - p);
+}
 
 }  // namespace
 
@@ -116,8 +127,9 @@ TEST_CASE("repair puts any vector in range and order, keeps st1 < P < st2, and i
 }
 
 TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points", "[encoding]") {
+  for (SteerKnots knots : kKnots)
   for (SteerShape shape : kShapes) {
-    const auto s = settings(shape);
+    const auto s = settings(shape, 5, knots);
     const GeneLayout L = gene_layout(s);
     Rng rng(3);
     for (int trial = 0; trial < 200; ++trial) {
@@ -134,7 +146,7 @@ TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points
         }
       }
       for (int k = 1; k <= s.steer_points; ++k) {
-        const double t = s.horizon_s * (g[L.st1] + k * (g[L.st2] - g[L.st1]) / (s.steer_points + 1));
+        const double t = expected_knot_s(s, g[L.st1], g[L.st2], k);
         const double want = (2.0 * g[L.sp_begin + k - 1] - 1.0) * s.steer_max_rad;
         REQUIRE(m.steer_rad(t) == Approx(want).margin(1e-9));
         REQUIRE(m.steer_knot_s(static_cast<std::size_t>(k)) == Approx(t).margin(1e-12));
@@ -144,9 +156,10 @@ TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points
 }
 
 TEST_CASE("steer value and slope are continuous, and join zero with zero slope", "[encoding]") {
+  for (SteerKnots knots : kKnots)
   for (SteerShape shape : kShapes) {
-    for (int points : {1, 3, 5, 9}) {
-      const auto s = settings(shape, points);
+    for (int points : {1, 2, 3, 4, 5, 9}) {
+      const auto s = settings(shape, points, knots);
       Rng rng(static_cast<std::uint64_t>(points));
       for (int trial = 0; trial < 50; ++trial) {
         const Manoeuvre m = decode(random_genes(rng, s), s);
@@ -158,8 +171,14 @@ TEST_CASE("steer value and slope are continuous, and join zero with zero slope",
           REQUIRE(m.steer_rate_radps(t) == Approx(fd).epsilon(1e-5).margin(1e-5));
         }
         // At every knot, including both ends, the one-sided difference quotients
-        // agree: no jump in value, none in slope. Error budget ~ |f''| h.
-        const double h = 1e-6 * window;
+        // agree: no jump in value, none in slope. Error budget ~ |f''| h, and
+        // f'' grows as the knot intervals shrink (phase knots crowd on the
+        // short side of P), so h is a fraction of the shortest interval.
+        double shortest = window;
+        for (int k = 0; k <= points; ++k)
+          shortest = std::min(shortest, m.steer_knot_s(static_cast<std::size_t>(k + 1)) -
+                                            m.steer_knot_s(static_cast<std::size_t>(k)));
+        const double h = 1e-6 * shortest;
         for (int k = 0; k <= points + 1; ++k) {
           const double t = m.steer_knot_s(static_cast<std::size_t>(k));
           const double left = (m.steer_rad(t) - m.steer_rad(t - h)) / h;
@@ -195,8 +214,9 @@ TEST_CASE("the thesis polynomial is zero-valued and zero-sloped at both ends", "
 }
 
 TEST_CASE("mirrored steer genes give an exactly mirrored steer", "[encoding]") {
+  for (SteerKnots knots : kKnots)
   for (SteerShape shape : kShapes) {
-    const auto s = settings(shape);
+    const auto s = settings(shape, 5, knots);
     const GeneLayout L = gene_layout(s);
     Rng rng(21);
     for (int trial = 0; trial < 100; ++trial) {
@@ -275,4 +295,52 @@ TEST_CASE("decode repairs first; a default manoeuvre does nothing; bad settings 
   bad.steer_points = -1;
   CHECK_THROWS_WITH(validate(bad), Catch::Contains("steer_points"));
   CHECK_THROWS_AS(decode(std::vector<double>(5, 0.5), s), std::invalid_argument);
+}
+
+TEST_CASE("phase knots: half the intervals before the collision time, half after; uniform without a collision",
+          "[encoding]") {
+  Rng rng(29);
+  for (int points : {1, 2, 4, 5, 8}) {
+    const auto s = settings(SteerShape::clamped_spline, points, SteerKnots::phase);
+    const double p = s.collision_time_s;
+    for (int trial = 0; trial < 100; ++trial) {
+      const Manoeuvre m = decode(random_genes(rng, s), s);
+      const auto n = static_cast<std::size_t>(points);
+      // Knots increase; with N + 1 intervals, (N + 1)/2 lie wholly before P and as many after it.
+      for (std::size_t k = 0; k <= n; ++k) REQUIRE(m.steer_knot_s(k) < m.steer_knot_s(k + 1));
+      const std::size_t half = (n + 1) / 2;
+      REQUIRE(m.steer_knot_s(half) <= p + 1e-12);
+      REQUIRE(m.steer_knot_s(n + 1 - half) >= p - 1e-12);
+      if ((n + 1) % 2 == 0) REQUIRE(m.steer_knot_s(half) == Approx(p).margin(1e-12));
+      // Equal intervals on each side of P.
+      for (std::size_t k = 1; k < half; ++k)
+        REQUIRE(m.steer_knot_s(k + 1) - m.steer_knot_s(k) ==
+                Approx(m.steer_knot_s(1) - m.steer_knot_s(0)).epsilon(1e-9));
+    }
+  }
+  // The same genes with no collision in the horizon decode exactly as uniform knots do.
+  auto phase = settings(SteerShape::clamped_spline, 5, SteerKnots::phase);
+  auto uniform = settings(SteerShape::clamped_spline, 5, SteerKnots::uniform);
+  phase.collision_time_s = uniform.collision_time_s = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto g = random_genes(rng, uniform);
+    const Manoeuvre a = decode(g, phase), b = decode(g, uniform);
+    for (int i = 0; i <= 500; ++i) {
+      const double t = uniform.horizon_s * i / 500.0;
+      REQUIRE(a.steer_rad(t) == b.steer_rad(t));
+      REQUIRE(a.steer_rate_radps(t) == b.steer_rate_radps(t));
+    }
+  }
+  // The thesis's polynomial keeps its equally spaced nodes.
+  const auto poly_phase = settings(SteerShape::thesis_polynomial, 5, SteerKnots::phase);
+  const auto poly_uniform = settings(SteerShape::thesis_polynomial, 5, SteerKnots::uniform);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto g = random_genes(rng, poly_uniform);
+    const Manoeuvre a = decode(g, poly_phase), b = decode(g, poly_uniform);
+    for (int i = 0; i <= 500; ++i) REQUIRE(a.steer_rad(uniform.horizon_s * i / 500.0) == b.steer_rad(uniform.horizon_s * i / 500.0));
+  }
+  CHECK(parse_steer_knots("phase", "x") == SteerKnots::phase);
+  CHECK(to_string(SteerKnots::uniform) == std::string_view("uniform"));
+  CHECK_THROWS_WITH(parse_steer_knots("equal", "--steer-knots"), Catch::Contains("--steer-knots") &&
+                                                                    Catch::Contains("equal"));
 }

@@ -38,8 +38,10 @@ static_assert(!IncumbentAwareProblem<WithoutCut>);
 
 TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards the side the car passes on",
           "[solve][seeds]") {
-  const SolveSettings s;
+  for (SteerKnots knots : {SteerKnots::uniform, SteerKnots::phase})
   for (double offset : {0.0, 0.6, -0.6}) {
+    SolveSettings s;
+    s.steer_knots = knots;
     const CaseSpec c = tight_case(offset);
     const double horizon = estimate_horizon_s(c, s.vehicle);
     const EncodingSettings e = encoding_for(c, s, horizon);
@@ -63,8 +65,19 @@ TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards 
       CHECK(m.steer_rad(m.steer_end_s() + 0.01) == 0.0);
       // First lobe towards the evasion side, the return lobe the other way.
       const double w = m.steer_end_s() - m.steer_start_s();
-      CHECK(side * m.steer_rad(m.steer_start_s() + w / 8) > 0.0);
-      CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
+      if (knots == SteerKnots::uniform) {
+        CHECK(side * m.steer_rad(m.steer_start_s() + w / 8) > 0.0);
+        CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
+      }
+      // Knot by knot (5 knots): out, straighten, through zero at the middle
+      // knot, back, straighten; with phase knots the middle one is P.
+      REQUIRE(e.steer_points == 5);
+      CHECK(side * m.steer_rad(m.steer_knot_s(1)) > 0.0);
+      CHECK(side * m.steer_rad(m.steer_knot_s(2)) < 0.0);
+      CHECK(std::abs(m.steer_rad(m.steer_knot_s(3))) < 1e-3 * e.steer_max_rad);
+      CHECK(side * m.steer_rad(m.steer_knot_s(4)) < 0.0);
+      CHECK(side * m.steer_rad(m.steer_knot_s(5)) > 0.0);
+      if (knots == SteerKnots::phase) CHECK(m.steer_knot_s(3) == Approx(e.collision_time_s).margin(1e-9));
     }
   }
 }

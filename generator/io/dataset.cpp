@@ -315,6 +315,7 @@ std::string settings_json(const SolveSettings& s) {
   j["horizon_s"] = s.horizon_s ? nlohmann::ordered_json(*s.horizon_s) : nlohmann::ordered_json("estimated");
   j["encoding"] = {{"steer_points", s.steer_points},
                    {"steer_shape", s.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial"},
+                   {"steer_knots", std::string(to_string(s.steer_knots))},
                    {"brake_release_s", s.brake_release_s},
                    {"steer_amplitude_factor", s.steer_amplitude_factor},
                    {"warm_start", s.warm_start},

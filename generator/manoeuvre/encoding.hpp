@@ -3,9 +3,21 @@
 // [0, 1]^n,  [st1, st2 | sp1 … spN | bt1, bt2, bt3 | bp1],  N = steer_points.
 // Times are fractions of the horizon T.
 //
-// Steer: N knots equally spaced INSIDE [st1·T, st2·T] at
-//   t_k = T (st1 + k (st2 − st1)/(N + 1)), k = 1..N, value (2 sp_k − 1)·steer_max,
-// plus (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. The curve
+// Steer: N knots INSIDE [st1·T, st2·T], value (2 sp_k − 1)·steer_max, plus
+// (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. Where the
+// knots sit (SteerKnots):
+//   uniform (SPEC §4, the thesis): t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1);
+//   phase: the same u_k through a time axis bent at the collision time P:
+//     t(u) = st1·T + 2u (P·T − st1·T)            for u <= 1/2,
+//     t(u) = P·T + (2u − 1)(st2·T − P·T)        for u >= 1/2,
+//     so half of the knot intervals shape the swerve before P and half the
+//     return after it, however long the return is (with equal spacing a window
+//     long enough for a gentle return leaves the swerve one or two knots). Only
+//     where the knots sit changes: same genes, same repair. With P outside
+//     (0, 1) (no collision predicted in the horizon), and for the thesis's
+//     polynomial (one polynomial through unequal nodes swings wildly between
+//     them), phase is uniform.
+// The curve
 // through them is either a clamped cubic spline (C¹ everywhere, C² inside) or
 // the thesis's single polynomial of degree N + 3. Both may overshoot
 // steer_max between knots (the spline slightly, the polynomial at large N
@@ -17,15 +29,18 @@
 // simulated there. If bt1 == bt2 the ramp is a step.
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace swerve {
 
 enum class SteerShape { clamped_spline, thesis_polynomial };
+enum class SteerKnots { uniform, phase };
 
 struct EncodingSettings {
   int steer_points = 5;                  // N, >= 0 (thesis "steer order"); polynomial: <= 20
   SteerShape steer_shape = SteerShape::clamped_spline;
+  SteerKnots steer_knots = SteerKnots::uniform;
   double horizon_s = 0.0;                // T, > 0
   double collision_time_s = 0.0;         // P·T, predicted collision time; +inf = never
   double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
@@ -68,8 +83,8 @@ class Manoeuvre {
  public:
   Manoeuvre() = default;  // no steer, no brake
 
-  // O(1) in t (uniform knots: the segment index is computed, not searched),
-  // no allocation. The polynomial shape costs O(N) per call.
+  // O(1) in t (the segment index is computed from the knots' rule, not
+  // searched), no allocation. The polynomial shape costs O(N) per call.
   double steer_rad(double t_s) const noexcept;
   double steer_rate_radps(double t_s) const noexcept;  // d steer / dt, analytic
   double brake_n(double t_s) const noexcept;
@@ -77,7 +92,7 @@ class Manoeuvre {
   double steer_start_s() const noexcept { return steer_start_s_; }
   double steer_end_s() const noexcept { return steer_end_s_; }
   // Knot k = 0..N+1 (0 and N+1 are the zero-valued ends).
-  double steer_knot_s(std::size_t k) const noexcept { return steer_start_s_ + static_cast<double>(k) * knot_spacing_s_; }
+  double steer_knot_s(std::size_t k) const noexcept { return knot_times_s_[k]; }
   std::span<const double> steer_knot_values_rad() const noexcept { return knot_values_rad_; }  // N + 2 values
   double brake_start_s() const noexcept { return brake_start_s_; }
   double brake_full_s() const noexcept { return brake_full_s_; }
@@ -94,9 +109,13 @@ class Manoeuvre {
   ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
 
   SteerShape shape_ = SteerShape::clamped_spline;
+  bool phase_knots_ = false;
   double steer_start_s_ = 0.0, steer_end_s_ = 0.0;
-  double knot_spacing_s_ = 0.0;
-  double inv_knot_spacing_ = 0.0;  // 1/s, spline segments
+  double inv_knot_spacing_ = 0.0;  // 1/s, uniform spline segments
+  // Phase knots: the bend at P, and segments per second before and after it.
+  double bend_s_ = 0.0, segments_per_s_before_ = 0.0, segments_per_s_after_ = 0.0;
+  std::vector<double> knot_times_s_;   // N + 2, both ends included
+  std::vector<double> inv_segment_s_;  // 1/s per segment (phase)
   double inv_window_ = 0.0;        // 1/s, polynomial's local variable
   std::size_t segments_ = 0;
   std::vector<double> knot_values_rad_;
@@ -108,6 +127,10 @@ class Manoeuvre {
   double inv_ramp_s_ = 0.0, inv_release_s_ = 0.0;  // 0 = step
   double brake_peak_n_ = 0.0;
 };
+
+std::string_view to_string(SteerKnots k);
+// InputError naming `where` for anything but "uniform" or "phase".
+SteerKnots parse_steer_knots(std::string_view name, std::string_view where);
 
 // The manoeuvre a gene vector means. Genes are repaired first (on a copy), so
 // decode(g) == decode(repaired g).

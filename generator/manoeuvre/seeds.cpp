@@ -24,6 +24,9 @@ std::vector<double> manoeuvre_seeds(const EncodingSettings& e, double friction_s
   // Window ends (multiples of the collision time), steer amplitudes (of the
   // friction-limited angle) and brake levels (of the brake cap): the search
   // learns which suits the case; these only give it the right shape to start.
+  // With phase knots (encoding.hpp) the same windows put the template's
+  // midpoint, the end of the swerve, at P; longer ones (2.5/3.5/5 x P, a
+  // gentler return) solved fewer band cases (README, "Optimiser figures").
   const double window_multiples[] = {1.8, 2.4, 3.2};
   const double amplitudes[] = {0.7, 1.0};
   const double brake_levels[] = {0.0, 0.6};

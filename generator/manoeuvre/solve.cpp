@@ -72,6 +72,7 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   EncodingSettings e;
   e.steer_points = s.steer_points;
   e.steer_shape = s.steer_shape;
+  e.steer_knots = s.steer_knots;
   e.horizon_s = horizon_s;
   e.collision_time_s = predicted_collision_time_s(c);
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;

@@ -34,6 +34,7 @@ struct SolveSettings {
   std::optional<double> horizon_s;  // default: estimate_horizon_s
   int steer_points = 5;
   SteerShape steer_shape = SteerShape::clamped_spline;
+  SteerKnots steer_knots = SteerKnots::uniform;  // encoding.hpp; README "Optimiser figures"
   double brake_release_s = 0.2;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):
   // the road-wheel angle of a neutral-steer car cornering at the friction

@@ -47,6 +47,9 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   std::string shape = out.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial";
   read_choice(s, "steer_shape", shape, {"spline", "polynomial"});
   out.steer_shape = shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
+  std::string knots(to_string(out.steer_knots));
+  read_choice(s, "steer_knots", knots, {"uniform", "phase"});
+  out.steer_knots = parse_steer_knots(knots, "solve.steer_knots");
   s.read("brake_release_s", out.brake_release_s, NumberCheck::between(0.0, 10.0));
   s.read("steer_amplitude_factor", out.steer_amplitude_factor, NumberCheck::between(0.0, 100.0));
   s.read("warm_start", out.warm_start);

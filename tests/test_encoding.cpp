@@ -1,5 +1,6 @@
 // The manoeuvre encoding: gene layout, repair, steer and brake shapes (SPEC §4).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -317,6 +318,24 @@ TEST_CASE("phase knots: half the intervals before the collision time, half after
         REQUIRE(m.steer_knot_s(k + 1) - m.steer_knot_s(k) ==
                 Approx(m.steer_knot_s(1) - m.steer_knot_s(0)).epsilon(1e-9));
     }
+  }
+  // A bend given later than P moves the middle knot there, but never past
+  // midway from P to st2.
+  {
+    auto bent = settings(SteerShape::clamped_spline, 5, SteerKnots::phase);
+    const double p = bent.collision_time_s;
+    for (double bend : {p, p + 0.3, p + 50.0}) {
+      bent.steer_bend_s = bend;
+      for (int trial = 0; trial < 50; ++trial) {
+        const Manoeuvre m = decode(random_genes(rng, bent), bent);
+        const double want = std::min(bend, 0.5 * (p + m.steer_end_s()));
+        REQUIRE(m.steer_knot_s(3) == Approx(want).margin(1e-12));
+        REQUIRE(m.steer_knot_s(2) < m.steer_knot_s(3));
+        REQUIRE(m.steer_knot_s(3) < m.steer_knot_s(4));
+      }
+    }
+    bent.steer_bend_s = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_WITH(validate(bent), Catch::Contains("steer_bend_s"));
   }
   // The same genes with no collision in the horizon decode exactly as uniform knots do.
   auto phase = settings(SteerShape::clamped_spline, 5, SteerKnots::phase);

@@ -2,6 +2,7 @@
 // what it means: warm-start seeds and cutting runs that cannot win.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -70,14 +71,20 @@ TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards 
         CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
       }
       // Knot by knot (5 knots): out, straighten, through zero at the middle
-      // knot, back, straighten; with phase knots the middle one is P.
+      // knot, back, straighten; with phase knots the middle one is the bend:
+      // where the car has passed the obstacle, held between P and midway to st2.
       REQUIRE(e.steer_points == 5);
       CHECK(side * m.steer_rad(m.steer_knot_s(1)) > 0.0);
       CHECK(side * m.steer_rad(m.steer_knot_s(2)) < 0.0);
       CHECK(std::abs(m.steer_rad(m.steer_knot_s(3))) < 1e-3 * e.steer_max_rad);
       CHECK(side * m.steer_rad(m.steer_knot_s(4)) < 0.0);
       CHECK(side * m.steer_rad(m.steer_knot_s(5)) > 0.0);
-      if (knots == SteerKnots::phase) CHECK(m.steer_knot_s(3) == Approx(e.collision_time_s).margin(1e-9));
+      if (knots == SteerKnots::phase) {
+        const double p = e.collision_time_s;
+        CHECK(e.steer_bend_s == Approx(p + passing_time_s(c, s.vehicle)));
+        const double bend = std::clamp(e.steer_bend_s, p, 0.5 * (p + m.steer_end_s()));
+        CHECK(m.steer_knot_s(3) == Approx(bend).margin(1e-9));
+      }
     }
   }
 }

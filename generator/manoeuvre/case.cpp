@@ -41,11 +41,15 @@ double predicted_collision_time_s(const CaseSpec& c) {
   return (o.gap_m + obstacle_travel_m(o, t_stop)) / v;
 }
 
+double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg) {
+  const double closing = std::max(1.0, c.speed_mps - obstacle_speed_mps(c.obstacle, predicted_collision_time_s(c)));
+  return (cfg.vehicle.body_length_m() + c.obstacle.length_m) / closing;
+}
+
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
   const double mu = cfg.surfaces.tyre(c.surface, cfg.switches).D, g = cfg.vehicle.gravity_mps2;
   const double t_reach = predicted_collision_time_s(c);
-  const double closing = std::max(1.0, c.speed_mps - obstacle_speed_mps(c.obstacle, t_reach));
-  const double t_pass = (cfg.vehicle.body_length_m() + c.obstacle.length_m) / closing;
+  const double t_pass = passing_time_s(c, cfg);
   // Back across a lane width at half the friction limit: the lateral speed
   // of the swerve must be reversed and then brought to zero, two half lane
   // changes of 2 sqrt(w / a) each.

@@ -27,6 +27,10 @@ void validate(const CaseSpec& c);
 // When the ego, holding its speed, would reach the obstacle (+inf: never).
 double predicted_collision_time_s(const CaseSpec& c);
 
+// How long the car, holding its speed, takes from touching the obstacle's
+// rear to clearing its front (the two lengths at the closing speed there).
+double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg);
+
 // The horizon T from the case: reach the obstacle, pass it, return to the
 // lane with a lateral acceleration of half the friction limit, and settle.
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg);

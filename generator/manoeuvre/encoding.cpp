@@ -118,6 +118,7 @@ void validate(const EncodingSettings& s) {
   require(std::isfinite(s.horizon_s) && s.horizon_s > 0.0, "horizon_s",
           [&] { return fmt::format("must be > 0 (got {})", s.horizon_s); });
   require(!std::isnan(s.collision_time_s), "collision_time_s", [] { return "is not a number"; });
+  require(!std::isnan(s.steer_bend_s), "steer_bend_s", [] { return "is not a number"; });
   require(std::isfinite(s.steer_max_rad) && s.steer_max_rad > 0.0, "steer_max_rad",
           [&] { return fmt::format("must be > 0 (got {})", s.steer_max_rad); });
   require(std::isfinite(s.brake_max_n) && s.brake_max_n >= 0.0, "brake_max_n",
@@ -183,7 +184,9 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
                    p_fraction < 1.0 - kSteerTimeMargin;
   m.knot_times_s_.resize(n + 2);
   if (m.phase_knots_) {
-    m.bend_s_ = s.collision_time_s;
+    m.bend_s_ = s.steer_bend_s < 0.0
+                    ? s.collision_time_s
+                    : std::clamp(s.steer_bend_s, s.collision_time_s, 0.5 * (s.collision_time_s + m.steer_end_s_));
     const double half_segments = 0.5 * static_cast<double>(m.segments_);
     m.segments_per_s_before_ = half_segments / (m.bend_s_ - m.steer_start_s_);
     m.segments_per_s_after_ = half_segments / (m.steer_end_s_ - m.bend_s_);

@@ -7,11 +7,13 @@
 // (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. Where the
 // knots sit (SteerKnots):
 //   uniform (SPEC §4, the thesis): t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1);
-//   phase: the same u_k through a time axis bent at the collision time P:
-//     t(u) = st1·T + 2u (P·T − st1·T)            for u <= 1/2,
-//     t(u) = P·T + (2u − 1)(st2·T − P·T)        for u >= 1/2,
-//     so half of the knot intervals shape the swerve before P and half the
-//     return after it, however long the return is (with equal spacing a window
+//   phase: the same u_k through a time axis bent at B (steer_bend_s, by
+//     default the collision time P·T; solve() uses the time the car has
+//     passed the obstacle):
+//     t(u) = st1·T + 2u (B − st1·T)            for u <= 1/2,
+//     t(u) = B + (2u − 1)(st2·T − B)           for u >= 1/2,
+//     so half of the knot intervals shape the swerve and half the return
+//     after it, however long the return is (with equal spacing a window
 //     long enough for a gentle return leaves the swerve one or two knots). Only
 //     where the knots sit changes: same genes, same repair. With P outside
 //     (0, 1) (no collision predicted in the horizon), and for the thesis's
@@ -43,6 +45,10 @@ struct EncodingSettings {
   SteerKnots steer_knots = SteerKnots::uniform;
   double horizon_s = 0.0;                // T, > 0
   double collision_time_s = 0.0;         // P·T, predicted collision time; +inf = never
+  // Phase knots bend here [s]; < 0: at P·T. Held in [P·T, midway from P·T to
+  // st2·T], so that the return keeps a share of the window and the knots move
+  // continuously with st2. solve() puts it where the car has passed the obstacle.
+  double steer_bend_s = -1.0;
   double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
   double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
   double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3

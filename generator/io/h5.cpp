@@ -497,30 +497,30 @@ Dataset Group::open_dataset(std::string_view path) const {
                         H5Dclose));
 }
 
-std::vector<std::string> link_names(hid_t group) {
+namespace {
+// Names through a storage-order walk (H5Literate or H5Aiterate2, same signature but the
+// info type), sorted by byte: HDF5's name order is strcmp's.
+template <class Info>
+std::vector<std::string> sorted_names(hid_t loc,
+                                      herr_t (*iterate)(hid_t, H5_index_t, H5_iter_order_t, hsize_t*,
+                                                        herr_t (*)(hid_t, const char*, const Info*, void*), void*),
+                                      std::string_view what) {
   quiet();
   std::vector<std::string> names;
-  auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+  auto collect = [](hid_t, const char* name, const Info*, void* data) -> herr_t {
     static_cast<std::vector<std::string>*>(data)->emplace_back(name);
     return 0;
   };
-  check(H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect, &names), group,
-        "cannot list group");
-  std::sort(names.begin(), names.end());  // byte order, as HDF5's name index (strcmp)
-  return names;
-}
-
-std::vector<std::string> attribute_names(hid_t object) {
-  quiet();
-  std::vector<std::string> names;
-  auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
-    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-    return 0;
-  };
-  check(H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect, &names), object,
-        "cannot list attributes");
+  check(iterate(loc, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect, &names), loc, what);
   std::sort(names.begin(), names.end());
   return names;
+}
+}  // namespace
+
+std::vector<std::string> link_names(hid_t group) { return sorted_names<H5L_info_t>(group, H5Literate, "cannot list group"); }
+
+std::vector<std::string> attribute_names(hid_t object) {
+  return sorted_names<H5A_info_t>(object, H5Aiterate2, "cannot list attributes");
 }
 
 std::vector<std::string> Group::children() const { return link_names(id()); }

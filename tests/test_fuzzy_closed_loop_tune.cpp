@@ -15,16 +15,14 @@
 #include "fuzzy/fll.hpp"
 #include "fuzzy/wang_mendel.hpp"
 #include "generator/util/error.hpp"
+#include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
 namespace fz = swerve::fuzzy;
 
 namespace {
 
-std::size_t index_of(std::string_view name) {
-  return static_cast<std::size_t>(std::find(fz::feature_names.begin(), fz::feature_names.end(), name) -
-                                  fz::feature_names.begin());
-}
+using test::feature_index;
 
 // Samples of a timid lane-change law on the physical features (steer a
 // fraction towards the target, damped by the lateral speed; brake when braking
@@ -32,7 +30,7 @@ std::size_t index_of(std::string_view name) {
 // well, so tuning has something to improve.
 fz::TrainingSet law_samples() {
   fz::TrainingSet s;
-  const std::size_t br = index_of("brake_ratio"), le = index_of("lateral_error_m"), vy = index_of("lateral_speed_mps");
+  const std::size_t br = feature_index("brake_ratio"), le = feature_index("lateral_error_m"), vy = feature_index("lateral_speed_mps");
   std::size_t n = 0;
   for (double ratio = 0.0; ratio <= 3.0; ratio += 0.25)
     for (double e = -4.0; e <= 4.0; e += 0.5)
@@ -41,27 +39,17 @@ fz::TrainingSet law_samples() {
         f[br] = ratio;
         f[le] = e;
         f[vy] = v;
-        s.features.insert(s.features.end(), f.begin(), f.end());
         const bool steer = ratio > 1.0;
-        s.outputs.push_back(steer ? std::clamp(0.08 * e - 0.1 * v, -0.4, 0.4) : 0.0);
-        s.outputs.push_back(steer ? 0.0 : 1.0);
-        s.output_scales.insert(s.output_scales.end(), {1.0, 1.0});
-        s.case_index.push_back(n % 5);
-        s.heldout.push_back(0);
-        s.time_s.push_back(0.0);
-        ++n;
+        test::add_sample(s, f, steer ? std::clamp(0.08 * e - 0.1 * v, -0.4, 0.4) : 0.0, steer ? 0.0 : 1.0, n++ % 5,
+                         0.0);
       }
-  for (std::uint64_t c = 0; c < 5; ++c) {
-    s.cases.push_back(c);
-    s.case_side.push_back(0);
-    s.case_heldout.push_back(0);
-  }
+  test::add_cases(s, 5);
   return s;
 }
 
 fz::FitResult law_fit() {
   fz::FitOptions o;
-  o.inputs = {index_of("brake_ratio"), index_of("lateral_error_m"), index_of("lateral_speed_mps")};
+  o.inputs = {feature_index("brake_ratio"), feature_index("lateral_error_m"), feature_index("lateral_speed_mps")};
   o.terms = 3;
   o.range_quantile = 0.0;
   o.tune_generations = 0;

@@ -13,6 +13,7 @@
 #include "fuzzy/fll.hpp"
 #include "fuzzy/training_set.hpp"
 #include "generator/util/error.hpp"
+#include "tests/training_set_fixture.hpp"
 
 namespace fz = swerve::fuzzy;
 
@@ -49,25 +50,17 @@ fz::TrainingSet synthetic_set(std::vector<Cell>& cells) {
   }
   cells.assign(chosen.begin(), chosen.end());
   fz::TrainingSet s;
-  for (std::size_t n = 0; n < 10; ++n) {
-    s.cases.push_back(n);
-    s.case_side.push_back(0);
-    s.case_heldout.push_back(0);
-  }
+  swerve::test::add_cases(s, 10);
   std::size_t i = 0;
   for (const Cell& c : cells) {
     for (double off : {0.0, 0.1}) {
-      for (std::size_t j = 0; j < fz::feature_count; ++j) {
-        const double dir = j < c.size() && c[j] + 1 == terms ? -1.0 : 1.0;  // stay inside the range
-        s.features.push_back(j < c.size() ? centre(j, c[j]) + dir * off : 0.0);
+      fz::Features f{};
+      for (std::size_t j = 0; j < c.size(); ++j) {
+        const double dir = c[j] + 1 == terms ? -1.0 : 1.0;  // stay inside the range
+        f[j] = centre(j, c[j]) + dir * off;
       }
-      s.outputs.push_back(steer_value(table_steer(c)));
-      s.outputs.push_back(brake_value(table_brake(c)));
-      s.output_scales.push_back(1.0);
-      s.output_scales.push_back(1.0);
-      s.case_index.push_back(i % 10);
-      s.heldout.push_back(0);
-      s.time_s.push_back(0.05 * static_cast<double>(i));
+      swerve::test::add_sample(s, f, steer_value(table_steer(c)), brake_value(table_brake(c)), i % 10,
+                       0.05 * static_cast<double>(i));
       ++i;
     }
   }

@@ -8,16 +8,14 @@
 #include "fuzzy/fit.hpp"
 #include "fuzzy/tracking_law.hpp"
 #include "generator/util/error.hpp"
+#include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
 namespace fz = swerve::fuzzy;
 
 namespace {
 
-std::size_t index_of(std::string_view name) {
-  return static_cast<std::size_t>(std::find(fz::feature_names.begin(), fz::feature_names.end(), name) -
-                                  fz::feature_names.begin());
-}
+using test::feature_index;
 
 const fz::TrackingLaw known{0.3, 0.2, 0.0, 0.9, 0.4, 0.6};
 
@@ -30,24 +28,14 @@ fz::TrainingSet known_samples() {
       for (double e = -3.0; e <= 3.0; e += 0.5)
         for (double v = -3.0; v <= 3.0; v += 0.75) {
           fz::Features f{};
-          f[index_of("phase")] = phase;
-          f[index_of("brake_ratio")] = phase > 0.0 ? fz::brake_ratio_cap : ratio;
-          f[index_of("lateral_error_m")] = e;
-          f[index_of("lateral_speed_mps")] = v;
-          s.features.insert(s.features.end(), f.begin(), f.end());
-          const auto cmd = fz::tracking_command(known, phase, f[index_of("brake_ratio")], e, v);
-          s.outputs.insert(s.outputs.end(), cmd.begin(), cmd.end());
-          s.output_scales.insert(s.output_scales.end(), {1.0, 1.0});
-          s.case_index.push_back(n % 5);
-          s.heldout.push_back(0);
-          s.time_s.push_back(0.0);
-          ++n;
+          f[feature_index("phase")] = phase;
+          f[feature_index("brake_ratio")] = phase > 0.0 ? fz::brake_ratio_cap : ratio;
+          f[feature_index("lateral_error_m")] = e;
+          f[feature_index("lateral_speed_mps")] = v;
+          const auto cmd = fz::tracking_command(known, phase, f[feature_index("brake_ratio")], e, v);
+          test::add_sample(s, f, cmd[0], cmd[1], n++ % 5, 0.0);
         }
-  for (std::uint64_t c = 0; c < 5; ++c) {
-    s.cases.push_back(c);
-    s.case_side.push_back(0);
-    s.case_heldout.push_back(0);
-  }
+  test::add_cases(s, 5);
   return s;
 }
 

@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase]
+//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc) base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
+    else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc) base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
     else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));

@@ -16,7 +16,7 @@ namespace {
 struct SolveOptions {
   CaseOptions c;
   SolveSettings s;
-  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots;
+  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots, steer_balance;
   std::optional<double> brake_max_n;
   std::string output;
   bool json = false;
@@ -36,6 +36,7 @@ void run(SolveOptions& o) {
     throw InputError(fmt::format("--steer-shape: unknown shape '{}' (expected spline or polynomial)", o.steer_shape));
   o.s.steer_shape = o.steer_shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
   if (!o.steer_knots.empty()) o.s.steer_knots = parse_steer_knots(o.steer_knots, "--steer-knots");
+  if (!o.steer_balance.empty()) o.s.steer_balance = parse_steer_balance(o.steer_balance, "--steer-balance");
   const CaseSpec spec{sc.speed_mps, sc.surface, *sc.obstacle};
   validate(spec);
   validate(o.s);
@@ -76,6 +77,10 @@ void add_solve(CLI::App& app) {
                   fmt::format("where the steer knots sit: uniform (SPEC 4) or phase (half before the collision "
                               "time, half after; default {})",
                               to_string(SolveSettings{}.steer_knots)));
+  cmd->add_option("--steer-balance", o->steer_balance,
+                  fmt::format("project the steer knots so the car ends straight (heading) or straight and "
+                              "back in lane (lane), or not (none); default {}",
+                              to_string(SolveSettings{}.steer_balance)));
   cmd->add_option("--population", s.de.population, "DE population size")->capture_default_str();
   cmd->add_option("--generations", s.de.generations, "DE generation budget")->capture_default_str();
   cmd->add_option("--stall-generations", s.de.stall_generations,

@@ -1,6 +1,7 @@
 // The manoeuvre encoding: gene layout, repair, steer and brake shapes (SPEC §4).
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -362,4 +363,93 @@ TEST_CASE("phase knots: half the intervals before the collision time, half after
   CHECK(to_string(SteerKnots::uniform) == std::string_view("uniform"));
   CHECK_THROWS_WITH(parse_steer_knots("equal", "--steer-knots"), Catch::Contains("--steer-knots") &&
                                                                     Catch::Contains("equal"));
+}
+
+namespace {
+// ∫ δ dt and ∫ (t − st1·T) δ dt by the trapezoid rule on a fine grid: independent of the
+// quadrature decode() uses.
+std::array<double, 2> sampled_moments(const Manoeuvre& m) {
+  const double a = m.steer_start_s(), b = m.steer_end_s();
+  const int n = 20000;
+  const double h = (b - a) / n;
+  double m0 = 0.0, m1 = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double t = a + h * i, w = (i == 0 || i == n) ? 0.5 * h : h;
+    const double d = m.steer_rad(t);
+    m0 += w * d;
+    m1 += w * d * (t - a);
+  }
+  return {m0, m1};
+}
+}  // namespace
+
+TEST_CASE("steer balance: heading zeroes the steer's integral, lane its first moment too", "[encoding]") {
+  for (SteerKnots knots : kKnots)
+  for (SteerShape shape : kShapes) {
+    auto s = settings(shape, 5, knots);
+    Rng rng(11);
+    int scaled = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+      s.steer_balance = SteerBalance::none;
+      const auto g = random_genes(rng, s);
+      const Manoeuvre free = decode(g, s);
+      const auto [f0, f1] = sampled_moments(free);
+      const double window = free.steer_end_s() - free.steer_start_s();
+      const double scale0 = s.steer_max_rad * window, scale1 = scale0 * window;
+      s.steer_balance = SteerBalance::heading;
+      const Manoeuvre heading = decode(g, s);
+      s.steer_balance = SteerBalance::lane;
+      const Manoeuvre lane = decode(g, s);
+      const auto [h0, h1] = sampled_moments(heading);
+      const auto [l0, l1] = sampled_moments(lane);
+      REQUIRE(std::abs(h0) < 1e-6 * scale0);
+      REQUIRE(std::abs(l0) < 1e-6 * scale0);
+      REQUIRE(std::abs(l1) < 1e-6 * scale1);
+      // Unbalanced steer is not balanced by chance (so the checks above can fail).
+      CHECK(std::abs(f0) + std::abs(f1) / window > 1e-3 * scale0);
+      // Same window and brake; knots stay within the steer range (scaled down when the projection overshoots).
+      REQUIRE(lane.steer_start_s() == free.steer_start_s());
+      REQUIRE(lane.steer_end_s() == free.steer_end_s());
+      REQUIRE(lane.brake_peak_n() == free.brake_peak_n());
+      double peak = 0.0;
+      for (double v : lane.steer_knot_values_rad()) peak = std::max(peak, std::abs(v));
+      REQUIRE(peak <= s.steer_max_rad * (1.0 + 1e-12));
+      scaled += peak > s.steer_max_rad * (1.0 - 1e-12);
+    }
+    CHECK(scaled > 0);  // the scaling branch ran
+  }
+}
+
+TEST_CASE("steer balance leaves balanced knots alone and mirrors exactly", "[encoding]") {
+  for (SteerBalance balance : {SteerBalance::heading, SteerBalance::lane}) {
+    auto s = settings();
+    s.steer_balance = balance;
+    const GeneLayout L = gene_layout(s);
+    Rng rng(5);
+    for (int trial = 0; trial < 50; ++trial) {
+      // Knots already balanced (one projection's output, written back as genes) come back unchanged.
+      auto g = random_genes(rng, s);
+      const Manoeuvre once = decode(g, s);
+      for (int k = 0; k < 5; ++k) g[L.sp_begin + k] = 0.5 * (once.steer_knot_values_rad()[k + 1] / s.steer_max_rad + 1.0);
+      const Manoeuvre twice = decode(g, s);
+      for (int k = 1; k <= 5; ++k)
+        REQUIRE(twice.steer_knot_values_rad()[k] == Approx(once.steer_knot_values_rad()[k]).margin(1e-12));
+    }
+    const auto r = random_genes(rng, s);
+    auto mirrored = r;
+    for (int k = 0; k < 5; ++k) mirrored[L.sp_begin + k] = 1.0 - r[L.sp_begin + k];
+    const Manoeuvre a = decode(r, s), b = decode(mirrored, s);
+    for (int i = 0; i <= 200; ++i) {
+      const double t = s.horizon_s * i / 200.0;
+      REQUIRE(a.steer_rad(t) == Approx(-b.steer_rad(t)).margin(1e-12));
+    }
+  }
+}
+
+TEST_CASE("steer balance names: parse and print; unknown names are errors naming the option", "[encoding]") {
+  for (SteerBalance b : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane})
+    CHECK(parse_steer_balance(to_string(b), "x") == b);
+  CHECK_THROWS_AS(parse_steer_balance("both", "--steer-balance"), InputError);
+  CHECK_THROWS_WITH(parse_steer_balance("both", "--steer-balance"),
+                    Catch::Contains("--steer-balance") && Catch::Contains("both"));
 }

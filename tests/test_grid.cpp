@@ -66,7 +66,7 @@ seed = 7
   }
   CHECK(g.settings.de.population == 12);
   CHECK(g.settings.de.stall_generations == 0);
-  CHECK(g.settings.de.generations == DeSettings{}.generations);  // not given: the default
+  CHECK(g.settings.de.generations == SolveSettings{}.de.generations);  // not given: swerve's default
   CHECK(g.settings.objective.kind == ObjectiveKind::thesis);
   CHECK(g.settings.vehicle.actuators.brake_max_n == 100.0);
   CHECK(g.settings.horizon_s == 15.0);

@@ -43,6 +43,8 @@ TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards 
   for (double offset : {0.0, 0.6, -0.6}) {
     SolveSettings s;
     s.steer_knots = knots;
+    s.steer_points = 5;                       // the template knot by knot, below
+    s.steer_balance = SteerBalance::none;     // the template itself, not its projection
     const CaseSpec c = tight_case(offset);
     const double horizon = estimate_horizon_s(c, s.vehicle);
     const EncodingSettings e = encoding_for(c, s, horizon);

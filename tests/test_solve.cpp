@@ -140,6 +140,41 @@ TEST_CASE("horizon, collision time and seeds come from the case alone", "[solve]
   CHECK(case_seed(1, c) != case_seed(1, moving));
 }
 
+TEST_CASE("a lane-balanced steer brings the single-track car back straight and in lane", "[solve][encoding]") {
+  // encoding.hpp's argument for SteerBalance: in the linear range of the tyres
+  // at constant speed, zero ∫δ dt ends the car straight, and zero ∫ t δ dt too
+  // ends it where it started. Checked on the real model, not the argument.
+  const CaseSpec c = static_case(80, 400);  // the obstacle is beyond the horizon
+  SolveSettings s;
+  s.steer_points = 5;
+  const double horizon_s = 12.0;
+  for (SteerBalance balance : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane}) {
+    s.steer_balance = balance;
+    const EncodingSettings e = encoding_for(c, s, horizon_s);
+    const GeneLayout L = gene_layout(e);
+    std::vector<double> g(L.count, 0.0);
+    g[L.st1] = 0.05;
+    g[L.st2] = 0.6;
+    const double knots[] = {0.56, 0.475, 0.455, 0.525, 0.51};  // +-0.1 x the steer range: about 0.35 g
+    for (std::size_t k = 0; k < 5; ++k) g[L.sp_begin + k] = knots[k];
+    const ReferenceRun run = run_reference(c, s, decode(g, e), horizon_s);
+    INFO(to_string(balance) << ": final y " << run.metrics.final_y_m << " m, heading "
+                            << run.metrics.final_psi_rad * 180 / 3.14159 << " deg, peak a_y " << run.metrics.peak_ay_mps2);
+    CHECK(run.metrics.peak_ay_mps2 > 1.0);
+    CHECK(run.metrics.peak_ay_mps2 < 4.0);
+    const double heading_deg = std::abs(run.metrics.final_psi_rad) * 180.0 / 3.14159265358979;
+    const double offset_m = std::abs(run.metrics.final_y_m);
+    if (balance == SteerBalance::none) {
+      CHECK(heading_deg > 2.0);
+    } else {
+      CHECK(heading_deg < 0.05);
+      CHECK(std::abs(run.metrics.final_lateral_speed_mps) < 0.02);
+    }
+    if (balance == SteerBalance::lane) CHECK(offset_m < 0.05);
+    else CHECK(offset_m > 1.0);
+  }
+}
+
 TEST_CASE("an easy case is solved", "[solve]") {
   const SolveResult r = solve(static_case(80, 40), small_budget());
   CHECK(r.assessment.outcome == Outcome::success);

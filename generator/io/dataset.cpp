@@ -316,6 +316,7 @@ std::string settings_json(const SolveSettings& s) {
   j["encoding"] = {{"steer_points", s.steer_points},
                    {"steer_shape", s.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial"},
                    {"steer_knots", std::string(to_string(s.steer_knots))},
+                   {"steer_balance", std::string(to_string(s.steer_balance))},
                    {"brake_release_s", s.brake_release_s},
                    {"steer_amplitude_factor", s.steer_amplitude_factor},
                    {"warm_start", s.warm_start},

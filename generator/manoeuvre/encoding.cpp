@@ -102,6 +102,17 @@ double phase_knot_s(double u, double start_s, double bend_s, double end_s) {
 
 std::string_view to_string(SteerKnots k) { return k == SteerKnots::phase ? "phase" : "uniform"; }
 
+std::string_view to_string(SteerBalance b) {
+  return b == SteerBalance::lane ? "lane" : b == SteerBalance::heading ? "heading" : "none";
+}
+
+SteerBalance parse_steer_balance(std::string_view name, std::string_view where) {
+  if (name == "none") return SteerBalance::none;
+  if (name == "heading") return SteerBalance::heading;
+  if (name == "lane") return SteerBalance::lane;
+  throw InputError(fmt::format("{}: unknown steer balance '{}' (expected none, heading or lane)", where, name));
+}
+
 SteerKnots parse_steer_knots(std::string_view name, std::string_view where) {
   if (name == "uniform") return SteerKnots::uniform;
   if (name == "phase") return SteerKnots::phase;
@@ -173,7 +184,6 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   m.knot_values_rad_.assign(n + 2, 0.0);
   for (std::size_t k = 0; k < n; ++k)
     m.knot_values_rad_[k + 1] = (2.0 * genes[L.sp_begin + k] - 1.0) * s.steer_max_rad;
-  const auto& y = m.knot_values_rad_;
 
   // Repair put P strictly inside the window whenever it lies inside (0, 1).
   // One polynomial through crowded and sparse nodes swings wildly between
@@ -203,36 +213,8 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
     for (std::size_t k = 0; k <= n + 1; ++k) m.knot_times_s_[k] = m.steer_start_s_ + static_cast<double>(k) * spacing_s;
   }
 
-  if (s.steer_shape == SteerShape::clamped_spline) {
-    // Cubic Hermite form per segment, p(u) = a + b u + c u² + d u³, u in [0, 1]
-    // across the segment; slopes per unit of u.
-    const std::vector<double> slope = m.phase_knots_ ? clamped_slopes(m.knot_times_s_, y) : clamped_slopes(y);
-    m.coefficients_.resize(4 * m.segments_);
-    for (std::size_t k = 0; k < m.segments_; ++k) {
-      const double h = m.phase_knots_ ? m.knot_times_s_[k + 1] - m.knot_times_s_[k] : 1.0;
-      const double s0 = slope[k] * h, s1 = slope[k + 1] * h;
-      const double delta = y[k + 1] - y[k];
-      double* c = &m.coefficients_[4 * k];
-      c[0] = y[k];
-      c[1] = s0;
-      c[2] = 3.0 * delta - 2.0 * s0 - s1;
-      c[3] = s0 + s1 - 2.0 * delta;
-    }
-  } else {
-    // p(u) = u²(1 − u)² q(u) takes the end values and slopes for free; q of
-    // degree N − 1 interpolates y_k / w(u_k), in Newton form (divided differences).
-    m.nodes_.resize(n);
-    m.coefficients_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double u = static_cast<double>(k + 1) / static_cast<double>(n + 1);
-      const double w = u * u * (1.0 - u) * (1.0 - u);
-      m.nodes_[k] = u;
-      m.coefficients_[k] = y[k + 1] / w;
-    }
-    for (std::size_t level = 1; level < n; ++level)
-      for (std::size_t k = n - 1; k >= level; --k)
-        m.coefficients_[k] = (m.coefficients_[k] - m.coefficients_[k - 1]) / (m.nodes_[k] - m.nodes_[k - level]);
-  }
+  m.fit_steer();
+  m.balance_steer(s.steer_balance, s.steer_max_rad);
 
   m.brake_start_s_ = genes[L.bt1] * T;
   m.brake_full_s_ = genes[L.bt2] * T;
@@ -243,6 +225,102 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   m.inv_ramp_s_ = ramp_s > 0.0 ? 1.0 / ramp_s : 0.0;
   m.inv_release_s_ = s.brake_release_s > 0.0 ? 1.0 / s.brake_release_s : 0.0;
   return m;
+}
+
+void Manoeuvre::fit_steer() {
+  const auto& y = knot_values_rad_;
+  const std::size_t n = y.size() - 2;
+  if (shape_ == SteerShape::clamped_spline) {
+    // Cubic Hermite form per segment, p(u) = a + b u + c u² + d u³, u in [0, 1]
+    // across the segment; slopes per unit of u.
+    const std::vector<double> slope = phase_knots_ ? clamped_slopes(knot_times_s_, y) : clamped_slopes(y);
+    coefficients_.resize(4 * segments_);
+    for (std::size_t k = 0; k < segments_; ++k) {
+      const double h = phase_knots_ ? knot_times_s_[k + 1] - knot_times_s_[k] : 1.0;
+      const double s0 = slope[k] * h, s1 = slope[k + 1] * h;
+      const double delta = y[k + 1] - y[k];
+      double* c = &coefficients_[4 * k];
+      c[0] = y[k];
+      c[1] = s0;
+      c[2] = 3.0 * delta - 2.0 * s0 - s1;
+      c[3] = s0 + s1 - 2.0 * delta;
+    }
+  } else {
+    // p(u) = u²(1 − u)² q(u) takes the end values and slopes for free; q of
+    // degree N − 1 interpolates y_k / w(u_k), in Newton form (divided differences).
+    nodes_.resize(n);
+    coefficients_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k + 1) / static_cast<double>(n + 1);
+      const double w = u * u * (1.0 - u) * (1.0 - u);
+      nodes_[k] = u;
+      coefficients_[k] = y[k + 1] / w;
+    }
+    for (std::size_t level = 1; level < n; ++level)
+      for (std::size_t k = n - 1; k >= level; --k)
+        coefficients_[k] = (coefficients_[k] - coefficients_[k - 1]) / (nodes_[k] - nodes_[k - level]);
+  }
+}
+
+std::array<double, 2> Manoeuvre::steer_moments() const noexcept {
+  // 8-point Gauss-Legendre on each knot interval: exact for the spline's
+  // cubics times t, and for the polynomial up to N = 11.
+  static constexpr std::array<double, 4> x = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                              0.9602898564975363};
+  static constexpr std::array<double, 4> w = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                              0.1012285362903763};
+  double m0 = 0.0, m1 = 0.0;
+  for (std::size_t k = 0; k + 1 < knot_times_s_.size(); ++k) {
+    const double a = knot_times_s_[k], b = knot_times_s_[k + 1];
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (std::size_t q = 0; q < x.size(); ++q)
+      for (const double t : {mid - half * x[q], mid + half * x[q]}) {
+        const double v = steer_local(std::clamp(t, a, b)).value * w[q] * half;
+        m0 += v;
+        m1 += v * (t - steer_start_s_);  // from the window's start: better conditioned, same zero set once m0 = 0
+      }
+  }
+  return {m0, m1};
+}
+
+void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
+  const std::size_t n = knot_values_rad_.size() - 2;
+  const std::size_t rows = balance == SteerBalance::lane ? 2 : balance == SteerBalance::heading ? 1 : 0;
+  if (rows == 0 || n <= rows) return;
+  // A (rows x n): the moments of each knot's own curve (the curve is linear in the knots).
+  const std::vector<double> y = knot_values_rad_;
+  std::vector<std::array<double, 2>> a(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::fill(knot_values_rad_.begin(), knot_values_rad_.end(), 0.0);
+    knot_values_rad_[k + 1] = 1.0;
+    fit_steer();
+    a[k] = steer_moments();
+  }
+  // y <- y - A^T (A A^T)^{-1} A y: the nearest knots with zero moments.
+  double g00 = 0.0, g01 = 0.0, g11 = 0.0, r0 = 0.0, r1 = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    g00 += a[k][0] * a[k][0];
+    g01 += a[k][0] * a[k][1];
+    g11 += a[k][1] * a[k][1];
+    r0 += a[k][0] * y[k + 1];
+    r1 += a[k][1] * y[k + 1];
+  }
+  double l0 = 0.0, l1 = 0.0;
+  if (rows == 1) {
+    l0 = r0 / g00;
+  } else {
+    const double det = g00 * g11 - g01 * g01;
+    l0 = (g11 * r0 - g01 * r1) / det;
+    l1 = (g00 * r1 - g01 * r0) / det;
+  }
+  double peak = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    knot_values_rad_[k + 1] = y[k + 1] - a[k][0] * l0 - a[k][1] * l1;
+    peak = std::max(peak, std::abs(knot_values_rad_[k + 1]));
+  }
+  if (peak > steer_max_rad)
+    for (double& v : knot_values_rad_) v *= steer_max_rad / peak;
+  fit_steer();
 }
 
 Manoeuvre::ValueSlope Manoeuvre::steer_local(double t_s) const noexcept {

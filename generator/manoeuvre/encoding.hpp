@@ -25,10 +25,25 @@
 // steer_max between knots (the spline slightly, the polynomial at large N
 // badly: Runge); the actuator model clamps, not this code.
 //
+// Balance (SteerBalance), applied to the knot values after they are read
+// from the genes: the steer of a car back in its lane, straight, satisfies two
+// linear conditions. For a linear single-track car at constant speed the
+// heading change is the yaw-rate gain times ∫δ dt, and once ∫δ dt = 0 the
+// sideways shift is the gain times −∫ t δ dt (moments of an LTI response), so
+//   heading: the knots are projected (least change) onto ∫δ dt = 0;
+//   lane:    onto ∫δ dt = 0 and ∫ t δ dt = 0;
+// then scaled down together if a knot exceeds steer_max (scaling keeps both
+// moments zero). Tyres near saturation and braking break the linear argument,
+// so the search still refines; what it no longer has to find is the thin set
+// of windows that end straight and back in lane, where unbalanced searches
+// stall ("swerve and stay", "return and drift"). Needs N > 1 (heading) or N > 2
+// (lane); below that the steer is left as it is.
+//
 // Brake: 0 before bt1·T, linear ramp to bp1·brake_max at bt2·T, hold until
 // bt3·T, then a linear release over brake_release_s (0 = instant) so the force
 // stays continuous. The release may run past the horizon; nothing is
 // simulated there. If bt1 == bt2 the ramp is a step.
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -38,6 +53,7 @@ namespace swerve {
 
 enum class SteerShape { clamped_spline, thesis_polynomial };
 enum class SteerKnots { uniform, phase };
+enum class SteerBalance { none, heading, lane };
 
 struct EncodingSettings {
   int steer_points = 5;                  // N, >= 0 (thesis "steer order"); polynomial: <= 20
@@ -49,6 +65,7 @@ struct EncodingSettings {
   // st2·T], so that the return keeps a share of the window and the knots move
   // continuously with st2. solve() puts it where the car has passed the obstacle.
   double steer_bend_s = -1.0;
+  SteerBalance steer_balance = SteerBalance::none;
   double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
   double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
   double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3
@@ -113,6 +130,10 @@ class Manoeuvre {
     double slope_per_s;
   };
   ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
+  void fit_steer();                                    // the curve through knot_values_rad_
+  void balance_steer(SteerBalance balance, double steer_max_rad);
+  // ∫ δ dt and ∫ t δ dt over the window.
+  std::array<double, 2> steer_moments() const noexcept;
 
   SteerShape shape_ = SteerShape::clamped_spline;
   bool phase_knots_ = false;
@@ -137,6 +158,9 @@ class Manoeuvre {
 std::string_view to_string(SteerKnots k);
 // InputError naming `where` for anything but "uniform" or "phase".
 SteerKnots parse_steer_knots(std::string_view name, std::string_view where);
+std::string_view to_string(SteerBalance b);
+// InputError naming `where` for anything but "none", "heading" or "lane".
+SteerBalance parse_steer_balance(std::string_view name, std::string_view where);
 
 // The manoeuvre a gene vector means. Genes are repaired first (on a copy), so
 // decode(g) == decode(repaired g).

@@ -73,6 +73,7 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   e.steer_points = s.steer_points;
   e.steer_shape = s.steer_shape;
   e.steer_knots = s.steer_knots;
+  e.steer_balance = s.steer_balance;
   e.horizon_s = horizon_s;
   e.collision_time_s = predicted_collision_time_s(c);
   // Phase knots: the swerve lasts until the car's rear has passed the

@@ -16,14 +16,19 @@ namespace swerve {
 // convergence study in the README: the thesis's operators, but per-gene
 // mutation 0.02 instead of 0.1 (at 0.1, 7 of 10 trials of an 11-gene member
 // have a gene redrawn at random, which stops the search from refining), F
-// dithered in [0.5, 0.9], and a stall rule of 50 generations.
+// dithered in [0.5, 0.9]. Budget: 120 generations and a stall rule of 30;
+// with lane-balanced steer a search holds its first feasible member at
+// generation 17 (median over the band study; 75th percentile 50), and a search
+// that holds none by then is better restarted (SolveSettings::restarts) than
+// continued: 117 of 122 band cases at 1.96 CPU s a case, against 111 at 2.93
+// with one search of 200 generations and a stall rule of 50 (README).
 inline DeSettings default_de_settings() {
   DeSettings d;
   d.population = 40;
-  d.generations = 200;
+  d.generations = 120;
   d.mutation_rate = 0.02;
   d.dither = true;
-  d.stall_generations = 50;
+  d.stall_generations = 30;
   return d;
 }
 
@@ -32,9 +37,13 @@ struct SolveSettings {
   VehicleConfig vehicle;
   ObjectiveSettings objective;
   std::optional<double> horizon_s;  // default: estimate_horizon_s
-  int steer_points = 5;
+  // 6 knots (balanced: 4 free): 55 of the 61-case subset against 51 with 5 and 52 with 7.
+  int steer_points = 6;
   SteerShape steer_shape = SteerShape::clamped_spline;
   SteerKnots steer_knots = SteerKnots::uniform;  // encoding.hpp; README "Optimiser figures"
+  // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced and
+  // 31 with heading only (README "Optimiser figures").
+  SteerBalance steer_balance = SteerBalance::lane;
   double brake_release_s = 0.2;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):
   // the road-wheel angle of a neutral-steer car cornering at the friction
@@ -48,10 +57,10 @@ struct SolveSettings {
   bool warm_start = true;
   // Searches run again from a fresh population (another seed derived from the
   // case's) while none has found a feasible member, at most this many times.
-  // Off by default: in the quick band study one restart (with 18 seeds) solved
-  // 19 of 45 cases instead of 18 for 1.7x the median CPU time (README,
-  // "Optimiser figures").
-  int restarts = 0;
+  // With the default budget 4 restarts solve 117 of the 122 band cases against
+  // 112 with 2 (README, "Optimiser figures"); they cost only where a search
+  // failed, which most no longer do.
+  int restarts = 4;
   // The search integrates at search_step_s (4 ms: under 7 mm from the
   // reference on every surface, README's convergence study); the best member
   // is then re-simulated at step_s and judged on that run.

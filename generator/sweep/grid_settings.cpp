@@ -50,6 +50,9 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   std::string knots(to_string(out.steer_knots));
   read_choice(s, "steer_knots", knots, {"uniform", "phase"});
   out.steer_knots = parse_steer_knots(knots, "solve.steer_knots");
+  std::string balance(to_string(out.steer_balance));
+  read_choice(s, "steer_balance", balance, {"none", "heading", "lane"});
+  out.steer_balance = parse_steer_balance(balance, "solve.steer_balance");
   s.read("brake_release_s", out.brake_release_s, NumberCheck::between(0.0, 10.0));
   s.read("steer_amplitude_factor", out.steer_amplitude_factor, NumberCheck::between(0.0, 100.0));
   s.read("warm_start", out.warm_start);

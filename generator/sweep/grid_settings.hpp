@@ -3,7 +3,7 @@
 // Anything not given keeps the SolveSettings / DeSettings / ObjectiveSettings
 // default; angles are given in degrees (the name says so) and stored in radians.
 //
-//   [solve]      model, horizon_s (absent: estimated per case), steer_points, steer_shape, steer_knots,
+//   [solve]      model, horizon_s (absent: estimated per case), steer_points, steer_shape, steer_knots, steer_balance,
 //                brake_release_s, steer_amplitude_factor, search_step_s, step_s,
 //                output_interval_s, reference_candidates, warm_start, restarts, seed
 //   [objective]  kind, lateral_term, weight_time, weight_lateral, weight_position,

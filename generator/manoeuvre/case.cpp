@@ -47,14 +47,15 @@ double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg) {
 }
 
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
-  const double mu = cfg.surfaces.tyre(c.surface, cfg.switches).D, g = cfg.vehicle.gravity_mps2;
+  const TyreParams tyre = cfg.surfaces.tyre(c.surface, cfg.switches);
+  const double mu = tyre.D, g = cfg.vehicle.gravity_mps2;
   const double t_reach = predicted_collision_time_s(c);
   const double t_pass = passing_time_s(c, cfg);
   // Back across a lane width at half the friction limit: the lateral speed
   // of the swerve must be reversed and then brought to zero, two half lane
   // changes of 2 sqrt(w / a) each.
   const double t_return = 4.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
-  const double t_settle = 1.5;
+  const double t_settle = std::max(1.5, 4.0 * c.speed_mps / (g * tyre.B * tyre.C * tyre.D));
   return std::clamp(t_reach + t_pass + t_return + t_settle + cfg.actuators.delay_s, 3.0, 40.0);
 }
 

@@ -32,7 +32,11 @@ double predicted_collision_time_s(const CaseSpec& c);
 double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg);
 
 // The horizon T from the case: reach the obstacle, pass it, return to the
-// lane with a lateral acceleration of half the friction limit, and settle.
+// lane with a lateral acceleration of half the friction limit, and settle:
+// at least 1.5 s, or four time constants of the car's yaw and side-slip
+// response, v / (g B C D) (the tyre's cornering stiffness per unit load is
+// B C D): on snow that is six times dry's, and at 130 km/h a 1.5 s settle
+// ended most snow searches still swinging back (README, "Optimiser figures").
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg);
 
 // The side of the obstacle the car passes on, and the lateral shift of its

@@ -93,14 +93,20 @@ struct PagmoManoeuvre {
   std::string get_name() const { return "swerve manoeuvre"; }
 };
 
-enum class Optimiser { swerve_de, swerve_de_full, sade, de1220, cmaes };
-constexpr Optimiser kOptimisers[] = {Optimiser::swerve_de, Optimiser::swerve_de_full, Optimiser::sade,
-                                     Optimiser::de1220, Optimiser::cmaes};
+// swerve_de and swerve_de_full are one search each (no restarts), so every
+// row but swerve_solve has exactly the same budget; swerve_solve is `swerve
+// solve` as shipped, whose restarts (SolveSettings::restarts) may spend up to
+// (restarts + 1) x the budget on a case whose first search found nothing.
+enum class Optimiser { swerve_de, swerve_de_full, swerve_solve, sade, de1220, cmaes };
+constexpr Optimiser kOptimisers[] = {Optimiser::swerve_de, Optimiser::swerve_de_full, Optimiser::swerve_solve,
+                                     Optimiser::sade, Optimiser::de1220, Optimiser::cmaes};
+bool is_swerve(Optimiser o) { return o == Optimiser::swerve_de || o == Optimiser::swerve_de_full || o == Optimiser::swerve_solve; }
 
 const char* name_of(Optimiser o) {
   switch (o) {
     case Optimiser::swerve_de: return "swerve DE";
     case Optimiser::swerve_de_full: return "swerve DE full";
+    case Optimiser::swerve_solve: return "swerve solve (restarts)";
     case Optimiser::sade: return "pagmo sade";
     case Optimiser::de1220: return "pagmo de1220";
     case Optimiser::cmaes: return "pagmo cmaes";
@@ -188,7 +194,8 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
   SolveSettings s = base;
   s.de.generations *= job.budget_multiple;
   s.de.stall_generations *= job.budget_multiple;
-  if (job.optimiser == Optimiser::swerve_de || job.optimiser == Optimiser::swerve_de_full) {
+  if (is_swerve(job.optimiser)) {
+    if (job.optimiser != Optimiser::swerve_solve) s.restarts = 0;
     if (job.optimiser == Optimiser::swerve_de_full) s.de.stall_generations = 0;
     const SolveResult r = solve(c.spec, s);
     job.assessment = r.assessment;
@@ -315,7 +322,7 @@ int main(int argc, char** argv) {
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
     auto cost = [](const Job& j) {
       return static_cast<double>(j.budget_multiple) *
-             (j.optimiser == Optimiser::swerve_de || j.optimiser == Optimiser::swerve_de_full ? 1.0 : 8.0);
+             (is_swerve(j.optimiser) ? 1.0 : 8.0);
     };
     return cost(a) > cost(b);
   });

@@ -10,13 +10,13 @@ ways, printed as one Markdown table:
                     swapped static loads, no load transfer, no friction
                     ellipse, drive held under braking);
   swerve defaults   nothing but the case: ideal-ABS brake, estimated horizon,
-                    feasibility ranking, clamped spline with 5 points.
+                    feasibility ranking, lane-balanced clamped spline with 6 points.
 
 The thesis settings are the problem it posed (cap, horizon, objective,
 optionally its physics); the method stays swerve's: the DE budget, stall rule,
 seed and steer encoding are swerve's defaults in every column (the thesis does
 not state its population and ran for hours). --thesis-encoding switches the
-thesis columns to its polynomial through 4 steer points. The thesis leaves
+thesis columns to its polynomial through 4 steer points, unbalanced. The thesis leaves
 several settings open; THESIS_RUNS records how each row was mapped, and the
 table's "settings" column shows it.
 
@@ -46,7 +46,7 @@ THESIS_RUNS = [
     (50, 50, 10, 1, 0.3041, 100, 15, "cap and horizon not stated: 100 N, 15 s"),
 ]
 
-THESIS_ENCODING = ["--steer-shape", "polynomial", "--steer-points", "4"]
+THESIS_ENCODING = ["--steer-shape", "polynomial", "--steer-points", "4", "--steer-balance", "none"]
 
 
 def solve(swerve, args, out_dir, name):

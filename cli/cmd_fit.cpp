@@ -42,6 +42,8 @@ struct FitCliOptions {
   std::string outputs = "fraction";
   std::string structure = "wang-mendel";
   std::string tracking_law;  // empty: fitted
+  std::string cascade_law;   // empty: the defaults, track_limit fitted
+  bool tune_generations_given = false;
   std::size_t terms = 5;
   double heldout_fraction = 0.2;
   std::uint64_t seed = 1;
@@ -135,25 +137,39 @@ void run(const FitCliOptions& o) {
     set = fuzzy::extract_training_set(o.input, to);
   }
   fuzzy::FitOptions fo;
-  if (o.structure != "wang-mendel" && o.structure != "tracking" && o.structure != "tracking-heading")
-    throw InputError(fmt::format("--structure: '{}' is none of 'wang-mendel', 'tracking', 'tracking-heading'", o.structure));
-  fo.tracking = o.structure != "wang-mendel";
+  if (o.structure != "wang-mendel" && o.structure != "tracking" && o.structure != "tracking-heading" &&
+      o.structure != "cascade")
+    throw InputError(fmt::format("--structure: '{}' is none of 'wang-mendel', 'tracking', 'tracking-heading', 'cascade'",
+                                 o.structure));
+  fo.tracking = o.structure == "tracking" || o.structure == "tracking-heading";
   fo.tracking_heading = o.structure == "tracking-heading";
+  fo.cascade = o.structure == "cascade";
   if (fo.tracking && !o.inputs.empty())
     throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(fo.tracking_heading)));
+  if (fo.cascade && !o.inputs.empty())
+    throw InputError(fmt::format("--inputs: the cascade structure reads exactly {}", fuzzy::cascade_input_list()));
   if (!o.tracking_law.empty()) {
     if (!fo.tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
     fo.tracking_law = fuzzy::parse_tracking_law(o.tracking_law, "--tracking-law");
   }
-  fo.inputs = o.inputs.empty() ? (fo.tracking ? fuzzy::tracking_fit_inputs(fo.tracking_heading) : fuzzy::default_fit_inputs())
-                               : fuzzy::parse_fit_inputs(o.inputs, "--inputs");
+  if (!o.cascade_law.empty()) {
+    if (!fo.cascade) throw InputError("--cascade-law: needs --structure cascade");
+    fo.cascade_law = fuzzy::parse_cascade_law(o.cascade_law, "--cascade-law");
+  }
+  fo.inputs = !o.inputs.empty() ? fuzzy::parse_fit_inputs(o.inputs, "--inputs")
+              : fo.tracking     ? fuzzy::tracking_fit_inputs(fo.tracking_heading)
+              : fo.cascade      ? fuzzy::cascade_fit_inputs()
+                                : fuzzy::default_fit_inputs();
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
   fo.fraction_outputs = o.outputs == "fraction";
+  if (fo.cascade && !fo.fraction_outputs) throw InputError("--outputs: the cascade structure outputs fractions");
   fo.terms = o.terms;
   fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;
-  fo.tune_generations = o.tune_generations;
+  // The cascade's rules are not fitted to the samples, so tuning them towards
+  // the samples' steer would only undo the law: none unless asked for.
+  fo.tune_generations = fo.cascade && !o.tune_generations_given ? 0 : o.tune_generations;
   fo.tune_population = o.tune_population;
   note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
                    set.cases.size(), o.tune_generations));
@@ -202,6 +218,11 @@ void run(const FitCliOptions& o) {
     j["terms"] = o.terms;
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
+    if (r.cascade)
+      j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"clear_gain", r.cascade_law.clear_gain},
+                          {"clear_limit", r.cascade_law.clear_limit}, {"track_limit", r.cascade_law.track_limit},
+                          {"stop_band_m", r.cascade_law.stop_band_m}, {"yaw_gain", r.cascade_law.yaw_gain},
+                          {"brake_stop", r.cascade_law.brake_stop}};
     if (r.tracking)
       j["tracking_law"] = {{"given", !o.tracking_law.empty()}, {"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m},
                            {"kh_per_rad", r.law.kh_per_rad}, {"brake_stop", r.law.brake_stop},
@@ -226,7 +247,9 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  const std::string terms_text = r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
+  const std::string terms_text = r.cascade ? "cascade structure: fixed axes of 2 brake_ratio, 7 clear_ratio, 7 "
+                                             "stopping_error_m and 5 turn_ratio terms"
+                                 : r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
                                                            "lateral_error_m, lateral_speed_mps{}",
                                                            o.terms, fo.tracking_heading ? ", heading_rad" : "")
                                             : fmt::format("{} terms on each of the inputs {}", o.terms,
@@ -238,6 +261,13 @@ void run(const FitCliOptions& o) {
                "braking suffices, {:.3g} evading, {:.3g} past\n",
                o.tracking_law.empty() ? "fitted" : "given", r.law.kp_per_m, r.law.kd_s_per_m, r.law.kh_per_rad,
                r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
+  if (r.cascade)
+    fmt::print("cascade law ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
+               "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
+               "suffices, else 0\n",
+               o.cascade_law.empty() ? "track_limit fitted" : "given", r.cascade_law.clear_gain,
+               r.cascade_law.clear_limit, r.cascade_law.stop_band_m, r.cascade_law.track_limit, r.cascade_law.yaw_gain,
+               r.cascade_law.brake_stop);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -278,8 +308,13 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--structure", o->structure,
                   "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
                   "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps); tracking-heading: "
-                  "the same law damping the heading too (+ heading_rad)")
+                  "the same law damping the heading too (+ heading_rad); cascade: every cell says a clearance/stopping "
+                  "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
+                  "RMSE tuning unless --tune-generations is given)")
       ->capture_default_str();
+  cmd->add_option("--cascade-law", o->cascade_law,
+                  "the cascade law's clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop instead of the "
+                  "defaults 1.3,1,fitted,2,2,1.5");
   cmd->add_option("--tracking-law", o->tracking_law,
                   "the tracking law's kp,kd,kh,stop,evade,past (steer fractions per m, per m/s, per rad; brake "
                   "fractions) instead of fitting them");
@@ -287,8 +322,9 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the split and the tuning")->capture_default_str();
-  cmd->add_option("--tune-generations", o->tune_generations, "DE generations tuning the membership functions (0: none)")
-      ->capture_default_str();
+  CLI::Option* tune_gens =
+      cmd->add_option("--tune-generations", o->tune_generations, "DE generations tuning the membership functions (0: none)")
+          ->capture_default_str();
   cmd->add_option("--tune-population", o->tune_population, "DE population of the tuning")->capture_default_str();
   cmd->add_option("--sample-interval-s", o->sample_interval_s, "time between training samples of a trajectory [s]")
       ->capture_default_str();
@@ -308,7 +344,10 @@ void add_fit(CLI::App& app) {
                 "give every cell of the input grid a rule (the nearest fitted rule's conclusions); <= 4096 cells");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, tune_gens] {
+    o->tune_generations_given = tune_gens->count() > 0;
+    run(*o);
+  });
 }
 
 }  // namespace swerve::cli

@@ -66,15 +66,14 @@ FuzzyController::FuzzyController(const Engine& engine, FeatureBinding binding)
 void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   sc_ = sc;
   vehicle_ = cfg.vehicle;
-  const TyreParams tyre = cfg.surfaces.tyre(sc.surface, cfg.switches);
-  friction_ = tyre.D;
-  slip_90_rad_ = slip_at_force_fraction_rad(tyre, 0.9);
+  tyre_ = cfg.surfaces.tyre(sc.surface, cfg.switches);
+  slip_90_rad_ = slip_at_force_fraction_rad(tyre_, 0.9);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
 }
 
 Input FuzzyController::command(double t_s, const State& sensed, double* log) {
-  const Features f = features(sensed, sense_obstacle(sc_, vehicle_, t_s), sc_.road, vehicle_, friction_, side_);
+  const Features f = features(sensed, sense_obstacle(sc_, vehicle_, t_s), sc_.road, vehicle_, tyre_, side_);
   for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
   engine_.process(in_.data(), out_.data(), ws_);
   if (log) {
@@ -83,7 +82,7 @@ Input FuzzyController::command(double t_s, const State& sensed, double* log) {
   }
   // An output no rule fired for, with no finite default, is NaN: no demand
   // then (no steer, no brake) rather than a NaN that would poison the model.
-  const OutputScales k = binding_.fractions ? output_scales(sensed.vx_mps, friction_, slip_90_rad_, vehicle_) : OutputScales{};
+  const OutputScales k = binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
   const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
   return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
 }

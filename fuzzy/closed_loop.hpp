@@ -46,7 +46,8 @@ class FuzzyController final : public Controller {
   std::vector<double> in_, out_;
   Scenario sc_;
   VehicleParams vehicle_;
-  double friction_ = 1.0, slip_90_rad_ = 0.0;
+  TyreParams tyre_;
+  double slip_90_rad_ = 0.0;
   Side side_ = Side::left;
 };
 

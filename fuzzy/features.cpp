@@ -17,7 +17,8 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
 }
 
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  double friction, Side side) {
+                  const TyreParams& tyre, Side side) {
+  const double friction = tyre.D;
   const double sign = side_sign(side), lane_y = ego_lane_centre_y_m(road);
   const double c = std::cos(ego.psi_rad), s = std::sin(ego.psi_rad);
   const double dx_dt = ego.vx_mps * c - ego.vy_mps * s, dy_dt = ego.vx_mps * s + ego.vy_mps * c;
@@ -63,6 +64,19 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   const double edge_n = side == Side::left ? road.left_edge_y_m - lane_y : lane_y - road.right_edge_y_m;
   const double target = phase < 2.0 ? 0.5 * (ob_far_edge + edge_n) : 0.0;
   f[12] = target - y_n;
+  const double mu_g = std::max(friction, 1e-3) * vehicle.gravity_mps2, u = f[4];
+  double clear = -brake_ratio_cap;
+  if (obstacle.present && phase == 1.0 && f[10] > 0.0) {
+    clear = brake_ratio_cap;
+  } else if (obstacle.present && phase == 0.0 && closing > 0.0) {
+    const double t = gap / closing;
+    clear = 2.0 * (f[10] - u * t) / (t * t * mu_g);
+  }
+  f[13] = std::clamp(clear, -brake_ratio_cap, brake_ratio_cap);
+  const double reaction_s =
+      stopping_reaction_s + lateral_time_constants_s(stopping_time_constants, ego.vx_mps, tyre, vehicle.gravity_mps2);
+  f[14] = f[12] - u * (reaction_s + std::fabs(u) / (2.0 * stopping_friction_share * mu_g));
+  f[15] = sign * ego.vx_mps * ego.r_radps / mu_g;
   return f;
 }
 

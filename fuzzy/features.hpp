@@ -28,6 +28,7 @@
 #include "generator/geometry/road.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/vehicle/params.hpp"
+#include "generator/vehicle/tyre.hpp"
 #include "generator/vehicle/state.hpp"
 
 namespace swerve::fuzzy {
@@ -70,7 +71,30 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
 //  - lateral_error_m: target minus CG y, side-normalised; the target is the
 //    middle of the free corridor between the obstacle and the road edge on
 //    the evasion side until the car is past, then the ego lane centre.
-inline constexpr std::size_t feature_count = 13;
+//  - clear_ratio: the constant lateral acceleration, over mu g, that still
+//    brings the body's near side to the obstacle's far edge + margin
+//    (clearance_needed_m) by the time the front reaches the obstacle, given
+//    the lateral speed the car already has: 2 (c - u t) / (t^2 mu g), t the
+//    time to collision. The sideways twin of brake_ratio, and signed: < 0 the
+//    car may even drift back that hard and still clear, so a controller knows
+//    how much of its swerve it may already take back. Before the obstacle
+//    only; alongside it brake_ratio_cap while not clear, and -brake_ratio_cap
+//    (no constraint) once clear or past.
+//  - stopping_error_m: the lateral error left if the car stopped its
+//    sideways motion from now on: e - u (t_r + |u| / (2 a)), e the lateral
+//    error, u the lateral speed (side-normalised), a = stopping_friction_share
+//    of mu g, and t_r the time the car takes to answer the steer,
+//    stopping_reaction_s plus stopping_time_constants of its yaw and
+//    side-slip time constant v / (g B C D) (lateral_time_constants_s: 0.15 s
+//    on dry at 100 km/h, 0.9 s on snow): the switching line of a
+//    time-optimal double integrator, with the car's lag. > 0: keep moving
+//    towards the target; < 0: start taking the lateral speed out now, or
+//    overshoot it (towards the road edge, or across the lane on the return).
+//  - turn_ratio: v r / (mu g), side-normalised: the lateral acceleration the
+//    yaw rate r means at speed v, over mu g. What the car is doing now against
+//    what the other two ask of it (the inner loop of a steer law); beyond 1
+//    the yaw outruns what the tyres can hold, the start of a spin.
+inline constexpr std::size_t feature_count = 16;
 inline constexpr std::array<std::string_view, feature_count> feature_names{
     "gap_m",              // obstacle rear minus ego front bumper along the road; < 0 once alongside/past
     "closing_speed_mps",  // ego dX/dt minus obstacle speed (> 0: closing)
@@ -85,9 +109,19 @@ inline constexpr std::array<std::string_view, feature_count> feature_names{
     "clearance_needed_m",   // lateral distance still to move to clear the obstacle's edge + margin
     "phase",                // 0 before, 1 alongside, 2 past the obstacle
     "lateral_error_m",      // target y minus y: free corridor's middle until past, then the ego lane
+    "clear_ratio",          // lateral acceleration needed to clear the obstacle's edge in time / (mu g)
+    "stopping_error_m",     // lateral error left after stopping the sideways motion at a share of mu g
+    "turn_ratio",           // v r / (mu g), side-normalised
 };
 inline constexpr std::array<std::string_view, feature_count> feature_units{"m", "m/s", "m", "rad", "m/s", "m/s", "1", "m",
-                                                                           "1", "s", "m", "1", "m"};
+                                                                           "1", "s", "m", "1", "m", "1", "m", "1"};
+
+// The index of a feature by name; feature_count if there is none.
+constexpr std::size_t feature_index(std::string_view name) {
+  std::size_t k = 0;
+  while (k < feature_count && feature_names[k] != name) ++k;
+  return k;
+}
 
 // The eight raw features, the input set of rulebases fitted before the
 // physical features existed.
@@ -98,6 +132,12 @@ inline constexpr std::size_t raw_feature_count = 8;
 inline constexpr double feature_clearance_margin_m = 0.2;
 inline constexpr double brake_ratio_cap = 3.0;
 inline constexpr double time_to_collision_cap_s = 10.0;
+// stopping_error_m's stop: at a fifth of mu g, after the car's reaction. So
+// cautious because the stop must also turn the car back straight, and on
+// snow and ice a sliding car answers late (README, "Closed-loop attempts").
+inline constexpr double stopping_friction_share = 0.2;
+inline constexpr double stopping_reaction_s = 0.2;
+inline constexpr double stopping_time_constants = 3.0;
 
 // The outputs, in this order: road-wheel steer towards the evasion side
 // (side-normalised: > 0 steers towards it), total brake force demand.
@@ -129,9 +169,10 @@ inline constexpr double no_obstacle_gap_m = 1000.0;
 
 using Features = std::array<double, feature_count>;
 
-// The features of one instant for an evasion to `side`.
+// The features of one instant for an evasion to `side`, on a surface whose
+// tyre curve the car knows (friction = tyre.D; an estimator's job on a car).
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  double friction, Side side);
+                  const TyreParams& tyre, Side side);
 
 // The closed-loop side rule, decided once at t = 0 from the scenario: the
 // side with the wider corridor between the obstacle and the road edge, left

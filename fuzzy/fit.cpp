@@ -129,6 +129,10 @@ std::vector<std::size_t> tracking_fit_inputs(bool heading) {
   return parse_fit_inputs(tracking_input_list(heading), "tracking inputs");
 }
 
+std::string cascade_input_list() { return fmt::format("{}", fmt::join(cascade_inputs, ",")); }
+
+std::vector<std::size_t> cascade_fit_inputs() { return parse_fit_inputs(cascade_input_list(), "cascade inputs"); }
+
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option) {
   std::vector<std::size_t> out;
   std::size_t pos = 0;
@@ -171,6 +175,9 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
   if (o.tracking && inputs != tracking_fit_inputs(o.tracking_heading))
     throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", tracking_input_list(o.tracking_heading)));
+  if (o.cascade && (o.tracking || inputs != cascade_fit_inputs() || !o.fraction_outputs))
+    throw InputError(fmt::format("the cascade structure reads exactly the inputs {} and outputs fractions",
+                                 cascade_input_list()));
 
   const double cpu0 = cpu_seconds(), wall0 = wall_seconds();
   TermLayout L;
@@ -200,9 +207,17 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(steer_max > 1e-6)) steer_max = 0.01;
   if (!(brake_max > 1e-3)) brake_max = 1.0;
   L.outputs = {{-steer_max, steer_max, o.terms}, {0.0, brake_max, o.terms}};
+  if (o.cascade) {  // every axis fixed: the features and outputs are already in units of what the tyres allow
+    L.inputs = cascade_input_axes();
+    L.outputs = cascade_output_axes();
+    steer_max = L.outputs[0].hi;
+    brake_max = L.outputs[1].hi;
+    for (std::size_t j = 0; j < ni; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};
+  }
   const auto& out_names = o.fraction_outputs ? fraction_output_names : output_names;
-  out_vars = {{std::string(out_names[0]), -steer_max, steer_max, o.terms, 0.0},
-              {std::string(out_names[1]), 0.0, brake_max, o.terms, 0.0}};
+  out_vars.clear();
+  for (std::size_t k = 0; k < output_count; ++k)
+    out_vars.push_back({std::string(out_names[k]), L.outputs[k].lo, L.outputs[k].hi, L.outputs[k].n, 0.0});
 
   WangMendelOptions wm;
   wm.engine_name = o.engine_name;
@@ -216,7 +231,17 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     for (std::size_t j = 0; j < 2; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};
     tracking_cell_samples(rep.law, L.inputs, cell_x, cell_y);
   }
-  const Engine wm_engine = o.tracking ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm)
+  if (o.cascade) {  // the law at every cell centre; track_limit from the optimiser's peak turn
+    rep.cascade = true;
+    if (o.cascade_law) {
+      rep.cascade_law = *o.cascade_law;
+    } else {
+      rep.cascade_law = fit_cascade_law(CascadeLaw{}, set, VehicleParams{}.gravity_mps2);
+    }
+    cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
+  }
+  const bool from_cells = o.tracking || o.cascade;
+  const Engine wm_engine = from_cells ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm)
                                       : wang_mendel(in_vars, out_vars, x, y, wm);
   // Same rules, outputs on symmetric triangles in the widened range.
   std::vector<OutputVariable> outs = wm_engine.outputs();
@@ -225,10 +250,12 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     outs[k].maximum = L.outputs[k].hi + output_margin * L.outputs[k].spacing();
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
-               o.tracking ? "Mamdani controller fitted by swerve fit (a PD tracking law fitted to the samples, tuned by DE); "
-                            "inputs side-normalised to a left evasion"
-                          : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
-                            "left evasion");
+               o.cascade    ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
+                              "tuned by DE); inputs side-normalised to a left evasion"
+               : o.tracking ? "Mamdani controller fitted by swerve fit (a PD tracking law fitted to the samples, tuned by DE); "
+                              "inputs side-normalised to a left evasion"
+                            : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
+                              "left evasion");
   if (o.fill_cells) rules = fill_empty_cells(rules);
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);

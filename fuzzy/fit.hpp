@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzzy/cascade_law.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/term_layout.hpp"
 #include "fuzzy/tracking_law.hpp"
@@ -45,6 +46,10 @@ struct FitOptions {
   bool tracking = false;
   bool tracking_heading = false;             // the law damps the heading too (a fifth input)
   std::optional<TrackingLaw> tracking_law;   // given instead of fitted
+  // The rules say the cascade law (fuzzy/cascade_law.hpp) on its fixed axes;
+  // inputs must then be cascade_fit_inputs() and the outputs fractions.
+  bool cascade = false;
+  std::optional<CascadeLaw> cascade_law;  // given; otherwise the defaults with track_limit fitted
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
@@ -67,6 +72,8 @@ struct FitReport {
   std::size_t rule_count = 0;
   bool tracking = false;
   TrackingLaw law;  // with tracking: the fitted law
+  bool cascade = false;
+  CascadeLaw cascade_law;  // with cascade: the law the rules say
   ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;        // after tuning
   double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
@@ -91,6 +98,10 @@ std::vector<std::size_t> default_fit_inputs();
 // The feature indices of the tracking structure's inputs (with or without heading_rad).
 std::vector<std::size_t> tracking_fit_inputs(bool heading = false);
 std::string tracking_input_list(bool heading);  // "phase,brake_ratio,..." 
+
+// The feature indices of the cascade structure's inputs, and their names as a list.
+std::vector<std::size_t> cascade_fit_inputs();
+std::string cascade_input_list();
 
 // "a,b,c" -> feature indices; InputError naming `option` for an unknown or repeated name.
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option);

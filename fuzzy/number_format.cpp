@@ -2,8 +2,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+
+#include "generator/util/error.hpp"
 
 namespace swerve::fuzzy {
 
@@ -23,6 +26,22 @@ bool parse_number(std::string_view text, double& out) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, out);
   return ec == std::errc{} && ptr == end;
+}
+
+std::vector<double> parse_number_list(std::string_view text, std::size_t count, std::string_view expected,
+                                      std::string_view option) {
+  std::vector<double> v;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t end = std::min(text.find(',', pos), text.size());
+    double x = 0.0;
+    if (!parse_number(text.substr(pos, end - pos), x) || !std::isfinite(x) || v.size() == count) break;
+    v.push_back(x);
+    pos = end + 1;
+  }
+  if (pos <= text.size() || v.size() != count)
+    throw InputError(fmt::format("{}: expected {} (got '{}')", option, expected, text));
+  return v;
 }
 
 }  // namespace swerve::fuzzy

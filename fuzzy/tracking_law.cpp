@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzzy/number_format.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::fuzzy {
@@ -82,21 +83,7 @@ TrackingLaw fit_tracking_law(std::span<const double> in, std::span<const double>
 }
 
 TrackingLaw parse_tracking_law(std::string_view text, std::string_view option) {
-  double v[6];
-  std::size_t count = 0, pos = 0;
-  const std::string s(text);
-  while (pos <= s.size()) {
-    const std::size_t end = std::min(s.find(',', pos), s.size());
-    const std::string item = s.substr(pos, end - pos);
-    char* stop = nullptr;
-    const double x = std::strtod(item.c_str(), &stop);
-    if (item.empty() || *stop != '\0' || !std::isfinite(x) || count == 6)
-      throw InputError(fmt::format("{}: expected six numbers kp,kd,kh,stop,evade,past (got '{}')", option, text));
-    v[count++] = x;
-    pos = end + 1;
-  }
-  if (count != 6)
-    throw InputError(fmt::format("{}: expected six numbers kp,kd,kh,stop,evade,past (got '{}')", option, text));
+  const auto v = parse_number_list(text, 6, "six numbers kp,kd,kh,stop,evade,past", option);
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 

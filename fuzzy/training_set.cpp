@@ -40,7 +40,7 @@ const std::vector<T>& column(const h5::Table& t, std::string_view name, const st
 // The vehicle and friction a dataset was made with, from its vehicle_json.
 struct DatasetVehicle {
   VehicleParams vehicle;
-  double friction[4] = {1.0, 0.82, 0.3, 0.1};  // Pacejka D by Surface
+  TyreParams tyre[4];                             // by Surface
   double slip_90_rad[4] = {0.0, 0.0, 0.0, 0.0};  // slip_at_force_fraction_rad(tyre, 0.9) by Surface
 };
 
@@ -64,7 +64,7 @@ DatasetVehicle parse_vehicle(const std::string& text, const std::filesystem::pat
       tyre.C = t.at("C");
       tyre.D = t.at("D");
       tyre.E = t.at("E");
-      out.friction[static_cast<int>(s)] = tyre.D;
+      out.tyre[static_cast<int>(s)] = tyre;
       out.slip_90_rad[static_cast<int>(s)] = slip_at_force_fraction_rad(tyre, 0.9);
     }
   } catch (const nlohmann::json::exception& e) {
@@ -164,7 +164,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     sc.speed_mps = speed_kmh[r] / 3.6;
     sc.surface = parse_surface(surface[r], fmt::format("{}: /summary row {} surface", file.string(), r));
     sc.obstacle = Obstacle{gap[r], ob_length[r], ob_width[r], ob_offset[r], ob_speed_kmh[r] / 3.6, ob_decel[r]};
-    const double mu = dv.friction[static_cast<int>(sc.surface)];
+    const TyreParams& tyre = dv.tyre[static_cast<int>(sc.surface)];
+    const double mu = tyre.D;
 
     const std::string g = "cases/" + case_group_name(index[r]) + "/trajectory/";
     const auto t = case_column<double>(f.root(), g + "t_s", file);
@@ -173,10 +174,11 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     const auto psi = case_column<double>(f.root(), g + "psi_rad", file);
     const auto vx = case_column<double>(f.root(), g + "vx_mps", file);
     const auto vy = case_column<double>(f.root(), g + "vy_mps", file);
+    const auto r_col = case_column<double>(f.root(), g + "r_radps", file);
     const auto steer = case_column<double>(f.root(), g + "steer_rad", file);
     const auto brake = case_column<double>(f.root(), g + "brake_n", file);
     const std::size_t n = t.size();
-    for (const auto* col : {&x, &y, &psi, &vx, &vy, &steer, &brake}) {
+    for (const auto* col : {&x, &y, &psi, &vx, &vy, &r_col, &steer, &brake}) {
       if (col->size() != n) throw InputError(fmt::format("{}: /{} columns differ in length", file.string(), g));
     }
     if (n == 0) continue;
@@ -191,8 +193,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     std::vector<Features> feats(n);
     std::size_t last_unsettled = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const State s{x[i], y[i], psi[i], vx[i], vy[i], 0.0};
-      feats[i] = features(s, sense_obstacle(sc, dv.vehicle, t[i]), sc.road, dv.vehicle, mu, side);
+      const State s{x[i], y[i], psi[i], vx[i], vy[i], r_col[i]};
+      feats[i] = features(s, sense_obstacle(sc, dv.vehicle, t[i]), sc.road, dv.vehicle, tyre, side);
       const bool stopped = vx[i] < stopped_speed_mps;
       const bool settled = stopped || (feats[i][0] < 0.0 && std::fabs(feats[i][2]) <= settle.offset_m &&
                                        std::fabs(feats[i][4]) <= settle.lateral_speed_mps);

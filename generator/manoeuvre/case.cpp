@@ -7,6 +7,7 @@
 
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
+#include "generator/vehicle/tyre.hpp"
 
 namespace swerve {
 
@@ -55,7 +56,7 @@ double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
   // of the swerve must be reversed and then brought to zero, two half lane
   // changes of 2 sqrt(w / a) each.
   const double t_return = 4.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
-  const double t_settle = std::max(1.5, 4.0 * c.speed_mps / (g * tyre.B * tyre.C * tyre.D));
+  const double t_settle = std::max(1.5, lateral_time_constants_s(4.0, c.speed_mps, tyre, g));
   return std::clamp(t_reach + t_pass + t_return + t_settle + cfg.actuators.delay_s, 3.0, 40.0);
 }
 

@@ -36,4 +36,11 @@ inline double slip_at_force_fraction_rad(const TyreParams& t, double fraction) {
   return hi;
 }
 
+// `count` time constants of the car's yaw and side-slip response to steer,
+// count v / (g B C D) (B C D is the tyre's cornering stiffness per unit
+// load): on snow six times dry's. One expression, so the horizon keeps its bits.
+inline double lateral_time_constants_s(double count, double speed_mps, const TyreParams& t, double gravity_mps2) {
+  return count * speed_mps / (gravity_mps2 * t.B * t.C * t.D);
+}
+
 }  // namespace swerve

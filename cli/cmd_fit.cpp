@@ -219,7 +219,8 @@ void run(const FitCliOptions& o) {
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
     if (r.cascade)
-      j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"clear_gain", r.cascade_law.clear_gain},
+      j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"track_limit_fitted", r.track_limit_fitted},
+                          {"clear_gain", r.cascade_law.clear_gain},
                           {"clear_limit", r.cascade_law.clear_limit}, {"track_limit", r.cascade_law.track_limit},
                           {"stop_band_m", r.cascade_law.stop_band_m}, {"yaw_gain", r.cascade_law.yaw_gain},
                           {"brake_stop", r.cascade_law.brake_stop}};
@@ -265,7 +266,10 @@ void run(const FitCliOptions& o) {
     fmt::print("cascade law ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
                "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
                "suffices, else 0\n",
-               o.cascade_law.empty() ? "track_limit fitted" : "given", r.cascade_law.clear_gain,
+               !o.cascade_law.empty()  ? "given"
+               : r.track_limit_fitted ? "track_limit fitted"
+                                      : "the defaults: no training case needs a swerve to fit track_limit on",
+               r.cascade_law.clear_gain,
                r.cascade_law.clear_limit, r.cascade_law.stop_band_m, r.cascade_law.track_limit, r.cascade_law.yaw_gain,
                r.cascade_law.brake_stop);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");

@@ -34,7 +34,7 @@ std::array<double, 2> cascade_command(const CascadeLaw& law, double brake_ratio,
   return {std::clamp(demand + law.yaw_gain * (demand - turn_ratio), -1.0, 1.0), 0.0};
 }
 
-CascadeLaw fit_cascade_law(CascadeLaw law, const TrainingSet& set, double gravity_mps2) {
+std::optional<double> fit_track_limit(const TrainingSet& set, double gravity_mps2) {
   constexpr std::size_t ratio = feature_index("brake_ratio"), speed = feature_index("lateral_speed_mps"),
                         mu = feature_index("friction");
   const auto at = [&](std::size_t i, std::size_t k) { return set.features[i * feature_count + k]; };
@@ -52,11 +52,9 @@ CascadeLaw fit_cascade_law(CascadeLaw law, const TrainingSet& set, double gravit
     }
     i = end;
   }
-  if (peaks.empty())
-    throw InputError("cascade law: no case of the training split needs a swerve (brake_ratio >= 1 at its start)");
+  if (peaks.empty()) return std::nullopt;
   std::nth_element(peaks.begin(), peaks.begin() + peaks.size() / 2, peaks.end());
-  law.track_limit = peaks[peaks.size() / 2];
-  return law;
+  return peaks[peaks.size() / 2];
 }
 
 CascadeLaw parse_cascade_law(std::string_view text, std::string_view option) {

@@ -20,7 +20,7 @@
 // attempts (issue 6)"); the yaw-rate loop keeps the car under what the tyres
 // can hold, and the stopping error already allows for the car's lag.
 //
-// Fitted from the dataset: track_limit, the median over the training split's
+// Fitted from the dataset (when it has a swerve): track_limit, the median over the training split's
 // swerve cases (braking not enough at the start) of the optimiser's peak
 // lateral acceleration over mu g (the lateral speed's change between
 // successive samples): how hard it chose to swerve. The other numbers
@@ -30,6 +30,7 @@
 // conclusion is the law at the cell's centre (Wang–Mendel on one sample per
 // cell, as for the tracking structure).
 #include <array>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -59,11 +60,11 @@ std::vector<Axis> cascade_output_axes();
 std::array<double, 2> cascade_command(const CascadeLaw& law, double brake_ratio, double clear_ratio,
                                       double stopping_error_m, double turn_ratio);
 
-// `law` with track_limit fitted on the training split of `set` (samples with
-// heldout 0): the median, over the cases whose first sample has brake_ratio
-// >= 1, of the peak |d lateral_speed / dt| / (friction g) between successive
-// samples. InputError when no such case exists.
-CascadeLaw fit_cascade_law(CascadeLaw law, const TrainingSet& set, double gravity_mps2);
+// track_limit fitted on the training split of `set` (samples with heldout
+// 0): the median, over the cases whose first sample has brake_ratio >= 1, of
+// the peak |d lateral_speed / dt| / (friction g) between successive samples;
+// nothing when no case of the split needs a swerve (the default then stays).
+std::optional<double> fit_track_limit(const TrainingSet& set, double gravity_mps2);
 
 // "clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop"; InputError naming `option`.
 CascadeLaw parse_cascade_law(std::string_view text, std::string_view option);

@@ -233,10 +233,11 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   }
   if (o.cascade) {  // the law at every cell centre; track_limit from the optimiser's peak turn
     rep.cascade = true;
-    if (o.cascade_law) {
-      rep.cascade_law = *o.cascade_law;
-    } else {
-      rep.cascade_law = fit_cascade_law(CascadeLaw{}, set, VehicleParams{}.gravity_mps2);
+    rep.cascade_law = o.cascade_law.value_or(CascadeLaw{});
+    if (!o.cascade_law) {
+      const std::optional<double> limit = fit_track_limit(set, VehicleParams{}.gravity_mps2);
+      rep.track_limit_fitted = limit.has_value();
+      if (limit) rep.cascade_law.track_limit = *limit;
     }
     cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
   }

@@ -74,6 +74,7 @@ struct FitReport {
   TrackingLaw law;  // with tracking: the fitted law
   bool cascade = false;
   CascadeLaw cascade_law;  // with cascade: the law the rules say
+  bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
   ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;        // after tuning
   double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)

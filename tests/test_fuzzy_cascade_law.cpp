@@ -80,12 +80,17 @@ TEST_CASE("cascade: track_limit is the median peak lateral acceleration of the s
           "[fuzzy][fit]") {
   const fz::TrainingSet s = ramp_samples();
   // Swerves peak at 0.5 and 0.9 mu g; the median of two is the upper one; the braking case is left out.
-  CHECK(fz::fit_cascade_law({}, s, VehicleParams{}.gravity_mps2).track_limit == Approx(0.9));
+  const double g = VehicleParams{}.gravity_mps2;
+  CHECK(fz::fit_track_limit(s, g).value() == Approx(0.9));
   fz::TrainingSet held = s;
   std::fill(held.heldout.begin(), held.heldout.begin() + 20, std::uint8_t{1});  // case 0 held back
-  CHECK(fz::fit_cascade_law({}, held, VehicleParams{}.gravity_mps2).track_limit == Approx(0.9));
-  std::fill(held.heldout.begin(), held.heldout.begin() + 40, std::uint8_t{1});
-  CHECK_THROWS_AS(fz::fit_cascade_law({}, held, VehicleParams{}.gravity_mps2), InputError);
+  CHECK(fz::fit_track_limit(held, g).value() == Approx(0.9));
+  std::fill(held.heldout.begin(), held.heldout.begin() + 40, std::uint8_t{1});  // no swerve left: the default stays
+  CHECK(!fz::fit_track_limit(held, g).has_value());
+  fz::FitOptions o = cascade_options();
+  const fz::FitResult braking_only = fz::fit_controller(held, o);
+  CHECK(!braking_only.report.track_limit_fitted);
+  CHECK(braking_only.report.cascade_law.track_limit == fz::CascadeLaw{}.track_limit);
   const fz::CascadeLaw given = fz::parse_cascade_law("1.2,0.9,0.6,1.5,3,1", "--cascade-law");
   CHECK(given.clear_gain == 1.2);
   CHECK(given.track_limit == 0.6);
@@ -97,6 +102,7 @@ TEST_CASE("cascade: track_limit is the median peak lateral acceleration of the s
 TEST_CASE("cascade: the rulebase says the law at every cell centre", "[fuzzy][fit]") {
   const fz::FitResult fit = fz::fit_controller(ramp_samples(), cascade_options());
   REQUIRE(fit.report.cascade);
+  CHECK(fit.report.track_limit_fitted);
   CHECK(fit.report.cascade_law.track_limit == Approx(0.9));
   const auto axes = fz::cascade_input_axes();
   std::size_t cells = 1;

@@ -40,11 +40,12 @@ EOF
 "$SWERVE" generate "$OUT/sweep/sweep.toml" -o "$OUT/sweep/sweep.h5" --quiet >"$OUT/sweep/sweep.txt"
 sed -n '1,2p' "$OUT/sweep/sweep.txt"
 
-# The fuzzy controller fitted from the smoke dataset's successful cases
-# (Wang-Mendel + DE tuning), in the three formats, with its training set.
-echo "== swerve fit $OUT/smoke.h5 -> $OUT/rules.fll .fis .fcl (+ rules.train.h5)"
-"$SWERVE" fit "$OUT/smoke.h5" -o "$OUT/rules.fll" --formats fll,fis,fcl --quiet >"$OUT/fit.txt"
-sed -n '1,2p;/^  .*held back/p;/^fit time/p' "$OUT/fit.txt"
+# The fuzzy controller made from the smoke dataset's successful cases (the
+# cascade structure, the one that drives: README, "swerve fit"), in the three
+# formats, with its training set.
+echo "== swerve fit $OUT/smoke.h5 --structure cascade -> $OUT/rules.fll .fis .fcl (+ rules.train.h5)"
+"$SWERVE" fit "$OUT/smoke.h5" -o "$OUT/rules.fll" --structure cascade --formats fll,fis,fcl --quiet >"$OUT/fit.txt"
+sed -n '1,3p;/^fit time/p' "$OUT/fit.txt"
 
 # Closed-loop replay of the fitted rulebase on held-out scenarios (grids/heldout_smoke.toml:
 # off every training grid's points), against the optimiser and full braking.

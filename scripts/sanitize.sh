@@ -49,7 +49,10 @@ if [ "$kind" = asan ]; then
 else
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/scripts/tsan.supp:${TSAN_OPTIONS:-}"
   # The instrumented libtbb must be the one loaded (its RUNPATH is set by CMake; check it).
-  ldd "$BUILD/tests/swerve_tests" | grep -q "$TBB_TSAN_DIR/lib/libtbb" ||
+  # ldd's whole output first: `ldd | grep -q` under pipefail fails at random, when grep
+  # exits on its match and ldd, still writing, dies of SIGPIPE (a CI run of d921a22 did).
+  loaded=$(ldd "$BUILD/tests/swerve_tests")
+  [[ "$loaded" == *"$TBB_TSAN_DIR/lib/libtbb"* ]] ||
     { echo "sanitize.sh: swerve_tests does not load the TSan libtbb of $TBB_TSAN_DIR" >&2; exit 1; }
   ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -L unit \
     -R '(sweep|kill|shard|merge|replay|solve|fit|parallel|thread)' -E "^analysis_plots\$${EXCLUDE:+|$EXCLUDE}" "$@"

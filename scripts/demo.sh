@@ -68,11 +68,11 @@ entries=("smoke_grid.png=grids/smoke.toml: outcomes against the physical limits"
          "sweep_grid.png=speed x gap sweep on dry and wet (population 32, 100 generations) against the physical limits")
 for n in $SMOKE_CASES; do entries+=("smoke_case$n.png=@$OUT/smoke.h5:$n"); done
 entries+=("sweep_case15.png=@$OUT/sweep/sweep.h5:15")
-# The fitted controller's membership functions and surfaces over braking ratio x
-# lateral error, before the obstacle, straight, at 25 m/s on dry.
-/usr/bin/python3 "$PLOT" surface "$OUT/rules.fll" --inputs brake_ratio lateral_error_m --fix phase=0 \
-  --fix lateral_speed_mps=0 --fix speed_mps=25 --fix friction=1 --swerve "$SWERVE" -o "$OUT/plots/rules_surface.png" >/dev/null
-entries+=("rules_surface.png=the rulebase fitted from grids/smoke.toml: membership functions, control surfaces (steer and brake as fractions of what the tyres allow) over braking ratio x lateral error at 25 m/s on dry")
+# The controller's membership functions and its steer surface over clearance x
+# stopping demand, while braking is not enough and the car is not yet turning.
+/usr/bin/python3 "$PLOT" surface "$OUT/rules.fll" --inputs clear_ratio stopping_error_m --fix brake_ratio=3 \
+  --fix turn_ratio=0 --swerve "$SWERVE" -o "$OUT/plots/rules_surface.png" >/dev/null
+entries+=("rules_surface.png=the cascade rulebase made from grids/smoke.toml: membership functions, control surfaces (steer and brake as fractions of what the tyres allow) over clear ratio x stopping error, braking not enough, turn ratio 0")
 for n in 0 3; do
   /usr/bin/python3 "$PLOT" replay "$OUT/replay.h5" --case "$n" -o "$OUT/plots/replay_case$n.png" >/dev/null
   entries+=("replay_case$n.png=replay of $OUT/rules.fll on held-out scenario $n: fuzzy vs optimiser vs brake-only")

@@ -67,15 +67,13 @@ CascadeLaw parse_cascade_law(std::string_view text, std::string_view option) {
 void cascade_cell_samples(const CascadeLaw& law, const std::vector<Axis>& axes, std::vector<double>& x,
                           std::vector<double>& y) {
   if (axes.size() != cascade_inputs.size()) throw InputError("cascade law: needs one axis per cascade input");
-  for (std::size_t a = 0; a < axes[0].n; ++a)
-    for (std::size_t b = 0; b < axes[1].n; ++b)
-      for (std::size_t c = 0; c < axes[2].n; ++c)
-        for (std::size_t d = 0; d < axes[3].n; ++d) {
-          const double p[4] = {axes[0].base(a), axes[1].base(b), axes[2].base(c), axes[3].base(d)};
-          const auto cmd = cascade_command(law, p[0], p[1], p[2], p[3]);
-          x.insert(x.end(), p, p + 4);
-          y.insert(y.end(), cmd.begin(), cmd.end());
-        }
+  const std::vector<double> centres = cell_centres(axes);
+  for (std::size_t i = 0; i < centres.size(); i += axes.size()) {
+    const double* p = centres.data() + i;
+    const auto cmd = cascade_command(law, p[0], p[1], p[2], p[3]);
+    y.insert(y.end(), cmd.begin(), cmd.end());
+  }
+  x.insert(x.end(), centres.begin(), centres.end());
 }
 
 }  // namespace swerve::fuzzy

@@ -22,8 +22,7 @@ std::string known_features() {
 FeatureBinding bind_features(const Engine& engine, const std::string& file) {
   FeatureBinding b;
   for (const InputVariable& in : engine.inputs()) {
-    std::size_t k = 0;
-    while (k < feature_count && feature_names[k] != in.name) ++k;
+    const std::size_t k = feature_index(in.name);
     if (k == feature_count)
       throw InputError(fmt::format("{}: input variable '{}' is not a feature replay can sense (the features are: {})",
                                    file, in.name, known_features()));

@@ -33,6 +33,7 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   f[7] = obstacle.present ? sign * (obstacle.centre_y_m - lane_y) : 0.0;
 
   const double margin = feature_clearance_margin_m, gap = f[0], closing = f[1];
+  const double mu_g = std::max(friction, 1e-3) * vehicle.gravity_mps2;
   // Braking: needed deceleration over mu g.
   double need_mps2 = 0.0;
   if (obstacle.present && gap <= margin) {
@@ -46,7 +47,7 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
       need_mps2 = std::max(need_mps2, v * v / (2.0 * (room + ob_stop_m)));
     }
   }
-  f[8] = std::min(brake_ratio_cap, need_mps2 / (std::max(friction, 1e-3) * vehicle.gravity_mps2));
+  f[8] = std::min(brake_ratio_cap, need_mps2 / mu_g);
   f[9] = !obstacle.present || closing <= 0.0 ? time_to_collision_cap_s
                                              : std::clamp(gap / closing, 0.0, time_to_collision_cap_s);
   // Across the road, side-normalised (+ towards the evasion side).
@@ -64,7 +65,7 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   const double edge_n = side == Side::left ? road.left_edge_y_m - lane_y : lane_y - road.right_edge_y_m;
   const double target = phase < 2.0 ? 0.5 * (ob_far_edge + edge_n) : 0.0;
   f[12] = target - y_n;
-  const double mu_g = std::max(friction, 1e-3) * vehicle.gravity_mps2, u = f[4];
+  const double u = f[4];
   double clear = -brake_ratio_cap;
   if (obstacle.present && phase == 1.0 && f[10] > 0.0) {
     clear = brake_ratio_cap;

@@ -139,8 +139,7 @@ std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_vie
   while (pos <= list.size()) {
     const std::size_t end = std::min(list.find(',', pos), list.size());
     const std::string_view name = list.substr(pos, end - pos);
-    std::size_t k = 0;
-    while (k < feature_count && feature_names[k] != name) ++k;
+    const std::size_t k = feature_index(name);
     if (k == feature_count)
       throw InputError(fmt::format("{}: '{}' is not a feature (the features are: {})", option, name,
                                    fmt::join(feature_names, ", ")));

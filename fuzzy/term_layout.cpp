@@ -13,6 +13,19 @@ std::vector<double> Axis::centres(std::span<const double> genes) const {
   return c;
 }
 
+std::vector<double> cell_centres(const std::vector<Axis>& axes) {
+  std::size_t cells = 1;
+  for (const Axis& a : axes) cells *= a.n;
+  std::vector<double> out;
+  out.reserve(cells * axes.size());
+  std::vector<std::size_t> k(axes.size(), 0);  // the cell's term on each axis, the last fastest
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::size_t j = 0; j < axes.size(); ++j) out.push_back(axes[j].base(k[j]));
+    for (std::size_t j = axes.size(); j-- > 0 && ++k[j] == axes[j].n;) k[j] = 0;
+  }
+  return out;
+}
+
 std::size_t TermLayout::centre_genes() const {
   std::size_t g = 0;
   for (const Axis& a : inputs) g += a.n;

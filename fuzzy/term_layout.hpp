@@ -27,6 +27,10 @@ struct Axis {
   std::vector<double> centres(std::span<const double> genes) const;
 };
 
+// Every cell centre of the grid `axes` spans (each axis's baseline centres),
+// row-major with the first axis slowest: cells x axes.size() numbers.
+std::vector<double> cell_centres(const std::vector<Axis>& axes);
+
 // With `consequent_rules` > 0 the genes after the centres also choose each
 // rule's conclusions (tunefis's rule tuning): one gene per conclusion of each
 // of the first consequent_rules rules, in rule order, term = floor(gene x N).

@@ -96,18 +96,13 @@ std::array<double, 2> tracking_command(const TrackingLaw& law, double phase, dou
 void tracking_cell_samples(const TrackingLaw& law, const std::vector<Axis>& axes, std::vector<double>& x,
                            std::vector<double>& y) {
   if (axes.size() != 4 && axes.size() != 5) throw InputError("tracking law: needs one axis per tracking input");
-  const std::size_t nh = axes.size() == 5 ? axes[4].n : 1;
-  for (std::size_t a = 0; a < axes[0].n; ++a)
-    for (std::size_t b = 0; b < axes[1].n; ++b)
-      for (std::size_t c = 0; c < axes[2].n; ++c)
-        for (std::size_t d = 0; d < axes[3].n; ++d)
-          for (std::size_t h = 0; h < nh; ++h) {
-            const double psi = axes.size() == 5 ? axes[4].base(h) : 0.0;
-            const double p[5] = {axes[0].base(a), axes[1].base(b), axes[2].base(c), axes[3].base(d), psi};
-            const auto cmd = tracking_command(law, p[0], p[1], p[2], p[3], p[4]);
-            x.insert(x.end(), p, p + axes.size());
-            y.insert(y.end(), cmd.begin(), cmd.end());
-          }
+  const std::vector<double> centres = cell_centres(axes);
+  for (std::size_t i = 0; i < centres.size(); i += axes.size()) {
+    const double* p = centres.data() + i;
+    const auto cmd = tracking_command(law, p[0], p[1], p[2], p[3], axes.size() == 5 ? p[4] : 0.0);
+    y.insert(y.end(), cmd.begin(), cmd.end());
+  }
+  x.insert(x.end(), centres.begin(), centres.end());
 }
 
 }  // namespace swerve::fuzzy

@@ -143,8 +143,7 @@ Scenario obstacle_ahead(double gap_m, double offset_m, double speed_mps = 0.0, d
 }
 
 std::size_t index_of(std::string_view name) {
-  std::size_t k = 0;
-  while (k < fz::feature_count && fz::feature_names[k] != name) ++k;
+  const std::size_t k = fz::feature_index(name);
   REQUIRE(k < fz::feature_count);
   return k;
 }

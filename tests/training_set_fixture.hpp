@@ -2,19 +2,14 @@
 // Synthetic training sets for the fuzzy-fit tests: a feature's index by name,
 // and samples and cases appended the way read_training_set() lays them out
 // (output scales 1, nothing held out).
-#include <algorithm>
 #include <cstdint>
-#include <string_view>
 
 #include "fuzzy/features.hpp"
 #include "fuzzy/training_set.hpp"
 
 namespace swerve::test {
 
-inline std::size_t feature_index(std::string_view name) {
-  return static_cast<std::size_t>(
-      std::find(fuzzy::feature_names.begin(), fuzzy::feature_names.end(), name) - fuzzy::feature_names.begin());
-}
+using fuzzy::feature_index;
 
 inline void add_sample(fuzzy::TrainingSet& s, const fuzzy::Features& f, double steer, double brake,
                        std::uint64_t case_index, double time_s) {

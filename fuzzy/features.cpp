@@ -5,6 +5,24 @@
 
 namespace swerve::fuzzy {
 
+namespace {
+
+// What clear_ratio asks to clear: the body's near side at the front axle
+// rather than abreast of the CG. A car already heading away from the obstacle
+// carries that point sideways ahead of its CG (l_f sin psi), and it meets the
+// obstacle's rear before the CG does; counting the CG alone over-clears by
+// about l_f psi and passes with more lateral speed than the road's width can
+// take out (issue 6's tight swerves went off the far edge so). The front axle
+// and not the bumper, because the car keeps moving sideways while the rest of
+// its side passes the corner: in closed-loop trials on training scenarios the
+// bumper point collided, the axle point did best.
+double near_side_clearance_m(double clearance_needed_m, double heading_rad, const VehicleParams& v) {
+  return clearance_needed_m - v.cg_to_front_axle_m * std::sin(heading_rad) +
+         0.5 * v.body_width_m * (std::cos(heading_rad) - 1.0);
+}
+
+}  // namespace
+
 std::string_view to_string(Side side) noexcept { return side == Side::left ? "left" : "right"; }
 
 SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& vehicle, double t_s) {
@@ -71,7 +89,7 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
     clear = brake_ratio_cap;
   } else if (obstacle.present && phase == 0.0 && closing > 0.0) {
     const double t = gap / closing;
-    clear = 2.0 * (f[10] - u * t) / (t * t * mu_g);
+    clear = 2.0 * (near_side_clearance_m(f[10], f[3], vehicle) - u * t) / (t * t * mu_g);
   }
   f[13] = std::clamp(clear, -brake_ratio_cap, brake_ratio_cap);
   const double reaction_s =

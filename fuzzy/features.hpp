@@ -72,10 +72,12 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
 //    middle of the free corridor between the obstacle and the road edge on
 //    the evasion side until the car is past, then the ego lane centre.
 //  - clear_ratio: the constant lateral acceleration, over mu g, that still
-//    brings the body's near side to the obstacle's far edge + margin
-//    (clearance_needed_m) by the time the front reaches the obstacle, given
-//    the lateral speed the car already has: 2 (c - u t) / (t^2 mu g), t the
-//    time to collision. The sideways twin of brake_ratio, and signed: < 0 the
+//    brings the body's near side, at the front axle, to the obstacle's far
+//    edge + margin by the time the front reaches the obstacle, given the
+//    lateral speed the car already has: 2 (c - u t) / (t^2 mu g), t the time
+//    to collision, c = clearance_needed_m - l_f sin(psi) + (w/2)(cos(psi) - 1)
+//    (the heading carries the axle's side out ahead of the CG's; schema 4
+//    on, before it c was clearance_needed_m). The sideways twin of brake_ratio, and signed: < 0 the
 //    car may even drift back that hard and still clear, so a controller knows
 //    how much of its swerve it may already take back. Before the obstacle
 //    only; alongside it brake_ratio_cap while not clear, and -brake_ratio_cap

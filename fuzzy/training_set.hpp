@@ -24,7 +24,9 @@
 namespace swerve::fuzzy {
 
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
-inline constexpr std::int64_t training_set_schema_version = 3;  // 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio)
+// 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio);
+// 4: clear_ratio measured at the near side's front axle (the heading counted)
+inline constexpr std::int64_t training_set_schema_version = 4;
 
 struct TrainingOptions {
   double sample_interval_s = 0.05;

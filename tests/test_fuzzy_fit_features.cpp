@@ -237,6 +237,17 @@ TEST_CASE("features: clear ratio, stopping error and turn ratio", "[fuzzy][fit]"
   fast.vy_mps = 2.0 * c / t;
   CHECK(fz::features(fast, ob, sc.road, v, snow, fz::Side::left)[index_of("clear_ratio")] ==
         Approx(-2.0 * c / (t * t * mu_g)).epsilon(1e-9));
+  // Heading away from the obstacle, the near side's front-axle point is what must clear: it is
+  // l_f sin(psi) further out than the CG's side (less the width's cos(psi) tilt), so less is needed.
+  State headed = s;
+  headed.psi_rad = 0.2;
+  const auto h = fz::features(headed, ob, sc.road, v, snow, fz::Side::left);
+  const double u = h[index_of("lateral_speed_mps")], th = gap / h[index_of("closing_speed_mps")];
+  const double c_axle = h[index_of("clearance_needed_m")] - v.cg_to_front_axle_m * std::sin(0.2) +
+                        0.5 * v.body_width_m * (std::cos(0.2) - 1.0);
+  CHECK(h[index_of("clearance_needed_m")] == Approx(c).epsilon(1e-12));  // the CG's side: heading does not count
+  CHECK(h[index_of("clear_ratio")] == Approx(2.0 * (c_axle - u * th) / (th * th * mu_g)).epsilon(1e-12));
+  CHECK(c_axle < c - 0.2);
   // Alongside and not clear: capped; clear or past: no constraint.
   State along = s;
   along.x_m = gap + v.cg_to_front_bumper_m() + 1.0;

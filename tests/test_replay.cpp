@@ -247,6 +247,34 @@ TEST_CASE("replay: 1 and 2 threads give the same bytes but for /timing; the cach
   CHECK(fig.overall[0].fuzzy == fuzzy_ok);
 }
 
+TEST_CASE("replay figures: the peak a_y ratio overall and where brake-only fails", "[replay]") {
+  // fuzzy, optimiser peak |a_y|; brake-only and fuzzy succeed?
+  const struct {
+    double fuzzy_ay, optimiser_ay;
+    bool brake_ok, fuzzy_ok;
+  } rows[] = {{0.01, 2.0, true, true},  {0.01, 2.0, true, true}, {0.0, 0.0, true, true},
+              {4.4, 4.0, false, true},  {3.3, 3.0, false, true}, {9.0, 3.0, false, false}};
+  ReplayRun run;
+  for (const auto& row : rows) {
+    ScenarioResult r;
+    r.spec.speed_mps = 25.0;
+    r.controller.metrics.peak_ay_mps2 = row.fuzzy_ay;
+    r.controller.assessment.outcome = row.fuzzy_ok ? Outcome::success : Outcome::off_road;
+    r.optimiser.run.metrics.peak_ay_mps2 = row.optimiser_ay;
+    r.optimiser.run.assessment.outcome = Outcome::success;
+    r.brake.assessment.outcome = row.brake_ok ? Outcome::success : Outcome::collision;
+    run.scenarios.push_back(r);
+  }
+  const ReplayFigures f = replay_figures(run);
+  CHECK(f.fuzzy_among_optimiser == 5);
+  CHECK(f.both_success == 5);
+  // {0.005, 0.005, 1 (both straight: alike, not 0/0), 1.1, 1.1}
+  CHECK(f.median_peak_ay_ratio == Approx(1.0));
+  CHECK(f.both_success_swerve == 2);
+  CHECK(f.median_peak_ay_ratio_swerve == Approx(1.1));
+  CHECK(replay_figures_json(f, "x.h5")["peak_ay"]["median_ratio_where_brake_fails"].get<double>() == Approx(1.1));
+}
+
 TEST_CASE("replay: bad rulebase, bad scenarios and wrong-kind files are one line, exit 2, no output", "[replay][cli]") {
   const ScratchDir dir("replay_bad");
   const std::string grid = write_text(dir / "grid.toml", test_grid()).string();

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "fuzzy/cascade_law.hpp"
 #include "fuzzy/closed_loop_tune.hpp"
 #include "fuzzy/fcl.hpp"
 #include "fuzzy/fis.hpp"
@@ -248,8 +249,11 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  const std::string terms_text = r.cascade ? "cascade structure: fixed axes of 2 brake_ratio, 7 clear_ratio, 7 "
-                                             "stopping_error_m and 5 turn_ratio terms"
+  const auto cascade_axes = fuzzy::cascade_input_axes();
+  const std::string terms_text = r.cascade ? fmt::format("cascade structure: fixed axes of {} brake_ratio, {} clear_ratio, {} "
+                                                         "stopping_error_m and {} turn_ratio terms",
+                                                         cascade_axes[0].n, cascade_axes[1].n, cascade_axes[2].n,
+                                                         cascade_axes[3].n)
                                  : r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
                                                            "lateral_error_m, lateral_speed_mps{}",
                                                            o.terms, fo.tracking_heading ? ", heading_rad" : "")

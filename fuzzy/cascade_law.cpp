@@ -17,10 +17,16 @@ namespace {
 // narrow band: near 1 a blend of braking and swerving does neither well.
 constexpr double ratio_low = 0.98, ratio_high = 1.02;
 
+// turn_ratio reaches beyond +-1 when the yaw outruns the tyres, the very
+// state the inner loop must answer: an axis ending at 1 saturates it there
+// (on snow the steer then stayed near 0 while the car yawed at 1.5 mu g / v
+// and slid off the road). Out to 1.5, at the same 0.5 spacing.
+constexpr double turn_span = 1.5;
+
 }  // namespace
 
 std::vector<Axis> cascade_input_axes() {
-  return {{ratio_low, ratio_high, 2}, {-1.0, 2.0, 7}, {-3.0, 3.0, 7}, {-1.0, 1.0, 5}};
+  return {{ratio_low, ratio_high, 2}, {-1.0, 2.0, 7}, {-3.0, 3.0, 7}, {-turn_span, turn_span, 7}};
 }
 
 std::vector<Axis> cascade_output_axes() { return {{-1.0, 1.0, 17}, {0.0, 1.5, 7}}; }

@@ -124,6 +124,12 @@ TEST_CASE("cascade: the rulebase says the law at every cell centre", "[fuzzy][fi
       }
   CHECK(checked == cells / 2);
   CHECK(e.process(std::vector<double>{0.5, 1.0, 2.0, 0.0})[1] > 1.0);  // braking: beyond mu m g, the actuator decides
+  // The yaw loop still answers a yaw beyond what the tyres hold (turn_ratio past 1, a spin
+  // starting): taking a swerve back (demand -0.77) while yawing back at 1.4 it steers against
+  // the yaw (the law: +0.49); at 0.9 with it (-0.51). An axis ending at 1 would say -0.31 for both.
+  const double back = e.process(std::vector<double>{3.0, -1.0, -3.0, -1.4})[0];
+  CHECK(back > 0.3);
+  CHECK(e.process(std::vector<double>{3.0, -1.0, -3.0, -0.9})[0] < back - 0.5);
   // Only its own inputs, and fractions.
   fz::FitOptions o = cascade_options();
   o.inputs = fz::default_fit_inputs();

@@ -258,7 +258,8 @@ class TrainingSet:
 
 
 def load_training_set(path):
-    # Version 3 (sixteen features) reads as 2 did: the features go by their names.
+    # Versions 3 and 4 (sixteen features; 4 measures clear_ratio at the front axle) read as 2 did:
+    # the features go by their names.
     with open_dataset(path, "swerve-training-set", 4, "swerve fit", groups=("features", "outputs", "heldout")) as f:
         return TrainingSet(path, [_text(x) for x in f.attrs["feature_names"]],
                            [_text(x) for x in f.attrs["output_names"]], f["features"][()], f["outputs"][()],

@@ -77,10 +77,10 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
 //    lateral speed the car already has: 2 (c - u t) / (t^2 mu g), t the time
 //    to collision, c = clearance_needed_m - l_f sin(psi) + (w/2)(cos(psi) - 1)
 //    (the heading carries the axle's side out ahead of the CG's; schema 4
-//    on, before it c was clearance_needed_m). The sideways twin of brake_ratio, and signed: < 0 the
-//    car may even drift back that hard and still clear, so a controller knows
-//    how much of its swerve it may already take back. Before the obstacle
-//    only; alongside it brake_ratio_cap while not clear, and -brake_ratio_cap
+//    on, before it c was clearance_needed_m). The sideways twin of
+//    brake_ratio, and signed: < 0 the car may even drift back that hard and
+//    still clear, so a controller knows how much of its swerve it may already
+//    take back. Before the obstacle only; alongside it brake_ratio_cap while not clear, and -brake_ratio_cap
 //    (no constraint) once clear or past.
 //  - stopping_error_m: the lateral error left if the car stopped its
 //    sideways motion from now on: e - u (t_r + |u| / (2 a)), e the lateral

@@ -25,6 +25,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# NLopt's local optimisers polish a search's result (its C API). By
+# pkg-config: Debian ships two CMake packages named NLopt (C and C++).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 # xsimd is header-only; its CMake package drags in a link to xtl, which Debian ships headers-only.
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 include(cmake/sanitize.cmake)

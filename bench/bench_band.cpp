@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane]
+//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -29,6 +29,8 @@ struct Row {
   bool success = false;
   bool below_limit = false;
   Outcome outcome = Outcome::success;
+  double objective = 0.0;
+  std::string label;
   double wall_s = 0.0;
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
@@ -64,6 +66,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stall-tolerance")) base.de.stall_tolerance = next();
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");
+    else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc) base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
     else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc) base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
@@ -104,10 +108,12 @@ int main(int argc, char** argv) {
     const SolveResult r = solve(rows[i].spec, base);
     rows[i].cpu_s = thread_cpu_s() - cpu0;
     rows[i].outcome = r.assessment.outcome;
+    rows[i].objective = r.assessment.objective;
+    rows[i].label = std::string(to_string(r.label_source)) + (r.polished ? "+polish" : "");
     rows[i].success = r.assessment.outcome == Outcome::success;
     rows[i].below_limit = rows[i].spec.obstacle.gap_m < r.limits.combined_gap_m;
     rows[i].wall_s = r.wall_time_s;
-    rows[i].evaluations = r.search.evaluations;
+    rows[i].evaluations = r.search.evaluations + r.baseline_evaluations + r.polish_evaluations;
     for (const DeGeneration& g : r.search.history)
       if (g.best_feasible) {
         rows[i].first_feasible_generation = static_cast<int>(g.generation);
@@ -116,10 +122,10 @@ int main(int argc, char** argv) {
   });
   if (per_case)
     for (const Row& r : rows)
-      fmt::print("case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} first feasible at generation {}, {} evaluations, "
-                 "{:.2f} CPU s\n",
+      fmt::print("case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} objective {:.6f} [{}] first feasible at generation "
+                 "{}, {} evaluations, {:.2f} CPU s\n",
                  to_string(r.spec.surface), r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple,
-                 to_string(r.outcome), r.first_feasible_generation, r.evaluations, r.cpu_s);
+                 to_string(r.outcome), r.objective, r.label, r.first_feasible_generation, r.evaluations, r.cpu_s);
 
   fmt::print("\n| gap / combined limit |");
   for (Surface s : surfaces) fmt::print(" {} |", to_string(s));
@@ -163,7 +169,7 @@ int main(int argc, char** argv) {
     }
     fmt::print("\n");
   }
-  std::vector<double> walls, cpus, rates;
+  std::vector<double> walls, cpus, rates, objectives;
   std::map<std::string, int> outcomes;
   int bad = 0;
   for (const Row& r : rows) {
@@ -171,6 +177,7 @@ int main(int argc, char** argv) {
     cpus.push_back(r.cpu_s);
     rates.push_back(static_cast<double>(r.evaluations) / r.cpu_s);
     outcomes[std::string(to_string(r.outcome))]++;
+    if (r.success) objectives.push_back(r.objective);
     bad += r.below_limit && r.success;
   }
   fmt::print("\nFailures at 1.5 x the combined limit and above:\n");
@@ -181,8 +188,11 @@ int main(int argc, char** argv) {
                  to_string(r.outcome));
   fmt::print("\noutcomes:");
   for (const auto& [name, n] : outcomes) fmt::print(" {} {}", name, n);
+  double objective_sum = 0.0;
+  for (double o : objectives) objective_sum += o;
   fmt::print("\n{} cases; median per case (one core): wall {:.3f} s, CPU {:.3f} s; median {:.0f} evaluations per "
-             "CPU second; successes below the physical limit: {}\n",
-             rows.size(), median(walls), median(cpus), median(rates), bad);
+             "CPU second; successes below the physical limit: {}; objective over the successes: median {:.5f}, "
+             "sum {:.5f}\n",
+             rows.size(), median(walls), median(cpus), median(rates), bad, median(objectives), objective_sum);
   return bad == 0 ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 // swerve solve: the optimal manoeuvre for one case.
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <memory>
 
 #include "cli/options.hpp"
@@ -16,8 +17,9 @@ namespace {
 struct SolveOptions {
   CaseOptions c;
   SolveSettings s;
-  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots, steer_balance;
+  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots, steer_balance, polish;
   std::optional<double> brake_max_n;
+  std::int64_t polish_evaluations = static_cast<std::int64_t>(SolveSettings{}.polish.max_evaluations);
   std::string output;
   bool json = false;
 };
@@ -37,6 +39,10 @@ void run(SolveOptions& o) {
   o.s.steer_shape = o.steer_shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
   if (!o.steer_knots.empty()) o.s.steer_knots = parse_steer_knots(o.steer_knots, "--steer-knots");
   if (!o.steer_balance.empty()) o.s.steer_balance = parse_steer_balance(o.steer_balance, "--steer-balance");
+  if (!o.polish.empty()) o.s.polish.method = parse_polish_method(o.polish, "--polish");
+  if (o.polish_evaluations < 1)
+    throw InputError(fmt::format("--polish-evaluations: must be at least 1 (got {})", o.polish_evaluations));
+  o.s.polish.max_evaluations = static_cast<std::size_t>(o.polish_evaluations);
   const CaseSpec spec{sc.speed_mps, sc.surface, *sc.obstacle};
   validate(spec);
   validate(o.s);
@@ -91,6 +97,11 @@ void add_solve(CLI::App& app) {
   cmd->add_flag("!--no-warm-start", s.warm_start, "start from random members only, without the out-and-back seeds");
   cmd->add_option("--seed", s.seed, "base seed; the case derives its own from it")->capture_default_str();
   cmd->add_option("--search-step-s", s.search_step_s, "integration step of the search [s]")->capture_default_str();
+  cmd->add_option("--polish", o->polish,
+                  fmt::format("local polish of the result: none, bobyqa, cobyla or sbplx (NLopt); default {}",
+                              to_string(SolveSettings{}.polish.method)));
+  cmd->add_option("--polish-evaluations", o->polish_evaluations, "evaluation budget of the polish")
+      ->capture_default_str();
   cmd->add_option("--clearance-margin-m", s.objective.clearance_margin_m,
                   "least clearance to the obstacle that counts as no collision [m]")
       ->capture_default_str();

@@ -4,7 +4,7 @@ file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(swerve_generator STATIC ${GENERATOR_SOURCES})
 target_include_directories(swerve_generator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swerve_generator PUBLIC Eigen3::Eigen TBB::tbb fmt::fmt
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_LIBRARIES})
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PkgConfig::NLOPT ${HDF5_LIBRARIES})
 target_include_directories(swerve_generator PUBLIC ${HDF5_INCLUDE_DIRS} ${XSIMD_INCLUDE_DIR})
 # Only version.cpp sees the commit, so a new commit recompiles one file.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/version.cpp PROPERTIES COMPILE_DEFINITIONS

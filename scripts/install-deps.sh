@@ -9,5 +9,5 @@ $SUDO apt-get install -y -q --no-install-recommends \
   build-essential cmake ninja-build git pkg-config \
   libeigen3-dev libhdf5-dev hdf5-tools libtbb-dev libfmt-dev catch2 \
   libtomlplusplus-dev libcli11-dev libxsimd-dev libbenchmark-dev nlohmann-json3-dev \
-  fuzzylite libfuzzylite-dev libpagmo-dev \
+  fuzzylite libfuzzylite-dev libpagmo-dev libnlopt-dev \
   python3 python3-h5py python3-numpy python3-matplotlib

@@ -185,10 +185,11 @@ TEST_CASE("an easy case is solved", "[solve]") {
 
 TEST_CASE("an obstacle left of the lane centre is passed on the left, where the car fits", "[solve]") {
   // The right of it is the shorter way round but leaves the road; the search
-  // once started there (its seeds steered away from the offset) and failed
-  // even where braking alone would have done.
-  CaseSpec c = static_case(90, 40);
+  // once started there (its seeds steered away from the offset) and failed.
+  // 28 m is short of the 32 m that braking alone needs at 90 km/h on dry.
+  CaseSpec c = static_case(90, 28);
   c.obstacle.lateral_offset_m = 0.6;
+  REQUIRE(c.obstacle.gap_m < case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).braking_gap_m);
   const SolveResult r = solve(c, small_budget());
   CHECK(r.assessment.outcome == Outcome::success);
   CHECK(r.metrics.final_y_m > -0.5);

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 #include <variant>
 
 #include "generator/io/trajectory_io.hpp"
@@ -32,6 +33,16 @@ struct SummaryColumn {
 constexpr const char* timing_description = "wall-clock times per case; not reproducible, kept apart";
 
 std::uint8_t u8(bool b) { return b ? 1 : 0; }
+
+// A baseline's reference-step assessment (a default one if the result has none, e.g. read back from an old file).
+Assessment baseline_judgement(const SolveResult& r, LabelSource source) {
+  for (const ReferenceJudgement& j : r.judged)
+    if (j.source == source) return j.assessment;
+  Assessment none;
+  none.outcome = Outcome::collision;
+  none.objective = std::numeric_limits<double>::quiet_NaN();
+  return none;
+}
 
 const std::vector<SummaryColumn>& summary_columns() {
   using R = const SolveResult&;
@@ -118,6 +129,27 @@ const std::vector<SummaryColumn>& summary_columns() {
        [](R r, I) -> Value { return std::string(to_string(r.search.stop)); }},
       {{"seed", Dtype::u64, "1"}, "the case's own seed, derived from the base seed and its parameters",
        [](R r, I) -> Value { return std::uint64_t{r.seed}; }},
+      {{"label_source", Dtype::str, "", 20},
+       "where the result came from: search, or the baseline it did not beat (full-brake, steer-only, brake-then-steer)",
+       [](R r, I) -> Value { return std::string(to_string(r.label_source)); }},
+      {{"polished", Dtype::u8, "1"}, "1 if the local polish improved the result at the reference step",
+       [](R r, I) -> Value { return u8(r.polished); }},
+      {{"polish_evaluations", Dtype::u64, "1"}, "evaluations of the local polish",
+       [](R r, I) -> Value { return std::uint64_t{r.polish_evaluations}; }},
+      {{"full_brake_success", Dtype::u8, "1"}, "1 if full braking alone succeeds (at the reference step)",
+       [](R r, I) -> Value { return u8(baseline_judgement(r, LabelSource::full_brake).outcome == Outcome::success); }},
+      {{"full_brake_objective", Dtype::f64, "1"}, "objective of full braking alone",
+       [](R r, I) -> Value { return baseline_judgement(r, LabelSource::full_brake).objective; }},
+      {{"steer_only_success", Dtype::u8, "1"}, "1 if the best steer-only baseline succeeds",
+       [](R r, I) -> Value { return u8(baseline_judgement(r, LabelSource::steer_only).outcome == Outcome::success); }},
+      {{"steer_only_objective", Dtype::f64, "1"}, "objective of the best steer-only baseline",
+       [](R r, I) -> Value { return baseline_judgement(r, LabelSource::steer_only).objective; }},
+      {{"brake_then_steer_success", Dtype::u8, "1"}, "1 if the best brake-then-steer baseline succeeds",
+       [](R r, I) -> Value {
+         return u8(baseline_judgement(r, LabelSource::brake_then_steer).outcome == Outcome::success);
+       }},
+      {{"brake_then_steer_objective", Dtype::f64, "1"}, "objective of the best brake-then-steer baseline",
+       [](R r, I) -> Value { return baseline_judgement(r, LabelSource::brake_then_steer).objective; }},
   };
   return columns;
 }
@@ -225,6 +257,8 @@ std::vector<LayoutItem> case_attribute_layout() {
       {"objective", "float64", "1", "weighted objective"},
       {"horizon_s", "float64", "s", "simulated time"},
       {"seed", "uint64", "", "the case's seed"},
+      {"label_source", "string", "", "search, or the baseline the search did not beat"},
+      {"polished", "int64", "", "1 if the local polish improved the result"},
       {"trajectory/@stopped", "int64", "", "1 if the car came to rest"},
       {"trajectory/@stop_time_s", "float64", "s", "when it came to rest (NaN: it did not)"},
   };
@@ -336,7 +370,13 @@ std::string settings_json(const SolveSettings& s) {
   j["search_step_s"] = s.search_step_s;
   j["step_s"] = s.step_s;
   j["output_interval_s"] = s.output_interval_s;
+  j["search_margins"] = {{"search_clearance_margin_m", s.search_margins.clearance_m},
+                         {"search_road_margin_m", s.search_margins.road_m},
+                         {"search_settle_fraction", s.search_margins.settle_fraction}};
   j["reference_candidates"] = s.reference_candidates;
+  j["polish"] = {{"method", to_string(s.polish.method)},
+                 {"max_evaluations", s.polish.max_evaluations},
+                 {"initial_step", s.polish.initial_step}};
   j["seed"] = s.seed;
   return j.dump();
 }
@@ -482,6 +522,8 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   g.set_attr("objective", r.assessment.objective);
   g.set_attr("horizon_s", r.horizon_s);
   set_u64_attr(g, "seed", r.seed);
+  g.set_attr("label_source", to_string(r.label_source));
+  g.set_attr("polished", std::int64_t{r.polished});
   h5::write_column(g, "genes", r.best_genes, "1", "best member: [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1]");
 
   // The decoded commands on the output grid, as the simulator was driven by them.

@@ -45,7 +45,17 @@ nlohmann::ordered_json solve_summary_json(const SolveResult& r) {
                  {"gap_over_combined", number(gap_over_combined_limit(o.gap_m, r.limits))},
                  {"beyond_braking_limit", o.gap_m < r.limits.braking_gap_m},
                  {"below_combined_limit", o.gap_m < r.limits.combined_gap_m}};
+  j["label_source"] = to_string(r.label_source);
+  j["polished"] = r.polished;
+  nlohmann::ordered_json baselines = nlohmann::ordered_json::object();
+  for (const ReferenceJudgement& b : r.judged)
+    if (b.source != LabelSource::search)
+      baselines[std::string(to_string(b.source))] = {{"outcome", to_string(b.assessment.outcome)},
+                                                     {"objective", b.assessment.objective}};
+  j["baselines"] = baselines;
   j["evaluations"] = r.search.evaluations;
+  j["baseline_evaluations"] = r.baseline_evaluations;
+  j["polish_evaluations"] = r.polish_evaluations;
   j["generations"] = r.search.generations;
   j["stop_reason"] = to_string(r.search.stop);
   j["seed"] = r.seed;
@@ -72,8 +82,14 @@ std::string solve_summary_text(const SolveResult& r) {
                    L.braking_gap_m, L.steering_gap_m, L.combined_gap_m, gap_over_combined_limit(o.gap_m, L),
                    o.gap_m < L.braking_gap_m ? ", beyond braking alone" : ", braking alone suffices",
                    o.gap_m < L.combined_gap_m ? ", BELOW the physical limit" : "");
-  s += fmt::format("search    {} evaluations, {} generations ({}), horizon {:.2f} s, {:.2f} s wall\n",
-                   r.search.evaluations, r.search.generations, to_string(r.search.stop), r.horizon_s, r.wall_time_s);
+  s += fmt::format("label     {}{}; baselines:", to_string(r.label_source), r.polished ? ", polished" : "");
+  for (const ReferenceJudgement& b : r.judged)
+    if (b.source != LabelSource::search)
+      s += fmt::format(" {} {} ({:.4f})", to_string(b.source), to_string(b.assessment.outcome), b.assessment.objective);
+  s += fmt::format("\nsearch    {} evaluations, {} generations ({}), {} baseline and {} polish evaluations, horizon "
+                   "{:.2f} s, {:.2f} s wall\n",
+                   r.search.evaluations, r.search.generations, to_string(r.search.stop), r.baseline_evaluations,
+                   r.polish_evaluations, r.horizon_s, r.wall_time_s);
   return s;
 }
 

@@ -51,6 +51,26 @@ void validate(const ObjectiveSettings& s) {
   need(s.settle_heading_rad > 0.0, "settle_heading_deg", s.settle_heading_rad);
   need(s.thesis_small_overlap_m2 > 0.0, "thesis_small_overlap_m2", s.thesis_small_overlap_m2);
   need(s.thesis_far_off_road_m > 0.0, "thesis_far_off_road_m", s.thesis_far_off_road_m);
+  need(s.road_margin_m >= 0.0 && s.road_margin_m <= 1.0, "road_margin_m", s.road_margin_m);
+}
+
+void validate(const SearchMargins& m) {
+  auto need = [](bool ok, std::string_view key, double v) {
+    if (!ok) throw InputError(fmt::format("solve.{}: out of range (got {})", key, v));
+  };
+  need(m.clearance_m >= 0.0 && m.clearance_m <= 1.0, "search_clearance_margin_m", m.clearance_m);
+  need(m.road_m >= 0.0 && m.road_m <= 1.0, "search_road_margin_m", m.road_m);
+  need(m.settle_fraction >= 0.0 && m.settle_fraction < 1.0, "search_settle_fraction", m.settle_fraction);
+}
+
+ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m) {
+  s.clearance_margin_m += m.clearance_m;
+  s.road_margin_m += m.road_m;
+  const double keep = 1.0 - m.settle_fraction;
+  s.settle_offset_m *= keep;
+  s.settle_lateral_speed_mps *= keep;
+  s.settle_heading_rad *= keep;
+  return s;
 }
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s)
@@ -117,7 +137,9 @@ double clearance_shortfall_m(const RunMetrics& m, const ObjectiveSettings& s) {
   return std::max(0.0, s.clearance_margin_m - m.min_clearance_m);
 }
 
-double road_violation_m(const RunMetrics& m) { return std::max(0.0, m.max_road_excess_m); }
+double road_violation_m(const RunMetrics& m, const ObjectiveSettings& s) {
+  return std::max(0.0, m.max_road_excess_m + s.road_margin_m);
+}
 
 // Leaving the road weighs as much as a collision. At one weight a swerve to
 // the wrong side, 1.5 m off the road but clear of the obstacle, outranked a
@@ -130,7 +152,7 @@ constexpr double kCollisionWeight = 10.0, kRoadWeight = 10.0;
 Evaluation running_lower_bound(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2) {
   // assess() adds weight_position * f_position >= 0 to this same sum.
   const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2);
-  return {objective, kCollisionWeight * clearance_shortfall_m(m, s) + kRoadWeight * road_violation_m(m), false};
+  return {objective, kCollisionWeight * clearance_shortfall_m(m, s) + kRoadWeight * road_violation_m(m, s), false};
 }
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {
@@ -142,7 +164,7 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
 
   // Violations, each in metres (or metres per second): zero exactly on success.
   const double clearance_short = clearance_shortfall_m(m, s);
-  const double road = road_violation_m(m);
+  const double road = road_violation_m(m, s);
   const double offset = std::max(0.0, std::fabs(m.final_y_m) - s.settle_offset_m);
   const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
   const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad

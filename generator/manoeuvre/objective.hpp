@@ -34,6 +34,9 @@ struct ObjectiveSettings {
   double settle_offset_m = 0.5;           // |y| at the end, from the ego lane centre
   double settle_lateral_speed_mps = 0.2;  // |dY/dt| at the end
   double settle_heading_rad = 1.0 * std::numbers::pi / 180.0;  // else the car drifts after the horizon
+  // A body corner within this of a road edge counts as off the road. 0 for
+  // the reference run; a search at a coarser step sets it (search_objective).
+  double road_margin_m = 0.0;
   // The thesis's flags: a "small" collision or excursion (flag 1) against a
   // large one (flag 4, "death"), and the end lateral speed of flag 2.
   double thesis_small_overlap_m2 = 0.5;
@@ -43,6 +46,20 @@ struct ObjectiveSettings {
 
 // Throws InputError naming the setting.
 void validate(const ObjectiveSettings& s);
+
+// How much more strictly a search at a coarser step than the reference's
+// judges success, so that what it finds feasible stays feasible when re-run at
+// the reference step: the search's trajectory differs from the reference's by
+// its integration error, and it sees contact only at its own steps.
+struct SearchMargins {
+  double clearance_m = 0.0;      // added to the clearance margin
+  double road_m = 0.0;           // kept from the road edges
+  double settle_fraction = 0.0;  // of each settle threshold, taken off it
+};
+void validate(const SearchMargins& m);
+// `s` with the margins applied (the objective's weights are untouched, so
+// the ranking of feasible members is the same).
+ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m);
 
 struct RunMetrics {
   static constexpr double inf = std::numeric_limits<double>::infinity();

@@ -6,14 +6,10 @@
 
 namespace swerve {
 
-namespace {
-
 double out_and_back(double u) {
   const double s = std::sin(4.0 * std::numbers::pi * u);
   return u < 0.5 ? s : -s;
 }
-
-}  // namespace
 
 std::vector<double> manoeuvre_seeds(const EncodingSettings& e, double friction_steer_rad, PassSide pass_side) {
   const GeneLayout g = gene_layout(e);

@@ -20,6 +20,9 @@
 
 namespace swerve {
 
+// The out-and-back template at u in [0, 1] of the steer window.
+double out_and_back(double u);
+
 // Row-major seeds x gene_count(encoding), every row repaired.
 // `friction_steer_rad`: the road-wheel angle of a car cornering at the
 // friction limit at the case's speed.

@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/seeds.hpp"
@@ -18,6 +19,8 @@ namespace swerve {
 void validate(const SolveSettings& s) {
   validate(s.objective);
   validate(s.de);
+  validate(s.search_margins);
+  validate(s.polish);
   if (s.horizon_s && !(*s.horizon_s > 0.5 && *s.horizon_s <= 120.0))
     throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
   if (!(s.steer_amplitude_factor >= 0.0 && s.steer_amplitude_factor <= 100.0))
@@ -129,14 +132,30 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   r.limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
 
   const EncodingSettings enc = encoding_for(c, s, r.horizon_s);
-  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, s.parallel);
+  const ObjectiveSettings search_obj = search_objective(s.objective, s.search_margins);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, search_obj, s.search_step_s, s.parallel);
+  const std::size_t dim = gene_count(enc);
+  const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
+  const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
+  const std::vector<Baseline> baselines =
+      best_baselines(problem, friction_limit_steer_rad(c, s), mu * s.vehicle.vehicle.gravity_mps2, c.speed_mps, side);
+  for (const Baseline& b : baselines) r.baseline_evaluations += b.family_size;
+
+  // The baselines lead the initial population, then the warm-start seeds.
   std::vector<double> seeds;
+  for (const Baseline& b : baselines) seeds.insert(seeds.end(), b.genes.begin(), b.genes.end());
   if (s.warm_start) {
-    const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
-    seeds = manoeuvre_seeds(enc, friction_limit_steer_rad(c, s), side);
-    seeds.resize(std::min(seeds.size(), s.de.population * gene_count(enc)));
+    const std::vector<double> more = manoeuvre_seeds(enc, friction_limit_steer_rad(c, s), side);
+    seeds.insert(seeds.end(), more.begin(), more.end());
   }
-  r.search = differential_evolution(problem, s.de, r.seed, seeds);
+  seeds.resize(std::min(seeds.size(), s.de.population * dim));
+  // Every objective term is >= 0, so a feasible member of objective 0 (full
+  // braking that stops in time) cannot be beaten: no search is run then.
+  bool optimal = false;
+  for (const Baseline& b : baselines) optimal = optimal || (feasible(b.search_evaluation) && b.search_evaluation.objective <= 0.0);
+  DeSettings de = s.de;
+  if (optimal) de.generations = 0;
+  r.search = differential_evolution(problem, de, r.seed, seeds);
   // A search that found no feasible member has usually converged on the wrong
   // side of a constraint; a fresh population from another seed often does not.
   for (int k = 1; k <= s.restarts && !feasible(r.search.best); ++k) {
@@ -148,29 +167,62 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   }
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
-  // The search ranks at the coarse step; the few best members of the final
-  // population are ranked again at the reference step, and the winner there is
-  // the result. A member that just made the clearance margin at 4 ms may miss
-  // it by a millimetre at 1 ms; its runner-up may not.
+  // The search ranks at the coarse step; the baselines and the few best
+  // members of the final population are ranked again at the reference step,
+  // and the winner there is the result. Baselines come first, so a search
+  // member must beat them strictly to become the label.
   std::vector<std::size_t> order(s.de.population);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return better(r.search.population_evaluations[a], r.search.population_evaluations[b]);
   });
-  const std::size_t dim = gene_count(enc);
-  bool have = false;
-  for (std::size_t k = 0; k < std::min(s.reference_candidates, order.size()); ++k) {
-    const std::span<const double> genes(r.search.population.data() + order[k] * dim, dim);
+  struct Candidate {
+    LabelSource source;
+    std::span<const double> genes;
+    Evaluation search_evaluation;
+  };
+  std::vector<Candidate> candidates;
+  for (const Baseline& b : baselines) candidates.push_back({b.source, b.genes, b.search_evaluation});
+  for (std::size_t k = 0; k < std::min(s.reference_candidates, order.size()); ++k)
+    candidates.push_back({LabelSource::search,
+                          std::span<const double>(r.search.population.data() + order[k] * dim, dim),
+                          r.search.population_evaluations[order[k]]});
+  auto judge = [&](std::span<const double> genes) {
     const Manoeuvre m = decode(genes, enc);
     ReferenceRun run = run_reference(c, s, m, r.horizon_s);
     const Assessment a = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
-    if (have && !better(a.evaluation, r.assessment.evaluation)) continue;
-    have = true;
+    return std::tuple{m, std::move(run), a};
+  };
+  auto take = [&](std::span<const double> genes, Manoeuvre m, ReferenceRun run, const Assessment& a) {
     r.best_genes.assign(genes.begin(), genes.end());
-    r.manoeuvre = m;
+    r.manoeuvre = std::move(m);
     r.trajectory = std::move(run.trajectory);
     r.metrics = run.metrics;
     r.assessment = a;
+  };
+  std::size_t best_search_index = 0;
+  for (const Candidate& cand : candidates) {
+    auto [m, run, a] = judge(cand.genes);
+    r.judged.push_back({cand.source, {cand.genes.begin(), cand.genes.end()}, cand.search_evaluation, a});
+    if (r.judged.size() > 1 && !better(a.evaluation, r.assessment.evaluation)) continue;
+    r.label_source = cand.source;
+    best_search_index = r.judged.size() - 1;
+    take(cand.genes, std::move(m), std::move(run), a);
+  }
+
+  // Polish the winner at the search step; keep it only if the reference step agrees.
+  if (s.polish.method != PolishMethod::none && !(feasible(r.assessment.evaluation) && r.assessment.objective <= 0.0)) {
+    const std::vector<double> start = r.best_genes;
+    const PolishResult p =
+        polish(problem, start, candidates[best_search_index].search_evaluation, s.polish);
+    r.polish_evaluations = p.evaluations;
+    if (p.genes != start) {
+      auto [m, run, a] = judge(p.genes);
+      if (better(a.evaluation, r.assessment.evaluation)) {
+        take(p.genes, std::move(m), std::move(run), a);
+        r.polished = true;
+      }
+    }
   }
   r.wall_time_s = std::chrono::duration<double>(clock::now() - t0).count();
   return r;

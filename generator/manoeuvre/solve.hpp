@@ -4,9 +4,11 @@
 #include <cstdint>
 #include <optional>
 
+#include "generator/manoeuvre/baselines.hpp"
 #include "generator/manoeuvre/case.hpp"
 #include "generator/manoeuvre/encoding.hpp"
 #include "generator/manoeuvre/objective.hpp"
+#include "generator/manoeuvre/polish.hpp"
 #include "generator/optim/de.hpp"
 #include "generator/sim/simulate.hpp"
 
@@ -67,8 +69,16 @@ struct SolveSettings {
   double search_step_s = 0.004;
   double step_s = default_step_s;
   double output_interval_s = 0.01;
-  // How many of the search's best members are re-run at step_s to pick the result.
+  // The search (and the polish) judge success by these margins more strictly
+  // than the reference run, so that a member feasible at search_step_s stays
+  // feasible at step_s however long the search polishes it (README,
+  // "Optimal labels").
+  SearchMargins search_margins{0.02, 0.02, 0.1};
+  // How many of the search's best members are re-run at step_s to pick the
+  // result; the baselines (baselines.hpp) are re-run with them.
   std::size_t reference_candidates = 8;
+  // The local polish of the result (polish.hpp), kept only if the reference step says it is better.
+  PolishSettings polish;
   std::uint64_t seed = 1;  // the base seed; each case derives its own from it
   bool parallel = true;    // evaluate a generation's members on all cores
 };
@@ -78,6 +88,14 @@ void validate(const SolveSettings& s);
 // The encoding a case's search uses.
 EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double horizon_s);
 
+// A candidate re-run at the reference step.
+struct ReferenceJudgement {
+  LabelSource source = LabelSource::search;
+  std::vector<double> genes;
+  Evaluation search_evaluation;  // at the search step, with the search's margins
+  Assessment assessment;         // at the reference step
+};
+
 struct SolveResult {
   CaseSpec spec;
   double horizon_s = 0.0;
@@ -86,6 +104,13 @@ struct SolveResult {
   Limits limits;
   DeResult search;
   std::vector<double> best_genes;  // the result's genes (re-ranked at the reference step)
+  // The origin of the result: the search, or a baseline the search did not beat.
+  LabelSource label_source = LabelSource::search;
+  bool polished = false;  // the polish improved the result at the reference step
+  std::size_t baseline_evaluations = 0, polish_evaluations = 0;
+  // Every candidate re-run at the reference step: the baselines (in
+  // baseline_sources' order) first, then the search's best members.
+  std::vector<ReferenceJudgement> judged;
   Manoeuvre manoeuvre;
   Trajectory trajectory;  // the best member at the reference step
   RunMetrics metrics;

@@ -59,6 +59,14 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   s.read("restarts", out.restarts, NumberCheck::between(0, 10));
   read_count(s, "reference_candidates", out.reference_candidates, 1, 100000);
   s.read("search_step_s", out.search_step_s, NumberCheck::between(1e-4, 0.01));
+  s.read("search_clearance_margin_m", out.search_margins.clearance_m, NumberCheck::between(0.0, 1.0));
+  s.read("search_road_margin_m", out.search_margins.road_m, NumberCheck::between(0.0, 1.0));
+  s.read("search_settle_fraction", out.search_margins.settle_fraction, NumberCheck::between(0.0, 0.99));
+  std::string polish(to_string(out.polish.method));
+  read_choice(s, "polish", polish, {"none", "bobyqa", "cobyla", "sbplx"});
+  out.polish.method = parse_polish_method(polish, "solve.polish");
+  read_count(s, "polish_evaluations", out.polish.max_evaluations, 1, 1000000);
+  s.read("polish_initial_step", out.polish.initial_step, NumberCheck{0.0, 0.5, true});
   s.read("step_s", out.step_s, NumberCheck::between(1e-5, 0.01));
   s.read("output_interval_s", out.output_interval_s, NumberCheck::between(1e-5, 1.0));
   if (const toml::node* n = s.node("seed")) {

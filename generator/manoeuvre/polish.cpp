@@ -1,0 +1,106 @@
+#include "generator/manoeuvre/polish.hpp"
+
+#include <fmt/format.h>
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "generator/util/error.hpp"
+
+namespace swerve {
+
+namespace {
+
+constexpr double kInfeasibleFloor = 1e3;
+
+double scalar(const Evaluation& e) {
+  if (e.dead || !std::isfinite(e.objective) || !std::isfinite(e.violation)) return 2.0 * kInfeasibleFloor;
+  return e.violation <= 0.0 ? e.objective : kInfeasibleFloor + e.violation;
+}
+
+nlopt_algorithm algorithm(PolishMethod m) {
+  switch (m) {
+    case PolishMethod::cobyla: return NLOPT_LN_COBYLA;
+    case PolishMethod::sbplx: return NLOPT_LN_SBPLX;
+    default: return NLOPT_LN_BOBYQA;
+  }
+}
+
+struct Objective {
+  const ManoeuvreProblem& problem;
+  PolishResult& best;
+  std::vector<double> repaired;
+
+  double operator()(const double* x) {
+    repaired.assign(x, x + problem.dimension());
+    problem.repair(repaired);
+    Evaluation e;
+    problem.evaluate(repaired, 1, std::span<Evaluation>(&e, 1));
+    ++best.evaluations;
+    if (better(e, best.evaluation)) {
+      best.evaluation = e;
+      best.genes = repaired;
+    }
+    return scalar(e);
+  }
+};
+
+double call(unsigned n, const double* x, double* grad, void* data) {
+  (void)n;
+  (void)grad;  // derivative-free methods only
+  return (*static_cast<Objective*>(data))(x);
+}
+
+}  // namespace
+
+std::string_view to_string(PolishMethod m) {
+  switch (m) {
+    case PolishMethod::none: return "none";
+    case PolishMethod::bobyqa: return "bobyqa";
+    case PolishMethod::cobyla: return "cobyla";
+    case PolishMethod::sbplx: return "sbplx";
+  }
+  return "?";
+}
+
+PolishMethod parse_polish_method(std::string_view name, std::string_view where) {
+  for (PolishMethod m : {PolishMethod::none, PolishMethod::bobyqa, PolishMethod::cobyla, PolishMethod::sbplx})
+    if (name == to_string(m)) return m;
+  throw InputError(
+      fmt::format("{}: unknown polish method '{}' (expected none, bobyqa, cobyla or sbplx)", where, name));
+}
+
+void validate(const PolishSettings& s) {
+  if (s.method != PolishMethod::none && !(s.max_evaluations >= 1 && s.max_evaluations <= 1000000))
+    throw InputError(fmt::format("polish_evaluations: must be between 1 and 1000000 (got {})", s.max_evaluations));
+  if (!(s.initial_step > 0.0 && s.initial_step <= 0.5))
+    throw InputError(fmt::format("polish_initial_step: must be in (0, 0.5] (got {:g})", s.initial_step));
+}
+
+PolishResult polish(const ManoeuvreProblem& problem, std::span<const double> start, const Evaluation& start_evaluation,
+                    const PolishSettings& s) {
+  validate(s);
+  PolishResult best{std::vector<double>(start.begin(), start.end()), start_evaluation, 0};
+  if (s.method == PolishMethod::none) return best;
+  const unsigned n = static_cast<unsigned>(problem.dimension());
+  std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(algorithm(s.method), n), nlopt_destroy);
+  if (!opt) throw std::runtime_error("nlopt_create failed");
+  const auto [lower, upper] = problem.get_bounds();
+  nlopt_set_lower_bounds(opt.get(), lower.data());
+  nlopt_set_upper_bounds(opt.get(), upper.data());
+  std::vector<double> x(start.begin(), start.end()), step(n, s.initial_step);
+  for (unsigned j = 0; j < n; ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
+  nlopt_set_initial_step(opt.get(), step.data());
+  nlopt_set_maxeval(opt.get(), static_cast<int>(s.max_evaluations));
+  nlopt_set_xtol_abs1(opt.get(), 1e-7);
+  Objective objective{problem, best, {}};
+  nlopt_set_min_objective(opt.get(), call, &objective);
+  double value = 0.0;
+  // Any NLopt status is fine: the best member seen is kept by the objective.
+  nlopt_optimize(opt.get(), x.data(), &value);
+  return best;
+}
+
+}  // namespace swerve

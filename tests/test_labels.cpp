@@ -2,14 +2,12 @@
 // margins that keep its successes true at the reference step, and the polish.
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
-#include "generator/vehicle/tyre.hpp"
+#include "test_process.hpp"
 
 using namespace swerve;
 
@@ -33,16 +31,6 @@ Assessment reference_assessment(const CaseSpec& c, const SolveSettings& s, const
   const EncodingSettings e = encoding_for(c, s, r.horizon_s);
   const ReferenceRun run = run_reference(c, s, decode(genes, e), r.horizon_s);
   return assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
-}
-
-int run_cli(const std::string& args, std::string* err) {
-  const std::string errfile = (std::filesystem::temp_directory_path() / "swerve_labels_err.txt").string();
-  const int rc = std::system((std::string(SWERVE_BINARY) + " " + args + " >/dev/null 2>" + errfile).c_str());
-  std::ifstream in(errfile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *err = ss.str();
-  return WEXITSTATUS(rc);
 }
 
 }  // namespace
@@ -221,17 +209,22 @@ TEST_CASE("labels: bad polish settings are one line naming the option, exit 2, n
   p.max_evaluations = 0;
   CHECK_THROWS_AS(validate(p), InputError);
   struct Bad {
-    std::string args, message;
+    std::vector<std::string> args;
+    std::string message;
   };
   const Bad bad[] = {
-      {"--polish newton", "--polish: unknown polish method 'newton'"},
-      {"--polish-evaluations -5", "--polish-evaluations"},
-      {"--polish-evaluations 0", "--polish-evaluations: must be at least 1"},
+      {{"--polish", "newton"}, "--polish: unknown polish method 'newton'"},
+      {{"--polish-evaluations", "-5"}, "--polish-evaluations: must be at least 1 (got -5)"},
+      {{"--polish-evaluations", "0"}, "--polish-evaluations: must be at least 1 (got 0)"},
   };
+  const auto log = std::filesystem::temp_directory_path() / "swerve_bad_polish.log";
   for (const Bad& b : bad) {
-    std::string err;
-    INFO(b.args);
-    CHECK(run_cli("solve --speed-kmh 80 --gap-m 30 " + b.args + " -o " + out.string(), &err) == 2);
+    std::vector<std::string> args{"solve", "--speed-kmh", "80", "--gap-m", "30", "-o", out.string()};
+    args.insert(args.end(), b.args.begin(), b.args.end());
+    INFO(b.args[0] << " " << b.args[1]);
+    CHECK(test::run_swerve(args, log) == 2);
+    std::ifstream in(log);
+    const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     CHECK_THAT(err, Catch::Matchers::Contains(b.message));
     CHECK(std::count(err.begin(), err.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(out));

@@ -36,8 +36,11 @@ struct Objective {
   double operator()(const double* x) {
     repaired.assign(x, x + problem.dimension());
     problem.repair(repaired);
+    // Cut short once it cannot beat the best so far: its value is then a
+    // bound that is still worse than the best, which is all NLopt needs of it.
     Evaluation e;
-    problem.evaluate(repaired, 1, std::span<Evaluation>(&e, 1));
+    problem.evaluate_against(repaired, 1, std::span<const Evaluation>(&best.evaluation, 1),
+                             std::span<Evaluation>(&e, 1));
     ++best.evaluations;
     if (better(e, best.evaluation)) {
       best.evaluation = e;

@@ -23,7 +23,7 @@ std::string_view to_string(PolishMethod m);
 PolishMethod parse_polish_method(std::string_view name, std::string_view where);
 
 struct PolishSettings {
-  PolishMethod method = PolishMethod::bobyqa;
+  PolishMethod method = PolishMethod::cobyla;  // README "Optimal labels": objective gained per CPU s
   std::size_t max_evaluations = 150;  // > 0 unless method is none
   double initial_step = 0.02;         // first step of every gene (genes live in [0, 1])
 };

@@ -94,7 +94,7 @@ void add_solve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--restarts", s.restarts, "searches again from a fresh population while none found a feasible member, up to this often")
       ->capture_default_str();
-  cmd->add_flag("!--no-warm-start", s.warm_start, "start from random members only, without the out-and-back seeds");
+  cmd->add_flag("!--no-warm-start", s.warm_start, "start from the baselines and random members only, without the out-and-back seeds");
   cmd->add_option("--seed", s.seed, "base seed; the case derives its own from it")->capture_default_str();
   cmd->add_option("--search-step-s", s.search_step_s, "integration step of the search [s]")->capture_default_str();
   cmd->add_option("--polish", o->polish,

@@ -137,22 +137,24 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   const std::size_t dim = gene_count(enc);
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
+  const double friction_steer_rad = friction_limit_steer_rad(c, s);
   const std::vector<Baseline> baselines =
-      best_baselines(problem, friction_limit_steer_rad(c, s), mu * s.vehicle.vehicle.gravity_mps2, c.speed_mps, side);
+      best_baselines(problem, friction_steer_rad, mu * s.vehicle.vehicle.gravity_mps2, c.speed_mps, side);
   for (const Baseline& b : baselines) r.baseline_evaluations += b.family_size;
 
   // The baselines lead the initial population, then the warm-start seeds.
   std::vector<double> seeds;
   for (const Baseline& b : baselines) seeds.insert(seeds.end(), b.genes.begin(), b.genes.end());
   if (s.warm_start) {
-    const std::vector<double> more = manoeuvre_seeds(enc, friction_limit_steer_rad(c, s), side);
+    const std::vector<double> more = manoeuvre_seeds(enc, friction_steer_rad, side);
     seeds.insert(seeds.end(), more.begin(), more.end());
   }
   seeds.resize(std::min(seeds.size(), s.de.population * dim));
   // Every objective term is >= 0, so a feasible member of objective 0 (full
   // braking that stops in time) cannot be beaten: no search is run then.
-  bool optimal = false;
-  for (const Baseline& b : baselines) optimal = optimal || (feasible(b.search_evaluation) && b.search_evaluation.objective <= 0.0);
+  const bool optimal = std::any_of(baselines.begin(), baselines.end(), [](const Baseline& b) {
+    return feasible(b.search_evaluation) && b.search_evaluation.objective <= 0.0;
+  });
   DeSettings de = s.de;
   if (optimal) de.generations = 0;
   r.search = differential_evolution(problem, de, r.seed, seeds);

@@ -55,7 +55,8 @@ struct SolveSettings {
   // wastes most of the search. 0: the actuator's full range (the thesis's).
   double steer_amplitude_factor = 1.5;
   DeSettings de = default_de_settings();
-  // Start the search from manoeuvre_seeds() (seeds.hpp) as well as random members.
+  // Start the search from manoeuvre_seeds() (seeds.hpp) as well as the
+  // baselines (baselines.hpp, always) and random members.
   bool warm_start = true;
   // Searches run again from a fresh population (another seed derived from the
   // case's) while none has found a feasible member, at most this many times.

@@ -7,19 +7,14 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
+#include "case_fixture.hpp"
 #include "test_process.hpp"
 
 using namespace swerve;
 
 namespace {
 
-CaseSpec make_case(double kmh, double gap_m, Surface s = Surface::dry) {
-  CaseSpec c;
-  c.speed_mps = kmh / 3.6;
-  c.surface = s;
-  c.obstacle.gap_m = gap_m;
-  return c;
-}
+using test::static_case;
 
 CaseSpec at_multiple(CaseSpec c, double multiple) {
   c.obstacle.gap_m = multiple * case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).combined_gap_m;
@@ -38,7 +33,7 @@ Assessment reference_assessment(const CaseSpec& c, const SolveSettings& s, const
 TEST_CASE("labels: where full braking succeeds, solve returns it (objective 0, no steer)", "[labels]") {
   // The issue's new-user finding: a lead braking from 45 km/h that full
   // braking avoids, where the search used to return a swerve at 8 m/s^2.
-  CaseSpec c = make_case(77, 18);
+  CaseSpec c = static_case(77, 18);
   c.obstacle.speed_mps = 45.0 / 3.6;
   c.obstacle.decel_mps2 = 4.9;
   const SolveSettings s;
@@ -57,8 +52,8 @@ TEST_CASE("labels: where full braking succeeds, solve returns it (objective 0, n
 }
 
 TEST_CASE("labels: where braking fails, the result is never worse than any baseline", "[labels]") {
-  for (const CaseSpec& c : {at_multiple(make_case(90, 1), 1.6), at_multiple(make_case(100, 1, Surface::wet), 1.7),
-                            at_multiple(make_case(100, 1, Surface::snow), 1.8)}) {
+  for (const CaseSpec& c : {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(100, 1, Surface::wet), 1.7),
+                            at_multiple(static_case(100, 1, Surface::snow), 1.8)}) {
     const SolveSettings s;
     REQUIRE(c.obstacle.gap_m < case_limits(c, s.vehicle, s.objective.clearance_margin_m).braking_gap_m);
     const SolveResult r = solve(c, s);
@@ -82,7 +77,7 @@ TEST_CASE("labels: where braking fails, the result is never worse than any basel
 }
 
 TEST_CASE("labels: the baseline families have the shapes they are named for", "[labels]") {
-  const CaseSpec c = at_multiple(make_case(90, 1), 1.6);
+  const CaseSpec c = at_multiple(static_case(90, 1), 1.6);
   const SolveSettings s;
   const double horizon = estimate_horizon_s(c, s.vehicle);
   const EncodingSettings e = encoding_for(c, s, horizon);
@@ -140,7 +135,7 @@ namespace {
 // Every candidate the search found feasible is a success when re-run at the
 // reference step, and so is the result.
 void check_search_successes_hold(std::size_t budget_factor) {
-  for (const CaseSpec& c : {at_multiple(make_case(90, 1), 1.6), at_multiple(make_case(110, 1, Surface::wet), 1.7)}) {
+  for (const CaseSpec& c : {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(110, 1, Surface::wet), 1.7)}) {
     SolveSettings s;
     s.de.generations *= budget_factor;
     s.de.stall_generations *= budget_factor;
@@ -169,7 +164,7 @@ TEST_CASE("labels: a 10x longer search loses no success at the reference step", 
 }
 
 TEST_CASE("labels: the polish never returns worse than it started and keeps to its budget", "[labels]") {
-  const CaseSpec c = at_multiple(make_case(90, 1), 1.6);
+  const CaseSpec c = at_multiple(static_case(90, 1), 1.6);
   SolveSettings s;
   s.polish.method = PolishMethod::none;
   const SolveResult unpolished = solve(c, s);

@@ -10,6 +10,7 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
+#include "case_fixture.hpp"
 
 using namespace swerve;
 
@@ -25,13 +26,7 @@ RunMetrics clean_run() {
   return m;
 }
 
-CaseSpec static_case(double kmh, double gap_m, Surface s = Surface::dry) {
-  CaseSpec c;
-  c.speed_mps = kmh / 3.6;
-  c.surface = s;
-  c.obstacle.gap_m = gap_m;
-  return c;
-}
+using test::static_case;
 
 SolveSettings small_budget() {
   SolveSettings s;

@@ -1,0 +1,15 @@
+#pragma once
+// One case for the solver tests: a stopped, centred, car-sized obstacle.
+#include "generator/manoeuvre/case.hpp"
+
+namespace swerve::test {
+
+inline CaseSpec static_case(double kmh, double gap_m, Surface s = Surface::dry) {
+  CaseSpec c;
+  c.speed_mps = kmh / 3.6;
+  c.surface = s;
+  c.obstacle.gap_m = gap_m;
+  return c;
+}
+
+}  // namespace swerve::test

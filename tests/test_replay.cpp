@@ -247,7 +247,7 @@ TEST_CASE("replay: 1 and 2 threads give the same bytes but for /timing; the cach
   CHECK(fig.overall[0].fuzzy == fuzzy_ok);
 }
 
-TEST_CASE("replay figures: the peak a_y ratio overall and where brake-only fails", "[replay]") {
+TEST_CASE("replay figures: the peak a_y ratio where brake-only fails, fuzzy a_y where it succeeds", "[replay]") {
   // fuzzy, optimiser peak |a_y|; brake-only and fuzzy succeed?
   const struct {
     double fuzzy_ay, optimiser_ay;
@@ -268,11 +268,14 @@ TEST_CASE("replay figures: the peak a_y ratio overall and where brake-only fails
   const ReplayFigures f = replay_figures(run);
   CHECK(f.fuzzy_among_optimiser == 5);
   CHECK(f.both_success == 5);
-  // {0.005, 0.005, 1 (both straight: alike, not 0/0), 1.1, 1.1}
-  CHECK(f.median_peak_ay_ratio == Approx(1.0));
   CHECK(f.both_success_swerve == 2);
+  CHECK(f.both_success_brake == 3);
+  CHECK(f.median_peak_ay_fuzzy_brake_mps2 == Approx(0.01));
   CHECK(f.median_peak_ay_ratio_swerve == Approx(1.1));
-  CHECK(replay_figures_json(f, "x.h5")["peak_ay"]["median_ratio_where_brake_fails"].get<double>() == Approx(1.1));
+  const auto j = replay_figures_json(f, "x.h5")["peak_ay"];
+  CHECK(j["median_ratio_where_brake_fails"].get<double>() == Approx(1.1));
+  CHECK(j["median_fuzzy_mps2_where_brake_succeeds"].get<double>() == Approx(0.01));
+  CHECK(!j.contains("median_ratio_fuzzy_over_optimiser"));
 }
 
 TEST_CASE("replay: bad rulebase, bad scenarios and wrong-kind files are one line, exit 2, no output", "[replay][cli]") {

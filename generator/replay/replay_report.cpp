@@ -20,11 +20,9 @@ void count(SuccessCounts& c, const ScenarioResult& r) {
   c.brake += ok(r.brake);
 }
 
-// Peak |a_y| of the controller over the optimiser's; two straight runs are alike (1), not 0/0.
+// Peak |a_y| of the controller over the optimiser's, where both swerve.
 double peak_ay_ratio(const ScenarioResult& r) {
-  const double fuzzy = r.controller.metrics.peak_ay_mps2, optimiser = r.optimiser.run.metrics.peak_ay_mps2;
-  if (optimiser > 0.0) return fuzzy / optimiser;
-  return fuzzy > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
+  return r.controller.metrics.peak_ay_mps2 / r.optimiser.run.metrics.peak_ay_mps2;
 }
 
 double median(std::vector<double> v) {
@@ -72,7 +70,7 @@ ReplayFigures replay_figures(const ReplayRun& run) {
     }
     if (c.scenarios) f.by_speed.push_back(c);
   }
-  std::vector<double> ratio, ratio_swerve, ay_f, ay_o;
+  std::vector<double> ratio_swerve, ay_f, ay_o, ay_f_brake;
   for (const ScenarioResult& r : run.scenarios) {
     count(f.overall[0], r);
     const bool fz = ok(r.controller), op = ok(r.optimiser.run), br = ok(r.brake);
@@ -84,15 +82,16 @@ ReplayFigures replay_figures(const ReplayRun& run) {
       ++f.both_success;
       ay_f.push_back(r.controller.metrics.peak_ay_mps2);
       ay_o.push_back(r.optimiser.run.metrics.peak_ay_mps2);
-      ratio.push_back(peak_ay_ratio(r));
-      if (!br) ratio_swerve.push_back(ratio.back());
+      if (br) ay_f_brake.push_back(r.controller.metrics.peak_ay_mps2);
+      else if (r.optimiser.run.metrics.peak_ay_mps2 > 0.0) ratio_swerve.push_back(peak_ay_ratio(r));
     }
     f.fuzzy_cpu_s += r.timing.fuzzy_cpu_s;
     f.optimiser_cached += r.timing.optimiser_cached;
   }
-  f.median_peak_ay_ratio = median(ratio);
   f.both_success_swerve = ratio_swerve.size();
   f.median_peak_ay_ratio_swerve = median(ratio_swerve);
+  f.both_success_brake = ay_f_brake.size();
+  f.median_peak_ay_fuzzy_brake_mps2 = median(ay_f_brake);
   f.median_peak_ay_fuzzy_mps2 = median(ay_f);
   f.median_peak_ay_optimiser_mps2 = median(ay_o);
   f.scenarios_per_cpu_s = f.fuzzy_cpu_s > 0.0 ? static_cast<double>(run.scenarios.size()) / f.fuzzy_cpu_s : 0.0;
@@ -119,11 +118,12 @@ std::string replay_figures_text(const ReplayFigures& f, const std::string& outpu
                    f.fuzzy_among_optimiser, f.optimiser_successes, pct(f.fuzzy_among_optimiser, f.optimiser_successes),
                    f.fuzzy_among_brake, f.brake_successes, pct(f.fuzzy_among_brake, f.brake_successes));
   if (f.both_success)
-    s += fmt::format("peak lateral acceleration where both succeed ({} scenarios): median ratio fuzzy/optimiser "
-                     "{:.3f}; medians {:.2f} vs {:.2f} m/s^2; where brake-only fails ({} scenarios): median ratio "
-                     "{:.3f}\n",
-                     f.both_success, f.median_peak_ay_ratio, f.median_peak_ay_fuzzy_mps2,
-                     f.median_peak_ay_optimiser_mps2, f.both_success_swerve, f.median_peak_ay_ratio_swerve);
+    s += fmt::format("peak lateral acceleration where both succeed ({} scenarios): medians fuzzy {:.2f}, optimiser "
+                     "{:.2f} m/s^2; where brake-only fails ({}): median ratio fuzzy/optimiser {:.3f}; where it "
+                     "succeeds ({}, the optimiser brakes): fuzzy median {:.2f} m/s^2\n",
+                     f.both_success, f.median_peak_ay_fuzzy_mps2, f.median_peak_ay_optimiser_mps2,
+                     f.both_success_swerve, f.median_peak_ay_ratio_swerve, f.both_success_brake,
+                     f.median_peak_ay_fuzzy_brake_mps2);
   else
     s += "peak lateral acceleration: no scenario where both fuzzy and optimiser succeed\n";
   s += fmt::format("closed loop: {:.1f} scenarios per CPU second ({:.3f} s CPU for {}); optimiser: {} of {} from the "
@@ -161,11 +161,12 @@ nlohmann::ordered_json replay_figures_json(const ReplayFigures& f, const std::st
                                       {"fuzzy_successes", f.fuzzy_among_brake},
                                       {"rate", rate(f.fuzzy_among_brake, f.brake_successes)}};
   j["peak_ay"] = {{"scenarios_both_succeed", f.both_success},
-                  {"median_ratio_fuzzy_over_optimiser", number(f.median_peak_ay_ratio)},
                   {"median_fuzzy_mps2", number(f.median_peak_ay_fuzzy_mps2)},
                   {"median_optimiser_mps2", number(f.median_peak_ay_optimiser_mps2)},
                   {"scenarios_both_succeed_brake_fails", f.both_success_swerve},
-                  {"median_ratio_where_brake_fails", number(f.median_peak_ay_ratio_swerve)}};
+                  {"median_ratio_where_brake_fails", number(f.median_peak_ay_ratio_swerve)},
+                  {"scenarios_both_succeed_brake_succeeds", f.both_success_brake},
+                  {"median_fuzzy_mps2_where_brake_succeeds", number(f.median_peak_ay_fuzzy_brake_mps2)}};
   j["timing"] = {{"closed_loop_cpu_s", f.fuzzy_cpu_s},
                  {"closed_loop_scenarios_per_cpu_s", f.scenarios_per_cpu_s},
                  {"optimiser_from_cache", f.optimiser_cached},

@@ -22,15 +22,17 @@ struct ReplayFigures {
   std::vector<SuccessCounts> overall, by_surface, by_speed;
   std::size_t optimiser_successes = 0, fuzzy_among_optimiser = 0;
   std::size_t brake_successes = 0, fuzzy_among_brake = 0;
-  std::size_t both_success = 0;         // fuzzy and optimiser succeed: the peak a_y comparison's set
-  double median_peak_ay_ratio = 0.0;    // median over that set of fuzzy / optimiser peak |a_y| (NaN if empty)
-  double median_peak_ay_fuzzy_mps2 = 0.0, median_peak_ay_optimiser_mps2 = 0.0;  // over that set
-  // The same ratio over the part of that set where brake-only fails: where
-  // both must steer. Over the whole set, scenarios that both drivers solve by
-  // braking (the fuzzy straight, the optimiser with a token steer) pull the
-  // median towards 0 and say nothing about how hard the swerves are.
+  std::size_t both_success = 0;  // fuzzy and optimiser succeed: the peak a_y comparison's set
+  double median_peak_ay_fuzzy_mps2 = 0.0, median_peak_ay_optimiser_mps2 = 0.0;  // over that set (NaN if empty)
+  // That set split by brake-only. Where brake-only fails both must steer, and
+  // the median ratio of fuzzy to optimiser peak |a_y| says how hard the
+  // controller's swerves are. Where it succeeds the optimiser's label is full
+  // braking (a_y 0), so a ratio is meaningless and the controller's own peak
+  // |a_y| is reported instead.
   std::size_t both_success_swerve = 0;
   double median_peak_ay_ratio_swerve = 0.0;  // NaN if empty
+  std::size_t both_success_brake = 0;
+  double median_peak_ay_fuzzy_brake_mps2 = 0.0;  // NaN if empty
   // Timing (not reproducible).
   double fuzzy_cpu_s = 0.0;  // closed-loop runs, summed over scenarios
   double scenarios_per_cpu_s = 0.0;

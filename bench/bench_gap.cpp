@@ -5,17 +5,20 @@
 // 64 cases across the band: 1.2-3x the combined limit, all four surfaces,
 // static, moving (20 km/h) and braking (from 40 km/h at 0.5 mu g) obstacles,
 // offsets 0 and +-0.3 m, at speeds off the training grid's. Each is solved
-//   default:    the shipped settings;
-//   reference:  --factor x the generations and the stall rule (10 by default),
-//               the same restarts, then a polish of --factor x the budget.
+//   default:    the shipped settings, or the variant the options below name;
+//   reference:  the shipped settings with --factor x the generations and the
+//               stall rule (10 by default), the same restarts, then a polish
+//               of --factor x the budget. It never takes the variant's options,
+//               so that every variant meets the same (cached) reference.
 // For each the outcome and objective of the reference-step run, its label
 // source, and how many of the search-feasible candidates re-run at the
 // reference step stayed feasible there. The gap of a case is
 // (f_default - f_best) / f_best, f_best the smaller of the two objectives
 // (0 when both are 0; infinite when only the reference succeeds).
 //
-//   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--polish METHOD] [--polish-evaluations N]
-//             [--reference-cache FILE]
+//   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
+//             [--polish METHOD] [--polish-evaluations N] [--population N] [--generations N]
+//             [--stall-generations N] [--restarts N]
 //
 // --reference-cache keeps the reference results (one line per case) so that
 // variants of the default (another polish method or budget) are compared with
@@ -162,6 +165,10 @@ int main(int argc, char** argv) {
       else if (!std::strcmp(argv[i], "--factor")) factor = std::stod(value());
       else if (!std::strcmp(argv[i], "--polish")) base.polish.method = parse_polish_method(value(), "--polish");
       else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--population")) base.de.population = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--generations")) base.de.generations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--stall-generations")) base.de.stall_generations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--restarts")) base.restarts = std::stoi(value());
       else if (!std::strcmp(argv[i], "--reference-cache")) cache_path = value();
       else throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
     }
@@ -171,13 +178,12 @@ int main(int argc, char** argv) {
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
-  SolveSettings reference = base;
-  reference.de.generations = static_cast<std::size_t>(std::lround(factor * static_cast<double>(base.de.generations)));
-  reference.de.stall_generations =
-      static_cast<std::size_t>(std::lround(factor * static_cast<double>(base.de.stall_generations)));
-  if (reference.polish.method == PolishMethod::none) reference.polish.method = SolveSettings{}.polish.method;
-  reference.polish.max_evaluations =
-      static_cast<std::size_t>(std::lround(factor * static_cast<double>(SolveSettings{}.polish.max_evaluations)));
+  SolveSettings reference;
+  reference.parallel = false;
+  auto scaled = [&](std::size_t n) { return static_cast<std::size_t>(std::lround(factor * static_cast<double>(n))); };
+  reference.de.generations = scaled(reference.de.generations);
+  reference.de.stall_generations = scaled(reference.de.stall_generations);
+  reference.polish.max_evaluations = scaled(reference.polish.max_evaluations);
 
   std::vector<Row> rows = study_cases(base);
   if (every > 1) {
@@ -234,8 +240,8 @@ int main(int argc, char** argv) {
   });
   if (isatty(2)) fmt::print(stderr, "\n");
 
-  std::vector<double> gaps, def_cpu, ref_cpu;
-  int over_1pct = 0, lost_by_more = 0, worse_than_baseline = 0, compared = 0;
+  std::vector<double> gaps, swerve_gaps, def_cpu, ref_cpu;
+  int over_1pct = 0, swerve_over_1pct = 0, lost_by_more = 0, worse_than_baseline = 0, compared = 0;
   int def_feasible = 0, def_stayed = 0, ref_feasible = 0, ref_stayed = 0;
   std::map<std::string, int> sources;
   for (const Row& row : rows) {
@@ -258,6 +264,11 @@ int main(int argc, char** argv) {
     }
     gaps.push_back(gap);
     over_1pct += gap > 0.01;
+    // Where full braking wins, its objective 0 is the optimum and both runs find it.
+    if (d.source != "full-brake" || r.source != "full-brake") {
+      swerve_gaps.push_back(gap);
+      swerve_over_1pct += gap > 0.01;
+    }
   }
 
   if (per_case)
@@ -287,6 +298,9 @@ int main(int argc, char** argv) {
   fmt::print("\nobjective gap of the default to the best known, over the {} cases either succeeds in: median {:.2f}%, "
              "90th percentile {:.2f}%, {} cases more than 1% worse\n",
              compared, 100.0 * median(gaps), 100.0 * percentile(gaps, 0.9), over_1pct);
+  fmt::print("the same over the {} of them that are not full braking in both runs (the swerves): median {:.2f}%, "
+             "90th percentile {:.2f}%, {} more than 1% worse\n",
+             swerve_gaps.size(), 100.0 * median(swerve_gaps), 100.0 * percentile(swerve_gaps, 0.9), swerve_over_1pct);
   fmt::print("search-feasible candidates still feasible at the reference step: default {}/{}, reference {}/{}\n",
              def_stayed, def_feasible, ref_stayed, ref_feasible);
   fmt::print("successes of the default lost by the {:g}x budget: {}\n", factor, lost_by_more);

@@ -17,7 +17,7 @@
 // (0 when both are 0; infinite when only the reference succeeds).
 //
 //   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
-//             [--polish METHOD] [--polish-evaluations N] [--population N] [--generations N]
+//             [--polish METHOD] [--polish-evaluations N] [--polish-initial-step X] [--population N] [--generations N]
 //             [--stall-generations N] [--restarts N]
 //
 // --reference-cache keeps the reference results (one line per case) so that
@@ -165,6 +165,7 @@ int main(int argc, char** argv) {
       else if (!std::strcmp(argv[i], "--factor")) factor = std::stod(value());
       else if (!std::strcmp(argv[i], "--polish")) base.polish.method = parse_polish_method(value(), "--polish");
       else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--polish-initial-step")) base.polish.initial_step = std::stod(value());
       else if (!std::strcmp(argv[i], "--population")) base.de.population = std::stoul(value());
       else if (!std::strcmp(argv[i], "--generations")) base.de.generations = std::stoul(value());
       else if (!std::strcmp(argv[i], "--stall-generations")) base.de.stall_generations = std::stoul(value());

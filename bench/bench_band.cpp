@@ -94,7 +94,11 @@ int main(int argc, char** argv) {
           c.obstacle.gap_m = mult * L.combined_gap_m;
           if (c.obstacle.gap_m >= L.braking_gap_m) continue;  // braking alone would do
           if (mult < min_multiple - 1e-9) continue;
-          rows.push_back({c, mult, moving});
+          Row row;
+          row.spec = c;
+          row.multiple = mult;
+          row.moving = moving;
+          rows.push_back(row);
         }
       }
   if (every > 1) {

@@ -266,7 +266,8 @@ int main(int argc, char** argv) {
     gaps.push_back(gap);
     over_1pct += gap > 0.01;
     // Where full braking wins, its objective 0 is the optimum and both runs find it.
-    if (d.source != "full-brake" || r.source != "full-brake") {
+    const std::string full_brake(to_string(LabelSource::full_brake));
+    if (d.source != full_brake || r.source != full_brake) {
       swerve_gaps.push_back(gap);
       swerve_over_1pct += gap > 0.01;
     }

@@ -274,7 +274,7 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
         EnergyBudget energy;
         const ReferenceRun run = run_driver(
             c, s, horizon, [&](double tt) { return Input{m.steer_rad(tt), m.brake_n(tt)}; },
-            [&](const Simulator& sim) {
+            [&](const Simulator& sim, const RunMetrics&) {
               ++t.reference_steps;
               checker.check(b, sim.state(), sim.applied(), sim.forces().ay_mps2, true, energy, t);
               checker.add_drive_work(sim.state(), sim.applied(), sim.step_s(), energy);

@@ -68,7 +68,7 @@ struct LaneChangeClient {
 
 void run_batch(benchmark::State& st, StepLanesFn kernel, const char* name) {
   const auto members = static_cast<std::size_t>(st.range(1));
-  BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s, kernel);
+  BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s, {}, kernel);
   LaneChangeClient client;
   for (auto _ : st) runner.run(members, 10000, client);
   st.counters["steps_per_s"] = benchmark::Counter(

@@ -54,7 +54,7 @@ Recorder run_batch(const std::vector<Profile>& profiles, Model model, Surface su
                    std::size_t steps, StepLanesFn kernel) {
   Recorder rec{profiles, std::vector<std::vector<LaneSample>>(profiles.size()),
                std::vector<LaneSample>(profiles.size())};
-  BatchRunner runner(model, VehicleConfig{}, surface, speed, step, kernel);
+  BatchRunner runner(model, VehicleConfig{}, surface, speed, step, {}, kernel);
   runner.run(profiles.size(), steps, rec);
   return rec;
 }

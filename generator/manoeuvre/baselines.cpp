@@ -13,6 +13,7 @@ std::string_view to_string(LabelSource s) {
     case LabelSource::full_brake: return "full-brake";
     case LabelSource::steer_only: return "steer-only";
     case LabelSource::brake_then_steer: return "brake-then-steer";
+    case LabelSource::continuation: return "continuation";
   }
   return "?";
 }
@@ -64,7 +65,8 @@ std::vector<double> baseline_family(LabelSource family, const EncodingSettings& 
   const double latest_end = 0.98 * T;
   std::vector<double> out;
   switch (family) {
-    case LabelSource::search: break;
+    case LabelSource::search:
+    case LabelSource::continuation: break;
     case LabelSource::full_brake: {
       Member m{e};
       m.no_steer(p);

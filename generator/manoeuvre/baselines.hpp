@@ -28,8 +28,9 @@
 
 namespace swerve {
 
-// Where a label came from: the search, or the baseline that it did not beat.
-enum class LabelSource { search, full_brake, steer_only, brake_then_steer };
+// Where a label came from: the search, the baseline that it did not beat, or
+// (a case started mid-manoeuvre) the manoeuvre it was on, carried on.
+enum class LabelSource { search, full_brake, steer_only, brake_then_steer, continuation };
 inline constexpr std::array<LabelSource, 3> baseline_sources{LabelSource::full_brake, LabelSource::steer_only,
                                                              LabelSource::brake_then_steer};
 std::string_view to_string(LabelSource s);

@@ -8,23 +8,52 @@
 #include "generator/manoeuvre/limits.hpp"
 #include "generator/manoeuvre/objective.hpp"
 #include "generator/sim/scenario.hpp"
+#include "generator/sim/simulator.hpp"
 
 namespace swerve {
+
+// A case that begins mid-manoeuvre (a state a controller reached, to be
+// solved again from there): the car's state and actuators, and what the
+// manoeuvre accrued before it. The case's obstacle is then stated as of this
+// instant (its gap from the car's front bumper, along the road: negative
+// once the bumper is past the obstacle's rear), and its speed_mps is still
+// the speed the car cruised at (its drive force holds that speed).
+struct StartState {
+  VehicleStart vehicle;
+  AccruedMetrics accrued;
+};
 
 struct CaseSpec {
   double speed_mps = 0.0;
   Surface surface = Surface::dry;
   Obstacle obstacle;
+  std::optional<StartState> start;
 
-  Scenario scenario() const { return {speed_mps, surface, obstacle, Road{}}; }
+  Scenario scenario() const {
+    return {speed_mps, surface, obstacle, Road{}, start ? std::optional(start->vehicle) : std::nullopt};
+  }
+  // The car's forward speed when the case begins.
+  double current_speed_mps() const { return start ? start->vehicle.state.vx_mps : speed_mps; }
+  const AccruedMetrics& accrued() const {
+    static const AccruedMetrics none;
+    return start ? start->accrued : none;
+  }
 };
 
 // Throws InputError for a case no search can mean anything for: speed outside
 // 1-250 km/h, gap <= 0, negative obstacle speed or deceleration, an obstacle
-// faster than the car whose gap never closes.
+// faster than the car whose gap never closes. A mid-manoeuvre start may have
+// any finite gap and an obstacle that no longer closes in; its state must be
+// finite, moving forward, with |heading| < 90 degrees and a brake >= 0.
 void validate(const CaseSpec& c);
 
-// When the ego, holding its speed, would reach the obstacle (+inf: never).
+// The case that goes on from `sim`'s present state, `so_far` into a run of
+// `c` (on `sim`'s clock, which started with `c`): the obstacle restated as of
+// now, the car moved back to x = 0, the metrics carried on.
+CaseSpec case_from(const CaseSpec& c, const Simulator& sim, const RunMetrics& so_far);
+
+// When the ego, holding its speed, would reach the obstacle (+inf: never; 0
+// once a mid-manoeuvre start is level with it or past it).
 double predicted_collision_time_s(const CaseSpec& c);
 
 // How long the car, holding its speed, takes from touching the obstacle's

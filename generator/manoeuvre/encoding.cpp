@@ -136,6 +136,9 @@ void validate(const EncodingSettings& s) {
           [&] { return fmt::format("must be >= 0 (got {})", s.brake_max_n); });
   require(std::isfinite(s.brake_release_s) && s.brake_release_s >= 0.0, "brake_release_s",
           [&] { return fmt::format("must be >= 0 (got {})", s.brake_release_s); });
+  require(std::isfinite(s.initial_steer_rad), "initial_steer_rad", [] { return "is not finite"; });
+  require(std::isfinite(s.initial_brake_n) && s.initial_brake_n >= 0.0, "initial_brake_n",
+          [&] { return fmt::format("must be >= 0 (got {})", s.initial_brake_n); });
 }
 
 GeneLayout gene_layout(const EncodingSettings& s) {
@@ -214,6 +217,8 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   }
 
   m.fit_steer();
+  m.initial_steer_rad_ = s.initial_steer_rad;
+  m.initial_brake_n_ = s.initial_brake_n;
   m.balance_steer(s.steer_balance, s.steer_max_rad);
 
   m.brake_start_s_ = genes[L.bt1] * T;
@@ -297,7 +302,10 @@ void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
     a[k] = steer_moments();
   }
   // y <- y - A^T (A A^T)^{-1} A y: the nearest knots with zero moments.
-  double g00 = 0.0, g01 = 0.0, g11 = 0.0, r0 = 0.0, r1 = 0.0;
+  // The initial steer's blend, d0 h(u) over the window, is fixed: its moments
+  // (∫h = W/2, ∫ (t − start) h = 3 W²/20) join the knots' in the conditions.
+  const double W = steer_end_s_ - steer_start_s_, d0 = initial_steer_rad_;
+  double g00 = 0.0, g01 = 0.0, g11 = 0.0, r0 = d0 * 0.5 * W, r1 = d0 * 0.15 * W * W;
   for (std::size_t k = 0; k < n; ++k) {
     g00 += a[k][0] * a[k][0];
     g01 += a[k][0] * a[k][1];
@@ -318,9 +326,25 @@ void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
     knot_values_rad_[k + 1] = y[k + 1] - a[k][0] * l0 - a[k][1] * l1;
     peak = std::max(peak, std::abs(knot_values_rad_[k + 1]));
   }
-  if (peak > steer_max_rad)
+  // Scaling keeps zero moments zero; with an initial steer it would not,
+  // and the actuator's own limit clamps instead.
+  if (peak > steer_max_rad && d0 == 0.0)
     for (double& v : knot_values_rad_) v *= steer_max_rad / peak;
   fit_steer();
+}
+
+Manoeuvre Manoeuvre::shifted(double d) const {
+  Manoeuvre m = *this;
+  for (double* t : {&m.steer_start_s_, &m.steer_end_s_, &m.bend_s_, &m.brake_start_s_, &m.brake_full_s_,
+                    &m.brake_release_start_s_})
+    *t -= d;
+  for (double& t : m.knot_times_s_) t -= d;
+  return m;
+}
+
+double Manoeuvre::blend(double t_s) const noexcept {
+  const double u = (t_s - steer_start_s_) / (steer_end_s_ - steer_start_s_);
+  return 1.0 - u * u * (3.0 - 2.0 * u);
 }
 
 Manoeuvre::ValueSlope Manoeuvre::steer_local(double t_s) const noexcept {
@@ -358,18 +382,23 @@ Manoeuvre::ValueSlope Manoeuvre::steer_local(double t_s) const noexcept {
 }
 
 double Manoeuvre::steer_rad(double t_s) const noexcept {
-  if (!(t_s > steer_start_s_ && t_s < steer_end_s_)) return 0.0;
-  return steer_local(t_s).value;
+  if (!(t_s > steer_start_s_ && t_s < steer_end_s_)) return t_s <= steer_start_s_ ? initial_steer_rad_ : 0.0;
+  const double v = steer_local(t_s).value;
+  return initial_steer_rad_ == 0.0 ? v : v + initial_steer_rad_ * blend(t_s);
 }
 
 double Manoeuvre::steer_rate_radps(double t_s) const noexcept {
   if (!(t_s > steer_start_s_ && t_s < steer_end_s_)) return 0.0;
-  return steer_local(t_s).slope_per_s;
+  const double v = steer_local(t_s).slope_per_s;
+  if (initial_steer_rad_ == 0.0) return v;
+  const double W = steer_end_s_ - steer_start_s_, u = (t_s - steer_start_s_) / W;
+  return v - initial_steer_rad_ * 6.0 * u * (1.0 - u) / W;
 }
 
 double Manoeuvre::brake_n(double t_s) const noexcept {
-  if (!(t_s >= brake_start_s_)) return 0.0;
-  if (t_s < brake_full_s_) return brake_peak_n_ * (t_s - brake_start_s_) * inv_ramp_s_;
+  if (!(t_s >= brake_start_s_)) return initial_brake_n_;
+  if (t_s < brake_full_s_)
+    return initial_brake_n_ + (brake_peak_n_ - initial_brake_n_) * (t_s - brake_start_s_) * inv_ramp_s_;
   if (t_s < brake_release_start_s_) return brake_peak_n_;
   const double into_release_s = t_s - brake_release_start_s_;
   if (into_release_s < brake_release_duration_s_) return brake_peak_n_ * (1.0 - into_release_s * inv_release_s_);

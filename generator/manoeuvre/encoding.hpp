@@ -39,7 +39,7 @@
 // stall ("swerve and stay", "return and drift"). Needs N > 1 (heading) or N > 2
 // (lane); below that the steer is left as it is.
 //
-// Brake: 0 before bt1·T, linear ramp to bp1·brake_max at bt2·T, hold until
+// Brake: 0 (or the initial brake) before bt1·T, linear ramp to bp1·brake_max at bt2·T, hold until
 // bt3·T, then a linear release over brake_release_s (0 = instant) so the force
 // stays continuous. The release may run past the horizon; nothing is
 // simulated there. If bt1 == bt2 the ramp is a step.
@@ -69,6 +69,14 @@ struct EncodingSettings {
   double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
   double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
   double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3
+  // What the wheels hold at t = 0 when a case starts mid-manoeuvre (0 for a
+  // car that starts straight). The steer is held until st1·T, and the curve
+  // in the window is the knots' curve plus this value times the cubic
+  // h(u) = 1 − 3u² + 2u³ (1 at the window's start, 0 at its end, flat at
+  // both), so it takes over the steer without a jump; the balance then
+  // counts that blend in. The brake is held until bt1·T and ramps from there.
+  double initial_steer_rad = 0.0;
+  double initial_brake_n = 0.0;
 };
 
 // Throws InputError naming the setting when a value is out of range.
@@ -123,6 +131,11 @@ class Manoeuvre {
   double brake_zero_s() const noexcept { return brake_release_start_s_ + brake_release_duration_s_; }
   double brake_peak_n() const noexcept { return brake_peak_n_; }
 
+  // The same inputs on a clock that starts `offset_s` later:
+  // shifted(d).steer_rad(t) == steer_rad(t + d), and so for the brake (what
+  // a case started mid-manoeuvre at d goes on with).
+  Manoeuvre shifted(double offset_s) const;
+
  private:
   friend Manoeuvre decode(std::span<const double> genes, const EncodingSettings& settings);
   struct ValueSlope {
@@ -132,6 +145,8 @@ class Manoeuvre {
   ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
   void fit_steer();                                    // the curve through knot_values_rad_
   void balance_steer(SteerBalance balance, double steer_max_rad);
+  // The initial steer's blend into the window, h(u) and dh/du.
+  double blend(double t_s) const noexcept;
   // ∫ δ dt and ∫ t δ dt over the window.
   std::array<double, 2> steer_moments() const noexcept;
 
@@ -153,6 +168,7 @@ class Manoeuvre {
   double brake_release_duration_s_ = 0.0;
   double inv_ramp_s_ = 0.0, inv_release_s_ = 0.0;  // 0 = step
   double brake_peak_n_ = 0.0;
+  double initial_steer_rad_ = 0.0, initial_brake_n_ = 0.0;
 };
 
 std::string_view to_string(SteerKnots k);

@@ -73,9 +73,21 @@ ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m) 
   return s;
 }
 
-MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s)
-    : sc_(&sc), v_(&v), divider_y_m_(lane_divider_y_m(sc.road)) {
-  m_.duration_s = duration_s;
+AccruedMetrics accrued_metrics(const RunMetrics& m, double elapsed_s) {
+  return {elapsed_s,         m.min_clearance_m, m.max_overlap_area_m2, m.max_road_excess_m,
+          m.peak_ay_mps2,    m.peak_beta_rad,   m.time_other_lane_s};
+}
+
+MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s,
+                                       const AccruedMetrics& carried)
+    : sc_(&sc), v_(&v), divider_y_m_(lane_divider_y_m(sc.road)), end_s_(duration_s) {
+  m_.duration_s = carried.elapsed_s + duration_s;
+  m_.min_clearance_m = carried.min_clearance_m;
+  m_.max_overlap_area_m2 = carried.max_overlap_area_m2;
+  m_.max_road_excess_m = carried.max_road_excess_m;
+  m_.peak_ay_mps2 = carried.peak_ay_mps2;
+  m_.peak_beta_rad = carried.peak_beta_rad;
+  m_.time_other_lane_s = carried.time_other_lane_s;
 }
 
 void MetricsAccumulator::add(double t_s, const State& s, double ay_mps2, double dt_s) {
@@ -102,7 +114,7 @@ bool MetricsAccumulator::rest_is_static(double t_s, const State& s) const {
 
 void MetricsAccumulator::finish(double t_s, const State& s, bool stopped) {
   // A car that came to rest early spends the rest of the run where it stopped.
-  if (stopped && s.y_m > divider_y_m_) m_.time_other_lane_s += std::max(0.0, m_.duration_s - t_s);
+  if (stopped && s.y_m > divider_y_m_) m_.time_other_lane_s += std::max(0.0, end_s_ - t_s);
   m_.final_x_m = s.x_m;
   m_.final_y_m = s.y_m;
   m_.final_psi_rad = s.psi_rad;
@@ -112,7 +124,7 @@ void MetricsAccumulator::finish(double t_s, const State& s, bool stopped) {
   m_.unresolved_m = 0.0;
   if (sc_->obstacle && !stopped) {
     const Obstacle& o = *sc_->obstacle;
-    const double t_end = m_.duration_s;
+    const double t_end = end_s_;
     const double obstacle_front_x = obstacle_rect(o, *v_, sc_->road, t_end).centre_x_m + 0.5 * o.length_m;
     const double ego_rear_x = s.x_m - v_->cg_to_rear_bumper_m();
     const bool passed = ego_rear_x > obstacle_front_x;

@@ -80,12 +80,30 @@ struct RunMetrics {
   double unresolved_m = 0.0;
 };
 
+// What a manoeuvre accrued before a mid-manoeuvre start (case.hpp's
+// StartState): RunMetrics' running terms over its first elapsed_s.
+struct AccruedMetrics {
+  double elapsed_s = 0.0;
+  double min_clearance_m = RunMetrics::inf;
+  double max_overlap_area_m2 = 0.0;
+  double max_road_excess_m = -RunMetrics::inf;
+  double peak_ay_mps2 = 0.0;
+  double peak_beta_rad = 0.0;
+  double time_other_lane_s = 0.0;
+};
+// The running terms of a run measured so far, `elapsed_s` into it.
+AccruedMetrics accrued_metrics(const RunMetrics& so_far, double elapsed_s);
+
 // Feeds on the state at every integration step, the same way for the SIMD
 // search and for the final reference run.
 class MetricsAccumulator {
  public:
   MetricsAccumulator() = default;
-  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s);
+  // A run of `duration_s` that goes on from `carried`: its metrics cover
+  // both (duration_s in RunMetrics is then elapsed + duration; first_contact_s
+  // is on this run's clock).
+  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s,
+                     const AccruedMetrics& carried = {});
   // The state at time t, held for dt.
   void add(double t_s, const State& s, double ay_mps2, double dt_s);
   // The state at the end of the run (t_s <= duration: a stopped car stays put till the end).
@@ -99,6 +117,7 @@ class MetricsAccumulator {
   const Scenario* sc_ = nullptr;
   const VehicleParams* v_ = nullptr;
   double divider_y_m_ = 0.0;
+  double end_s_ = 0.0;  // this run's end on its own clock
   RunMetrics m_;
 };
 

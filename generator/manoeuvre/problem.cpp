@@ -49,6 +49,7 @@ ManoeuvreProblem::ManoeuvreProblem(Model model, const VehicleConfig& cfg, const 
     : model_(model),
       cfg_(cfg),
       scenario_(spec.scenario()),
+      accrued_(spec.accrued()),
       encoding_(encoding),
       objective_(objective),
       step_s_(step_s),
@@ -69,9 +70,9 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
   const double duration = static_cast<double>(steps_) * step_s_;
   for (std::size_t i = 0; i < count; ++i) {
     manoeuvres.push_back(decode(members.subspan((first + i) * n, n), encoding_));
-    metrics.emplace_back(scenario_, cfg_.vehicle, duration);
+    metrics.emplace_back(scenario_, cfg_.vehicle, duration, accrued_);
   }
-  BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_);
+  BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_, scenario_.start);
   SearchClient client{manoeuvres, metrics, step_s_};
   if (!incumbents.empty() && objective_.kind == ObjectiveKind::feasibility) {
     client.incumbents = incumbents.subspan(first, count);

@@ -47,6 +47,7 @@ class ManoeuvreProblem {
   Model model_;
   VehicleConfig cfg_;
   Scenario scenario_;
+  AccruedMetrics accrued_;
   EncodingSettings encoding_;
   ObjectiveSettings objective_;
   double step_s_;

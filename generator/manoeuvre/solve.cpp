@@ -43,7 +43,8 @@ namespace {
 double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   const VehicleParams& v = s.vehicle.vehicle;
-  return v.wheelbase_m() * mu * v.gravity_mps2 / (c.speed_mps * c.speed_mps);
+  const double speed = c.current_speed_mps();
+  return v.wheelbase_m() * mu * v.gravity_mps2 / (speed * speed);
 }
 
 // `into` becomes the record of both searches, one after the other: its
@@ -91,21 +92,24 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   }
   e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches, mu);
   e.brake_release_s = s.brake_release_s;
+  if (c.start) {
+    e.initial_steer_rad = c.start->vehicle.applied.steer_rad;
+    e.initial_brake_n = c.start->vehicle.applied.brake_n;
+  }
   return e;
 }
 
 ReferenceRun run_driver(const CaseSpec& c, const SolveSettings& s, double horizon_s,
-                        const std::function<Input(double)>& command,
-                        const std::function<void(const Simulator&)>& each_step) {
+                        const std::function<Input(double)>& command, const StepObserver& each_step) {
   const Scenario sc = c.scenario();
   SimSettings st;
   st.step_s = s.step_s;
   st.duration_s = horizon_s;
   st.output_interval_s = s.output_interval_s;
-  MetricsAccumulator acc(sc, s.vehicle.vehicle, horizon_s);
+  MetricsAccumulator acc(sc, s.vehicle.vehicle, horizon_s, c.accrued());
   ReferenceRun run;
   run.trajectory = simulate(s.model, s.vehicle, sc, st, command, [&](const Simulator& sim) {
-    if (each_step) each_step(sim);
+    if (each_step) each_step(sim, acc.metrics());
     acc.add(sim.time_s(), sim.state(), sim.forces().ay_mps2, sim.step_s());
   });
   const Sample& end = run.trajectory.samples.back();
@@ -119,7 +123,7 @@ ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Mano
   return run_driver(c, s, horizon_s, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; });
 }
 
-SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
+SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation* continuation) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   validate(c);
@@ -139,7 +143,7 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
   const double friction_steer_rad = friction_limit_steer_rad(c, s);
   const std::vector<Baseline> baselines =
-      best_baselines(problem, friction_steer_rad, mu * s.vehicle.vehicle.gravity_mps2, c.speed_mps, side);
+      best_baselines(problem, friction_steer_rad, mu * s.vehicle.vehicle.gravity_mps2, c.current_speed_mps(), side);
   for (const Baseline& b : baselines) r.baseline_evaluations += b.family_size;
 
   // The baselines lead the initial population, then the warm-start seeds.
@@ -189,14 +193,14 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
     candidates.push_back({LabelSource::search,
                           std::span<const double>(r.search.population.data() + order[k] * dim, dim),
                           r.search.population_evaluations[order[k]]});
-  auto judge = [&](std::span<const double> genes) {
-    const Manoeuvre m = decode(genes, enc);
+  auto judge = [&](const Manoeuvre& m) {
     ReferenceRun run = run_reference(c, s, m, r.horizon_s);
     const Assessment a = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
-    return std::tuple{m, std::move(run), a};
+    return std::pair{std::move(run), a};
   };
   auto take = [&](std::span<const double> genes, Manoeuvre m, ReferenceRun run, const Assessment& a) {
     r.best_genes.assign(genes.begin(), genes.end());
+    r.genes_offset_s = 0.0;
     r.manoeuvre = std::move(m);
     r.trajectory = std::move(run.trajectory);
     r.metrics = run.metrics;
@@ -204,22 +208,35 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s) {
   };
   std::size_t best_search_index = 0;
   for (const Candidate& cand : candidates) {
-    auto [m, run, a] = judge(cand.genes);
+    Manoeuvre m = decode(cand.genes, enc);
+    auto [run, a] = judge(m);
     r.judged.push_back({cand.source, {cand.genes.begin(), cand.genes.end()}, cand.search_evaluation, a});
     if (r.judged.size() > 1 && !better(a.evaluation, r.assessment.evaluation)) continue;
     r.label_source = cand.source;
     best_search_index = r.judged.size() - 1;
     take(cand.genes, std::move(m), std::move(run), a);
   }
+  // Carrying on as planned is judged last: it wins only if strictly better.
+  if (continuation) {
+    auto [run, a] = judge(continuation->manoeuvre);
+    r.judged.push_back({LabelSource::continuation, continuation->genes, Evaluation{}, a});
+    if (better(a.evaluation, r.assessment.evaluation)) {
+      take(continuation->genes, continuation->manoeuvre, std::move(run), a);
+      r.genes_offset_s = continuation->offset_s;
+      r.label_source = LabelSource::continuation;
+    }
+  }
 
   // Polish the winner at the search step; keep it only if the reference step agrees.
-  if (s.polish.method != PolishMethod::none && !(feasible(r.assessment.evaluation) && r.assessment.objective <= 0.0)) {
+  if (s.polish.method != PolishMethod::none && r.label_source != LabelSource::continuation &&
+      !(feasible(r.assessment.evaluation) && r.assessment.objective <= 0.0)) {
     const std::vector<double> start = r.best_genes;
     const PolishResult p =
         polish(problem, start, candidates[best_search_index].search_evaluation, s.polish);
     r.polish_evaluations = p.evaluations;
     if (p.genes != start) {
-      auto [m, run, a] = judge(p.genes);
+      Manoeuvre m = decode(p.genes, enc);
+      auto [run, a] = judge(m);
       if (better(a.evaluation, r.assessment.evaluation)) {
         take(p.genes, std::move(m), std::move(run), a);
         r.polished = true;

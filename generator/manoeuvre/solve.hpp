@@ -105,6 +105,8 @@ struct SolveResult {
   Limits limits;
   DeResult search;
   std::vector<double> best_genes;  // the result's genes (re-ranked at the reference step)
+  // 0, or for a continuation's label, where its genes' clock is ahead of the case's.
+  double genes_offset_s = 0.0;
   // The origin of the result: the search, or a baseline the search did not beat.
   LabelSource label_source = LabelSource::search;
   bool polished = false;  // the polish improved the result at the reference step
@@ -121,7 +123,18 @@ struct SolveResult {
   double search_time_s = 0.0;
 };
 
-SolveResult solve(const CaseSpec& c, const SolveSettings& s);
+// What a case started mid-manoeuvre was doing (case_from()): the manoeuvre,
+// already shifted onto the case's clock, and its genes as they were (in the
+// encoding of the case it came from, `offset_s` before this one began).
+struct Continuation {
+  Manoeuvre manoeuvre;
+  std::vector<double> genes;
+  double offset_s = 0.0;
+};
+
+// With a continuation, it is judged at the reference step beside the
+// baselines: the result is never worse than carrying on as planned.
+SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation* continuation = nullptr);
 
 // Simulates a decoded manoeuvre at the reference step and measures it.
 struct ReferenceRun {
@@ -132,9 +145,10 @@ ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Mano
 
 // Any driver at the reference step, measured the same way: `command(t)` is its
 // wish for time t; `each_step`, when given, sees the simulator at the start of
-// every step before the metrics do (a closed-loop driver senses there).
+// every step, and the metrics of the steps before it (a closed-loop driver
+// senses there; case_from() starts a case there).
+using StepObserver = std::function<void(const Simulator&, const RunMetrics& so_far)>;
 ReferenceRun run_driver(const CaseSpec& c, const SolveSettings& s, double horizon_s,
-                        const std::function<Input(double)>& command,
-                        const std::function<void(const Simulator&)>& each_step = {});
+                        const std::function<Input(double)>& command, const StepObserver& each_step = {});
 
 }  // namespace swerve

@@ -81,7 +81,7 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
   Input held{};
   ReferenceRun run = run_driver(
       c, driven, horizon_s, [&](double) { return held; },
-      [&](const Simulator& sim) {
+      [&](const Simulator& sim, const RunMetrics&) {
         if (sim.steps() % every != 0) return;
         State seen = sim.state();
         if (k > 0.0) {

@@ -33,10 +33,11 @@ inline double rate_limited(double d0, double c0, double c1, double rate, double 
 }
 
 // A delay of whole steps: push the newest command, get the one `length` steps old
-// (zero input before the first command arrives).
+// (the `pending` input before the first command arrives).
 class DelayLine {
  public:
-  explicit DelayLine(std::size_t length) : ring_(length, Input{}) {}
+  // Holding `pending` as every command still on its way.
+  explicit DelayLine(std::size_t length, const Input& pending = {}) : ring_(length, pending) {}
   Input push(const Input& newest) {
     if (ring_.empty()) return newest;
     const Input oldest = ring_[head_];
@@ -58,7 +59,10 @@ struct ActuatorModel {
 
 class Actuator {
  public:
-  explicit Actuator(const ActuatorModel& m) : delay_(m.delay_steps) {}
+  // `holding`: what the wheels have and were last commanded to (mid-manoeuvre
+  // starts); with a delay, the commands on their way are taken to be the same.
+  explicit Actuator(const ActuatorModel& m, const Input& holding = {})
+      : delay_(m.delay_steps, holding), last_steer_(holding.steer_rad) {}
   // The wheels' input at the end of a step, from the driver's wish for that
   // instant and what the wheels had at its start.
   Input step(const ActuatorModel& m, const Input& wish, const Input& applied) {

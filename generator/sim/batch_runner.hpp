@@ -28,8 +28,9 @@ struct LaneSample {
 
 class BatchRunner {
  public:
-  BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s,
-              StepLanesFn kernel = step_lanes_kernel());
+  // Every member starts as Simulator's does (simulator.hpp).
+  BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+              const std::optional<VehicleStart>& start = {}, StepLanesFn kernel = step_lanes_kernel());
 
   double step_s() const { return step_s_; }
   const SingleTrackParams& params() const { return params_; }
@@ -45,7 +46,8 @@ class BatchRunner {
 
   Model model_;
   SingleTrackParams params_;
-  double step_s_, initial_speed_mps_;
+  double step_s_;
+  VehicleStart start_;
   ActuatorModel actuator_model_;
   StepLanesFn kernel_;
   std::vector<double> x_, y_, psi_, vx_, vy_, r_, steer0_, brake0_, steer1_, brake1_, ay_;

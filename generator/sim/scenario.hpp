@@ -43,11 +43,23 @@ inline Rect car_rect(const State& s, const VehicleParams& v) {
   return body_rect(s.x_m, s.y_m, s.psi_rad, v.cg_to_front_bumper_m(), v.cg_to_rear_bumper_m(), v.body_width_m);
 }
 
+// A car that does not start straight in the middle of its lane at the
+// scenario's speed: mid-manoeuvre, with what its actuators hold at the road
+// wheels. Its x_m is 0 (the obstacle's gap is measured from there), its y_m
+// from the ego lane centre.
+struct VehicleStart {
+  State state;
+  Input applied;
+};
+
 struct Scenario {
+  // The speed the car cruises at (its drive force holds it) and starts at,
+  // unless `start` says otherwise.
   double speed_mps = 50.0 / 3.6;
   Surface surface = Surface::dry;
   std::optional<Obstacle> obstacle;
   Road road;
+  std::optional<VehicleStart> start;
 };
 
 }  // namespace swerve

@@ -48,7 +48,7 @@ Sample sample_of(const Simulator& sim, const Scenario& sc, const VehicleParams& 
 Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, const SimSettings& settings,
                     const std::function<Input(double)>& command,
                     const std::function<void(const Simulator&)>& each_step) {
-  Simulator sim(model, cfg, sc.surface, sc.speed_mps, settings.step_s);
+  Simulator sim(model, cfg, sc.surface, sc.speed_mps, settings.step_s, sc.start);
   const auto steps = static_cast<std::size_t>(std::llround(settings.duration_s / settings.step_s));
   const auto every = std::max<std::size_t>(1, std::llround(settings.output_interval_s / settings.step_s));
   Trajectory out;

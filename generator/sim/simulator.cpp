@@ -21,14 +21,19 @@ ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, dou
           static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s))};
 }
 
-Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s)
+Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+                     const std::optional<VehicleStart>& start)
     : model_(model),
-      params_(resolve_single_track(cfg, surface, initial_speed_mps)),
+      params_(resolve_single_track(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
-      actuator_(actuator_model_),
+      actuator_(actuator_model_, start ? start->applied : Input{}),
       stop_time_s_(std::numeric_limits<double>::quiet_NaN()) {
-  state_.vx_mps = initial_speed_mps;
+  state_.vx_mps = cruise_speed_mps;
+  if (start) {
+    state_ = start->state;
+    applied_ = start->applied;
+  }
 }
 
 void Simulator::step(const Input& command) {

@@ -3,10 +3,12 @@
 // low-speed stop. Open-loop runs (simulate.hpp) and closed-loop replay both
 // drive it one step at a time.
 #include <cstddef>
+#include <optional>
 
 #include "generator/sim/actuators.hpp"
 #include "generator/sim/model.hpp"
 #include "generator/sim/rk4.hpp"
+#include "generator/sim/scenario.hpp"
 
 namespace swerve {
 
@@ -27,7 +29,10 @@ ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, dou
 
 class Simulator {
  public:
-  Simulator(Model model, const VehicleConfig& cfg, Surface surface, double initial_speed_mps, double step_s);
+  // The car cruises at `cruise_speed_mps` (its drive force holds it) and
+  // starts there, straight, in the lane centre, or at `start`.
+  Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+            const std::optional<VehicleStart>& start = {});
 
   // Advance one step; `command` is the driver's wish for the end of the step.
   void step(const Input& command);

@@ -8,6 +8,7 @@
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/dataset.hpp"
 #include "generator/io/solve_report.hpp"
+#include "generator/io/start_case_toml.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -20,12 +21,22 @@ struct SolveOptions {
   std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots, steer_balance, polish;
   std::optional<double> brake_max_n;
   std::int64_t polish_evaluations = static_cast<std::int64_t>(SolveSettings{}.polish.max_evaluations);
-  std::string output;
+  std::string output, from_state;
+  CLI::Option *speed = nullptr, *gap = nullptr;
   bool json = false;
 };
 
-void run(SolveOptions& o) {
+// The case: from the case options, or a mid-manoeuvre start from a file.
+CaseSpec case_of(const SolveOptions& o) {
+  if (!o.from_state.empty()) return read_start_case(o.from_state);
+  for (const CLI::Option* opt : {o.speed, o.gap})
+    if (opt->count() == 0) throw InputError(fmt::format("{} is required (or give --from-state FILE)", opt->get_name()));
   const Scenario sc = o.c.scenario();
+  return {sc.speed_mps, sc.surface, *sc.obstacle};
+}
+
+void run(SolveOptions& o) {
+  const CaseSpec spec = case_of(o);
   o.s.model = o.c.parsed_model();
   o.s.vehicle = o.c.vehicle();
   if (o.brake_max_n) {
@@ -43,7 +54,6 @@ void run(SolveOptions& o) {
   if (o.polish_evaluations < 1)
     throw InputError(fmt::format("--polish-evaluations: must be at least 1 (got {})", o.polish_evaluations));
   o.s.polish.max_evaluations = static_cast<std::size_t>(o.polish_evaluations);
-  const CaseSpec spec{sc.speed_mps, sc.surface, *sc.obstacle};
   validate(spec);
   validate(o.s);
   const std::filesystem::path out(o.output);
@@ -68,6 +78,17 @@ void add_solve(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand("solve", "Search the optimal steer and brake inputs for one case");
   o->c.add_to(*cmd, true);
+  CLI::Option* from = cmd->add_option("--from-state", o->from_state,
+                                      "solve a case that starts mid-manoeuvre: the car's state, its actuators, the "
+                                      "obstacle as of now and what was accrued, as TOML (README, \"Solving from a "
+                                      "state\"); instead of the case options");
+  o->speed = cmd->get_option("--speed-kmh");
+  o->gap = cmd->get_option("--gap-m");
+  o->speed->required(false);
+  o->gap->required(false);
+  for (const char* name : {"--speed-kmh", "--surface", "--gap-m", "--obstacle-speed-kmh", "--obstacle-decel-mps2",
+                           "--obstacle-offset-m", "--obstacle-length-m", "--obstacle-width-m"})
+    cmd->get_option(name)->excludes(from);
   SolveSettings& s = o->s;
   cmd->add_option("--objective", o->objective, "ranking: feasibility (default) or thesis (flags and penalties)")
       ->capture_default_str();

@@ -4,10 +4,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <tuple>
 
+#include "generator/io/dataset.hpp"
+#include "generator/io/start_case_toml.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
 #include "case_fixture.hpp"
+#include "test_process.hpp"
 
 using namespace swerve;
 
@@ -101,18 +107,23 @@ TEST_CASE("from state: a search alone finds a way on from early in a swerve", "[
   const SolveResult q = solve(from, s);
   CHECK(q.assessment.outcome == Outcome::success);
   CHECK(q.label_source != LabelSource::continuation);
-  // The command takes over from what the wheels hold: no jump at t = 0.
-  CHECK(q.manoeuvre.steer_rad(1e-9) == Approx(from.start->vehicle.applied.steer_rad));
+  // What to command now is the search's choice (the s0 and b0 genes).
+  const EncodingSettings e = encoding_for(from, s, q.horizon_s);
+  const GeneLayout g = gene_layout(e);
+  REQUIRE(q.best_genes.size() == g.count);
+  CHECK(q.manoeuvre.steer_rad(1e-9) == Approx((2 * q.best_genes[g.s0] - 1) * e.steer_max_rad));
   if (q.manoeuvre.brake_start_s() > 1e-9)
-    CHECK(q.manoeuvre.brake_n(1e-9) == Approx(from.start->vehicle.applied.brake_n).margin(1e-6));
+    CHECK(q.manoeuvre.brake_n(1e-9) == Approx(q.best_genes[g.b0] * e.brake_max_n).margin(1e-6));
   // Deterministic: the same state gives the same result.
   const SolveResult q2 = solve(from, s);
   CHECK(q2.best_genes == q.best_genes);
   CHECK(q2.assessment.objective == q.assessment.objective);
 }
 
-TEST_CASE("from state: the encoding holds the initial steer and brake, then takes over smoothly", "[from-state]") {
+TEST_CASE("from state: the encoding holds the start genes' steer and brake, then takes over smoothly",
+          "[from-state]") {
   EncodingSettings e;
+  e.start_genes = true;
   e.steer_points = 4;
   e.horizon_s = 4.0;
   e.collision_time_s = 1.0;
@@ -120,13 +131,17 @@ TEST_CASE("from state: the encoding holds the initial steer and brake, then take
   e.brake_max_n = 8000.0;
   e.initial_steer_rad = 0.04;
   e.initial_brake_n = 3000.0;
-  const std::vector<double> genes = {0.1, 0.8, 0.5, 0.5, 0.5, 0.5, 0.2, 0.3, 0.6, 1.0};
+  std::vector<double> genes = {0.1, 0.8, 0.5, 0.5, 0.5, 0.5, 0.2, 0.3, 0.6, 1.0, 0.0, 0.0};
+  REQUIRE(gene_count(e) == genes.size());
+  hold_start_genes(genes, e);  // s0 and b0 from what the wheels hold
+  CHECK(genes[10] == Approx(0.7));
+  CHECK(genes[11] == Approx(0.375));
   for (const SteerBalance b : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane}) {
     e.steer_balance = b;
     const Manoeuvre m = decode(genes, e);
     INFO(to_string(b));
     // Held until the window opens (st1 T = 0.4 s), then continuous.
-    CHECK(m.steer_rad(0.2) == 0.04);
+    CHECK(m.steer_rad(0.2) == Approx(0.04).epsilon(1e-12));
     CHECK(m.steer_rad(0.4 + 1e-9) == Approx(0.04).margin(1e-6));
     CHECK(m.steer_rad(3.2 - 1e-9) == Approx(0.0).margin(1e-6));
     // Brake held until bt1 T = 0.8 s, then ramps to the peak at 1.2 s.
@@ -145,8 +160,9 @@ TEST_CASE("from state: the encoding holds the initial steer and brake, then take
     for (int k = 0; k < n; ++k) integral += m.steer_rad(0.4 + (k + 0.5) * 2.8 / n) * 2.8 / n;
     CHECK(integral == Approx(0.0).margin(1e-8));
   }
-  // With no initial steer or brake, the encoding is the one of a car that starts straight.
-  e.initial_steer_rad = e.initial_brake_n = 0.0;
+  // Without start genes, the encoding is the one of a car that starts straight.
+  e.start_genes = false;
+  genes.resize(10);
   CHECK(decode(genes, e).steer_rad(0.2) == 0.0);
   CHECK(decode(genes, e).brake_n(0.5) == 0.0);
 }
@@ -174,4 +190,41 @@ TEST_CASE("from state: bad start states are refused by name", "[from-state]") {
   CaseSpec other = c;
   other.start->vehicle.state.y_m = 0.1;
   CHECK(case_seed(1, other) != case_seed(1, c));
+}
+
+TEST_CASE("from state: a state file reads back to the same case, and swerve solve --from-state solves it",
+          "[from-state]") {
+  const CaseSpec c = at_multiple(static_case(90, 1), 1.6);
+  const SolveSettings s;
+  const SolveResult r = solve(c, s);
+  const CaseSpec from = case_at(c, s, r.manoeuvre, r.horizon_s, 0.6);
+  const std::string text = start_case_toml(from);
+  const CaseSpec back = parse_start_case(text, "state.toml");
+  REQUIRE(back.start);
+  CHECK(back.speed_mps == Approx(from.speed_mps).epsilon(1e-15));
+  CHECK(back.obstacle.gap_m == from.obstacle.gap_m);
+  CHECK(back.obstacle.speed_mps == Approx(from.obstacle.speed_mps).epsilon(1e-15));
+  const State &a = back.start->vehicle.state, &b = from.start->vehicle.state;
+  CHECK(std::tie(a.x_m, a.y_m, a.psi_rad, a.vx_mps, a.vy_mps, a.r_radps) ==
+        std::tie(b.x_m, b.y_m, b.psi_rad, b.vx_mps, b.vy_mps, b.r_radps));
+  CHECK(back.start->vehicle.applied.steer_rad == from.start->vehicle.applied.steer_rad);
+  CHECK(back.start->vehicle.applied.brake_n == from.start->vehicle.applied.brake_n);
+  const AccruedMetrics &p = back.start->accrued, &q = from.start->accrued;
+  CHECK(std::tie(p.elapsed_s, p.min_clearance_m, p.max_overlap_area_m2, p.max_road_excess_m, p.peak_ay_mps2,
+                 p.peak_beta_rad, p.time_other_lane_s) ==
+        std::tie(q.elapsed_s, q.min_clearance_m, q.max_overlap_area_m2, q.max_road_excess_m, q.peak_ay_mps2,
+                 q.peak_beta_rad, q.time_other_lane_s));
+
+  const auto dir = std::filesystem::temp_directory_path() / "swerve_from_state";
+  std::filesystem::create_directories(dir);
+  const auto state = dir / "state.toml", out = dir / "case.h5", log = dir / "log.txt";
+  std::filesystem::remove(out);
+  std::ofstream(state) << text;
+  REQUIRE(test::run_swerve({"solve", "--from-state", state.string(), "-o", out.string()}, log) == 0);
+  const h5::File f = h5::File::open_read(out);
+  const h5::Group g = f.root().open_group("cases/" + case_group_name(0));
+  CHECK(g.attr<std::int64_t>("from_state") == 1);
+  CHECK(g.attr<double>("accrued_elapsed_s") == from.start->accrued.elapsed_s);
+  CHECK(g.attr<double>("start_steer_rad") == from.start->vehicle.applied.steer_rad);
+  CHECK(g.attr<std::string>("outcome") == "success");
 }

@@ -129,8 +129,13 @@ const std::vector<SummaryColumn>& summary_columns() {
        [](R r, I) -> Value { return std::string(to_string(r.search.stop)); }},
       {{"seed", Dtype::u64, "1"}, "the case's own seed, derived from the base seed and its parameters",
        [](R r, I) -> Value { return std::uint64_t{r.seed}; }},
+      {{"from_state", Dtype::u8, "1"}, "1 if the case starts mid-manoeuvre (its group's start_ attributes)",
+       [](R r, I) -> Value { return u8(r.spec.start.has_value()); }},
+      {{"elapsed_s", Dtype::f64, "s"}, "manoeuvre time before the case starts (0 unless from_state)",
+       [](R r, I) -> Value { return r.spec.accrued().elapsed_s; }},
       {{"label_source", Dtype::str, "", 20},
-       "where the result came from: search, or the baseline it did not beat (full-brake, steer-only, brake-then-steer)",
+       "where the result came from: search, the baseline it did not beat (full-brake, steer-only, "
+       "brake-then-steer), or continuation (a from_state case going on as planned)",
        [](R r, I) -> Value { return std::string(to_string(r.label_source)); }},
       {{"polished", Dtype::u8, "1"}, "1 if the local polish improved the result at the reference step",
        [](R r, I) -> Value { return u8(r.polished); }},
@@ -252,13 +257,31 @@ std::vector<LayoutItem> case_attribute_layout() {
       {"obstacle_offset_m", "float64", "m", "obstacle lateral offset"},
       {"obstacle_length_m", "float64", "m", "obstacle length"},
       {"obstacle_width_m", "float64", "m", "obstacle width"},
+      {"from_state", "int64", "", "1 if the case starts mid-manoeuvre (the start_ and accrued_ attributes)"},
+      {"start_y_m", "float64", "m", "CG offset from the ego lane centre at t = 0, + left (x is 0)"},
+      {"start_psi_rad", "float64", "rad", "heading at t = 0"},
+      {"start_vx_mps", "float64", "m/s", "forward body velocity at t = 0"},
+      {"start_vy_mps", "float64", "m/s", "lateral body velocity at t = 0"},
+      {"start_r_radps", "float64", "rad/s", "yaw rate at t = 0"},
+      {"start_steer_rad", "float64", "rad", "road-wheel angle held at t = 0"},
+      {"start_brake_n", "float64", "N", "brake force held at t = 0"},
+      {"accrued_elapsed_s", "float64", "s", "manoeuvre time before t = 0"},
+      {"accrued_min_clearance_m", "float64", "m", "least clearance before t = 0 (inf: none)"},
+      {"accrued_max_overlap_area_m2", "float64", "m^2", "largest overlap with the obstacle before t = 0"},
+      {"accrued_max_road_excess_m", "float64", "m", "largest excess beyond a road edge before t = 0 (-inf: none)"},
+      {"accrued_peak_ay_mps2", "float64", "m/s^2", "peak |a_y| before t = 0"},
+      {"accrued_peak_beta_rad", "float64", "rad", "peak |body slip| before t = 0"},
+      {"accrued_time_other_lane_s", "float64", "s", "time in the other lane before t = 0"},
       {"outcome", "string", "", "outcome of the best member's reference run"},
       {"thesis_flag", "int64", "", "the thesis's flag"},
       {"objective", "float64", "1", "weighted objective"},
       {"horizon_s", "float64", "s", "simulated time"},
       {"seed", "uint64", "", "the case's seed"},
-      {"label_source", "string", "", "search, or the baseline the search did not beat"},
+      {"label_source", "string", "", "search, the baseline the search did not beat, or continuation"},
       {"polished", "int64", "", "1 if the local polish improved the result"},
+      {"genes_offset_s", "float64", "s",
+       "0, or for label_source continuation: how far the genes' own clock (the encoding of the case it came "
+       "from) is ahead of this case's"},
       {"trajectory/@stopped", "int64", "", "1 if the car came to rest"},
       {"trajectory/@stop_time_s", "float64", "s", "when it came to rest (NaN: it did not)"},
   };
@@ -511,6 +534,24 @@ void write_case_parameters(const h5::Group& g, std::size_t index, const CaseSpec
   g.set_attr("obstacle_offset_m", o.lateral_offset_m);
   g.set_attr("obstacle_length_m", o.length_m);
   g.set_attr("obstacle_width_m", o.width_m);
+  const Scenario sc = c.scenario();
+  const VehicleStart start = sc.start.value_or(VehicleStart{State{0.0, 0.0, 0.0, c.speed_mps, 0.0, 0.0}, Input{}});
+  const AccruedMetrics& a = c.accrued();
+  g.set_attr("from_state", std::int64_t{c.start.has_value()});
+  g.set_attr("start_y_m", start.state.y_m);
+  g.set_attr("start_psi_rad", start.state.psi_rad);
+  g.set_attr("start_vx_mps", start.state.vx_mps);
+  g.set_attr("start_vy_mps", start.state.vy_mps);
+  g.set_attr("start_r_radps", start.state.r_radps);
+  g.set_attr("start_steer_rad", start.applied.steer_rad);
+  g.set_attr("start_brake_n", start.applied.brake_n);
+  g.set_attr("accrued_elapsed_s", a.elapsed_s);
+  g.set_attr("accrued_min_clearance_m", a.min_clearance_m);
+  g.set_attr("accrued_max_overlap_area_m2", a.max_overlap_area_m2);
+  g.set_attr("accrued_max_road_excess_m", a.max_road_excess_m);
+  g.set_attr("accrued_peak_ay_mps2", a.peak_ay_mps2);
+  g.set_attr("accrued_peak_beta_rad", a.peak_beta_rad);
+  g.set_attr("accrued_time_other_lane_s", a.time_other_lane_s);
 }
 
 namespace {
@@ -524,6 +565,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   set_u64_attr(g, "seed", r.seed);
   g.set_attr("label_source", to_string(r.label_source));
   g.set_attr("polished", std::int64_t{r.polished});
+  g.set_attr("genes_offset_s", r.genes_offset_s);
   h5::write_column(g, "genes", r.best_genes, "1", "best member: [st1, st2 | sp1..spN | bt1, bt2, bt3 | bp1]");
 
   // The decoded commands on the output grid, as the simulator was driven by them.

@@ -29,7 +29,7 @@
 namespace swerve {
 
 inline constexpr const char* dataset_schema_name = "swerve-dataset";
-inline constexpr std::int64_t dataset_schema_version = 2;
+inline constexpr std::int64_t dataset_schema_version = 3;
 
 // One attribute, table field or dataset of the layout. `type`: for datasets
 // and table fields one of f64 i64 u64 i32 u8 str; for attributes one of

@@ -20,6 +20,17 @@ nlohmann::ordered_json solve_summary_json(const SolveResult& r) {
                {"gap_m", o.gap_m},                         {"obstacle_speed_kmh", o.speed_mps * 3.6},
                {"obstacle_decel_mps2", o.decel_mps2},      {"obstacle_offset_m", o.lateral_offset_m},
                {"obstacle_length_m", o.length_m},          {"obstacle_width_m", o.width_m}};
+  if (const auto& st = r.spec.start) {
+    const State& x = st->vehicle.state;
+    j["case"]["start"] = {{"y_m", x.y_m},
+                          {"psi_rad", x.psi_rad},
+                          {"vx_mps", x.vx_mps},
+                          {"vy_mps", x.vy_mps},
+                          {"r_radps", x.r_radps},
+                          {"steer_rad", st->vehicle.applied.steer_rad},
+                          {"brake_n", st->vehicle.applied.brake_n},
+                          {"elapsed_s", st->accrued.elapsed_s}};
+  }
   j["outcome"] = to_string(a.outcome);
   j["success"] = a.outcome == Outcome::success;
   j["thesis_flag"] = a.thesis_flag;

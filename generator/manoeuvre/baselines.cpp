@@ -49,6 +49,7 @@ struct Member {
     genes[g.bp1] = 1.0;
   }
   void append_to(std::vector<double>& out) {
+    hold_start_genes(genes, e);
     repair(genes, e);
     out.insert(out.end(), genes.begin(), genes.end());
   }

@@ -149,7 +149,20 @@ GeneLayout gene_layout(const EncodingSettings& s) {
   g.bt3 = g.bt1 + 2;
   g.bp1 = g.bt1 + 3;
   g.count = g.bp1 + 1;
+  g.s0 = g.b0 = g.count;
+  if (s.start_genes) {
+    g.s0 = g.count;
+    g.b0 = g.count + 1;
+    g.count += 2;
+  }
   return g;
+}
+
+void hold_start_genes(std::span<double> genes, const EncodingSettings& s) {
+  if (!s.start_genes) return;
+  const GeneLayout g = gene_layout(s);
+  genes[g.s0] = std::clamp(0.5 * (s.initial_steer_rad / s.steer_max_rad + 1.0), 0.0, 1.0);
+  genes[g.b0] = s.brake_max_n > 0.0 ? std::clamp(s.initial_brake_n / s.brake_max_n, 0.0, 1.0) : 0.0;
 }
 
 std::size_t gene_count(const EncodingSettings& s) { return gene_layout(s).count; }
@@ -217,8 +230,10 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   }
 
   m.fit_steer();
-  m.initial_steer_rad_ = s.initial_steer_rad;
-  m.initial_brake_n_ = s.initial_brake_n;
+  if (s.start_genes) {
+    m.initial_steer_rad_ = (2.0 * genes[L.s0] - 1.0) * s.steer_max_rad;
+    m.initial_brake_n_ = genes[L.b0] * s.brake_max_n;
+  }
   m.balance_steer(s.steer_balance, s.steer_max_rad);
 
   m.brake_start_s_ = genes[L.bt1] * T;

@@ -1,6 +1,7 @@
 #pragma once
 // The manoeuvre encoding (SPEC §4, thesis §3.3): a member is a gene vector in
-// [0, 1]^n,  [st1, st2 | sp1 … spN | bt1, bt2, bt3 | bp1],  N = steer_points.
+// [0, 1]^n,  [st1, st2 | sp1 … spN | bt1, bt2, bt3 | bp1],  N = steer_points,
+// and [… | s0, b0] for a case that starts mid-manoeuvre (start_genes below).
 // Times are fractions of the horizon T.
 //
 // Steer: N knots INSIDE [st1·T, st2·T], value (2 sp_k − 1)·steer_max, plus
@@ -69,12 +70,17 @@ struct EncodingSettings {
   double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
   double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
   double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3
-  // What the wheels hold at t = 0 when a case starts mid-manoeuvre (0 for a
-  // car that starts straight). The steer is held until st1·T, and the curve
-  // in the window is the knots' curve plus this value times the cubic
+  // A case that starts mid-manoeuvre has two more genes, s0 and b0 (the
+  // last two): what to command from t = 0, the steer (2 s0 − 1)·steer_max
+  // held until st1·T and the brake b0·brake_max held until bt1·T. The steer
+  // in the window is then the knots' curve plus s0's steer times the cubic
   // h(u) = 1 − 3u² + 2u³ (1 at the window's start, 0 at its end, flat at
-  // both), so it takes over the steer without a jump; the balance then
-  // counts that blend in. The brake is held until bt1·T and ramps from there.
+  // both), so it goes on from the held value without a jump, and the balance
+  // counts that blend in; the brake ramps from b0's. They are free genes,
+  // not the wheels' present values, so the search decides what to command
+  // now (the first control period of a re-solve is a controller's label).
+  bool start_genes = false;
+  // What the wheels hold at t = 0: s0 and b0 of the seeds and baselines.
   double initial_steer_rad = 0.0;
   double initial_brake_n = 0.0;
 };
@@ -87,11 +93,17 @@ struct GeneLayout {
   std::size_t st1 = 0, st2 = 1;
   std::size_t sp_begin = 2, sp_count = 0;
   std::size_t bt1 = 0, bt2 = 0, bt3 = 0, bp1 = 0;
+  std::size_t s0 = 0, b0 = 0;  // only with start_genes (else equal to count)
   std::size_t count = 0;
 };
 
 GeneLayout gene_layout(const EncodingSettings& settings);
-std::size_t gene_count(const EncodingSettings& settings);  // steer_points + 6
+std::size_t gene_count(const EncodingSettings& settings);  // steer_points + 6 (+ 2 with start_genes)
+
+// With start_genes, sets s0 and b0 to the wheels' present steer and brake
+// (initial_steer_rad, initial_brake_n, within the genes' range): carry on
+// commanding what the car has. Otherwise does nothing.
+void hold_start_genes(std::span<double> genes, const EncodingSettings& settings);
 
 // Smallest distance (fraction of T) kept between st1 and P, P and st2, and
 // st1 and st2, to make the thesis's strict inequalities hold.

@@ -46,6 +46,7 @@ std::vector<double> manoeuvre_seeds(const EncodingSettings& e, double friction_s
         m[g.bt2] = 0.0;
         m[g.bt3] = reach;
         m[g.bp1] = brake;
+        hold_start_genes(m, e);
         repair(m, e);
         seeds.insert(seeds.end(), m.begin(), m.end());
       }

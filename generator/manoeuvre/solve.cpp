@@ -93,6 +93,7 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   e.brake_max_n = resolved_brake_max_n(s.vehicle.actuators, s.vehicle.vehicle, s.vehicle.switches, mu);
   e.brake_release_s = s.brake_release_s;
   if (c.start) {
+    e.start_genes = true;
     e.initial_steer_rad = c.start->vehicle.applied.steer_rad;
     e.initial_brake_n = c.start->vehicle.applied.brake_n;
   }

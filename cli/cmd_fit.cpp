@@ -19,7 +19,10 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/stop_signal.hpp"
 #include "fuzzy/cascade_law.hpp"
+#include "fuzzy/dagger.hpp"
+#include "fuzzy/label_surface.hpp"
 #include "fuzzy/closed_loop_tune.hpp"
 #include "fuzzy/fcl.hpp"
 #include "fuzzy/fis.hpp"
@@ -28,6 +31,7 @@
 #include "fuzzy/training_set.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/sweep/grid.hpp"
+#include "generator/sweep/progress.hpp"
 #include "generator/sweep/selection.hpp"
 #include "generator/util/error.hpp"
 
@@ -41,7 +45,7 @@ struct FitCliOptions {
   std::string formats = "fll";
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
-  std::string structure = "wang-mendel";
+  std::string structure{to_string(fuzzy::FitOptions{}.structure)};
   std::string tracking_law;  // empty: fitted
   std::string cascade_law;   // empty: the defaults, track_limit fitted
   bool tune_generations_given = false;
@@ -59,6 +63,11 @@ struct FitCliOptions {
   std::size_t closed_loop_population = 20;
   bool closed_loop_rules = false;
   bool fill_cells = false;
+  std::string dagger_grid;  // empty: no DAgger
+  std::string dagger_dir;   // empty: OUTPUT.dagger/
+  std::size_t iterations = fuzzy::DaggerOptions{}.iterations;
+  std::size_t dagger_states = fuzzy::DaggerOptions{}.states_per_scenario;
+  double dagger_label_weight = fuzzy::DaggerOptions{}.label_weight;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -107,6 +116,18 @@ void run(const FitCliOptions& o) {
   } else if (o.closed_loop_cases != "all") {
     throw InputError("--closed-loop-cases: needs --closed-loop-tune SCENARIOS.toml");
   }
+  std::optional<Grid> dagger_grid;
+  if (!o.dagger_grid.empty()) {
+    dagger_grid = read_grid_file(o.dagger_grid);
+    if (dagger_grid->cases.empty()) throw InputError(fmt::format("--dagger {}: no scenario", o.dagger_grid));
+    if (o.iterations < 1) throw InputError(fmt::format("--iterations: must be at least 1 (got {})", o.iterations));
+    if (o.dagger_states < 1) throw InputError(fmt::format("--dagger-states: must be at least 1 (got {})", o.dagger_states));
+    if (fuzzy::is_training_set_file(o.input))
+      throw InputError(fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
+                                   "warm-start the labels)",
+                                   o.input));
+    if (tune_grid) throw InputError("--dagger: not with --closed-loop-tune (DAgger keeps its best iteration itself)");
+  }
   // Every output is staged first and committed only once all are written.
   std::vector<std::unique_ptr<AtomicOutput>> outputs;
   const auto stage = [&](const std::string& ext) {
@@ -138,43 +159,84 @@ void run(const FitCliOptions& o) {
     set = fuzzy::extract_training_set(o.input, to);
   }
   fuzzy::FitOptions fo;
-  if (o.structure != "wang-mendel" && o.structure != "tracking" && o.structure != "tracking-heading" &&
-      o.structure != "cascade")
-    throw InputError(fmt::format("--structure: '{}' is none of 'wang-mendel', 'tracking', 'tracking-heading', 'cascade'",
-                                 o.structure));
-  fo.tracking = o.structure == "tracking" || o.structure == "tracking-heading";
-  fo.tracking_heading = o.structure == "tracking-heading";
-  fo.cascade = o.structure == "cascade";
-  if (fo.tracking && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(fo.tracking_heading)));
-  if (fo.cascade && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the cascade structure reads exactly {}", fuzzy::cascade_input_list()));
+  fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
+  const bool tracking = fo.structure == fuzzy::FitStructure::tracking || fo.structure == fuzzy::FitStructure::tracking_heading;
+  const bool heading = fo.structure == fuzzy::FitStructure::tracking_heading;
+  const bool cascade_grid = fo.structure == fuzzy::FitStructure::cascade || fo.structure == fuzzy::FitStructure::labels;
+  if (tracking && !o.inputs.empty())
+    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(heading)));
+  if (cascade_grid && !o.inputs.empty())
+    throw InputError(fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::cascade_input_list()));
   if (!o.tracking_law.empty()) {
-    if (!fo.tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
+    if (!tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
     fo.tracking_law = fuzzy::parse_tracking_law(o.tracking_law, "--tracking-law");
   }
   if (!o.cascade_law.empty()) {
-    if (!fo.cascade) throw InputError("--cascade-law: needs --structure cascade");
+    if (!cascade_grid) throw InputError("--cascade-law: needs --structure cascade or labels (its prior)");
     fo.cascade_law = fuzzy::parse_cascade_law(o.cascade_law, "--cascade-law");
   }
   fo.inputs = !o.inputs.empty() ? fuzzy::parse_fit_inputs(o.inputs, "--inputs")
-              : fo.tracking     ? fuzzy::tracking_fit_inputs(fo.tracking_heading)
-              : fo.cascade      ? fuzzy::cascade_fit_inputs()
+              : tracking        ? fuzzy::tracking_fit_inputs(heading)
+              : cascade_grid    ? fuzzy::cascade_fit_inputs()
                                 : fuzzy::default_fit_inputs();
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
   fo.fraction_outputs = o.outputs == "fraction";
-  if (fo.cascade && !fo.fraction_outputs) throw InputError("--outputs: the cascade structure outputs fractions");
+  if (cascade_grid && !fo.fraction_outputs)
+    throw InputError(fmt::format("--outputs: the {} structure outputs fractions", o.structure));
   fo.terms = o.terms;
   fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;
   // The cascade's rules are not fitted to the samples, so tuning them towards
-  // the samples' steer would only undo the law: none unless asked for.
-  fo.tune_generations = fo.cascade && !o.tune_generations_given ? 0 : o.tune_generations;
+  // the samples' steer would only undo the law; the labels' conclusions
+  // already are their cells' weighted means: no tuning unless asked for.
+  fo.tune_generations = cascade_grid && !o.tune_generations_given ? 0 : o.tune_generations;
   fo.tune_population = o.tune_population;
   note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
                    set.cases.size(), o.tune_generations));
-  fuzzy::FitResult fit = fuzzy::fit_controller(set, fo);
+  std::optional<fuzzy::DaggerResult> dagger;
+  std::filesystem::path dagger_dir;
+  if (dagger_grid) {
+    dagger_dir = o.dagger_dir.empty() ? std::filesystem::path(fll).replace_extension(".dagger")
+                                      : std::filesystem::path(o.dagger_dir);
+    fuzzy::DaggerOptions d;
+    d.iterations = o.iterations;
+    d.states_per_scenario = o.dagger_states;
+    d.label_weight = o.dagger_label_weight;
+    d.fit = fo;
+    d.sweep.threads = o.threads;
+    d.sweep.stop_requested = stop_requested;
+    std::unique_ptr<ProgressPrinter> progress;
+    if (!o.quiet) {
+      d.sweep.on_start = [&](std::function<ProgressCounts()> sample) {
+        progress = std::make_unique<ProgressPrinter>(stderr, live, std::move(sample));
+      };
+      d.sweep.on_finish = [&] {
+        if (progress) progress->stop();
+      };
+    }
+    note(fmt::format("DAgger: {} iterations on {} scenarios of {}, labels in {}", o.iterations,
+                     dagger_grid->cases.size(), o.dagger_grid, dagger_dir.string()));
+    const auto told = [&](const fuzzy::DaggerIteration& it) {
+      progress.reset();
+      if (!o.quiet)
+        fmt::print(stderr,
+                   "swerve fit: DAgger iteration {}: {} samples, {} rules by labels, training success {}/{}, {} states "
+                   "labelled ({} by a successful re-solve){}\n",
+                   it.iteration, it.samples, it.rules_from_labels, it.training.successes, it.training.scenarios,
+                   it.states, it.label_successes, it.labels_resumed ? " (resumed)" : "");
+    };
+    StopSignals signals;
+    dagger = fuzzy::run_dagger(set, o.input, *dagger_grid, dagger_dir, d, told);
+    if (dagger->interrupted) {
+      fmt::print(stderr, "swerve: interrupted: the labels committed so far are in {}; run the same command to continue\n",
+                 dagger_dir.string());
+      std::exit(130);
+    }
+    fuzzy::write_training_set(dagger_dir / "labels.train.h5", dagger->set);
+    set = dagger->best_set;
+  }
+  fuzzy::FitResult fit = dagger ? *dagger->fit : fuzzy::fit_controller(set, fo);
   const fuzzy::FitReport& r = fit.report;
   std::optional<fuzzy::ClosedLoopTuneResult> cl;
   if (tune_grid) {
@@ -219,13 +281,15 @@ void run(const FitCliOptions& o) {
     j["terms"] = o.terms;
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
-    if (r.cascade)
+    if (r.structure == fuzzy::FitStructure::labels)
+      j["rules_set_by"] = {{"labels", r.rules_from_labels}, {"prior", r.rules_from_prior}};
+    if (cascade_grid)
       j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"track_limit_fitted", r.track_limit_fitted},
                           {"clear_gain", r.cascade_law.clear_gain},
                           {"clear_limit", r.cascade_law.clear_limit}, {"track_limit", r.cascade_law.track_limit},
                           {"stop_band_m", r.cascade_law.stop_band_m}, {"yaw_gain", r.cascade_law.yaw_gain},
                           {"brake_stop", r.cascade_law.brake_stop}};
-    if (r.tracking)
+    if (tracking)
       j["tracking_law"] = {{"given", !o.tracking_law.empty()}, {"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m},
                            {"kh_per_rad", r.law.kh_per_rad}, {"brake_stop", r.law.brake_stop},
                            {"brake_evade", r.law.brake_evade}, {"brake_past", r.law.brake_past}};
@@ -242,6 +306,27 @@ void run(const FitCliOptions& o) {
                           {"tuned_successes", cl->tuned.successes},    {"generations", cl->generations},
                           {"evaluations", cl->evaluations},            {"cpu_s", cl->cpu_s},
                           {"wall_s", cl->wall_s}};
+    if (dagger) {
+      nlohmann::ordered_json its = nlohmann::ordered_json::array();
+      for (const fuzzy::DaggerIteration& it : dagger->iterations)
+        its.push_back({{"iteration", it.iteration},
+                       {"samples", it.samples},
+                       {"rules_from_labels", it.rules_from_labels},
+                       {"rules_from_prior", it.rules_from_prior},
+                       {"training_successes", it.training.successes},
+                       {"training_scenarios", it.training.scenarios},
+                       {"training_cost", it.training.cost},
+                       {"states", it.states},
+                       {"labels_added", it.labels},
+                       {"label_successes", it.label_successes},
+                       {"replay_wall_s", it.replay_wall_s},
+                       {"label_wall_s", it.label_wall_s},
+                       {"labels_resumed", it.labels_resumed}});
+      j["dagger"] = {{"scenarios_file", o.dagger_grid},
+                     {"dir", dagger_dir.string()},
+                     {"best_iteration", dagger->iterations[dagger->best].iteration},
+                     {"iterations", its}};
+    }
     j["written"] = written;
     fmt::print("{}\n", j.dump(2));
     return;
@@ -249,27 +334,36 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  const auto cascade_axes = fuzzy::cascade_input_axes();
-  const std::string terms_text = r.cascade ? fmt::format("cascade structure: fixed axes of {} brake_ratio, {} clear_ratio, {} "
-                                                         "stopping_error_m and {} turn_ratio terms",
-                                                         cascade_axes[0].n, cascade_axes[1].n, cascade_axes[2].n,
-                                                         cascade_axes[3].n)
-                                 : r.tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
+  const auto cascade_axes =
+      r.structure == fuzzy::FitStructure::labels ? fuzzy::label_input_axes() : fuzzy::cascade_input_axes();
+  const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} brake_ratio, {} clear_ratio, {} "
+                                                            "stopping_error_m and {} turn_ratio terms",
+                                                            o.structure, cascade_axes[0].n, cascade_axes[1].n,
+                                                            cascade_axes[2].n, cascade_axes[3].n)
+                                 : tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
                                                            "lateral_error_m, lateral_speed_mps{}",
-                                                           o.terms, fo.tracking_heading ? ", heading_rad" : "")
+                                                           o.terms, heading ? ", heading_rad" : "")
                                             : fmt::format("{} terms on each of the inputs {}", o.terms,
                                                           fmt::join(input_names, ", "));
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
-  if (r.tracking)
+  if (r.structure == fuzzy::FitStructure::labels)
+    fmt::print("rules set by the optimiser's labels: {} of {} ({:.1f}%); by the cascade law (the prior, where no label "
+               "reaches): {}\n",
+               r.rules_from_labels, r.rules_from_labels + r.rules_from_prior,
+               100.0 * static_cast<double>(r.rules_from_labels) /
+                   static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
+               r.rules_from_prior);
+  if (tracking)
     fmt::print("tracking law ({}): steer fraction = {:.4g} e - {:.4g} v - {:.4g} heading; brake fraction {:.3g} while "
                "braking suffices, {:.3g} evading, {:.3g} past\n",
                o.tracking_law.empty() ? "fitted" : "given", r.law.kp_per_m, r.law.kd_s_per_m, r.law.kh_per_rad,
                r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
-  if (r.cascade)
-    fmt::print("cascade law ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
+  if (cascade_grid)
+    fmt::print("{} ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
                "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
                "suffices, else 0\n",
+               r.structure == fuzzy::FitStructure::labels ? "prior, cascade law" : "cascade law",
                !o.cascade_law.empty()  ? "given"
                : r.track_limit_fitted ? "track_limit fitted"
                                       : "the defaults: no training case needs a swerve to fit track_limit on",
@@ -291,6 +385,18 @@ void run(const FitCliOptions& o) {
                "{:.6g} -> {:.6g}; {:.1f} s CPU\n",
                cl->start.scenarios, o.closed_loop_grid, cl->generations, cl->evaluations, cl->start.successes,
                cl->tuned.successes, cl->start.cost, cl->tuned.cost, cl->cpu_s);
+  if (dagger) {
+    fmt::print("DAgger on {} ({} scenarios), labels in {}:\n", o.dagger_grid, dagger_grid->cases.size(),
+               dagger_dir.string());
+    fmt::print("  iteration  samples  rules by labels  training success  states labelled (re-solve succeeded)  "
+               "labels wall\n");
+    for (const fuzzy::DaggerIteration& it : dagger->iterations)
+      fmt::print("  {:>9}  {:>7}  {:>7}/{:<7}  {:>9}/{:<7}  {:>15} ({:>4})  {:>18.0f} s{}\n", it.iteration, it.samples,
+                 it.rules_from_labels, it.rules_from_labels + it.rules_from_prior, it.training.successes,
+                 it.training.scenarios, it.states, it.label_successes, it.label_wall_s,
+                 it.labels_resumed ? " (resumed)" : "");
+    fmt::print("kept iteration {} (most training successes)\n", dagger->iterations[dagger->best].iteration);
+  }
   fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
              r.wang_mendel_cpu_s, r.tune_cpu_s);
   fmt::print("wrote {}\n", fmt::join(written, " "));
@@ -314,12 +420,26 @@ void add_fit(CLI::App& app) {
                   "sensed speed); absolute: steer_rad, brake_n")
       ->capture_default_str();
   cmd->add_option("--structure", o->structure,
+                  "labels: every rule's conclusion the optimiser's labels in its cell (inputs brake_ratio,clear_ratio,"
+                  "stopping_error_m,turn_ratio; the cascade law only where no label reaches); "
                   "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
                   "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps); tracking-heading: "
                   "the same law damping the heading too (+ heading_rad); cascade: every cell says a clearance/stopping "
                   "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
                   "RMSE tuning unless --tune-generations is given)")
       ->capture_default_str();
+  cmd->add_option("--dagger", o->dagger_grid,
+                  "DAgger on these scenarios (a grid file): replay, label the visited states by solving again from "
+                  "them, refit; keeps the iteration with the most closed-loop successes (resumable)");
+  cmd->add_option("--iterations", o->iterations, "DAgger's rounds of labelling")->capture_default_str();
+  cmd->add_option("--dagger-states", o->dagger_states, "visited states labelled per scenario and iteration")
+      ->capture_default_str();
+  cmd->add_option("--dagger-label-weight", o->dagger_label_weight,
+                  "how many trajectory samples one DAgger label counts as in the labels structure's fit")
+      ->capture_default_str();
+  cmd->add_option("--dagger-dir", o->dagger_dir,
+                  "where DAgger keeps its labels (default: OUTPUT with .dagger for .fll); run the same command "
+                  "again to resume");
   cmd->add_option("--cascade-law", o->cascade_law,
                   "the cascade law's clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop instead of the "
                   "defaults 1.3,1,fitted,2,2,1.5");

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/stop_signal.hpp"
 #include "generator/sweep/digest.hpp"
 #include "generator/sweep/estimate.hpp"
 #include "generator/sweep/report.hpp"
@@ -19,19 +20,6 @@
 namespace swerve::cli {
 
 namespace {
-
-// Set by SIGINT/SIGTERM. A signal handler can only talk through a global; this
-// is the one, and nothing but the handler writes it.
-volatile std::sig_atomic_t stop_signal = 0;
-
-extern "C" void on_stop_signal(int sig) {
-  if (stop_signal) {  // a second signal: stop now; the journal is safe at any instant
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-    return;
-  }
-  stop_signal = sig;
-}
 
 struct GenerateOptions {
   std::string grid;
@@ -76,7 +64,7 @@ void run(const GenerateOptions& o) {
   so.resume = o.resume;
   so.commit_cases = o.commit_cases;
   so.commit_interval_s = o.commit_interval_s;
-  so.stop_requested = [] { return stop_signal != 0; };
+  so.stop_requested = stop_requested;
   std::unique_ptr<ProgressPrinter> progress;
   if (!o.quiet) {
     so.on_start = [&](std::function<ProgressCounts()> sample) {
@@ -86,11 +74,10 @@ void run(const GenerateOptions& o) {
       if (progress) progress->stop();
     };
   }
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  std::optional<StopSignals> signals;
+  signals.emplace();
   const SweepReport r = run_sweep(grid, o.output, so);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  signals.reset();
   progress.reset();
 
   const std::string digest = r.complete ? content_digest(r.output) : std::string();

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "fuzzy/closed_loop.hpp"
+#include "fuzzy/label_surface.hpp"
 #include "fuzzy/partition.hpp"
 #include "fuzzy/term_layout.hpp"
 #include "fuzzy/wang_mendel.hpp"
@@ -151,7 +152,41 @@ std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_vie
   return out;
 }
 
+namespace {
+struct StructureName {
+  FitStructure structure;
+  std::string_view name;
+};
+constexpr StructureName structure_names[] = {{FitStructure::labels, "labels"},
+                                              {FitStructure::wang_mendel, "wang-mendel"},
+                                              {FitStructure::tracking, "tracking"},
+                                              {FitStructure::tracking_heading, "tracking-heading"},
+                                              {FitStructure::cascade, "cascade"}};
+bool is_tracking(FitStructure s) { return s == FitStructure::tracking || s == FitStructure::tracking_heading; }
+bool on_cascade_inputs(FitStructure s) { return s == FitStructure::cascade || s == FitStructure::labels; }
+}  // namespace
+
+std::string_view to_string(FitStructure s) {
+  for (const StructureName& n : structure_names)
+    if (n.structure == s) return n.name;
+  return "?";
+}
+
+std::string fit_structure_names() {
+  std::string out;
+  for (const StructureName& n : structure_names) out += (out.empty() ? "" : ", ") + std::string(n.name);
+  return out;
+}
+
+FitStructure parse_fit_structure(std::string_view name, std::string_view where) {
+  for (const StructureName& n : structure_names)
+    if (n.name == name) return n.structure;
+  throw InputError(fmt::format("{}: unknown structure '{}' (expected one of {})", where, name, fit_structure_names()));
+}
+
 FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
+  const bool tracking = is_tracking(o.structure), heading = o.structure == FitStructure::tracking_heading;
+  const bool cascade_grid = on_cascade_inputs(o.structure);
   const std::vector<std::size_t> inputs = o.inputs.empty() ? default_fit_inputs() : o.inputs;
   const std::size_t ni = inputs.size();
   for (std::size_t j : inputs)
@@ -160,23 +195,26 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(o.range_quantile >= 0.0 && o.range_quantile < 0.5)) throw InputError("range quantile must be in [0, 0.5)");
   FitReport rep;
   for (std::uint8_t h : set.case_heldout) (h ? rep.heldout_cases : rep.training_cases) += 1;
-  std::vector<double> x, y;
+  std::vector<double> x, y, w;
   for (std::size_t i = 0; i < set.count(); ++i) {
     if (set.heldout[i]) {
       ++rep.heldout_samples;
       continue;
     }
     ++rep.training_samples;
+    w.push_back(set.weight.empty() ? 1.0 : set.weight[i]);
     for (std::size_t j : inputs) x.push_back(set.features[i * feature_count + j]);
     for (std::size_t k = 0; k < output_count; ++k)
       y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
   }
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
-  if (o.tracking && inputs != tracking_fit_inputs(o.tracking_heading))
-    throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", tracking_input_list(o.tracking_heading)));
-  if (o.cascade && (o.tracking || inputs != cascade_fit_inputs() || !o.fraction_outputs))
-    throw InputError(fmt::format("the cascade structure reads exactly the inputs {} and outputs fractions",
-                                 cascade_input_list()));
+  if (tracking && inputs != tracking_fit_inputs(heading))
+    throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", tracking_input_list(heading)));
+  if (cascade_grid && (inputs != cascade_fit_inputs() || !o.fraction_outputs))
+    throw InputError(fmt::format("the {} structure reads exactly the inputs {} and outputs fractions",
+                                 to_string(o.structure), cascade_input_list()));
+  if (!(o.label_min_weight > 0.0)) throw InputError("label minimum weight must be > 0");
+  rep.structure = o.structure;
 
   const double cpu0 = cpu_seconds(), wall0 = wall_seconds();
   TermLayout L;
@@ -206,8 +244,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(steer_max > 1e-6)) steer_max = 0.01;
   if (!(brake_max > 1e-3)) brake_max = 1.0;
   L.outputs = {{-steer_max, steer_max, o.terms}, {0.0, brake_max, o.terms}};
-  if (o.cascade) {  // every axis fixed: the features and outputs are already in units of what the tyres allow
-    L.inputs = cascade_input_axes();
+  if (cascade_grid) {  // every axis fixed: the features and outputs are already in units of what the tyres allow
+    L.inputs = o.structure == FitStructure::labels ? label_input_axes() : cascade_input_axes();
     L.outputs = cascade_output_axes();
     steer_max = L.outputs[0].hi;
     brake_max = L.outputs[1].hi;
@@ -222,25 +260,30 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   wm.engine_name = o.engine_name;
   wm.resolution = 100;  // what FIS and FCL can express
   std::vector<double> cell_x, cell_y;
-  if (o.tracking) {  // phase and brake_ratio on their fixed axes; rules from the law at every cell centre
-    rep.tracking = true;
-    rep.law = o.tracking_law ? *o.tracking_law : fit_tracking_law(x, y, o.tracking_heading);
+  if (tracking) {  // phase and brake_ratio on their fixed axes; rules from the law at every cell centre
+    rep.law = o.tracking_law ? *o.tracking_law : fit_tracking_law(x, y, heading);
     L.inputs[0] = {0.0, 2.0, 3};
     L.inputs[1] = {tracking_ratio_low, tracking_ratio_high, 2};
     for (std::size_t j = 0; j < 2; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};
     tracking_cell_samples(rep.law, L.inputs, cell_x, cell_y);
   }
-  if (o.cascade) {  // the law at every cell centre; track_limit from the optimiser's peak turn
-    rep.cascade = true;
+  if (cascade_grid) {  // the law (cascade: at every cell; labels: the prior); track_limit from the optimiser's peak turn
     rep.cascade_law = o.cascade_law.value_or(CascadeLaw{});
     if (!o.cascade_law) {
       const std::optional<double> limit = fit_track_limit(set, VehicleParams{}.gravity_mps2);
       rep.track_limit_fitted = limit.has_value();
       if (limit) rep.cascade_law.track_limit = *limit;
     }
-    cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
   }
-  const bool from_cells = o.tracking || o.cascade;
+  if (o.structure == FitStructure::cascade) cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
+  if (o.structure == FitStructure::labels) {  // each cell's labels, or the prior where none reach
+    const LabelCells cells = label_cells(L.inputs, x, y, w, rep.cascade_law, o.label_min_weight);
+    rep.rules_from_labels = cells.from_labels;
+    rep.rules_from_prior = cells.from_prior;
+    cell_x = cells.centres;
+    cell_y = cells.values;
+  }
+  const bool from_cells = tracking || cascade_grid;
   const Engine wm_engine = from_cells ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm)
                                       : wang_mendel(in_vars, out_vars, x, y, wm);
   // Same rules, outputs on symmetric triangles in the widened range.
@@ -250,10 +293,14 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     outs[k].maximum = L.outputs[k].hi + output_margin * L.outputs[k].spacing();
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
-               o.cascade    ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
-                              "tuned by DE); inputs side-normalised to a left evasion"
-               : o.tracking ? "Mamdani controller fitted by swerve fit (a PD tracking law fitted to the samples, tuned by DE); "
-                              "inputs side-normalised to a left evasion"
+               o.structure == FitStructure::labels
+                   ? "Mamdani controller fitted by swerve fit (every rule's conclusion the optimiser's labels in its "
+                     "cell, a cascade law where none reach); inputs side-normalised to a left evasion"
+               : o.structure == FitStructure::cascade
+                   ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
+                     "tuned by DE); inputs side-normalised to a left evasion"
+               : tracking ? "Mamdani controller fitted by swerve fit (a PD tracking law fitted to the samples, tuned by DE); "
+                            "inputs side-normalised to a left evasion"
                             : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
                               "left evasion");
   if (o.fill_cells) rules = fill_empty_cells(rules);

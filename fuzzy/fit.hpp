@@ -33,7 +33,22 @@
 
 namespace swerve::fuzzy {
 
+// How the rules are made, by name (`swerve fit --structure`):
+//   labels            the cascade's inputs on a fixed grid, every rule's
+//                     conclusion the labels' weighted mean in its cell, the
+//                     cascade law only where no label reaches (label_surface.hpp);
+//   wang-mendel       one rule per visited cell of the chosen inputs;
+//   tracking          every cell says a PD tracking law fitted to the samples;
+//   tracking-heading  the same law damping the heading too;
+//   cascade           every cell says the hand-written cascade law (the prior).
+enum class FitStructure { labels, wang_mendel, tracking, tracking_heading, cascade };
+std::string_view to_string(FitStructure s);
+// InputError naming `where` and the names there are.
+FitStructure parse_fit_structure(std::string_view name, std::string_view where);
+std::string fit_structure_names();  // "labels, wang-mendel, ..."
+
 struct FitOptions {
+  FitStructure structure = FitStructure::labels;
   // The features the rulebase reads (indices into feature_names, in this
   // order); empty: default_fit_inputs().
   std::vector<std::size_t> inputs;
@@ -41,15 +56,14 @@ struct FitOptions {
   bool fraction_outputs = true;
   // Give every cell of the input grid a rule (fill_empty_cells): at most 4,096 cells.
   bool fill_cells = false;
-  // The rules say a PD tracking law fitted to the samples (fuzzy/tracking_law.hpp)
-  // instead of Wang–Mendel's; inputs must then be tracking_fit_inputs(tracking_heading).
-  bool tracking = false;
-  bool tracking_heading = false;             // the law damps the heading too (a fifth input)
-  std::optional<TrackingLaw> tracking_law;   // given instead of fitted
-  // The rules say the cascade law (fuzzy/cascade_law.hpp) on its fixed axes;
-  // inputs must then be cascade_fit_inputs() and the outputs fractions.
-  bool cascade = false;
-  std::optional<CascadeLaw> cascade_law;  // given; otherwise the defaults with track_limit fitted
+  // tracking, tracking-heading: inputs must be tracking_fit_inputs(); the law given instead of fitted.
+  std::optional<TrackingLaw> tracking_law;
+  // cascade, labels: inputs must be cascade_fit_inputs() and the outputs
+  // fractions; the cascade law (labels: the prior) given, otherwise the
+  // defaults with track_limit fitted.
+  std::optional<CascadeLaw> cascade_law;
+  // labels: a cell whose labels weigh less than this (in samples) takes the prior.
+  double label_min_weight = 2.0;
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
@@ -70,10 +84,10 @@ struct FitReport {
   std::size_t training_cases = 0, heldout_cases = 0;
   std::size_t training_samples = 0, heldout_samples = 0;
   std::size_t rule_count = 0;
-  bool tracking = false;
-  TrackingLaw law;  // with tracking: the fitted law
-  bool cascade = false;
-  CascadeLaw cascade_law;  // with cascade: the law the rules say
+  FitStructure structure = FitStructure::labels;
+  TrackingLaw law;  // tracking: the fitted law
+  CascadeLaw cascade_law;  // cascade: the law the rules say; labels: the prior
+  std::size_t rules_from_labels = 0, rules_from_prior = 0;  // labels: how each rule's conclusion was set
   bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
   ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;        // after tuning

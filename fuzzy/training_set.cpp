@@ -214,6 +214,9 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
       set.case_index.push_back(index[r]);
       set.heldout.push_back(held ? 1 : 0);
       set.time_s.push_back(t[i]);
+      set.iteration.push_back(0);
+      set.source.push_back(static_cast<std::uint8_t>(SampleSource::trajectory));
+      set.weight.push_back(1.0);
     }
   }
   return set;
@@ -268,6 +271,11 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
     h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)", big);
     h5::write_column(r, "heldout", s.heldout, "1", "1: the sample's case is held back from training", big);
     h5::write_column(r, "time_s", s.time_s, "s", "time of the sample in its case (bookkeeping, not a feature)", big);
+    h5::write_column(r, "iteration", s.iteration, "1",
+                     "0: sampled from the source dataset; k: labelled by DAgger iteration k", big);
+    h5::write_column(r, "source", s.source, "1",
+                     "0: a point of an optimal trajectory; 1: a state a controller visited, solved again from there", big);
+    h5::write_column(r, "weight", s.weight, "1", "how much the sample counts in a weighted fit (1: a trajectory point)", big);
     const h5::Group cases = r.create_group("cases");
     h5::write_column(cases, "case_index", s.cases, "1", "successful cases of the source dataset");
     h5::write_column(cases, "side", s.case_side, "1", "0: the solution evades left, 1: right (mirrored)");
@@ -296,13 +304,17 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   s.case_index = h5::read_column<std::uint64_t>(r, "case_index");
   s.heldout = h5::read_column<std::uint8_t>(r, "heldout");
   s.time_s = h5::read_column<double>(r, "time_s");
+  s.iteration = h5::read_column<std::uint64_t>(r, "iteration");
+  s.source = h5::read_column<std::uint8_t>(r, "source");
+  s.weight = h5::read_column<double>(r, "weight");
   s.cases = h5::read_column<std::uint64_t>(r, "cases/case_index");
   s.case_side = h5::read_column<std::uint8_t>(r, "cases/side");
   s.case_heldout = h5::read_column<std::uint8_t>(r, "cases/heldout");
   const std::size_t n = s.case_index.size();
   if (feats.cols != feature_count || outs.cols != output_count || feats.rows != n || outs.rows != n ||
       scales.cols != output_count || scales.rows != n ||
-      s.heldout.size() != n || s.time_s.size() != n || s.case_side.size() != s.cases.size() ||
+      s.heldout.size() != n || s.time_s.size() != n || s.iteration.size() != n || s.source.size() != n || s.weight.size() != n ||
+      s.case_side.size() != s.cases.size() ||
       s.case_heldout.size() != s.cases.size())
     throw InputError(fmt::format("{}: training set arrays have inconsistent shapes", file.string()));
   s.source_file = r.attr<std::string>("source_file");

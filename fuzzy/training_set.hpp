@@ -25,8 +25,15 @@ namespace swerve::fuzzy {
 
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
 // 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio);
-// 4: clear_ratio measured at the near side's front axle (the heading counted)
-inline constexpr std::int64_t training_set_schema_version = 4;
+// 4: clear_ratio measured at the near side's front axle (the heading counted);
+// 5: /iteration, /source and /weight per sample (DAgger's labels beside the trajectories')
+inline constexpr std::int64_t training_set_schema_version = 5;
+
+// Where a sample's label came from.
+enum class SampleSource : std::uint8_t {
+  trajectory = 0,  // a point of an optimal trajectory of the source dataset
+  resolved = 1,    // a state a controller visited, solved again from there (DAgger)
+};
 
 struct TrainingOptions {
   double sample_interval_s = 0.05;
@@ -43,6 +50,12 @@ struct TrainingSet {
   std::vector<std::uint64_t> case_index;
   std::vector<std::uint8_t> heldout;  // 1: sample of a held-back case
   std::vector<double> time_s;         // where in its case the sample was taken: bookkeeping, NOT an input
+  std::vector<std::uint64_t> iteration;  // 0: the source dataset's; k: labelled by DAgger iteration k
+  std::vector<std::uint8_t> source;      // SampleSource
+  // How much the sample counts in a fit that weighs samples (the labels
+  // structure): 1 for a trajectory point (0.05 s of trajectory); a DAgger
+  // label stands for more of its run (fuzzy/dagger.hpp).
+  std::vector<double> weight;
   // Per successful case, in case order.
   std::vector<std::uint64_t> cases;
   std::vector<std::uint8_t> case_side;     // 0 left, 1 right (the solution's side)

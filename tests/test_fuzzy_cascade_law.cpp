@@ -44,7 +44,7 @@ fz::TrainingSet ramp_samples() {
 
 fz::FitOptions cascade_options() {
   fz::FitOptions o;
-  o.cascade = true;
+  o.structure = fz::FitStructure::cascade;
   o.inputs = fz::cascade_fit_inputs();
   o.tune_generations = 0;
   return o;
@@ -101,7 +101,7 @@ TEST_CASE("cascade: track_limit is the median peak lateral acceleration of the s
 
 TEST_CASE("cascade: the rulebase says the law at every cell centre", "[fuzzy][fit]") {
   const fz::FitResult fit = fz::fit_controller(ramp_samples(), cascade_options());
-  REQUIRE(fit.report.cascade);
+  REQUIRE(fit.report.structure == fz::FitStructure::cascade);
   CHECK(fit.report.track_limit_fitted);
   CHECK(fit.report.cascade_law.track_limit == Approx(0.9));
   const auto axes = fz::cascade_input_axes();

@@ -49,6 +49,7 @@ fz::TrainingSet law_samples() {
 
 fz::FitResult law_fit() {
   fz::FitOptions o;
+  o.structure = fz::FitStructure::wang_mendel;
   o.inputs = {feature_index("brake_ratio"), feature_index("lateral_error_m"), feature_index("lateral_speed_mps")};
   o.terms = 3;
   o.range_quantile = 0.0;

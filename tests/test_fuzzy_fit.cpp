@@ -70,6 +70,7 @@ fz::TrainingSet synthetic_set(std::vector<Cell>& cells) {
 // The raw features and absolute outputs, as the table is written in.
 fz::FitOptions raw_options() {
   fz::FitOptions o;
+  o.structure = fz::FitStructure::wang_mendel;
   for (std::size_t j = 0; j < fz::raw_feature_count; ++j) o.inputs.push_back(j);
   o.fraction_outputs = false;
   return o;

@@ -64,13 +64,13 @@ TEST_CASE("tracking: the law's gains and brake fractions come back from its own 
 
 TEST_CASE("tracking: the fitted rulebase says the law in every cell", "[fuzzy][fit]") {
   fz::FitOptions o;
-  o.tracking = true;
+  o.structure = fz::FitStructure::tracking;
   o.inputs = fz::tracking_fit_inputs();
   o.terms = 5;
   o.range_quantile = 0.0;
   o.tune_generations = 0;
   const fz::FitResult fit = fz::fit_controller(known_samples(), o);
-  CHECK(fit.report.tracking);
+  CHECK(fit.report.structure == fz::FitStructure::tracking);
   CHECK(fit.report.law.kp_per_m == Approx(known.kp_per_m));
   CHECK(fit.engine.rule_count() == 3 * 2 * 5 * 5);
   REQUIRE(fit.engine.inputs().at(0).name == "phase");

@@ -19,6 +19,9 @@ inline void add_sample(fuzzy::TrainingSet& s, const fuzzy::Features& f, double s
   s.case_index.push_back(case_index);
   s.heldout.push_back(0);
   s.time_s.push_back(time_s);
+  s.iteration.push_back(0);
+  s.source.push_back(0);
+  s.weight.push_back(1.0);
 }
 
 // Cases 0 .. count-1, passed on the left, none held out.

@@ -63,7 +63,7 @@ Assessment assess_run(const RunMetrics& m, const SolveSettings& s) {
 }
 
 DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double horizon_s, Controller& controller,
-                          const ClosedLoopSettings& loop) {
+                          const ClosedLoopSettings& loop, const StepObserver& visit) {
   validate(loop, s.step_s);
   SolveSettings driven = s;
   driven.vehicle.actuators.delay_s += loop.delay_s;
@@ -81,7 +81,8 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
   Input held{};
   ReferenceRun run = run_driver(
       c, driven, horizon_s, [&](double) { return held; },
-      [&](const Simulator& sim, const RunMetrics&) {
+      [&](const Simulator& sim, const RunMetrics& so_far) {
+        if (visit) visit(sim, so_far);
         if (sim.steps() % every != 0) return;
         State seen = sim.state();
         if (k > 0.0) {

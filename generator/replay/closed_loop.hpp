@@ -50,8 +50,10 @@ struct DriverRun {
 // The run's assessment under the settings' objective (wraps assess()).
 Assessment assess_run(const RunMetrics& m, const SolveSettings& s);
 
+// `visit`, when given, sees every step's state before the controller does
+// (DAgger samples the states the controller visits there).
 DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double horizon_s, Controller& controller,
-                          const ClosedLoopSettings& loop);
+                          const ClosedLoopSettings& loop, const StepObserver& visit = {});
 
 // Full braking (the actuators' brake_max_n) and no steer from t = 0.
 DriverRun run_brake_only(const CaseSpec& c, const SolveSettings& s, double horizon_s);

@@ -41,6 +41,10 @@ struct Grid {
   std::string name, description;
   SolveSettings settings;
   std::vector<CaseSpec> cases;
+  // Empty, or one per case: the manoeuvre a mid-manoeuvre case was on, which
+  // solve() judges beside its own result (DAgger's labels; not from a file);
+  // one with no genes: none for that case.
+  std::vector<Continuation> continuations;
   std::size_t blocks = 0;
   std::size_t skipped_below_limit = 0;
 };

@@ -228,7 +228,10 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
                 return;
               }
               const std::size_t index = missing[k];
-              auto r = std::make_unique<SolveResult>(solve(grid.cases[index], settings));
+              const Continuation* planned =
+                  grid.continuations.empty() || grid.continuations.at(index).genes.empty() ? nullptr
+                                                                                           : &grid.continuations[index];
+              auto r = std::make_unique<SolveResult>(solve(grid.cases[index], settings, planned));
               const std::string outcome(to_string(r->assessment.outcome));
               if (r->assessment.outcome == Outcome::success) ++successes;
               {

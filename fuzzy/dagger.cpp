@@ -1,0 +1,269 @@
+#include "fuzzy/dagger.hpp"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "fuzzy/closed_loop.hpp"
+#include "generator/io/dataset.hpp"
+#include "generator/io/h5.hpp"
+#include "generator/io/start_case_toml.hpp"
+#include "generator/sweep/digest.hpp"
+#include "generator/util/error.hpp"
+#include "generator/vehicle/tyre.hpp"
+
+namespace swerve::fuzzy {
+
+SolveSettings label_solve_settings(SolveSettings s) {
+  s.de.population = 24;
+  s.de.generations = 40;
+  s.de.stall_generations = 15;
+  s.restarts = 0;
+  s.polish.max_evaluations = 40;
+  return s;
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A case's parameters as one string: the scenarios and the dataset's cases
+// come from the same grid arithmetic, so equal cases have equal numbers.
+std::string case_key(const CaseSpec& c) {
+  const Obstacle& o = c.obstacle;
+  return fmt::format("{:.17g} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}", c.speed_mps,
+                     static_cast<int>(c.surface), o.gap_m, o.length_m, o.width_m, o.lateral_offset_m, o.speed_mps,
+                     o.decel_mps2);
+}
+
+struct Optimal {
+  std::vector<double> genes;
+  double horizon_s = 0.0;
+};
+
+// The dataset's successful results by case: what a state of that scenario
+// is warm-started with.
+std::map<std::string, Optimal> read_optimal(const std::filesystem::path& file) {
+  const h5::File f = h5::File::open_read(file);
+  read_dataset_root(f);
+  const h5::Table t = h5::read_table(f.root(), "summary");
+  std::map<std::string, Optimal> out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (!t.get<std::uint8_t>("success")[r] || t.get<std::uint8_t>("from_state")[r]) continue;
+    CaseSpec c;
+    c.speed_mps = t.get<double>("speed_kmh")[r] / 3.6;
+    c.surface = parse_surface(t.get<std::string>("surface")[r], file.string() + ": /summary surface");
+    c.obstacle = Obstacle{t.get<double>("gap_m")[r],
+                          t.get<double>("obstacle_length_m")[r],
+                          t.get<double>("obstacle_width_m")[r],
+                          t.get<double>("obstacle_offset_m")[r],
+                          t.get<double>("obstacle_speed_kmh")[r] / 3.6,
+                          t.get<double>("obstacle_decel_mps2")[r]};
+    const std::string g = "cases/" + case_group_name(t.get<std::uint64_t>("case_index")[r]);
+    out[case_key(c)] = {h5::read_column<double>(f.root(), g + "/genes"), t.get<double>("horizon_s")[r]};
+  }
+  return out;
+}
+
+// A state the rulebase visited, as a case to solve again.
+struct Visit {
+  std::size_t scenario = 0;
+  double t_s = 0.0;
+  CaseSpec state;
+};
+
+struct Replay {
+  Assessment assessment;
+  double cost = 0.0;
+  std::vector<Visit> visits;
+};
+
+// Drives `engine` on every scenario (in parallel, one controller each) and,
+// with `states` > 0, keeps that many of the states each run visits.
+std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const ClosedLoopSettings& loop,
+                           std::size_t states) {
+  SolveSettings settings = scenarios.settings;
+  settings.parallel = false;
+  const FeatureBinding binding = bind_features(engine, engine.name());
+  std::vector<Replay> out(scenarios.cases.size());
+  constexpr double candidate_interval_s = 0.05;
+  tbb::parallel_for(std::size_t{0}, scenarios.cases.size(), [&](std::size_t i) {
+    const CaseSpec& c = scenarios.cases[i];
+    const double horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
+    const auto every = static_cast<std::size_t>(std::llround(candidate_interval_s / settings.step_s));
+    // The last second of a horizon leaves a re-solve nothing to do.
+    const double last_s = horizon_s - 1.0;
+    std::vector<Visit> candidates;
+    FuzzyController controller(engine, binding);
+    const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, loop, [&](const Simulator& sim, const RunMetrics& so_far) {
+      if (states == 0 || sim.steps() == 0 || sim.steps() % every != 0 || sim.stopped() || sim.time_s() > last_s) return;
+      if (sim.state().vx_mps < 1.0) return;
+      CaseSpec from = case_from(c, sim, so_far);
+      try {  // a car that has spun round is past helping, and no case starts from there
+        validate(from);
+      } catch (const InputError&) {
+        return;
+      }
+      candidates.push_back({i, sim.time_s(), std::move(from)});
+    });
+    Replay& r = out[i];
+    r.assessment = run.assessment;
+    const bool ok = run.assessment.outcome == Outcome::success;
+    r.cost = scenario_cost(run.assessment, ok ? 0.0 : lateral_shortfall_fraction(run.controls));
+    const std::size_t m = candidates.size(), n = std::min(states, m);
+    for (std::size_t j = 0; j < n; ++j)  // evenly over the run, the first period included
+      r.visits.push_back(std::move(candidates[(j * m) / n]));
+  });
+  return out;
+}
+
+// The label sweep's grid: the visited states, warm-started where the dataset
+// has the scenario's optimal manoeuvre. Its text (what a resume compares) is
+// a digest of the states and the settings.
+Grid label_grid(const std::vector<Visit>& visits, const Grid& scenarios, const std::map<std::string, Optimal>& optimal,
+                std::size_t iteration) {
+  Grid g;
+  g.name = fmt::format("dagger-{}", iteration);
+  g.description = fmt::format("states the rulebase of DAgger iteration {} visited on {}", iteration, scenarios.name);
+  g.settings = label_solve_settings(scenarios.settings);
+  std::string states;
+  for (const Visit& v : visits) {
+    g.cases.push_back(v.state);
+    states += fmt::format("scenario {} t {:.17g}\n{}", v.scenario, v.t_s, start_case_toml(v.state));
+    Continuation planned;
+    planned.offset_s = v.t_s;
+    const CaseSpec& from = scenarios.cases[v.scenario];
+    if (auto it = optimal.find(case_key(from)); it != optimal.end()) {
+      const EncodingSettings e = encoding_for(from, scenarios.settings, it->second.horizon_s);
+      if (it->second.genes.size() == gene_count(e)) {
+        planned.genes = it->second.genes;
+        planned.manoeuvre = decode(planned.genes, e).shifted(v.t_s);
+      }
+    }
+    g.continuations.push_back(std::move(planned));
+  }
+  g.file = fmt::format("DAgger iteration {}", iteration);
+  g.text = fmt::format("# DAgger iteration {} on {} ({} scenarios): {} visited states\n# states digest {}\n"
+                       "# settings {}\n",
+                       iteration, scenarios.name, scenarios.cases.size(), visits.size(), text_digest(states),
+                       settings_json(g.settings));
+  return g;
+}
+
+// The labels of a finished sweep: per state, the re-solve's command at t = 0,
+// as training samples of iteration `iteration`; returns how many came from a
+// successful re-solve.
+std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels, const std::vector<Visit>& visits,
+                          const Grid& scenarios, std::size_t iteration, double weight) {
+  const h5::File f = h5::File::open_read(labels);
+  const h5::Table t = h5::read_table(f.root(), "summary");
+  if (t.rows() != visits.size()) throw InputError(fmt::format("{}: {} cases, expected {}", labels.string(), t.rows(), visits.size()));
+  const VehicleConfig& cfg = scenarios.settings.vehicle;
+  std::size_t successes = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::uint64_t index = t.get<std::uint64_t>("case_index")[r];
+    successes += t.get<std::uint8_t>("success")[r];
+    const Visit& v = visits.at(index);
+    const std::string g = "cases/" + case_group_name(index) + "/inputs/";
+    const double steer = h5::read_column<double>(f.root(), g + "steer_rad").at(0);
+    const double brake = h5::read_column<double>(f.root(), g + "brake_n").at(0);
+    const Scenario sc = v.state.scenario();
+    const TyreParams tyre = cfg.surfaces.tyre(sc.surface, cfg.switches);
+    const Side side = evasion_side(sc, cfg.vehicle);
+    const State& ego = v.state.start->vehicle.state;
+    const Features x = features(ego, sense_obstacle(sc, cfg.vehicle, 0.0), sc.road, cfg.vehicle, tyre, side);
+    const OutputScales k = output_scales(ego.vx_mps, tyre.D, slip_at_force_fraction_rad(tyre, 0.9), cfg.vehicle);
+    set.features.insert(set.features.end(), x.begin(), x.end());
+    set.outputs.push_back(side_sign(side) * steer);
+    set.outputs.push_back(brake);
+    set.output_scales.push_back(k.steer_rad);
+    set.output_scales.push_back(k.brake_n);
+    set.case_index.push_back(v.scenario);
+    set.heldout.push_back(0);
+    set.time_s.push_back(v.t_s);
+    set.iteration.push_back(iteration);
+    set.source.push_back(static_cast<std::uint8_t>(SampleSource::resolved));
+    set.weight.push_back(weight);
+  }
+  return successes;
+}
+
+bool better_score(const ClosedLoopScore& a, const ClosedLoopScore& b) {
+  return a.successes != b.successes ? a.successes > b.successes : a.cost < b.cost;
+}
+
+}  // namespace
+
+DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& dataset, const Grid& scenarios,
+                        const std::filesystem::path& dir, const DaggerOptions& o,
+                        const std::function<void(const DaggerIteration&)>& on_iteration) {
+  if (o.iterations < 1) throw InputError(fmt::format("--iterations: must be at least 1 (got {})", o.iterations));
+  if (scenarios.cases.empty()) throw InputError(fmt::format("{}: no scenario to run DAgger on", scenarios.file));
+  if (o.states_per_scenario < 1) throw InputError("--dagger-states: must be at least 1");
+  if (!(o.label_weight > 0.0)) throw InputError("--dagger-label-weight: must be > 0");
+  const std::map<std::string, Optimal> optimal = read_optimal(dataset);
+  DaggerResult out;
+  out.set = base;
+  std::optional<ClosedLoopScore> best;
+  for (std::size_t k = 0; k <= o.iterations; ++k) {
+    DaggerIteration it;
+    it.iteration = k;
+    it.samples = out.set.count();
+    auto t0 = std::chrono::steady_clock::now();
+    FitResult fit = fit_controller(out.set, o.fit);
+    it.fit_wall_s = seconds_since(t0);
+    it.rules_from_labels = fit.report.rules_from_labels;
+    it.rules_from_prior = fit.report.rules_from_prior;
+    t0 = std::chrono::steady_clock::now();
+    const bool label = k < o.iterations;
+    const std::vector<Replay> runs = replay(fit.engine, scenarios, o.loop, label ? o.states_per_scenario : 0);
+    it.replay_wall_s = seconds_since(t0);
+    double cost = 0.0;
+    std::vector<Visit> visits;
+    for (const Replay& r : runs) {
+      it.training.successes += r.assessment.outcome == Outcome::success ? 1 : 0;
+      cost += r.cost;
+      visits.insert(visits.end(), r.visits.begin(), r.visits.end());
+    }
+    it.training.scenarios = runs.size();
+    it.training.cost = cost / static_cast<double>(runs.size());
+    if (!best || better_score(it.training, *best)) {
+      best = it.training;
+      out.best = out.iterations.size();
+      out.fit = std::move(fit);
+      out.best_set = out.set;  // T_k
+    }
+    if (label) {
+      it.states = visits.size();
+      const Grid g = label_grid(visits, scenarios, optimal, k);
+      const std::filesystem::path labels = dir / fmt::format("iteration-{}", k) / "labels.h5";
+      std::filesystem::create_directories(labels.parent_path());
+      SweepOptions sweep = o.sweep;
+      sweep.resume = true;
+      t0 = std::chrono::steady_clock::now();
+      const SweepReport rep = run_sweep(g, labels, sweep);
+      it.label_wall_s = seconds_since(t0);
+      it.labels_resumed = rep.already_complete || rep.resumed == rep.total;
+      if (!rep.complete) {
+        out.interrupted = true;
+        out.iterations.push_back(it);
+        if (on_iteration) on_iteration(it);
+        break;
+      }
+      it.label_successes = append_labels(out.set, labels, visits, scenarios, k + 1, o.label_weight);
+      it.labels = visits.size();
+    }
+    out.iterations.push_back(it);
+    if (on_iteration) on_iteration(it);
+  }
+  return out;
+}
+
+}  // namespace swerve::fuzzy

@@ -1,0 +1,82 @@
+#include "fuzzy/label_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "generator/util/error.hpp"
+
+namespace swerve::fuzzy {
+
+std::vector<Axis> label_input_axes() {
+  const std::vector<Axis> cascade = cascade_input_axes();
+  return {cascade[0], {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-1.5, 1.5, 5}};
+}
+
+namespace {
+
+// The two terms of a uniform partition with shoulders that x fires, and
+// their memberships (which sum to 1).
+struct Pair {
+  std::size_t k;
+  double w0, w1;  // memberships of terms k and k + 1 (k + 1 == n: none)
+};
+Pair fire(const Axis& a, double x) {
+  if (!(x > a.lo)) return {0, 1.0, 0.0};
+  if (!(x < a.hi)) return {a.n - 1, 1.0, 0.0};
+  const double u = (x - a.lo) / a.spacing();
+  const std::size_t k = std::min(static_cast<std::size_t>(u), a.n - 2);
+  const double f = u - static_cast<double>(k);
+  return {k, 1.0 - f, f};
+}
+
+}  // namespace
+
+LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> y,
+                       std::span<const double> w_sample, const CascadeLaw& prior, double min_weight) {
+  const std::size_t ni = axes.size();
+  if (ni != cascade_inputs.size()) throw InputError("label surface: needs one axis per cascade input");
+  if (x.size() % ni != 0 || y.size() != x.size() / ni * 2 || (!w_sample.empty() && w_sample.size() != x.size() / ni))
+    throw InputError("label surface: inconsistent samples");
+  LabelCells out;
+  out.centres = cell_centres(axes);
+  const std::size_t cells = out.centres.size() / ni;
+  std::vector<double> sum(cells * 2, 0.0);
+  out.weight.assign(cells, 0.0);
+  std::vector<std::size_t> stride(ni, 1);
+  for (std::size_t j = ni - 1; j-- > 0;) stride[j] = stride[j + 1] * axes[j + 1].n;
+  const std::size_t samples = x.size() / ni;
+  std::vector<Pair> p(ni);
+  for (std::size_t s = 0; s < samples; ++s) {
+    for (std::size_t j = 0; j < ni; ++j) p[j] = fire(axes[j], x[s * ni + j]);
+    for (std::size_t corner = 0; corner < (std::size_t{1} << ni); ++corner) {
+      double w = w_sample.empty() ? 1.0 : w_sample[s];
+      std::size_t cell = 0;
+      for (std::size_t j = 0; j < ni && w > 0.0; ++j) {
+        const bool up = (corner >> j) & 1;
+        w *= up ? p[j].w1 : p[j].w0;
+        cell += (p[j].k + (up ? 1 : 0)) * stride[j];
+      }
+      if (!(w > 0.0)) continue;
+      out.weight[cell] += w;
+      sum[cell * 2] += w * y[s * 2];
+      sum[cell * 2 + 1] += w * y[s * 2 + 1];
+    }
+  }
+  out.values.resize(cells * 2);
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (out.weight[c] >= min_weight) {
+      out.values[c * 2] = sum[c * 2] / out.weight[c];
+      out.values[c * 2 + 1] = sum[c * 2 + 1] / out.weight[c];
+      ++out.from_labels;
+    } else {
+      const double* m = &out.centres[c * ni];
+      const auto law = cascade_command(prior, m[0], m[1], m[2], m[3]);
+      out.values[c * 2] = law[0];
+      out.values[c * 2 + 1] = law[1];
+      ++out.from_prior;
+    }
+  }
+  return out;
+}
+
+}  // namespace swerve::fuzzy

@@ -1,0 +1,103 @@
+// The rule surface learned from labels (swerve fit --structure labels): each
+// cell's conclusion is the firing-strength-weighted mean of the labels that
+// reach it, the cascade law only where none do, and the fitted rulebase says
+// those means in closed form at the cells' centres.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "fuzzy/fit.hpp"
+#include "fuzzy/label_surface.hpp"
+#include "fuzzy/names.hpp"
+#include "tests/training_set_fixture.hpp"
+
+using namespace swerve;
+namespace fz = swerve::fuzzy;
+
+namespace {
+
+using test::feature_index;
+
+// The index of the cell whose centre is `point` (cascade_inputs' order).
+std::size_t cell_at(const std::vector<fz::Axis>& axes, const fz::LabelCells& c, std::array<double, 4> point) {
+  for (std::size_t i = 0; i < c.weight.size(); ++i) {
+    bool same = true;
+    for (std::size_t j = 0; j < 4; ++j) same = same && std::fabs(c.centres[i * 4 + j] - point[j]) < 1e-12;
+    if (same) return i;
+  }
+  FAIL("no cell at that centre");
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("label surface: a cell's conclusion is its labels' weighted mean, the prior where none reach",
+          "[fuzzy][fit]") {
+  const std::vector<fz::Axis> axes = fz::label_input_axes();
+  REQUIRE(axes.size() == 4);
+  const fz::CascadeLaw prior;
+  // Two samples at one cell's centre (labels 0.2 and 0.4), and one midway
+  // between two cells along clear_ratio (label 1.0, weight 1/2 in each).
+  const std::vector<double> x = {2.0, 0.5, 0.0, 0.0,  //
+                                 2.0, 0.5, 0.0, 0.0,  //
+                                 2.0, 0.875, 1.5, 0.0};
+  const std::vector<double> y = {0.2, 0.0, 0.4, 0.1, 1.0, 0.0};
+  const fz::LabelCells c = fz::label_cells(axes, x, y, {}, prior, 0.5);
+  REQUIRE(c.weight.size() == 2 * 5 * 5 * 5);
+  const std::size_t a = cell_at(axes, c, {1.02, 0.5, 0.0, 0.0});
+  CHECK(c.weight[a] == Approx(2.0));
+  CHECK(c.values[a * 2] == Approx(0.3));
+  CHECK(c.values[a * 2 + 1] == Approx(0.05));
+  // clear_ratio 0.875 lies halfway between the centres 0.5 and 1.25; stopping_error 1.5 is a centre.
+  for (const double clear : {0.5, 1.25}) {
+    const std::size_t b = cell_at(axes, c, {1.02, clear, 1.5, 0.0});
+    CHECK(c.weight[b] == Approx(0.5));
+    CHECK(c.values[b * 2] == Approx(1.0));
+  }
+  CHECK(c.from_labels == 3);
+  CHECK(c.from_prior == c.weight.size() - 3);
+  // Every other cell says the cascade law at its centre.
+  const std::size_t p = cell_at(axes, c, {0.98, -1.0, 3.0, 1.5});
+  CHECK(c.weight[p] == 0.0);
+  const auto law = fz::cascade_command(prior, 0.98, -1.0, 3.0, 1.5);
+  CHECK(c.values[p * 2] == law[0]);
+  CHECK(c.values[p * 2 + 1] == law[1]);
+  // Below the minimum weight the labels do not count.
+  const fz::LabelCells strict = fz::label_cells(axes, x, y, {}, prior, 1.0);
+  CHECK(strict.from_labels == 1);
+  // A sample's weight scales its say: the third sample at weight 4 makes its two cells count.
+  const std::vector<double> w = {1.0, 1.0, 4.0};
+  const fz::LabelCells weighted = fz::label_cells(axes, x, y, w, prior, 1.0);
+  CHECK(weighted.from_labels == 3);
+  CHECK(weighted.weight[a] == Approx(2.0));
+}
+
+TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {
+  fz::TrainingSet set;
+  test::add_cases(set, 1);
+  const std::array<double, 3> steer = {0.15, -0.4, 0.7};
+  const std::array<double, 3> clear = {-0.25, 0.5, 1.25};
+  for (std::size_t k = 0; k < 3; ++k)
+    for (int rep = 0; rep < 3; ++rep) {
+      fz::Features f{};
+      f[feature_index("brake_ratio")] = 2.0;
+      f[feature_index("clear_ratio")] = clear[k];
+      f[feature_index("friction")] = 1.0;
+      test::add_sample(set, f, steer[k], 0.0, 0, 0.05 * static_cast<double>(3 * k + rep));
+    }
+  fz::FitOptions o;
+  o.inputs = fz::cascade_fit_inputs();
+  o.tune_generations = 0;
+  REQUIRE(o.structure == fz::FitStructure::labels);  // the default
+  const fz::FitResult fit = fz::fit_controller(set, o);
+  CHECK(fit.report.rules_from_labels == 3);
+  CHECK(fit.report.rules_from_prior == 247);
+  CHECK(fit.engine.rule_count() == 250);
+  fz::Engine e = fit.engine;
+  const double spacing = 2.0 / 16.0;  // the steer fraction's terms
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::vector<double> in = {2.0, clear[k], 0.0, 0.0};
+    const auto out = e.process(in);
+    CHECK(std::fabs(out[0] - steer[k]) <= 0.5 * spacing + 1e-9);
+  }
+}

@@ -68,6 +68,7 @@ struct FitCliOptions {
   std::size_t iterations = fuzzy::DaggerOptions{}.iterations;
   std::size_t dagger_states = fuzzy::DaggerOptions{}.states_per_scenario;
   double dagger_label_weight = fuzzy::DaggerOptions{}.label_weight;
+  double dagger_lookahead_s = fuzzy::DaggerOptions{}.label_lookahead_s;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -203,6 +204,7 @@ void run(const FitCliOptions& o) {
     d.iterations = o.iterations;
     d.states_per_scenario = o.dagger_states;
     d.label_weight = o.dagger_label_weight;
+    d.label_lookahead_s = o.dagger_lookahead_s;
     d.fit = fo;
     d.sweep.threads = o.threads;
     d.sweep.stop_requested = stop_requested;
@@ -436,6 +438,9 @@ void add_fit(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--dagger-label-weight", o->dagger_label_weight,
                   "how many trajectory samples one DAgger label counts as in the labels structure's fit")
+      ->capture_default_str();
+  cmd->add_option("--dagger-label-lookahead-s", o->dagger_lookahead_s,
+                  "a DAgger label is the re-solved plan's command this far ahead [s]")
       ->capture_default_str();
   cmd->add_option("--dagger-dir", o->dagger_dir,
                   "where DAgger keeps its labels (default: OUTPUT with .dagger for .fll); run the same command "

@@ -161,7 +161,7 @@ Grid label_grid(const std::vector<Visit>& visits, const Grid& scenarios, const s
 // as training samples of iteration `iteration`; returns how many came from a
 // successful re-solve.
 std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels, const std::vector<Visit>& visits,
-                          const Grid& scenarios, std::size_t iteration, double weight) {
+                          const Grid& scenarios, std::size_t iteration, double weight, double lookahead_s) {
   const h5::File f = h5::File::open_read(labels);
   const h5::Table t = h5::read_table(f.root(), "summary");
   if (t.rows() != visits.size()) throw InputError(fmt::format("{}: {} cases, expected {}", labels.string(), t.rows(), visits.size()));
@@ -172,8 +172,11 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
     successes += t.get<std::uint8_t>("success")[r];
     const Visit& v = visits.at(index);
     const std::string g = "cases/" + case_group_name(index) + "/inputs/";
-    const double steer = h5::read_column<double>(f.root(), g + "steer_rad").at(0);
-    const double brake = h5::read_column<double>(f.root(), g + "brake_n").at(0);
+    const std::vector<double> t_s = h5::read_column<double>(f.root(), g + "t_s");
+    std::size_t at = 0;  // the first output sample at or after the lookahead
+    while (at + 1 < t_s.size() && t_s[at] < lookahead_s - 1e-9) ++at;
+    const double steer = h5::read_column<double>(f.root(), g + "steer_rad").at(at);
+    const double brake = h5::read_column<double>(f.root(), g + "brake_n").at(at);
     const Scenario sc = v.state.scenario();
     const TyreParams tyre = cfg.surfaces.tyre(sc.surface, cfg.switches);
     const Side side = evasion_side(sc, cfg.vehicle);
@@ -208,6 +211,8 @@ DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& da
   if (scenarios.cases.empty()) throw InputError(fmt::format("{}: no scenario to run DAgger on", scenarios.file));
   if (o.states_per_scenario < 1) throw InputError("--dagger-states: must be at least 1");
   if (!(o.label_weight > 0.0)) throw InputError("--dagger-label-weight: must be > 0");
+  if (!(o.label_lookahead_s >= 0.0 && o.label_lookahead_s <= 1.0))
+    throw InputError("--dagger-label-lookahead-s: must be between 0 and 1 s");
   const std::map<std::string, Optimal> optimal = read_optimal(dataset);
   DaggerResult out;
   out.set = base;
@@ -257,7 +262,8 @@ DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& da
         if (on_iteration) on_iteration(it);
         break;
       }
-      it.label_successes = append_labels(out.set, labels, visits, scenarios, k + 1, o.label_weight);
+      it.label_successes =
+          append_labels(out.set, labels, visits, scenarios, k + 1, o.label_weight, o.label_lookahead_s);
       it.labels = visits.size();
     }
     out.iterations.push_back(it);

@@ -9,8 +9,11 @@
 //      horizon nears its end (case_from(): state, actuators, accrued metrics);
 //   3. solve each again from there (a sweep of from-state cases at the label
 //      budget, warm-started with the scenario's optimal manoeuvre carried on:
-//      Continuation), and take the re-solved manoeuvre's command at t = 0 —
-//      what the expert would command in that state — as a label. A re-solve
+//      Continuation), and take the re-solved manoeuvre's command
+//      `label_lookahead_s` into its plan as the label: where the expert
+//      wants the wheels to be shortly (the actuators follow a command at
+//      their rate limit, so the command at t = 0 itself is often the end of
+//      a range the wheel never reaches, and taught bang-bang steer). A re-solve
 //      that finds no success still labels: its command is the one that
 //      fails least by the feasibility ranking (back onto the road, less
 //      penetration), which is what a controller in that state must learn;
@@ -43,6 +46,7 @@ struct DaggerOptions {
   std::size_t iterations = 3;          // >= 1: rounds of labelling (K + 1 fits)
   std::size_t states_per_scenario = 6;
   double label_weight = 20.0;
+  double label_lookahead_s = 0.1;
   ClosedLoopSettings loop;
   FitOptions fit;
   SweepOptions sweep;                  // threads, progress, stop; resume is always on

@@ -69,6 +69,7 @@ struct FitCliOptions {
   std::size_t dagger_states = fuzzy::DaggerOptions{}.states_per_scenario;
   double dagger_label_weight = fuzzy::DaggerOptions{}.label_weight;
   double dagger_lookahead_s = fuzzy::DaggerOptions{}.label_lookahead_s;
+  double dagger_trajectory_weight = fuzzy::DaggerOptions{}.trajectory_weight;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -205,6 +206,7 @@ void run(const FitCliOptions& o) {
     d.states_per_scenario = o.dagger_states;
     d.label_weight = o.dagger_label_weight;
     d.label_lookahead_s = o.dagger_lookahead_s;
+    d.trajectory_weight = o.dagger_trajectory_weight;
     d.fit = fo;
     d.sweep.threads = o.threads;
     d.sweep.stop_requested = stop_requested;
@@ -441,6 +443,9 @@ void add_fit(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--dagger-label-lookahead-s", o->dagger_lookahead_s,
                   "a DAgger label is the re-solved plan's command this far ahead [s]")
+      ->capture_default_str();
+  cmd->add_option("--dagger-trajectory-weight", o->dagger_trajectory_weight,
+                  "what the dataset's trajectory samples weigh beside the DAgger labels (0: start from the prior)")
       ->capture_default_str();
   cmd->add_option("--dagger-dir", o->dagger_dir,
                   "where DAgger keeps its labels (default: OUTPUT with .dagger for .fll); run the same command "

@@ -214,8 +214,10 @@ DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& da
   if (!(o.label_lookahead_s >= 0.0 && o.label_lookahead_s <= 1.0))
     throw InputError("--dagger-label-lookahead-s: must be between 0 and 1 s");
   const std::map<std::string, Optimal> optimal = read_optimal(dataset);
+  if (!(o.trajectory_weight >= 0.0)) throw InputError("--dagger-trajectory-weight: must be >= 0");
   DaggerResult out;
   out.set = base;
+  for (double& w : out.set.weight) w *= o.trajectory_weight;
   std::optional<ClosedLoopScore> best;
   for (std::size_t k = 0; k <= o.iterations; ++k) {
     DaggerIteration it;

@@ -46,6 +46,11 @@ struct DaggerOptions {
   std::size_t iterations = 3;          // >= 1: rounds of labelling (K + 1 fits)
   std::size_t states_per_scenario = 6;
   double label_weight = 20.0;
+  // What the dataset's trajectory samples weigh in the labels structure's
+  // fit (their own weight times this). 0: the first rulebase is the prior
+  // alone and every rule the labels set is set by a DAgger label (the
+  // open-loop labels do not drive: README, "DAgger").
+  double trajectory_weight = 1.0;
   double label_lookahead_s = 0.1;
   ClosedLoopSettings loop;
   FitOptions fit;

@@ -74,7 +74,7 @@ TEST_CASE("from state: the remainder of a run, started from its state, measures 
   }
 }
 
-TEST_CASE("from state: a re-solve from an optimal trajectory's state is at least as good as its remainder",
+TEST_CASE("from state: searching again from an optimal trajectory's state is at least as good as its remainder",
           "[from-state]") {
   for (const CaseSpec& c : {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(80, 1, Surface::wet), 1.8)}) {
     SolveSettings s;
@@ -192,7 +192,7 @@ TEST_CASE("from state: bad start states are refused by name", "[from-state]") {
   CHECK(case_seed(1, other) != case_seed(1, c));
 }
 
-TEST_CASE("from state: a state file reads back to the same case, and swerve solve --from-state solves it",
+TEST_CASE("from state: a state file reads back to the same case, and the command line's --from-state runs it",
           "[from-state]") {
   const CaseSpec c = at_multiple(static_case(90, 1), 1.6);
   const SolveSettings s;

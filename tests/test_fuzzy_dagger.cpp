@@ -95,6 +95,13 @@ TEST_CASE("swerve fit --dagger: labels the visited states, deterministic, resuma
   CHECK(nlohmann::json::parse(c.out)["dagger"]["iterations"][0]["labels_resumed"].get<bool>());
   CHECK(slurp(dir / "a.fll") == slurp(dir / "b.fll"));
 
+  // With the trajectory samples at weight 0 the first rulebase is the prior alone.
+  const Run p = swerve_cli(dir.dir, dagger + " -o p.fll --dagger-trajectory-weight 0");
+  REQUIRE(p.exit_code == 0);
+  const auto pj = nlohmann::json::parse(p.out)["dagger"]["iterations"];
+  CHECK(pj[0]["rules_from_labels"].get<int>() == 0);
+  CHECK(pj[0]["rules_from_prior"].get<int>() == 250);
+
   // Bad settings: one line, exit 2, nothing written.
   for (const char* bad : {"--dagger grid.toml --iterations 0", "--dagger grid.toml --dagger-states 0",
                           "--dagger missing.toml", "--dagger grid.toml --closed-loop-tune grid.toml"}) {

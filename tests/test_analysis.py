@@ -253,7 +253,7 @@ def main():
         # A training set beside the rulebase (as swerve fit writes it) is overlaid on the surfaces.
         with h5py.File(os.path.join(inputs, "avoid.train.h5"), "w") as f:
             f.attrs["schema"] = "swerve-training-set"
-            f.attrs["schema_version"] = 4
+            f.attrs["schema_version"] = 5
             f.attrs["feature_names"] = ["gap_m", "speed_kmh", "offset_m"]
             f.attrs["output_names"] = ["steer_rad", "brake_n"]
             rng = np.random.default_rng(1)

@@ -19,12 +19,9 @@ using namespace swerve;
 
 namespace {
 
+using test::at_multiple;
 using test::static_case;
 
-CaseSpec at_multiple(CaseSpec c, double multiple) {
-  c.obstacle.gap_m = multiple * case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).combined_gap_m;
-  return c;
-}
 
 // The case that goes on from `t_s` into the run of `m` on `c`.
 CaseSpec case_at(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s, double t_s) {

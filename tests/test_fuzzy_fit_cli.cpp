@@ -27,16 +27,8 @@ using swerve::test::write_text;
 
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-Run swerve_cli(const fs::path& dir, const std::string& args) {
-  const std::string cmd = fmt::format("cd '{}' && '{}' {} >out.txt 2>err.txt", dir.string(), SWERVE_BINARY, args);
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
-}
+using Run = swerve::test::CliRun;
+using swerve::test::swerve_cli;
 
 // 8 cases at a small optimiser budget (about 1 s of CPU); 5 succeed.
 const char* small_grid = R"(name = "fit_test"

@@ -14,12 +14,9 @@ using namespace swerve;
 
 namespace {
 
+using test::at_multiple;
 using test::static_case;
 
-CaseSpec at_multiple(CaseSpec c, double multiple) {
-  c.obstacle.gap_m = multiple * case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).combined_gap_m;
-  return c;
-}
 
 Assessment reference_assessment(const CaseSpec& c, const SolveSettings& s, const SolveResult& r,
                                 std::span<const double> genes) {

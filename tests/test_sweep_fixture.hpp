@@ -4,6 +4,9 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -75,5 +78,16 @@ inline std::string bytes_without_timing(const fs::path& p) {
 }
 
 inline const char* fixed_time = "2000-01-01T00:00:00Z";
+
+// A `swerve ARGS` run in `dir` through the shell, stdout and stderr kept.
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+inline CliRun swerve_cli(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" SWERVE_BINARY "' " + args + " >out.txt 2>err.txt";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
+}
 
 }  // namespace swerve::test

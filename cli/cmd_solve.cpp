@@ -32,7 +32,7 @@ CaseSpec case_of(const SolveOptions& o) {
   for (const CLI::Option* opt : {o.speed, o.gap})
     if (opt->count() == 0) throw InputError(fmt::format("{} is required (or give --from-state FILE)", opt->get_name()));
   const Scenario sc = o.c.scenario();
-  return {sc.speed_mps, sc.surface, *sc.obstacle};
+  return {sc.speed_mps, sc.surface, *sc.obstacle, std::nullopt};
 }
 
 void run(SolveOptions& o) {

@@ -70,6 +70,7 @@ struct FitCliOptions {
   double dagger_label_weight = fuzzy::DaggerOptions{}.label_weight;
   double dagger_lookahead_s = fuzzy::DaggerOptions{}.label_lookahead_s;
   double dagger_trajectory_weight = fuzzy::DaggerOptions{}.trajectory_weight;
+  double label_min_weight = fuzzy::FitOptions{}.label_min_weight;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -187,6 +188,7 @@ void run(const FitCliOptions& o) {
   if (cascade_grid && !fo.fraction_outputs)
     throw InputError(fmt::format("--outputs: the {} structure outputs fractions", o.structure));
   fo.terms = o.terms;
+  fo.label_min_weight = o.label_min_weight;
   fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;
   // The cascade's rules are not fitted to the samples, so tuning them towards
@@ -431,6 +433,9 @@ void add_fit(CLI::App& app) {
                   "the same law damping the heading too (+ heading_rad); cascade: every cell says a clearance/stopping "
                   "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
                   "RMSE tuning unless --tune-generations is given)")
+      ->capture_default_str();
+  cmd->add_option("--label-min-weight", o->label_min_weight,
+                  "labels structure: a cell whose labels weigh less than this (in samples) takes the prior")
       ->capture_default_str();
   cmd->add_option("--dagger", o->dagger_grid,
                   "DAgger on these scenarios (a grid file): replay, label the visited states by solving again from "

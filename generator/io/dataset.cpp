@@ -534,8 +534,7 @@ void write_case_parameters(const h5::Group& g, std::size_t index, const CaseSpec
   g.set_attr("obstacle_offset_m", o.lateral_offset_m);
   g.set_attr("obstacle_length_m", o.length_m);
   g.set_attr("obstacle_width_m", o.width_m);
-  const Scenario sc = c.scenario();
-  const VehicleStart start = sc.start.value_or(VehicleStart{State{0.0, 0.0, 0.0, c.speed_mps, 0.0, 0.0}, Input{}});
+  const VehicleStart start = c.start ? c.start->vehicle : lane_start(c.speed_mps);
   const AccruedMetrics& a = c.accrued();
   g.set_attr("from_state", std::int64_t{c.start.has_value()});
   g.set_attr("start_y_m", start.state.y_m);

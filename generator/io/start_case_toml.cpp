@@ -88,7 +88,7 @@ CaseSpec parse_start_case(std::string_view text, const std::string& name) {
 }
 
 std::string start_case_toml(const CaseSpec& c) {
-  const StartState st = c.start.value_or(StartState{{State{0.0, 0.0, 0.0, c.speed_mps, 0.0, 0.0}, Input{}}, {}});
+  const StartState st = c.start.value_or(StartState{lane_start(c.speed_mps), {}});
   const Obstacle& o = c.obstacle;
   const State& x = st.vehicle.state;
   const AccruedMetrics& a = st.accrued;

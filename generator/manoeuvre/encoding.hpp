@@ -157,7 +157,7 @@ class Manoeuvre {
   ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
   void fit_steer();                                    // the curve through knot_values_rad_
   void balance_steer(SteerBalance balance, double steer_max_rad);
-  // The initial steer's blend into the window, h(u) and dh/du.
+  // The initial steer's blend into the window, h(u) at u = (t − start) / window.
   double blend(double t_s) const noexcept;
   // ∫ δ dt and ∫ t δ dt over the window.
   std::array<double, 2> steer_moments() const noexcept;

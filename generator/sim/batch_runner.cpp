@@ -7,7 +7,7 @@ BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface,
     : model_(model),
       params_(resolve_single_track(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),
-      start_(start.value_or(VehicleStart{State{0.0, 0.0, 0.0, cruise_speed_mps, 0.0, 0.0}, Input{}})),
+      start_(start.value_or(lane_start(cruise_speed_mps))),
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
       kernel_(kernel) {}
 

@@ -52,6 +52,10 @@ struct VehicleStart {
   Input applied;
 };
 
+// Where a car starts unless told otherwise: straight in its lane centre at
+// `speed_mps`, nothing on the steer or the brake.
+inline VehicleStart lane_start(double speed_mps) { return {State{0.0, 0.0, 0.0, speed_mps, 0.0, 0.0}, Input{}}; }
+
 struct Scenario {
   // The speed the car cruises at (its drive force holds it) and starts at,
   // unless `start` says otherwise.

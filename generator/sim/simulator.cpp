@@ -23,18 +23,18 @@ ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, dou
 
 Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
                      const std::optional<VehicleStart>& start)
+    : Simulator(model, cfg, surface, cruise_speed_mps, step_s, start.value_or(lane_start(cruise_speed_mps))) {}
+
+Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+                     const VehicleStart& start)
     : model_(model),
       params_(resolve_single_track(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
-      actuator_(actuator_model_, start ? start->applied : Input{}),
-      stop_time_s_(std::numeric_limits<double>::quiet_NaN()) {
-  state_.vx_mps = cruise_speed_mps;
-  if (start) {
-    state_ = start->state;
-    applied_ = start->applied;
-  }
-}
+      actuator_(actuator_model_, start.applied),
+      state_(start.state),
+      applied_(start.applied),
+      stop_time_s_(std::numeric_limits<double>::quiet_NaN()) {}
 
 void Simulator::step(const Input& command) {
   const Input next = actuator_.step(actuator_model_, command, applied_);

@@ -50,6 +50,9 @@ class Simulator {
   Forces forces(State* derivative_out = nullptr) const;
 
  private:
+  Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+            const VehicleStart& start);
+
   Model model_;
   SingleTrackParams params_;
   double step_s_;

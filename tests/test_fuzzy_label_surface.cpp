@@ -19,7 +19,7 @@ namespace {
 using test::feature_index;
 
 // The index of the cell whose centre is `point` (cascade_inputs' order).
-std::size_t cell_at(const std::vector<fz::Axis>& axes, const fz::LabelCells& c, std::array<double, 4> point) {
+std::size_t cell_at(const fz::LabelCells& c, std::array<double, 4> point) {
   for (std::size_t i = 0; i < c.weight.size(); ++i) {
     bool same = true;
     for (std::size_t j = 0; j < 4; ++j) same = same && std::fabs(c.centres[i * 4 + j] - point[j]) < 1e-12;
@@ -44,20 +44,20 @@ TEST_CASE("label surface: a cell's conclusion is its labels' weighted mean, the 
   const std::vector<double> y = {0.2, 0.0, 0.4, 0.1, 1.0, 0.0};
   const fz::LabelCells c = fz::label_cells(axes, x, y, {}, prior, 0.5);
   REQUIRE(c.weight.size() == 2 * 5 * 5 * 5);
-  const std::size_t a = cell_at(axes, c, {1.02, 0.5, 0.0, 0.0});
+  const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0});
   CHECK(c.weight[a] == Approx(2.0));
   CHECK(c.values[a * 2] == Approx(0.3));
   CHECK(c.values[a * 2 + 1] == Approx(0.05));
   // clear_ratio 0.875 lies halfway between the centres 0.5 and 1.25; stopping_error 1.5 is a centre.
   for (const double clear : {0.5, 1.25}) {
-    const std::size_t b = cell_at(axes, c, {1.02, clear, 1.5, 0.0});
+    const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
     CHECK(c.values[b * 2] == Approx(1.0));
   }
   CHECK(c.from_labels == 3);
   CHECK(c.from_prior == c.weight.size() - 3);
   // Every other cell says the cascade law at its centre.
-  const std::size_t p = cell_at(axes, c, {0.98, -1.0, 3.0, 1.5});
+  const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 1.5});
   CHECK(c.weight[p] == 0.0);
   const auto law = fz::cascade_command(prior, 0.98, -1.0, 3.0, 1.5);
   CHECK(c.values[p * 2] == law[0]);

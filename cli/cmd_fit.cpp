@@ -22,7 +22,6 @@
 #include "cli/stop_signal.hpp"
 #include "fuzzy/cascade_law.hpp"
 #include "fuzzy/dagger.hpp"
-#include "fuzzy/label_surface.hpp"
 #include "fuzzy/closed_loop_tune.hpp"
 #include "fuzzy/fcl.hpp"
 #include "fuzzy/fis.hpp"
@@ -163,9 +162,8 @@ void run(const FitCliOptions& o) {
   }
   fuzzy::FitOptions fo;
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
-  const bool tracking = fo.structure == fuzzy::FitStructure::tracking || fo.structure == fuzzy::FitStructure::tracking_heading;
-  const bool heading = fo.structure == fuzzy::FitStructure::tracking_heading;
-  const bool cascade_grid = fo.structure == fuzzy::FitStructure::cascade || fo.structure == fuzzy::FitStructure::labels;
+  const bool tracking = fuzzy::is_tracking(fo.structure), heading = fo.structure == fuzzy::FitStructure::tracking_heading;
+  const bool cascade_grid = fuzzy::on_cascade_inputs(fo.structure);
   if (tracking && !o.inputs.empty())
     throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(heading)));
   if (cascade_grid && !o.inputs.empty())
@@ -342,8 +340,7 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  const auto cascade_axes =
-      r.structure == fuzzy::FitStructure::labels ? fuzzy::label_input_axes() : fuzzy::cascade_input_axes();
+  const std::vector<fuzzy::Axis>& cascade_axes = fit.layout.inputs;  // fixed on the cascade's grids
   const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} brake_ratio, {} clear_ratio, {} "
                                                             "stopping_error_m and {} turn_ratio terms",
                                                             o.structure, cascade_axes[0].n, cascade_axes[1].n,

@@ -48,7 +48,7 @@ std::optional<double> fit_track_limit(const TrainingSet& set, double gravity_mps
   for (std::size_t i = 0; i < set.count();) {
     std::size_t end = i + 1;
     while (end < set.count() && set.case_index[end] == set.case_index[i]) ++end;
-    const bool trajectory = set.source.empty() || set.source[i] == static_cast<std::uint8_t>(SampleSource::trajectory);
+    const bool trajectory = set.source[i] == static_cast<std::uint8_t>(SampleSource::trajectory);
     if (!set.heldout[i] && trajectory && at(i, ratio) >= 1.0) {
       double peak = 0.0;
       for (std::size_t k = i + 1; k < end; ++k) {

@@ -162,9 +162,10 @@ constexpr StructureName structure_names[] = {{FitStructure::labels, "labels"},
                                               {FitStructure::tracking, "tracking"},
                                               {FitStructure::tracking_heading, "tracking-heading"},
                                               {FitStructure::cascade, "cascade"}};
+}  // namespace
+
 bool is_tracking(FitStructure s) { return s == FitStructure::tracking || s == FitStructure::tracking_heading; }
 bool on_cascade_inputs(FitStructure s) { return s == FitStructure::cascade || s == FitStructure::labels; }
-}  // namespace
 
 std::string_view to_string(FitStructure s) {
   for (const StructureName& n : structure_names)
@@ -202,7 +203,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
       continue;
     }
     ++rep.training_samples;
-    w.push_back(set.weight.empty() ? 1.0 : set.weight[i]);
+    w.push_back(set.weight[i]);
     for (std::size_t j : inputs) x.push_back(set.features[i * feature_count + j]);
     for (std::size_t k = 0; k < output_count; ++k)
       y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));

@@ -46,6 +46,10 @@ std::string_view to_string(FitStructure s);
 // InputError naming `where` and the names there are.
 FitStructure parse_fit_structure(std::string_view name, std::string_view where);
 std::string fit_structure_names();  // "labels, wang-mendel, ..."
+// tracking or tracking-heading: the inputs tracking_fit_inputs(), the law fitted or given.
+bool is_tracking(FitStructure s);
+// cascade or labels: the cascade's inputs on fixed axes, fraction outputs, a cascade law.
+bool on_cascade_inputs(FitStructure s);
 
 struct FitOptions {
   FitStructure structure = FitStructure::labels;

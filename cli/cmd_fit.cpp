@@ -119,11 +119,15 @@ void run(const FitCliOptions& o) {
     throw InputError("--closed-loop-cases: needs --closed-loop-tune SCENARIOS.toml");
   }
   std::optional<Grid> dagger_grid;
+  fuzzy::DaggerOptions d;
   if (!o.dagger_grid.empty()) {
     dagger_grid = read_grid_file(o.dagger_grid);
-    if (dagger_grid->cases.empty()) throw InputError(fmt::format("--dagger {}: no scenario", o.dagger_grid));
-    if (o.iterations < 1) throw InputError(fmt::format("--iterations: must be at least 1 (got {})", o.iterations));
-    if (o.dagger_states < 1) throw InputError(fmt::format("--dagger-states: must be at least 1 (got {})", o.dagger_states));
+    d.iterations = o.iterations;
+    d.states_per_scenario = o.dagger_states;
+    d.label_weight = o.dagger_label_weight;
+    d.label_lookahead_s = o.dagger_lookahead_s;
+    d.trajectory_weight = o.dagger_trajectory_weight;
+    fuzzy::validate(d);
     if (fuzzy::is_training_set_file(o.input))
       throw InputError(fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
                                    "warm-start the labels)",
@@ -203,12 +207,6 @@ void run(const FitCliOptions& o) {
   if (dagger_grid) {
     dagger_dir = o.dagger_dir.empty() ? std::filesystem::path(fll).replace_extension(".dagger")
                                       : std::filesystem::path(o.dagger_dir);
-    fuzzy::DaggerOptions d;
-    d.iterations = o.iterations;
-    d.states_per_scenario = o.dagger_states;
-    d.label_weight = o.dagger_label_weight;
-    d.label_lookahead_s = o.dagger_lookahead_s;
-    d.trajectory_weight = o.dagger_trajectory_weight;
     d.fit = fo;
     d.sweep.threads = o.threads;
     d.sweep.stop_requested = stop_requested;

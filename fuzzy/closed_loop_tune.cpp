@@ -65,6 +65,11 @@ double scenario_cost(const Assessment& a, double shortfall_fraction) {
   return failure_floor + 0.5 * (a.violation / (1.0 + a.violation) + shortfall_fraction);
 }
 
+double run_cost(const DriverRun& run) {
+  const bool ok = run.assessment.outcome == Outcome::success;
+  return scenario_cost(run.assessment, ok ? 0.0 : lateral_shortfall_fraction(run.controls));
+}
+
 ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const ClosedLoopSettings& loop) {
   SolveSettings settings = grid.settings;
   settings.parallel = false;
@@ -74,9 +79,8 @@ ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const 
   for (const CaseSpec& c : grid.cases) {
     const double horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
     const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, loop);
-    const bool ok = run.assessment.outcome == Outcome::success;
-    sum += scenario_cost(run.assessment, ok ? 0.0 : lateral_shortfall_fraction(run.controls));
-    score.successes += ok ? 1 : 0;
+    sum += run_cost(run);
+    score.successes += run.assessment.outcome == Outcome::success ? 1 : 0;
     ++score.scenarios;
   }
   score.cost = score.scenarios > 0 ? sum / static_cast<double>(score.scenarios) : 0.0;

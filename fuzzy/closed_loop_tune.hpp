@@ -47,6 +47,8 @@ double lateral_shortfall_fraction(const ControlLog& log);
 
 // One scenario's cost (see above): the objective on success.
 double scenario_cost(const Assessment& a, double shortfall_fraction);
+// The cost of a closed-loop run: scenario_cost with the shortfall from its control log.
+double run_cost(const DriverRun& run);
 
 struct ClosedLoopScore {
   double cost = 0.0;  // mean over the scenarios

@@ -19,6 +19,18 @@
 
 namespace swerve::fuzzy {
 
+void validate(const DaggerOptions& o) {
+  if (o.iterations < 1) throw InputError(fmt::format("--iterations: must be at least 1 (got {})", o.iterations));
+  if (o.states_per_scenario < 1)
+    throw InputError(fmt::format("--dagger-states: must be at least 1 (got {})", o.states_per_scenario));
+  if (!(o.label_weight > 0.0))
+    throw InputError(fmt::format("--dagger-label-weight: must be > 0 (got {})", o.label_weight));
+  if (!(o.label_lookahead_s >= 0.0 && o.label_lookahead_s <= 1.0))
+    throw InputError(fmt::format("--dagger-label-lookahead-s: must be between 0 and 1 s (got {})", o.label_lookahead_s));
+  if (!(o.trajectory_weight >= 0.0))
+    throw InputError(fmt::format("--dagger-trajectory-weight: must be >= 0 (got {})", o.trajectory_weight));
+}
+
 SolveSettings label_solve_settings(SolveSettings s) {
   s.de.population = 24;
   s.de.generations = 40;
@@ -115,8 +127,7 @@ std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const Cl
     });
     Replay& r = out[i];
     r.assessment = run.assessment;
-    const bool ok = run.assessment.outcome == Outcome::success;
-    r.cost = scenario_cost(run.assessment, ok ? 0.0 : lateral_shortfall_fraction(run.controls));
+    r.cost = run_cost(run);
     const std::size_t m = candidates.size(), n = std::min(states, m);
     for (std::size_t j = 0; j < n; ++j)  // evenly over the run, the first period included
       r.visits.push_back(std::move(candidates[(j * m) / n]));
@@ -207,14 +218,9 @@ bool better_score(const ClosedLoopScore& a, const ClosedLoopScore& b) {
 DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& dataset, const Grid& scenarios,
                         const std::filesystem::path& dir, const DaggerOptions& o,
                         const std::function<void(const DaggerIteration&)>& on_iteration) {
-  if (o.iterations < 1) throw InputError(fmt::format("--iterations: must be at least 1 (got {})", o.iterations));
+  validate(o);
   if (scenarios.cases.empty()) throw InputError(fmt::format("{}: no scenario to run DAgger on", scenarios.file));
-  if (o.states_per_scenario < 1) throw InputError("--dagger-states: must be at least 1");
-  if (!(o.label_weight > 0.0)) throw InputError("--dagger-label-weight: must be > 0");
-  if (!(o.label_lookahead_s >= 0.0 && o.label_lookahead_s <= 1.0))
-    throw InputError("--dagger-label-lookahead-s: must be between 0 and 1 s");
   const std::map<std::string, Optimal> optimal = read_optimal(dataset);
-  if (!(o.trajectory_weight >= 0.0)) throw InputError("--dagger-trajectory-weight: must be >= 0");
   DaggerResult out;
   out.set = base;
   for (double& w : out.set.weight) w *= o.trajectory_weight;

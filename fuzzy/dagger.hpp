@@ -57,6 +57,9 @@ struct DaggerOptions {
   SweepOptions sweep;                  // threads, progress, stop; resume is always on
 };
 
+// InputError naming the command-line option of the first setting out of range.
+void validate(const DaggerOptions& o);
+
 // The search budget of the labels: the scenarios' settings with a smaller
 // population (24), fewer generations (40, stall 15), no restart and a shorter
 // polish (40 evaluations), so that an iteration on grids/learn.toml takes

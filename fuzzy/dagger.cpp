@@ -67,19 +67,14 @@ std::map<std::string, Optimal> read_optimal(const std::filesystem::path& file) {
   read_dataset_root(f);
   const h5::Table t = h5::read_table(f.root(), "summary");
   std::map<std::string, Optimal> out;
+  const auto& success = summary_column<std::uint8_t>(t, "success", file);
+  const auto& from_state = summary_column<std::uint8_t>(t, "from_state", file);
+  const auto& index = summary_column<std::uint64_t>(t, "case_index", file);
+  const auto& horizon = summary_column<double>(t, "horizon_s", file);
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    if (!t.get<std::uint8_t>("success")[r] || t.get<std::uint8_t>("from_state")[r]) continue;
-    CaseSpec c;
-    c.speed_mps = t.get<double>("speed_kmh")[r] / 3.6;
-    c.surface = parse_surface(t.get<std::string>("surface")[r], file.string() + ": /summary surface");
-    c.obstacle = Obstacle{t.get<double>("gap_m")[r],
-                          t.get<double>("obstacle_length_m")[r],
-                          t.get<double>("obstacle_width_m")[r],
-                          t.get<double>("obstacle_offset_m")[r],
-                          t.get<double>("obstacle_speed_kmh")[r] / 3.6,
-                          t.get<double>("obstacle_decel_mps2")[r]};
-    const std::string g = "cases/" + case_group_name(t.get<std::uint64_t>("case_index")[r]);
-    out[case_key(c)] = {h5::read_column<double>(f.root(), g + "/genes"), t.get<double>("horizon_s")[r]};
+    if (!success[r] || from_state[r]) continue;
+    const std::string g = "cases/" + case_group_name(index[r]);
+    out[case_key(summary_case(t, r, file))] = {h5::read_column<double>(f.root(), g + "/genes"), horizon[r]};
   }
   return out;
 }
@@ -177,10 +172,12 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
   const h5::Table t = h5::read_table(f.root(), "summary");
   if (t.rows() != visits.size()) throw InputError(fmt::format("{}: {} cases, expected {}", labels.string(), t.rows(), visits.size()));
   const VehicleConfig& cfg = scenarios.settings.vehicle;
+  const auto& case_index = summary_column<std::uint64_t>(t, "case_index", labels);
+  const auto& success = summary_column<std::uint8_t>(t, "success", labels);
   std::size_t successes = 0;
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    const std::uint64_t index = t.get<std::uint64_t>("case_index")[r];
-    successes += t.get<std::uint8_t>("success")[r];
+    const std::uint64_t index = case_index[r];
+    successes += success[r];
     const Visit& v = visits.at(index);
     const std::string g = "cases/" + case_group_name(index) + "/inputs/";
     const std::vector<double> t_s = h5::read_column<double>(f.root(), g + "t_s");

@@ -26,17 +26,6 @@ constexpr const char* side_rule_text =
     "every sample is normalised to a left evasion: a case whose solution evades right (largest lateral "
     "excursion below the ego lane centre) has y, heading, lateral speed, obstacle offset and steer negated";
 
-template <class T>
-const std::vector<T>& column(const h5::Table& t, std::string_view name, const std::filesystem::path& file) {
-  try {
-    return t.get<T>(name);
-  } catch (const std::out_of_range&) {
-    throw InputError(fmt::format("{}: /summary has no field '{}'", file.string(), name));
-  } catch (const std::bad_variant_access&) {
-    throw InputError(fmt::format("{}: /summary field '{}' has the wrong type", file.string(), name));
-  }
-}
-
 // The vehicle and friction a dataset was made with, from its vehicle_json.
 struct DatasetVehicle {
   VehicleParams vehicle;
@@ -131,16 +120,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
   const DatasetVehicle dv = parse_vehicle(root.vehicle_json, file);
   const SettleThresholds settle = parse_settle(root.settings_json, file);
 
-  const auto& index = column<std::uint64_t>(summary, "case_index", file);
-  const auto& success = column<std::uint8_t>(summary, "success", file);
-  const auto& speed_kmh = column<double>(summary, "speed_kmh", file);
-  const auto& surface = column<std::string>(summary, "surface", file);
-  const auto& gap = column<double>(summary, "gap_m", file);
-  const auto& ob_speed_kmh = column<double>(summary, "obstacle_speed_kmh", file);
-  const auto& ob_decel = column<double>(summary, "obstacle_decel_mps2", file);
-  const auto& ob_offset = column<double>(summary, "obstacle_offset_m", file);
-  const auto& ob_length = column<double>(summary, "obstacle_length_m", file);
-  const auto& ob_width = column<double>(summary, "obstacle_width_m", file);
+  const auto& index = summary_column<std::uint64_t>(summary, "case_index", file);
+  const auto& success = summary_column<std::uint8_t>(summary, "success", file);
 
   TrainingSet set;
   set.options = options;
@@ -160,10 +141,7 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
   for (std::size_t r = 0; r < summary.rows(); ++r) {
     if (!success[r]) continue;
     const bool held = set.case_heldout[c++] != 0;
-    Scenario sc;
-    sc.speed_mps = speed_kmh[r] / 3.6;
-    sc.surface = parse_surface(surface[r], fmt::format("{}: /summary row {} surface", file.string(), r));
-    sc.obstacle = Obstacle{gap[r], ob_length[r], ob_width[r], ob_offset[r], ob_speed_kmh[r] / 3.6, ob_decel[r]};
+    const Scenario sc = summary_case(summary, r, file).scenario();
     const TyreParams& tyre = dv.tyre[static_cast<int>(sc.surface)];
     const double mu = tyre.D;
 

@@ -424,6 +424,21 @@ DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h) {
   return r;
 }
 
+CaseSpec summary_case(const h5::Table& t, std::size_t r, const std::filesystem::path& file) {
+  const auto number = [&](std::string_view name) { return summary_column<double>(t, name, file).at(r); };
+  CaseSpec c;
+  c.speed_mps = number("speed_kmh") / 3.6;
+  c.surface = parse_surface(summary_column<std::string>(t, "surface", file).at(r),
+                            fmt::format("{}: /summary row {} surface", file.string(), r));
+  c.obstacle = Obstacle{number("gap_m"),
+                        number("obstacle_length_m"),
+                        number("obstacle_width_m"),
+                        number("obstacle_offset_m"),
+                        number("obstacle_speed_kmh") / 3.6,
+                        number("obstacle_decel_mps2")};
+  return c;
+}
+
 DatasetRoot read_dataset_root(const h5::File& f) {
   const h5::Group& root = f.root();
   auto not_ours = [&](std::string_view why) {

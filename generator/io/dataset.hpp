@@ -17,13 +17,20 @@
 //
 // The tables below are the one description of the layout: the writer uses
 // them, the schema file is generated from them, and the checker reads files against them.
+#include <fmt/format.h>
+
 #include <cstdint>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <utility>
 #include <vector>
 
 #include "generator/io/h5.hpp"
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/util/error.hpp"
 #include "generator/util/version.hpp"
 
 namespace swerve {
@@ -85,6 +92,24 @@ DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h);
 // Throws InputError "FILE: not a swerve dataset (...)" when the schema attributes are
 // missing or name another layout or version.
 DatasetRoot read_dataset_root(const h5::File& f);
+
+// A field of a dataset's /summary; InputError naming `file` and the field
+// when it is missing or of another type.
+template <class T>
+const std::vector<T>& summary_column(const h5::Table& summary, std::string_view name,
+                                     const std::filesystem::path& file) {
+  try {
+    return summary.get<T>(name);
+  } catch (const std::out_of_range&) {
+    throw InputError(fmt::format("{}: /summary has no field '{}'", file.string(), name));
+  } catch (const std::bad_variant_access&) {
+    throw InputError(fmt::format("{}: /summary field '{}' has the wrong type", file.string(), name));
+  }
+}
+
+// The case of row `row` of /summary: speed, surface and obstacle (the start
+// of a from_state case is in its group, not here).
+CaseSpec summary_case(const h5::Table& summary, std::size_t row, const std::filesystem::path& file);
 
 // Writes the root attributes and empty tables into a new file. With
 // `timing_table` false there is no /timing yet: write_timing_table adds it.

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -74,10 +73,10 @@ void run(const GenerateOptions& o) {
       if (progress) progress->stop();
     };
   }
-  std::optional<StopSignals> signals;
-  signals.emplace();
-  const SweepReport r = run_sweep(grid, o.output, so);
-  signals.reset();
+  const SweepReport r = [&] {
+    const StopSignals signals;
+    return run_sweep(grid, o.output, so);
+  }();
   progress.reset();
 
   const std::string digest = r.complete ? content_digest(r.output) : std::string();

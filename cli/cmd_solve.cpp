@@ -77,7 +77,7 @@ void run(SolveOptions& o) {
 void add_solve(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand("solve", "Search the optimal steer and brake inputs for one case");
-  o->c.add_to(*cmd, true);
+  o->c.add_to(*cmd, false);  // --gap-m is required unless --from-state is given (case_of)
   CLI::Option* from = cmd->add_option("--from-state", o->from_state,
                                       "solve a case that starts mid-manoeuvre: the car's state, its actuators, the "
                                       "obstacle as of now and what was accrued, as TOML (README, \"Solving from a "
@@ -85,7 +85,6 @@ void add_solve(CLI::App& app) {
   o->speed = cmd->get_option("--speed-kmh");
   o->gap = cmd->get_option("--gap-m");
   o->speed->required(false);
-  o->gap->required(false);
   for (const char* name : {"--speed-kmh", "--surface", "--gap-m", "--obstacle-speed-kmh", "--obstacle-decel-mps2",
                            "--obstacle-offset-m", "--obstacle-length-m", "--obstacle-width-m"})
     cmd->get_option(name)->excludes(from);

@@ -37,39 +37,47 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
   if (ni != cascade_inputs.size()) throw InputError("label surface: needs one axis per cascade input");
   if (x.size() % ni != 0 || y.size() != x.size() / ni * 2 || (!w_sample.empty() && w_sample.size() != x.size() / ni))
     throw InputError("label surface: inconsistent samples");
+  constexpr std::size_t nd = 3;  // the demand's inputs: all but turn_ratio
+  const double g = prior.yaw_gain;
   LabelCells out;
   out.centres = cell_centres(axes);
   const std::size_t cells = out.centres.size() / ni;
-  std::vector<double> sum(cells * 2, 0.0);
-  out.weight.assign(cells, 0.0);
-  std::vector<std::size_t> stride(ni, 1);
-  for (std::size_t j = ni - 1; j-- > 0;) stride[j] = stride[j + 1] * axes[j + 1].n;
+  const std::size_t turn_terms = axes[nd].n, demand_cells = cells / turn_terms;
+  std::vector<double> sum(demand_cells * 2, 0.0), weight(demand_cells, 0.0);
+  std::vector<std::size_t> stride(nd, 1);
+  for (std::size_t j = nd - 1; j-- > 0;) stride[j] = stride[j + 1] * axes[j + 1].n;
   const std::size_t samples = x.size() / ni;
-  std::vector<Pair> p(ni);
+  std::vector<Pair> p(nd);
   for (std::size_t s = 0; s < samples; ++s) {
-    for (std::size_t j = 0; j < ni; ++j) p[j] = fire(axes[j], x[s * ni + j]);
-    for (std::size_t corner = 0; corner < (std::size_t{1} << ni); ++corner) {
+    for (std::size_t j = 0; j < nd; ++j) p[j] = fire(axes[j], x[s * ni + j]);
+    // The demand the inner loop turns into this steer at this turn_ratio.
+    const double demand = (y[s * 2] + g * x[s * ni + nd]) / (1.0 + g);
+    for (std::size_t corner = 0; corner < (std::size_t{1} << nd); ++corner) {
       double w = w_sample.empty() ? 1.0 : w_sample[s];
       std::size_t cell = 0;
-      for (std::size_t j = 0; j < ni && w > 0.0; ++j) {
+      for (std::size_t j = 0; j < nd && w > 0.0; ++j) {
         const bool up = (corner >> j) & 1;
         w *= up ? p[j].w1 : p[j].w0;
         cell += (p[j].k + (up ? 1 : 0)) * stride[j];
       }
       if (!(w > 0.0)) continue;
-      out.weight[cell] += w;
-      sum[cell * 2] += w * y[s * 2];
+      weight[cell] += w;
+      sum[cell * 2] += w * demand;
       sum[cell * 2 + 1] += w * y[s * 2 + 1];
     }
   }
   out.values.resize(cells * 2);
+  out.weight.resize(cells);
   for (std::size_t c = 0; c < cells; ++c) {
-    if (out.weight[c] >= min_weight) {
-      out.values[c * 2] = sum[c * 2] / out.weight[c];
-      out.values[c * 2 + 1] = sum[c * 2 + 1] / out.weight[c];
+    const std::size_t d = c / turn_terms;
+    const double* m = &out.centres[c * ni];
+    out.weight[c] = weight[d];
+    if (weight[d] >= min_weight) {
+      const double demand = sum[d * 2] / weight[d];
+      out.values[c * 2] = std::clamp(demand + g * (demand - m[nd]), -1.0, 1.0);
+      out.values[c * 2 + 1] = sum[d * 2 + 1] / weight[d];
       ++out.from_labels;
     } else {
-      const double* m = &out.centres[c * ni];
       const auto law = cascade_command(prior, m[0], m[1], m[2], m[3]);
       out.values[c * 2] = law[0];
       out.values[c * 2 + 1] = law[1];

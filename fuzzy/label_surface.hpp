@@ -4,18 +4,31 @@
 // (brake_ratio, clear_ratio, stopping_error_m, turn_ratio) on a fixed grid,
 // and every rule's conclusion taken from the labels in its cell.
 //
-// A cell's conclusion is the firing-strength-weighted mean of the labels
-// (steer and brake fractions) of the samples that fire it: each sample
-// weighs in every cell by its own weight times the product of its memberships (the grid's
-// triangles cross at 0.5, so a sample spreads over at most 2^4 cells, its
-// weights summing to 1). That is Wang–Mendel with the winner-takes-all
-// replaced by a weighted mean (the "weighted consequent" variant), and, for
-// a lone firing rule, the least-squares answer. The mean is then quantised to
-// the nearest output term (Wang–Mendel on one sample per cell).
+// What is learned is the cascade's outer loop, the lateral-acceleration
+// demand; the inner yaw loop stays the prior's (fuzzy/cascade_law.hpp):
+// steer = demand + yaw_gain (demand - turn_ratio). Each label (steer s,
+// brake b, at turn_ratio r) says the demand the inner loop would turn into
+// its steer, d = (s + yaw_gain r) / (1 + yaw_gain). A cell of the first three
+// inputs (brake_ratio, clear_ratio, stopping_error_m: 50 cells) takes the
+// firing-strength-weighted mean of d and of b over the samples that fire it:
+// each sample weighs in every cell by its own weight times the product of its
+// memberships (the grid's triangles cross at 0.5, so a sample spreads over at
+// most 2^3 cells, its weights summing to 1): Wang–Mendel with the
+// winner-takes-all replaced by a weighted mean, the least-squares answer for
+// a lone firing rule. The rules of that cell, one per turn_ratio term, then
+// conclude the inner loop at their turn_ratio centre on that demand, and the
+// mean brake; the engine quantises both to the nearest output term.
+//
+// Why not the steer itself: a cell's mean steer has no yaw feedback. Along
+// the optimal trajectories a turn_ratio near 1 is where the optimiser is at
+// the friction limit and still steering out, so such cells say "steer on",
+// and in closed loop the car over-rotates within half a second
+// (docs/studies/2026-12-17-dagger.md; the demand scored 35 of 112 training
+// scenarios where the mean steer scored 24, docs/studies/2026-12-18-demand.md).
 //
 // A cell whose labels weigh less than `min_weight` (in samples) has no data
-// to speak of: it takes the cascade law's answer at its centre, the prior
-// (fuzzy/cascade_law.hpp). The report counts both.
+// to speak of: its rules take the cascade law's answer at their centres, the
+// prior. The report counts rules of both kinds.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -33,12 +46,13 @@ std::vector<Axis> label_input_axes();
 struct LabelCells {
   std::vector<double> centres;  // cells x inputs, row-major (cell_centres order)
   std::vector<double> values;   // cells x 2: steer and brake fractions
-  std::vector<double> weight;   // per cell: the labels' summed firing strength
+  std::vector<double> weight;   // per cell: the summed firing strength of the labels of its demand cell
   std::size_t from_labels = 0, from_prior = 0;
 };
 
 // `x`: samples x 4 features in cascade_inputs' order; `y`: samples x 2
-// fractions (steer, brake); `w`: each sample's weight (empty: all 1).
+// fractions (steer, brake); `w`: each sample's weight (empty: all 1);
+// `prior`: the law where no label reaches, and its yaw_gain the inner loop.
 LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> y,
                        std::span<const double> w, const CascadeLaw& prior, double min_weight);
 

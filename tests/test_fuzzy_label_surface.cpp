@@ -1,7 +1,8 @@
 // The rule surface learned from labels (swerve fit --structure labels): each
-// cell's conclusion is the firing-strength-weighted mean of the labels that
-// reach it, the cascade law only where none do, and the fitted rulebase says
-// those means in closed form at the cells' centres.
+// cell's lateral-acceleration demand is the firing-strength-weighted mean of
+// the demands its labels say, its rules steer for it through the prior's yaw
+// loop, the cascade law only where no label reaches, and the fitted rulebase
+// says those conclusions at the cells' centres.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -31,13 +32,15 @@ std::size_t cell_at(const fz::LabelCells& c, std::array<double, 4> point) {
 
 }  // namespace
 
-TEST_CASE("label surface: a cell's conclusion is its labels' weighted mean, the prior where none reach",
+TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prior where none reach",
           "[fuzzy][fit]") {
   const std::vector<fz::Axis> axes = fz::label_input_axes();
   REQUIRE(axes.size() == 4);
-  const fz::CascadeLaw prior;
-  // Two samples at one cell's centre (labels 0.2 and 0.4), and one midway
-  // between two cells along clear_ratio (label 1.0, weight 1/2 in each).
+  const fz::CascadeLaw prior;  // yaw_gain 2: a label (s, r) says the demand (s + 2 r) / 3
+  REQUIRE(prior.yaw_gain == 2.0);
+  // Two samples at one cell's centre (steer 0.2 and 0.4 at turn_ratio 0:
+  // demands 0.2/3 and 0.4/3), and one midway between two cells along
+  // clear_ratio (steer 1.0: weight 1/2 in each).
   const std::vector<double> x = {2.0, 0.5, 0.0, 0.0,  //
                                  2.0, 0.5, 0.0, 0.0,  //
                                  2.0, 0.875, 1.5, 0.0};
@@ -46,16 +49,23 @@ TEST_CASE("label surface: a cell's conclusion is its labels' weighted mean, the 
   REQUIRE(c.weight.size() == 2 * 5 * 5 * 5);
   const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0});
   CHECK(c.weight[a] == Approx(2.0));
-  CHECK(c.values[a * 2] == Approx(0.3));
+  CHECK(c.values[a * 2] == Approx(0.3));  // demand 0.1, at turn_ratio 0: 0.1 + 2 (0.1 - 0)
   CHECK(c.values[a * 2 + 1] == Approx(0.05));
+  // The same demand's rules at the other turn_ratio centres: the inner loop
+  // steers against the yaw the car has, and clamps at the full range.
+  const std::size_t a_turn = cell_at(c, {1.02, 0.5, 0.0, 0.75});
+  CHECK(c.weight[a_turn] == Approx(2.0));
+  CHECK(c.values[a_turn * 2] == Approx(-1.0));  // 0.1 + 2 (0.1 - 0.75) = -1.2
+  CHECK(c.values[a_turn * 2 + 1] == Approx(0.05));
+  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, -0.75}) * 2] == Approx(1.0));
   // clear_ratio 0.875 lies halfway between the centres 0.5 and 1.25; stopping_error 1.5 is a centre.
   for (const double clear : {0.5, 1.25}) {
     const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
     CHECK(c.values[b * 2] == Approx(1.0));
   }
-  CHECK(c.from_labels == 3);
-  CHECK(c.from_prior == c.weight.size() - 3);
+  CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
+  CHECK(c.from_prior == c.weight.size() - 15);
   // Every other cell says the cascade law at its centre.
   const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 1.5});
   CHECK(c.weight[p] == 0.0);
@@ -64,12 +74,32 @@ TEST_CASE("label surface: a cell's conclusion is its labels' weighted mean, the 
   CHECK(c.values[p * 2 + 1] == law[1]);
   // Below the minimum weight the labels do not count.
   const fz::LabelCells strict = fz::label_cells(axes, x, y, {}, prior, 1.0);
-  CHECK(strict.from_labels == 1);
+  CHECK(strict.from_labels == 5);
   // A sample's weight scales its say: the third sample at weight 4 makes its two cells count.
   const std::vector<double> w = {1.0, 1.0, 4.0};
   const fz::LabelCells weighted = fz::label_cells(axes, x, y, w, prior, 1.0);
-  CHECK(weighted.from_labels == 3);
+  CHECK(weighted.from_labels == 15);
   CHECK(weighted.weight[a] == Approx(2.0));
+}
+
+TEST_CASE("label surface: a label taken while the car yaws says the demand the inner loop answers with its steer",
+          "[fuzzy][fit]") {
+  const std::vector<fz::Axis> axes = fz::label_input_axes();
+  const fz::CascadeLaw prior;
+  // Steer 0.5 at turn_ratio 0.75 (a centre): demand (0.5 + 1.5) / 3 = 2/3.
+  const std::vector<double> x = {2.0, 0.5, 0.0, 0.75};
+  const std::vector<double> y = {0.5, 0.0};
+  const fz::LabelCells c = fz::label_cells(axes, x, y, {}, prior, 0.5);
+  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.5));   // its own state: the label back
+  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.0}) * 2] == Approx(1.0));    // 2/3 + 2 (2/3): clamped
+  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 1.5}) * 2] == Approx(-1.0));   // 2/3 + 2 (2/3 - 1.5)
+  // A different yaw gain is a different inner loop, and a different demand.
+  fz::CascadeLaw soft = prior;
+  soft.yaw_gain = 1.0;  // demand (0.5 + 0.75) / 2 = 0.625
+  const fz::LabelCells d = fz::label_cells(axes, x, y, {}, soft, 0.5);
+  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.5));
+  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.0}) * 2] == Approx(1.0));    // 0.625 + 0.625: clamped
+  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 1.5}) * 2] == Approx(-0.25));  // 0.625 - 0.875
 }
 
 TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {
@@ -90,8 +120,8 @@ TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean 
   o.tune_generations = 0;
   REQUIRE(o.structure == fz::FitStructure::labels);  // the default
   const fz::FitResult fit = fz::fit_controller(set, o);
-  CHECK(fit.report.rules_from_labels == 3);
-  CHECK(fit.report.rules_from_prior == 247);
+  CHECK(fit.report.rules_from_labels == 3 * 5);  // a demand cell sets the rules of its five turn_ratio terms
+  CHECK(fit.report.rules_from_prior == 235);
   CHECK(fit.engine.rule_count() == 250);
   fz::Engine e = fit.engine;
   const double spacing = 2.0 / 16.0;  // the steer fraction's terms

@@ -18,6 +18,7 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/cpu_time.hpp"
+#include "generator/util/statistics.hpp"
 
 using namespace swerve;
 
@@ -37,11 +38,6 @@ struct Row {
   int first_feasible_generation = -1;  // of the search history; -1: never
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 }  // namespace
 
 int main(int argc, char** argv) {

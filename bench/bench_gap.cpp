@@ -42,6 +42,7 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/cpu_time.hpp"
+#include "generator/util/statistics.hpp"
 
 using namespace swerve;
 
@@ -64,12 +65,6 @@ struct Row {
   std::string kind;
   Run def, ref;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();

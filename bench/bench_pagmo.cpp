@@ -48,6 +48,7 @@
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/version.hpp"
 #include "generator/util/cpu_time.hpp"
+#include "generator/util/statistics.hpp"
 
 using namespace swerve;
 
@@ -239,12 +240,6 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
   }
   job.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   job.cpu_s = thread_cpu_s() - c0;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 std::string cell(const Job& j) {

@@ -1,4 +1,5 @@
 #include "generator/replay/replay_report.hpp"
+#include "generator/util/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -23,13 +24,6 @@ void count(SuccessCounts& c, const ScenarioResult& r) {
 // Peak |a_y| of the controller over the optimiser's, where both swerve.
 double peak_ay_ratio(const ScenarioResult& r) {
   return r.controller.metrics.peak_ay_mps2 / r.optimiser.run.metrics.peak_ay_mps2;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::string band_name(std::size_t b) {

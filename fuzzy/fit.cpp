@@ -295,8 +295,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
                o.structure == FitStructure::labels
-                   ? "Mamdani controller fitted by swerve fit (every rule's conclusion the optimiser's labels in its "
-                     "cell, a cascade law where none reach); inputs side-normalised to a left evasion"
+                   ? "Mamdani controller fitted by swerve fit (each cell's lateral demand the optimiser's labels there, "
+                     "steered for by a yaw loop; a cascade law where none reach); inputs side-normalised to a left evasion"
                : o.structure == FitStructure::cascade
                    ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
                      "tuned by DE); inputs side-normalised to a left evasion"

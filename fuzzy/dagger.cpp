@@ -163,9 +163,9 @@ Grid label_grid(const std::vector<Visit>& visits, const Grid& scenarios, const s
   return g;
 }
 
-// The labels of a finished sweep: per state, the re-solve's command at t = 0,
-// as training samples of iteration `iteration`; returns how many came from a
-// successful re-solve.
+// The labels of a finished sweep: per state, the re-solve's command
+// `lookahead_s` into its plan, as training samples of iteration `iteration`;
+// returns how many came from a successful re-solve.
 std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels, const std::vector<Visit>& visits,
                           const Grid& scenarios, std::size_t iteration, double weight, double lookahead_s) {
   const h5::File f = h5::File::open_read(labels);
@@ -189,19 +189,17 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
     const TyreParams tyre = cfg.surfaces.tyre(sc.surface, cfg.switches);
     const Side side = evasion_side(sc, cfg.vehicle);
     const State& ego = v.state.start->vehicle.state;
-    const Features x = features(ego, sense_obstacle(sc, cfg.vehicle, 0.0), sc.road, cfg.vehicle, tyre, side);
-    const OutputScales k = output_scales(ego.vx_mps, tyre.D, slip_at_force_fraction_rad(tyre, 0.9), cfg.vehicle);
-    set.features.insert(set.features.end(), x.begin(), x.end());
-    set.outputs.push_back(side_sign(side) * steer);
-    set.outputs.push_back(brake);
-    set.output_scales.push_back(k.steer_rad);
-    set.output_scales.push_back(k.brake_n);
-    set.case_index.push_back(v.scenario);
-    set.heldout.push_back(0);
-    set.time_s.push_back(v.t_s);
-    set.iteration.push_back(iteration);
-    set.source.push_back(static_cast<std::uint8_t>(SampleSource::resolved));
-    set.weight.push_back(weight);
+    TrainingSample sample;
+    sample.features = features(ego, sense_obstacle(sc, cfg.vehicle, 0.0), sc.road, cfg.vehicle, tyre, side);
+    sample.steer_rad = side_sign(side) * steer;
+    sample.brake_n = brake;
+    sample.scales = output_scales(ego.vx_mps, tyre.D, slip_at_force_fraction_rad(tyre, 0.9), cfg.vehicle);
+    sample.case_index = v.scenario;
+    sample.time_s = v.t_s;
+    sample.iteration = iteration;
+    sample.source = SampleSource::resolved;
+    sample.weight = weight;
+    set.add(sample);
   }
   return successes;
 }

@@ -83,6 +83,18 @@ std::vector<T> case_column(const h5::Group& root, const std::string& path, const
 
 }  // namespace
 
+void TrainingSet::add(const TrainingSample& s) {
+  features.insert(features.end(), s.features.begin(), s.features.end());
+  outputs.insert(outputs.end(), {s.steer_rad, s.brake_n});
+  output_scales.insert(output_scales.end(), {s.scales.steer_rad, s.scales.brake_n});
+  case_index.push_back(s.case_index);
+  heldout.push_back(s.heldout ? 1 : 0);
+  time_s.push_back(s.time_s);
+  iteration.push_back(s.iteration);
+  source.push_back(static_cast<std::uint8_t>(s.source));
+  weight.push_back(s.weight);
+}
+
 std::vector<std::uint8_t> heldout_split(std::span<const std::uint64_t> cases, double fraction, std::uint64_t seed) {
   if (!(fraction >= 0.0 && fraction < 1.0)) throw InputError(fmt::format("held-out fraction {} is not in [0, 1)", fraction));
   const std::size_t n = cases.size();
@@ -183,18 +195,15 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     for (std::size_t i = 0; i < n && t[i] <= t_end + 1e-9; ++i) {
       if (t[i] + 1e-9 < next_t) continue;
       next_t += options.sample_interval_s;
-      set.features.insert(set.features.end(), feats[i].begin(), feats[i].end());
-      set.outputs.push_back(side_sign(side) * steer[i]);
-      set.outputs.push_back(brake[i]);
-      const OutputScales k = output_scales(vx[i], mu, dv.slip_90_rad[static_cast<int>(sc.surface)], dv.vehicle);
-      set.output_scales.push_back(k.steer_rad);
-      set.output_scales.push_back(k.brake_n);
-      set.case_index.push_back(index[r]);
-      set.heldout.push_back(held ? 1 : 0);
-      set.time_s.push_back(t[i]);
-      set.iteration.push_back(0);
-      set.source.push_back(static_cast<std::uint8_t>(SampleSource::trajectory));
-      set.weight.push_back(1.0);
+      TrainingSample sample;
+      sample.features = feats[i];
+      sample.steer_rad = side_sign(side) * steer[i];
+      sample.brake_n = brake[i];
+      sample.scales = output_scales(vx[i], mu, dv.slip_90_rad[static_cast<int>(sc.surface)], dv.vehicle);
+      sample.case_index = index[r];
+      sample.heldout = held;
+      sample.time_s = t[i];
+      set.add(sample);
     }
   }
   return set;

@@ -42,6 +42,20 @@ struct TrainingOptions {
   std::uint64_t seed = 1;
 };
 
+// One sample, as add() appends it to a TrainingSet's per-sample columns.
+struct TrainingSample {
+  Features features{};
+  double steer_rad = 0.0;  // side-normalised, as the features
+  double brake_n = 0.0;
+  OutputScales scales;     // what the fractions are fractions of
+  std::uint64_t case_index = 0;
+  bool heldout = false;
+  double time_s = 0.0;
+  std::uint64_t iteration = 0;
+  SampleSource source = SampleSource::trajectory;
+  double weight = 1.0;
+};
+
 struct TrainingSet {
   // Per sample (row-major count x feature_count / output_count).
   std::vector<double> features;
@@ -66,6 +80,7 @@ struct TrainingSet {
   TrainingOptions options;
 
   std::size_t count() const { return case_index.size(); }
+  void add(const TrainingSample& sample);
 };
 
 // The held-back split: which of `cases` are held back, deterministic in

@@ -13,15 +13,13 @@ using fuzzy::feature_index;
 
 inline void add_sample(fuzzy::TrainingSet& s, const fuzzy::Features& f, double steer, double brake,
                        std::uint64_t case_index, double time_s) {
-  s.features.insert(s.features.end(), f.begin(), f.end());
-  s.outputs.insert(s.outputs.end(), {steer, brake});
-  s.output_scales.insert(s.output_scales.end(), {1.0, 1.0});
-  s.case_index.push_back(case_index);
-  s.heldout.push_back(0);
-  s.time_s.push_back(time_s);
-  s.iteration.push_back(0);
-  s.source.push_back(0);
-  s.weight.push_back(1.0);
+  fuzzy::TrainingSample sample;
+  sample.features = f;
+  sample.steer_rad = steer;
+  sample.brake_n = brake;
+  sample.case_index = case_index;
+  sample.time_s = time_s;
+  s.add(sample);
 }
 
 // Cases 0 .. count-1, passed on the left, none held out.

@@ -190,8 +190,6 @@ void run(const FitCliOptions& o) {
   if (cascade_grid && !fo.fraction_outputs)
     throw InputError(fmt::format("--outputs: the {} structure outputs fractions", o.structure));
   fo.terms = o.terms;
-  if (!(o.label_min_weight > 0.0))
-    throw InputError(fmt::format("--label-min-weight: must be > 0 (got {})", o.label_min_weight));
   fo.label_min_weight = o.label_min_weight;
   fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;

@@ -214,7 +214,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (cascade_grid && (inputs != cascade_fit_inputs() || !o.fraction_outputs))
     throw InputError(fmt::format("the {} structure reads exactly the inputs {} and outputs fractions",
                                  to_string(o.structure), cascade_input_list()));
-  if (!(o.label_min_weight > 0.0)) throw InputError("label minimum weight must be > 0");
+  if (!(o.label_min_weight > 0.0))
+    throw InputError(fmt::format("--label-min-weight: must be > 0 (got {})", o.label_min_weight));
   rep.structure = o.structure;
 
   const double cpu0 = cpu_seconds(), wall0 = wall_seconds();

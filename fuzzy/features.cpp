@@ -95,8 +95,12 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   const double reaction_s =
       stopping_reaction_s + lateral_time_constants_s(stopping_time_constants, ego.vx_mps, tyre, vehicle.gravity_mps2);
   f[14] = f[12] - u * (reaction_s + std::fabs(u) / (2.0 * stopping_friction_share * mu_g));
-  f[15] = sign * ego.vx_mps * ego.r_radps / mu_g;
+  f[15] = turn_ratio(ego.vx_mps, ego.r_radps, friction, vehicle.gravity_mps2, side);
   return f;
+}
+
+double turn_ratio(double vx_mps, double r_radps, double friction, double gravity_mps2, Side side) {
+  return side_sign(side) * vx_mps * r_radps / (std::max(friction, 1e-3) * gravity_mps2);
 }
 
 OutputScales output_scales(double speed_mps, double friction, double slip_90_rad, const VehicleParams& v) {

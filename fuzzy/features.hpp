@@ -176,6 +176,10 @@ using Features = std::array<double, feature_count>;
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
                   const TyreParams& tyre, Side side);
 
+// turn_ratio alone, from the forward speed and the yaw rate (what the labels
+// of a re-solved plan are read from; features() gives the same).
+double turn_ratio(double vx_mps, double r_radps, double friction, double gravity_mps2, Side side);
+
 // The closed-loop side rule, decided once at t = 0 from the scenario: the
 // side with the wider corridor between the obstacle and the road edge, left
 // on ties; left when there is no obstacle.

@@ -31,11 +31,14 @@ Pair fire(const Axis& a, double x) {
 
 }  // namespace
 
-LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> y,
-                       std::span<const double> w_sample, const CascadeLaw& prior, double min_weight) {
+LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> demand,
+                       std::span<const double> brake, std::span<const double> w_sample, const CascadeLaw& prior,
+                       double min_weight) {
   const std::size_t ni = axes.size();
   if (ni != cascade_inputs.size()) throw InputError("label surface: needs one axis per cascade input");
-  if (x.size() % ni != 0 || y.size() != x.size() / ni * 2 || (!w_sample.empty() && w_sample.size() != x.size() / ni))
+  const std::size_t samples = x.size() / ni;
+  if (x.size() % ni != 0 || demand.size() != samples || brake.size() != samples ||
+      (!w_sample.empty() && w_sample.size() != samples))
     throw InputError("label surface: inconsistent samples");
   constexpr std::size_t nd = 3;  // the demand's inputs: all but turn_ratio
   const double g = prior.yaw_gain;
@@ -46,12 +49,9 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
   std::vector<double> sum(demand_cells * 2, 0.0), weight(demand_cells, 0.0);
   std::vector<std::size_t> stride(nd, 1);
   for (std::size_t j = nd - 1; j-- > 0;) stride[j] = stride[j + 1] * axes[j + 1].n;
-  const std::size_t samples = x.size() / ni;
   std::vector<Pair> p(nd);
   for (std::size_t s = 0; s < samples; ++s) {
     for (std::size_t j = 0; j < nd; ++j) p[j] = fire(axes[j], x[s * ni + j]);
-    // The demand the inner loop turns into this steer at this turn_ratio.
-    const double demand = (y[s * 2] + g * x[s * ni + nd]) / (1.0 + g);
     for (std::size_t corner = 0; corner < (std::size_t{1} << nd); ++corner) {
       double w = w_sample.empty() ? 1.0 : w_sample[s];
       std::size_t cell = 0;
@@ -62,8 +62,8 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       }
       if (!(w > 0.0)) continue;
       weight[cell] += w;
-      sum[cell * 2] += w * demand;
-      sum[cell * 2 + 1] += w * y[s * 2 + 1];
+      sum[cell * 2] += w * demand[s];
+      sum[cell * 2 + 1] += w * brake[s];
     }
   }
   out.values.resize(cells * 2);
@@ -73,8 +73,8 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
     const double* m = &out.centres[c * ni];
     out.weight[c] = weight[d];
     if (weight[d] >= min_weight) {
-      const double demand = sum[d * 2] / weight[d];
-      out.values[c * 2] = std::clamp(demand + g * (demand - m[nd]), -1.0, 1.0);
+      const double a = sum[d * 2] / weight[d];
+      out.values[c * 2] = std::clamp(a + g * (a - m[nd]), -1.0, 1.0);
       out.values[c * 2 + 1] = sum[d * 2 + 1] / weight[d];
       ++out.from_labels;
     } else {

@@ -6,25 +6,23 @@
 //
 // What is learned is the cascade's outer loop, the lateral-acceleration
 // demand; the inner yaw loop stays the prior's (fuzzy/cascade_law.hpp):
-// steer = demand + yaw_gain (demand - turn_ratio). Each label (steer s,
-// brake b, at turn_ratio r) says the demand the inner loop would turn into
-// its steer, d = (s + yaw_gain r) / (1 + yaw_gain). A cell of the first three
-// inputs (brake_ratio, clear_ratio, stopping_error_m: 50 cells) takes the
-// firing-strength-weighted mean of d and of b over the samples that fire it:
-// each sample weighs in every cell by its own weight times the product of its
-// memberships (the grid's triangles cross at 0.5, so a sample spreads over at
-// most 2^3 cells, its weights summing to 1): Wang–Mendel with the
-// winner-takes-all replaced by a weighted mean, the least-squares answer for
-// a lone firing rule. The rules of that cell, one per turn_ratio term, then
-// conclude the inner loop at their turn_ratio centre on that demand, and the
-// mean brake; the engine quantises both to the nearest output term.
+// steer = demand + yaw_gain (demand - turn_ratio). Each sample's label is
+// the demand its plan says (fuzzy/demand_label.hpp: the lateral
+// acceleration the plan's next push reaches) and its brake fraction. A cell
+// of the first three inputs (brake_ratio, clear_ratio, stopping_error_m: 50
+// cells) takes the firing-strength-weighted mean of the demands and of the
+// brakes over the samples that fire it: each sample weighs in every cell by
+// its own weight times the product of its memberships (the grid's triangles
+// cross at 0.5, so a sample spreads over at most 2^3 cells, its weights
+// summing to 1): Wang–Mendel with the winner-takes-all replaced by a
+// weighted mean, the least-squares answer for a lone firing rule. The rules
+// of that cell, one per turn_ratio term, then conclude the inner loop at
+// their turn_ratio centre on that demand, and the mean brake; the engine
+// quantises both to the nearest output term.
 //
-// Why not the steer itself: a cell's mean steer has no yaw feedback. Along
-// the optimal trajectories a turn_ratio near 1 is where the optimiser is at
-// the friction limit and still steering out, so such cells say "steer on",
-// and in closed loop the car over-rotates within half a second
-// (docs/studies/2026-12-17-dagger.md; the demand scored 35 of 112 training
-// scenarios where the mean steer scored 24, docs/studies/2026-12-18-demand.md).
+// Why not the steer itself: a cell's mean steer has no yaw feedback, and
+// the plan's first commands are gentle where the plan relies on what
+// follows (docs/studies/2026-12-17-dagger.md, 2026-12-18-demand.md).
 //
 // A cell whose labels weigh less than `min_weight` (in samples) has no data
 // to speak of: its rules take the cascade law's answer at their centres, the
@@ -50,10 +48,12 @@ struct LabelCells {
   std::size_t from_labels = 0, from_prior = 0;
 };
 
-// `x`: samples x 4 features in cascade_inputs' order; `y`: samples x 2
-// fractions (steer, brake); `w`: each sample's weight (empty: all 1);
-// `prior`: the law where no label reaches, and its yaw_gain the inner loop.
-LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> y,
-                       std::span<const double> w, const CascadeLaw& prior, double min_weight);
+// `x`: samples x 4 features in cascade_inputs' order; `demand` and `brake`:
+// each sample's demand (over mu g) and brake fraction; `w`: each sample's
+// weight (empty: all 1); `prior`: the law where no label reaches, and its
+// yaw_gain the inner loop.
+LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x, std::span<const double> demand,
+                       std::span<const double> brake, std::span<const double> w, const CascadeLaw& prior,
+                       double min_weight);
 
 }  // namespace swerve::fuzzy

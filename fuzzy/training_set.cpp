@@ -9,6 +9,7 @@
 #include <numeric>
 #include <variant>
 
+#include "fuzzy/demand_label.hpp"
 #include "generator/io/dataset.hpp"
 #include "generator/io/h5.hpp"
 #include "generator/util/error.hpp"
@@ -87,6 +88,7 @@ void TrainingSet::add(const TrainingSample& s) {
   features.insert(features.end(), s.features.begin(), s.features.end());
   outputs.insert(outputs.end(), {s.steer_rad, s.brake_n});
   output_scales.insert(output_scales.end(), {s.scales.steer_rad, s.scales.brake_n});
+  demand.push_back(s.demand);
   case_index.push_back(s.case_index);
   heldout.push_back(s.heldout ? 1 : 0);
   time_s.push_back(s.time_s);
@@ -190,6 +192,9 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
                                        std::fabs(feats[i][4]) <= settle.lateral_speed_mps);
       if (!settled) last_unsettled = i;
     }
+    std::vector<double> turn(n);
+    for (std::size_t i = 0; i < n; ++i) turn[i] = feats[i][feature_index("turn_ratio")];
+    const std::vector<double> demand = next_push_demand(turn);
     const double t_end = t[last_unsettled] + options.settled_tail_s;
     double next_t = t[0];
     for (std::size_t i = 0; i < n && t[i] <= t_end + 1e-9; ++i) {
@@ -199,6 +204,7 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
       sample.features = feats[i];
       sample.steer_rad = side_sign(side) * steer[i];
       sample.brake_n = brake[i];
+      sample.demand = demand[i];
       sample.scales = output_scales(vx[i], mu, dv.slip_90_rad[static_cast<int>(sc.surface)], dv.vehicle);
       sample.case_index = index[r];
       sample.heldout = held;
@@ -255,6 +261,9 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
     const std::vector<std::string> scale_units{"rad", "N"};
     scales.set_attr("columns", std::span<const std::string>(on));
     scales.set_attr("units", std::span<const std::string>(scale_units));
+    h5::write_column(r, "demand", s.demand, "1",
+                     "the lateral acceleration over mu g the sample's plan reaches in its next push (side-normalised; "
+                     "fuzzy/demand_label.hpp): the labels structure's label", big);
     h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)", big);
     h5::write_column(r, "heldout", s.heldout, "1", "1: the sample's case is held back from training", big);
     h5::write_column(r, "time_s", s.time_s, "s", "time of the sample in its case (bookkeeping, not a feature)", big);
@@ -288,6 +297,7 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   s.outputs = outs.values;
   const auto scales = h5::read_matrix<double>(r, "output_scales");
   s.output_scales = scales.values;
+  s.demand = h5::read_column<double>(r, "demand");
   s.case_index = h5::read_column<std::uint64_t>(r, "case_index");
   s.heldout = h5::read_column<std::uint8_t>(r, "heldout");
   s.time_s = h5::read_column<double>(r, "time_s");
@@ -299,7 +309,7 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   s.case_heldout = h5::read_column<std::uint8_t>(r, "cases/heldout");
   const std::size_t n = s.case_index.size();
   if (feats.cols != feature_count || outs.cols != output_count || feats.rows != n || outs.rows != n ||
-      scales.cols != output_count || scales.rows != n ||
+      scales.cols != output_count || scales.rows != n || s.demand.size() != n ||
       s.heldout.size() != n || s.time_s.size() != n || s.iteration.size() != n || s.source.size() != n || s.weight.size() != n ||
       s.case_side.size() != s.cases.size() ||
       s.case_heldout.size() != s.cases.size())

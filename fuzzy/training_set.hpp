@@ -26,8 +26,9 @@ namespace swerve::fuzzy {
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
 // 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio);
 // 4: clear_ratio measured at the near side's front axle (the heading counted);
-// 5: /iteration, /source and /weight per sample (DAgger's labels beside the trajectories')
-inline constexpr std::int64_t training_set_schema_version = 5;
+// 5: /iteration, /source and /weight per sample (DAgger's labels beside the trajectories');
+// 6: /demand per sample (fuzzy/demand_label.hpp)
+inline constexpr std::int64_t training_set_schema_version = 6;
 
 // Where a sample's label came from.
 enum class SampleSource : std::uint8_t {
@@ -47,6 +48,7 @@ struct TrainingSample {
   Features features{};
   double steer_rad = 0.0;  // side-normalised, as the features
   double brake_n = 0.0;
+  double demand = 0.0;     // the lateral-acceleration demand over mu g the plan says (fuzzy/demand_label.hpp)
   OutputScales scales;     // what the fractions are fractions of
   std::uint64_t case_index = 0;
   bool heldout = false;
@@ -61,6 +63,7 @@ struct TrainingSet {
   std::vector<double> features;
   std::vector<double> outputs;
   std::vector<double> output_scales;  // count x 2: output_scales() of the sample (steer rad, brake N)
+  std::vector<double> demand;         // the label of the labels structure: next_push_demand() of the plan
   std::vector<std::uint64_t> case_index;
   std::vector<std::uint8_t> heldout;  // 1: sample of a held-back case
   std::vector<double> time_s;         // where in its case the sample was taken: bookkeeping, NOT an input
@@ -106,6 +109,7 @@ bool is_training_set_file(const std::filesystem::path& file);
 //   /@settled_tail_s, /@heldout_fraction, /@seed
 //   /features  (count x feature_count, f64; per-column units in @units)   /outputs (count x 2)
 //   /output_scales (count x 2: what steer_fraction and brake_fraction are fractions of)
+//   /demand (the lateral-acceleration demand over mu g the sample's plan says: next_push_demand)
 //   /case_index, /heldout, /time_s  (per sample)
 //   /cases/case_index, /cases/side, /cases/heldout  (per successful case)
 void write_training_set(const std::filesystem::path& file, const TrainingSet& set);

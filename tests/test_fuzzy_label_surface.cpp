@@ -1,6 +1,6 @@
 // The rule surface learned from labels (swerve fit --structure labels): each
 // cell's lateral-acceleration demand is the firing-strength-weighted mean of
-// the demands its labels say, its rules steer for it through the prior's yaw
+// its samples' demand labels, its rules steer for it through the prior's yaw
 // loop, the cascade law only where no label reaches, and the fitted rulebase
 // says those conclusions at the cells' centres.
 #include <catch2/catch.hpp>
@@ -10,6 +10,7 @@
 #include "fuzzy/fit.hpp"
 #include "fuzzy/label_surface.hpp"
 #include "fuzzy/names.hpp"
+#include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
@@ -36,16 +37,15 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
           "[fuzzy][fit]") {
   const std::vector<fz::Axis> axes = fz::label_input_axes();
   REQUIRE(axes.size() == 4);
-  const fz::CascadeLaw prior;  // yaw_gain 2: a label (s, r) says the demand (s + 2 r) / 3
+  const fz::CascadeLaw prior;  // yaw_gain 2: the rules steer demand + 2 (demand - turn_ratio)
   REQUIRE(prior.yaw_gain == 2.0);
-  // Two samples at one cell's centre (steer 0.2 and 0.4 at turn_ratio 0:
-  // demands 0.2/3 and 0.4/3), and one midway between two cells along
-  // clear_ratio (steer 1.0: weight 1/2 in each).
+  // Two samples at one cell's centre (demands 0.05 and 0.15), and one midway
+  // between two cells along clear_ratio (demand 0.4: weight 1/2 in each).
   const std::vector<double> x = {2.0, 0.5, 0.0, 0.0,  //
                                  2.0, 0.5, 0.0, 0.0,  //
                                  2.0, 0.875, 1.5, 0.0};
-  const std::vector<double> y = {0.2, 0.0, 0.4, 0.1, 1.0, 0.0};
-  const fz::LabelCells c = fz::label_cells(axes, x, y, {}, prior, 0.5);
+  const std::vector<double> demand = {0.05, 0.15, 0.4}, brake = {0.0, 0.1, 0.0};
+  const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, prior, 0.5);
   REQUIRE(c.weight.size() == 2 * 5 * 5 * 5);
   const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0});
   CHECK(c.weight[a] == Approx(2.0));
@@ -62,7 +62,8 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   for (const double clear : {0.5, 1.25}) {
     const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
-    CHECK(c.values[b * 2] == Approx(1.0));
+    CHECK(c.values[b * 2] == Approx(1.0));  // 0.4 + 2 (0.4 - 0) = 1.2: clamped
+    CHECK(c.values[cell_at(c, {1.02, clear, 1.5, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
   }
   CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
   CHECK(c.from_prior == c.weight.size() - 15);
@@ -73,39 +74,26 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   CHECK(c.values[p * 2] == law[0]);
   CHECK(c.values[p * 2 + 1] == law[1]);
   // Below the minimum weight the labels do not count.
-  const fz::LabelCells strict = fz::label_cells(axes, x, y, {}, prior, 1.0);
+  const fz::LabelCells strict = fz::label_cells(axes, x, demand, brake, {}, prior, 1.0);
   CHECK(strict.from_labels == 5);
   // A sample's weight scales its say: the third sample at weight 4 makes its two cells count.
   const std::vector<double> w = {1.0, 1.0, 4.0};
-  const fz::LabelCells weighted = fz::label_cells(axes, x, y, w, prior, 1.0);
+  const fz::LabelCells weighted = fz::label_cells(axes, x, demand, brake, w, prior, 1.0);
   CHECK(weighted.from_labels == 15);
   CHECK(weighted.weight[a] == Approx(2.0));
-}
-
-TEST_CASE("label surface: a label taken while the car yaws says the demand the inner loop answers with its steer",
-          "[fuzzy][fit]") {
-  const std::vector<fz::Axis> axes = fz::label_input_axes();
-  const fz::CascadeLaw prior;
-  // Steer 0.5 at turn_ratio 0.75 (a centre): demand (0.5 + 1.5) / 3 = 2/3.
-  const std::vector<double> x = {2.0, 0.5, 0.0, 0.75};
-  const std::vector<double> y = {0.5, 0.0};
-  const fz::LabelCells c = fz::label_cells(axes, x, y, {}, prior, 0.5);
-  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.5));   // its own state: the label back
-  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.0}) * 2] == Approx(1.0));    // 2/3 + 2 (2/3): clamped
-  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 1.5}) * 2] == Approx(-1.0));   // 2/3 + 2 (2/3 - 1.5)
-  // A different yaw gain is a different inner loop, and a different demand.
+  // A different yaw gain is a different inner loop on the same demand.
   fz::CascadeLaw soft = prior;
-  soft.yaw_gain = 1.0;  // demand (0.5 + 0.75) / 2 = 0.625
-  const fz::LabelCells d = fz::label_cells(axes, x, y, {}, soft, 0.5);
-  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.5));
-  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.0}) * 2] == Approx(1.0));    // 0.625 + 0.625: clamped
-  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 1.5}) * 2] == Approx(-0.25));  // 0.625 - 0.875
+  soft.yaw_gain = 1.0;
+  const fz::LabelCells d = fz::label_cells(axes, x, demand, brake, {}, soft, 0.5);
+  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
+  // Inconsistent columns are refused.
+  CHECK_THROWS_AS(fz::label_cells(axes, x, std::vector<double>{0.1}, brake, {}, prior, 0.5), InputError);
 }
 
 TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {
   fz::TrainingSet set;
   test::add_cases(set, 1);
-  const std::array<double, 3> steer = {0.15, -0.4, 0.7};
+  const std::array<double, 3> demand = {0.05, -0.4 / 3.0, 0.7 / 3.0};  // at turn_ratio 0 the rules steer 3 x the demand
   const std::array<double, 3> clear = {-0.25, 0.5, 1.25};
   for (std::size_t k = 0; k < 3; ++k)
     for (int rep = 0; rep < 3; ++rep) {
@@ -113,7 +101,7 @@ TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean 
       f[feature_index("brake_ratio")] = 2.0;
       f[feature_index("clear_ratio")] = clear[k];
       f[feature_index("friction")] = 1.0;
-      test::add_sample(set, f, steer[k], 0.0, 0, 0.05 * static_cast<double>(3 * k + rep));
+      test::add_sample(set, f, 0.0, 0.0, 0, 0.05 * static_cast<double>(3 * k + rep), demand[k]);
     }
   fz::FitOptions o;
   o.inputs = fz::cascade_fit_inputs();
@@ -128,6 +116,6 @@ TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean 
   for (std::size_t k = 0; k < 3; ++k) {
     const std::vector<double> in = {2.0, clear[k], 0.0, 0.0};
     const auto out = e.process(in);
-    CHECK(std::fabs(out[0] - steer[k]) <= 0.5 * spacing + 1e-9);
+    CHECK(std::fabs(out[0] - 3.0 * demand[k]) <= 0.5 * spacing + 1e-9);
   }
 }

@@ -284,7 +284,9 @@ void run(const FitCliOptions& o) {
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
     if (r.structure == fuzzy::FitStructure::labels)
-      j["rules_set_by"] = {{"labels", r.rules_from_labels}, {"prior", r.rules_from_prior}};
+      j["rules_set_by"] = {{"labels", r.rules_from_labels},
+                           {"labels_of_nearest_cell", r.rules_from_nearest},
+                           {"prior", r.rules_from_prior}};
     if (cascade_grid)
       j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"track_limit_fitted", r.track_limit_fitted},
                           {"clear_gain", r.cascade_law.clear_gain},
@@ -349,12 +351,12 @@ void run(const FitCliOptions& o) {
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
   if (r.structure == fuzzy::FitStructure::labels)
-    fmt::print("rules set by the optimiser's labels: {} of {} ({:.1f}%); by the cascade law (the prior, where no label "
-               "reaches): {}\n",
+    fmt::print("rules set by the optimiser's labels: {} of {} ({:.1f}%; {} of them by the nearest labelled cell's); by "
+               "the cascade law (the prior, where no label reaches): {}\n",
                r.rules_from_labels, r.rules_from_labels + r.rules_from_prior,
                100.0 * static_cast<double>(r.rules_from_labels) /
                    static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
-               r.rules_from_prior);
+               r.rules_from_nearest, r.rules_from_prior);
   if (tracking)
     fmt::print("tracking law ({}): steer fraction = {:.4g} e - {:.4g} v - {:.4g} heading; brake fraction {:.3g} while "
                "braking suffices, {:.3g} evading, {:.3g} past\n",

@@ -283,7 +283,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     std::vector<double> brake(rep.training_samples);
     for (std::size_t i = 0; i < brake.size(); ++i) brake[i] = y[i * output_count + 1];
     const LabelCells cells = label_cells(L.inputs, x, demand, brake, w, rep.cascade_law, o.label_min_weight);
-    rep.rules_from_labels = cells.from_labels;
+    rep.rules_from_labels = cells.from_labels + cells.from_nearest;
+    rep.rules_from_nearest = cells.from_nearest;
     rep.rules_from_prior = cells.from_prior;
     cell_x = cells.centres;
     cell_y = cells.values;

@@ -92,7 +92,9 @@ struct FitReport {
   FitStructure structure = FitStructure::labels;
   TrackingLaw law;  // tracking: the fitted law
   CascadeLaw cascade_law;  // cascade: the law the rules say; labels: the prior
-  std::size_t rules_from_labels = 0, rules_from_prior = 0;  // labels: how each rule's conclusion was set
+  // labels: how each rule's conclusion was set; rules_from_nearest of the
+  // rules_from_labels took the nearest labelled cell's (fuzzy/label_surface.hpp)
+  std::size_t rules_from_labels = 0, rules_from_nearest = 0, rules_from_prior = 0;
   bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
   ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;        // after tuning

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "generator/util/error.hpp"
 
@@ -66,17 +67,42 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       sum[cell * 2 + 1] += w * brake[s];
     }
   }
+  // Where a demand cell's labels weigh too little, the nearest cell that has
+  // enough, among those of its brake_ratio term (whether braking suffices is
+  // the one decision no neighbour may cross), by grid distance over
+  // clear_ratio and stopping_error_m; the first such cell on a tie; none if
+  // the term has no labelled cell.
+  std::vector<std::size_t> source(demand_cells);
+  std::vector<std::uint8_t> labelled(demand_cells, 0);
+  for (std::size_t d = 0; d < demand_cells; ++d) labelled[d] = weight[d] >= min_weight ? 1 : 0;
+  for (std::size_t d = 0; d < demand_cells; ++d) {
+    source[d] = labelled[d] ? d : demand_cells;
+    if (labelled[d]) continue;
+    double best = 0.0;
+    for (std::size_t e = 0; e < demand_cells; ++e) {
+      if (!labelled[e] || e / stride[0] != d / stride[0]) continue;
+      double dist = 0.0;
+      for (std::size_t j = 1; j < nd; ++j) {
+        const double k = static_cast<double>((d / stride[j]) % axes[j].n) - static_cast<double>((e / stride[j]) % axes[j].n);
+        dist += k * k;
+      }
+      if (source[d] == demand_cells || dist < best) {
+        best = dist;
+        source[d] = e;
+      }
+    }
+  }
   out.values.resize(cells * 2);
   out.weight.resize(cells);
   for (std::size_t c = 0; c < cells; ++c) {
-    const std::size_t d = c / turn_terms;
+    const std::size_t own = c / turn_terms, d = source[own];
     const double* m = &out.centres[c * ni];
-    out.weight[c] = weight[d];
-    if (weight[d] >= min_weight) {
+    out.weight[c] = weight[own];
+    if (d < demand_cells) {
       const double a = sum[d * 2] / weight[d];
       out.values[c * 2] = std::clamp(a + g * (a - m[nd]), -1.0, 1.0);
       out.values[c * 2 + 1] = sum[d * 2 + 1] / weight[d];
-      ++out.from_labels;
+      ++(d == own ? out.from_labels : out.from_nearest);
     } else {
       const auto law = cascade_command(prior, m[0], m[1], m[2], m[3]);
       out.values[c * 2] = law[0];

@@ -25,8 +25,14 @@
 // follows (docs/studies/2026-12-17-dagger.md, 2026-12-18-demand.md).
 //
 // A cell whose labels weigh less than `min_weight` (in samples) has no data
-// to speak of: its rules take the cascade law's answer at their centres, the
-// prior. The report counts rules of both kinds.
+// to speak of: its rules take the demand and brake of the nearest cell that
+// has, among the cells of its brake_ratio term (braking suffices or not: no
+// neighbour crosses that decision), by grid distance over clear_ratio and
+// stopping_error_m. Only where a brake_ratio term has no labelled cell at all
+// do its rules take the cascade law's answer at their centres, the prior.
+// The report counts rules of the three kinds. (Filling from the neighbour
+// instead of the prior scored the same training success, 44 of 112 on
+// grids/learn.toml: docs/studies/2026-12-18-next-push.md.)
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -44,8 +50,10 @@ std::vector<Axis> label_input_axes();
 struct LabelCells {
   std::vector<double> centres;  // cells x inputs, row-major (cell_centres order)
   std::vector<double> values;   // cells x 2: steer and brake fractions
-  std::vector<double> weight;   // per cell: the summed firing strength of the labels of its demand cell
-  std::size_t from_labels = 0, from_prior = 0;
+  std::vector<double> weight;   // per cell: the summed firing strength of the labels of its own demand cell
+  std::size_t from_labels = 0;   // rules of a cell with labels enough
+  std::size_t from_nearest = 0;  // rules that took the nearest labelled cell's
+  std::size_t from_prior = 0;    // rules of a brake_ratio term without labels
 };
 
 // `x`: samples x 4 features in cascade_inputs' order; `demand` and `brake`:

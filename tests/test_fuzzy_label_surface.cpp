@@ -66,8 +66,17 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
     CHECK(c.values[cell_at(c, {1.02, clear, 1.5, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
   }
   CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
-  CHECK(c.from_prior == c.weight.size() - 15);
-  // Every other cell says the cascade law at its centre.
+  // The other 22 demand cells of brake_ratio's upper term take their nearest
+  // labelled cell's demand and brake: (clear_ratio 2, stopping_error -3) is
+  // nearest (0.5, 0) by grid distance (2^2 + 2^2, against 2^2 + 3^2 and 1 + 3^2).
+  CHECK(c.from_nearest == 22 * 5);
+  const std::size_t far = cell_at(c, {1.02, 2.0, -3.0, 0.0});
+  CHECK(c.weight[far] == 0.0);
+  CHECK(c.values[far * 2] == Approx(0.3));
+  CHECK(c.values[far * 2 + 1] == Approx(0.05));
+  // The lower term (braking suffices) has no label: no neighbour crosses
+  // that decision, and its cells say the cascade law at their centres.
+  CHECK(c.from_prior == 25 * 5);
   const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 1.5});
   CHECK(c.weight[p] == 0.0);
   const auto law = fz::cascade_command(prior, 0.98, -1.0, 3.0, 1.5);
@@ -76,6 +85,7 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   // Below the minimum weight the labels do not count.
   const fz::LabelCells strict = fz::label_cells(axes, x, demand, brake, {}, prior, 1.0);
   CHECK(strict.from_labels == 5);
+  CHECK(strict.from_nearest == 24 * 5);
   // A sample's weight scales its say: the third sample at weight 4 makes its two cells count.
   const std::vector<double> w = {1.0, 1.0, 4.0};
   const fz::LabelCells weighted = fz::label_cells(axes, x, demand, brake, w, prior, 1.0);
@@ -108,8 +118,12 @@ TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean 
   o.tune_generations = 0;
   REQUIRE(o.structure == fz::FitStructure::labels);  // the default
   const fz::FitResult fit = fz::fit_controller(set, o);
-  CHECK(fit.report.rules_from_labels == 3 * 5);  // a demand cell sets the rules of its five turn_ratio terms
-  CHECK(fit.report.rules_from_prior == 235);
+  // A demand cell sets the rules of its five turn_ratio terms; the other
+  // cells of brake_ratio's upper term take their nearest labelled cell's;
+  // the lower term, without labels, the prior.
+  CHECK(fit.report.rules_from_labels == 125);
+  CHECK(fit.report.rules_from_nearest == 110);
+  CHECK(fit.report.rules_from_prior == 125);
   CHECK(fit.engine.rule_count() == 250);
   fz::Engine e = fit.engine;
   const double spacing = 2.0 / 16.0;  // the steer fraction's terms

@@ -445,7 +445,8 @@ void add_fit(CLI::App& app) {
                   "how many trajectory samples one DAgger label counts as in the labels structure's fit")
       ->capture_default_str();
   cmd->add_option("--dagger-label-lookahead-s", o->dagger_lookahead_s,
-                  "a DAgger label is the re-solved plan's command this far ahead [s]")
+                  "a DAgger label's outputs (steer, brake) are the re-solved plan's command this far ahead [s]; the "
+                  "labels structure learns the plan's next push instead")
       ->capture_default_str();
   cmd->add_option("--dagger-trajectory-weight", o->dagger_trajectory_weight,
                   "what the dataset's trajectory samples weigh beside the DAgger labels (0: start from the prior)")

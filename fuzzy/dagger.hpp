@@ -9,14 +9,16 @@
 //      horizon nears its end (case_from(): state, actuators, accrued metrics);
 //   3. solve each again from there (a sweep of from-state cases at the label
 //      budget, warm-started with the scenario's optimal manoeuvre carried on:
-//      Continuation), and take the re-solved manoeuvre's command
-//      `label_lookahead_s` into its plan as the label: where the expert
-//      wants the wheels to be shortly (the actuators follow a command at
-//      their rate limit, so the command at t = 0 itself is often the end of
-//      a range the wheel never reaches, and taught bang-bang steer). A re-solve
-//      that finds no success still labels: its command is the one that
-//      fails least by the feasibility ranking (back onto the road, less
-//      penetration), which is what a controller in that state must learn;
+//      Continuation), and label the state with what the re-solved plan
+//      achieves over its next push (fuzzy/demand_label.hpp: the labels
+//      structure's demand and brake) and, as its outputs for the other
+//      structures, the plan's command `label_lookahead_s` into it: where the
+//      expert wants the wheels to be shortly (the actuators follow a command
+//      at their rate limit, so the command at t = 0 itself is often the end
+//      of a range the wheel never reaches). A re-solve that finds no success
+//      still labels: its plan is the one that fails least by the feasibility
+//      ranking (back onto the road, less penetration), which is what a
+//      controller in that state must learn;
 //   4. T_{k+1} = T_k plus those labels (iteration k + 1, source resolved),
 //      each weighing `label_weight` trajectory samples: a state stands for
 //      its share of a run (about 1 s with 6 states), a trajectory sample for

@@ -196,7 +196,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(o.range_quantile >= 0.0 && o.range_quantile < 0.5)) throw InputError("range quantile must be in [0, 0.5)");
   FitReport rep;
   for (std::uint8_t h : set.case_heldout) (h ? rep.heldout_cases : rep.training_cases) += 1;
-  std::vector<double> x, y, w, demand;
+  std::vector<double> x, y, w, demand, push_brake;  // the last two: the labels structure's labels (fractions)
   for (std::size_t i = 0; i < set.count(); ++i) {
     if (set.heldout[i]) {
       ++rep.heldout_samples;
@@ -205,6 +205,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     ++rep.training_samples;
     w.push_back(set.weight[i]);
     demand.push_back(set.demand[i]);
+    push_brake.push_back(set.push_brake_n[i] / set.output_scales[i * output_count + 1]);
     for (std::size_t j : inputs) x.push_back(set.features[i * feature_count + j]);
     for (std::size_t k = 0; k < output_count; ++k)
       y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
@@ -280,9 +281,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   }
   if (o.structure == FitStructure::cascade) cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
   if (o.structure == FitStructure::labels) {  // each cell's labels, or the prior where none reach
-    std::vector<double> brake(rep.training_samples);
-    for (std::size_t i = 0; i < brake.size(); ++i) brake[i] = y[i * output_count + 1];
-    const LabelCells cells = label_cells(L.inputs, x, demand, brake, w, rep.cascade_law, o.label_min_weight);
+    const LabelCells cells = label_cells(L.inputs, x, demand, push_brake, w, rep.cascade_law, o.label_min_weight);
     rep.rules_from_labels = cells.from_labels + cells.from_nearest;
     rep.rules_from_nearest = cells.from_nearest;
     rep.rules_from_prior = cells.from_prior;

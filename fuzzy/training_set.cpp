@@ -89,6 +89,7 @@ void TrainingSet::add(const TrainingSample& s) {
   outputs.insert(outputs.end(), {s.steer_rad, s.brake_n});
   output_scales.insert(output_scales.end(), {s.scales.steer_rad, s.scales.brake_n});
   demand.push_back(s.demand);
+  push_brake_n.push_back(s.push_brake_n);
   case_index.push_back(s.case_index);
   heldout.push_back(s.heldout ? 1 : 0);
   time_s.push_back(s.time_s);
@@ -194,7 +195,7 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     }
     std::vector<double> turn(n);
     for (std::size_t i = 0; i < n; ++i) turn[i] = feats[i][feature_index("turn_ratio")];
-    const std::vector<double> demand = next_push_demand(turn);
+    const PushLabels push = next_push_labels(turn, brake);
     const double t_end = t[last_unsettled] + options.settled_tail_s;
     double next_t = t[0];
     for (std::size_t i = 0; i < n && t[i] <= t_end + 1e-9; ++i) {
@@ -204,7 +205,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
       sample.features = feats[i];
       sample.steer_rad = side_sign(side) * steer[i];
       sample.brake_n = brake[i];
-      sample.demand = demand[i];
+      sample.demand = push.demand[i];
+      sample.push_brake_n = push.brake_n[i];
       sample.scales = output_scales(vx[i], mu, dv.slip_90_rad[static_cast<int>(sc.surface)], dv.vehicle);
       sample.case_index = index[r];
       sample.heldout = held;
@@ -264,6 +266,8 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
     h5::write_column(r, "demand", s.demand, "1",
                      "the lateral acceleration over mu g the sample's plan reaches in its next push (side-normalised; "
                      "fuzzy/demand_label.hpp): the labels structure's label", big);
+    h5::write_column(r, "push_brake_n", s.push_brake_n, "N",
+                     "the mean brake force of the sample's plan over the same push: the labels structure's brake label", big);
     h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)", big);
     h5::write_column(r, "heldout", s.heldout, "1", "1: the sample's case is held back from training", big);
     h5::write_column(r, "time_s", s.time_s, "s", "time of the sample in its case (bookkeeping, not a feature)", big);
@@ -298,6 +302,7 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   const auto scales = h5::read_matrix<double>(r, "output_scales");
   s.output_scales = scales.values;
   s.demand = h5::read_column<double>(r, "demand");
+  s.push_brake_n = h5::read_column<double>(r, "push_brake_n");
   s.case_index = h5::read_column<std::uint64_t>(r, "case_index");
   s.heldout = h5::read_column<std::uint8_t>(r, "heldout");
   s.time_s = h5::read_column<double>(r, "time_s");
@@ -309,7 +314,7 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   s.case_heldout = h5::read_column<std::uint8_t>(r, "cases/heldout");
   const std::size_t n = s.case_index.size();
   if (feats.cols != feature_count || outs.cols != output_count || feats.rows != n || outs.rows != n ||
-      scales.cols != output_count || scales.rows != n || s.demand.size() != n ||
+      scales.cols != output_count || scales.rows != n || s.demand.size() != n || s.push_brake_n.size() != n ||
       s.heldout.size() != n || s.time_s.size() != n || s.iteration.size() != n || s.source.size() != n || s.weight.size() != n ||
       s.case_side.size() != s.cases.size() ||
       s.case_heldout.size() != s.cases.size())

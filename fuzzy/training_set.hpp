@@ -27,7 +27,7 @@ inline constexpr const char* training_set_schema_name = "swerve-training-set";
 // 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio);
 // 4: clear_ratio measured at the near side's front axle (the heading counted);
 // 5: /iteration, /source and /weight per sample (DAgger's labels beside the trajectories');
-// 6: /demand per sample (fuzzy/demand_label.hpp)
+// 6: /demand and /push_brake_n per sample (fuzzy/demand_label.hpp)
 inline constexpr std::int64_t training_set_schema_version = 6;
 
 // Where a sample's label came from.
@@ -48,7 +48,8 @@ struct TrainingSample {
   Features features{};
   double steer_rad = 0.0;  // side-normalised, as the features
   double brake_n = 0.0;
-  double demand = 0.0;     // the lateral-acceleration demand over mu g the plan says (fuzzy/demand_label.hpp)
+  double demand = 0.0;     // the lateral-acceleration demand over mu g its plan says (fuzzy/demand_label.hpp)
+  double push_brake_n = 0.0;  // its plan's mean brake over the same push
   OutputScales scales;     // what the fractions are fractions of
   std::uint64_t case_index = 0;
   bool heldout = false;
@@ -63,7 +64,9 @@ struct TrainingSet {
   std::vector<double> features;
   std::vector<double> outputs;
   std::vector<double> output_scales;  // count x 2: output_scales() of the sample (steer rad, brake N)
-  std::vector<double> demand;         // the label of the labels structure: next_push_demand() of the plan
+  // The labels of the labels structure (next_push_labels() of the sample's plan).
+  std::vector<double> demand;
+  std::vector<double> push_brake_n;
   std::vector<std::uint64_t> case_index;
   std::vector<std::uint8_t> heldout;  // 1: sample of a held-back case
   std::vector<double> time_s;         // where in its case the sample was taken: bookkeeping, NOT an input
@@ -109,7 +112,7 @@ bool is_training_set_file(const std::filesystem::path& file);
 //   /@settled_tail_s, /@heldout_fraction, /@seed
 //   /features  (count x feature_count, f64; per-column units in @units)   /outputs (count x 2)
 //   /output_scales (count x 2: what steer_fraction and brake_fraction are fractions of)
-//   /demand (the lateral-acceleration demand over mu g the sample's plan says: next_push_demand)
+//   /demand, /push_brake_n (what the sample's plan achieves over its next push: next_push_labels)
 //   /case_index, /heldout, /time_s  (per sample)
 //   /cases/case_index, /cases/side, /cases/heldout  (per successful case)
 void write_training_set(const std::filesystem::path& file, const TrainingSet& set);

@@ -112,13 +112,18 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
     REQUIRE(held.count(set.case_index[i]) == 1);
     CHECK(set.heldout[i] == held[set.case_index[i]]);
   }
-  // Each sample's demand label is its plan's next push: within the friction
-  // limit, and where the car already turns beyond the push threshold, at
-  // least that turn, the same way.
+  // Each sample's labels are its plan's next push: a demand within the
+  // friction limit and, where the car already turns beyond the push
+  // threshold, at least that turn, the same way; a brake a mean of the
+  // plan's own brakes.
+  double brake_max = 0.0;
+  for (std::size_t i = 0; i < set.count(); ++i) brake_max = std::max(brake_max, set.outputs[i * 2 + 1]);
   for (std::size_t i = 0; i < set.count(); ++i) {
     const double d = set.demand[i], r = set.features[i * fz::feature_count + fz::feature_index("turn_ratio")];
     CHECK(std::fabs(d) <= 1.0);
     if (std::fabs(r) > fz::push_threshold) CHECK(d * r >= std::min(1.0, r * r) - 1e-12);
+    CHECK(set.push_brake_n[i] >= 0.0);
+    CHECK(set.push_brake_n[i] <= brake_max * (1.0 + 1e-12));
   }
   const fz::ErrorFigures e = fz::evaluate_engine(engine, set, set.heldout, 1);
   CHECK(e.rmse_steer_rad == Approx(report["tuned"]["heldout"]["rmse_steer_rad"].get<double>()).epsilon(1e-12));

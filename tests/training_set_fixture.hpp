@@ -13,11 +13,13 @@ using fuzzy::feature_index;
 
 inline void add_sample(fuzzy::TrainingSet& s, const fuzzy::Features& f, double steer, double brake,
                        std::uint64_t case_index, double time_s, double demand = 0.0) {
+  // The labels structure's labels: this demand and the sample's own brake.
   fuzzy::TrainingSample sample;
   sample.features = f;
   sample.steer_rad = steer;
   sample.brake_n = brake;
   sample.demand = demand;
+  sample.push_brake_n = brake;
   sample.case_index = case_index;
   sample.time_s = time_s;
   s.add(sample);

@@ -1,0 +1,81 @@
+// The shipped learned rulebase (examples/replay/learned.fll, made by the
+// DAgger command in README "DAgger"), in closed loop on the single-track
+// model: it swerves where braking cannot stop the car, and brakes without
+// swerving where braking suffices. Training scenarios of grids/learn.toml,
+// where the rulebase succeeded when it was made; a refit that loses either
+// behaviour fails here.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "fuzzy/closed_loop.hpp"
+#include "fuzzy/fll.hpp"
+#include "generator/replay/closed_loop.hpp"
+#include "generator/sweep/grid.hpp"
+
+using namespace swerve;
+namespace fz = swerve::fuzzy;
+
+namespace {
+
+struct Runs {
+  DriverRun fuzzy, brake_only;
+};
+
+Runs drive(const CaseSpec& c, const SolveSettings& settings) {
+  const std::filesystem::path file = std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/replay/learned.fll";
+  const fz::Engine engine = fz::read_fll_file(file.string());
+  fz::FuzzyController controller(engine, fz::bind_features(engine, file.string()));
+  const double horizon_s = estimate_horizon_s(c, settings.vehicle);
+  return {run_closed_loop(c, settings, horizon_s, controller, {}), run_brake_only(c, settings, horizon_s)};
+}
+
+}  // namespace
+
+TEST_CASE("the shipped learned rulebase swerves where braking fails and brakes where braking suffices",
+          "[fuzzy][replay]") {
+  const Grid swerves = parse_grid(R"(name = "learned-swerves"
+[[cases]]
+speed_kmh = 90
+surface = "dry"
+gap_over_limit = 1.3
+[[cases]]
+speed_kmh = 110
+surface = "wet"
+gap_over_limit = 1.6
+[[cases]]
+speed_kmh = 50
+surface = "snow"
+gap_over_limit = 1.6
+)",
+                                  "learned-swerves.toml");
+  for (const CaseSpec& c : swerves.cases) {
+    INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
+    const Runs r = drive(c, swerves.settings);
+    CHECK(r.brake_only.assessment.outcome != Outcome::success);
+    CHECK(r.fuzzy.assessment.outcome == Outcome::success);
+    CHECK(r.fuzzy.metrics.min_clearance_m >= 0.2);
+    const VehicleConfig& v = swerves.settings.vehicle;
+    const double mu_g = v.surfaces.tyre(c.surface, v.switches).D * v.vehicle.gravity_mps2;
+    CHECK(r.fuzzy.metrics.peak_ay_mps2 > 0.5 * mu_g);  // a swerve, not a token steer
+  }
+  const Grid brakes = parse_grid(R"(name = "learned-brakes"
+[[cases]]
+speed_kmh = 50
+surface = "dry"
+gap_over_limit = 1.3
+[[cases]]
+speed_kmh = 60
+surface = "dry"
+obstacle_speed_kmh = 20
+gap_over_limit = 1.3
+)",
+                                 "learned-brakes.toml");
+  for (const CaseSpec& c : brakes.cases) {
+    INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
+    const Runs r = drive(c, brakes.settings);
+    REQUIRE(r.brake_only.assessment.outcome == Outcome::success);
+    CHECK(r.fuzzy.assessment.outcome == Outcome::success);
+    CHECK(r.fuzzy.metrics.peak_ay_mps2 < 0.1);  // no swerve
+  }
+}

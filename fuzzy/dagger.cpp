@@ -195,16 +195,16 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
     const std::vector<double> vx = h5::read_column<double>(f.root(), tr + "vx_mps");
     const std::vector<double> yaw = h5::read_column<double>(f.root(), tr + "r_radps");
     const std::vector<double> plan_brake = h5::read_column<double>(f.root(), tr + "brake_n");
+    if (vx.empty() || yaw.size() != vx.size() || plan_brake.size() != vx.size())
+      throw InputError(fmt::format("{}: /{} has no trajectory to label from", labels.string(), tr));
     std::vector<double> turn(vx.size());
     for (std::size_t k = 0; k < turn.size(); ++k)
-      turn[k] = turn_ratio(vx[k], yaw.at(k), tyre.D, cfg.vehicle.gravity_mps2, side);
+      turn[k] = turn_ratio(vx[k], yaw[k], tyre.D, cfg.vehicle.gravity_mps2, side);
+    const PushLabels push = next_push_labels(turn, plan_brake);
     TrainingSample sample;
     sample.features = features(ego, sense_obstacle(sc, cfg.vehicle, 0.0), sc.road, cfg.vehicle, tyre, side);
     sample.steer_rad = side_sign(side) * steer;
     sample.brake_n = brake;
-    if (turn.empty() || plan_brake.size() != turn.size())
-      throw InputError(fmt::format("{}: /{} has no trajectory to label from", labels.string(), tr));
-    const PushLabels push = next_push_labels(turn, plan_brake);
     sample.demand = push.demand.front();
     sample.push_brake_n = push.brake_n.front();
     sample.scales = output_scales(ego.vx_mps, tyre.D, slip_at_force_fraction_rad(tyre, 0.9), cfg.vehicle);

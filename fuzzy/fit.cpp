@@ -299,8 +299,9 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
                o.structure == FitStructure::labels
-                   ? "Mamdani controller fitted by swerve fit (each cell's lateral demand the optimiser's labels there, "
-                     "steered for by a yaw loop; a cascade law where none reach); inputs side-normalised to a left evasion"
+                   ? "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's "
+                     "plans achieve over their next push there, or in the nearest labelled cell; the demand steered for by a "
+                     "yaw loop); inputs side-normalised to a left evasion"
                : o.structure == FitStructure::cascade
                    ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
                      "tuned by DE); inputs side-normalised to a left evasion"

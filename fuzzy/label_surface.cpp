@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 #include "generator/util/error.hpp"
 
@@ -72,15 +71,14 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
   // the one decision no neighbour may cross), by grid distance over
   // clear_ratio and stopping_error_m; the first such cell on a tie; none if
   // the term has no labelled cell.
+  const auto labelled = [&](std::size_t d) { return weight[d] >= min_weight; };
   std::vector<std::size_t> source(demand_cells);
-  std::vector<std::uint8_t> labelled(demand_cells, 0);
-  for (std::size_t d = 0; d < demand_cells; ++d) labelled[d] = weight[d] >= min_weight ? 1 : 0;
   for (std::size_t d = 0; d < demand_cells; ++d) {
-    source[d] = labelled[d] ? d : demand_cells;
-    if (labelled[d]) continue;
+    source[d] = labelled(d) ? d : demand_cells;
+    if (labelled(d)) continue;
     double best = 0.0;
     for (std::size_t e = 0; e < demand_cells; ++e) {
-      if (!labelled[e] || e / stride[0] != d / stride[0]) continue;
+      if (!labelled(e) || e / stride[0] != d / stride[0]) continue;
       double dist = 0.0;
       for (std::size_t j = 1; j < nd; ++j) {
         const double k = static_cast<double>((d / stride[j]) % axes[j].n) - static_cast<double>((e / stride[j]) % axes[j].n);

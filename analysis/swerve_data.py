@@ -258,9 +258,10 @@ class TrainingSet:
 
 
 def load_training_set(path):
-    # Versions 3 to 5 (sixteen features; 4 measures clear_ratio at the front axle; 5 adds each
-    # sample's DAgger iteration, source and weight) read as 2 did: the features go by their names.
-    with open_dataset(path, "swerve-training-set", 5, "swerve fit", groups=("features", "outputs", "heldout")) as f:
+    # Versions 3 to 6 (sixteen features; 4 measures clear_ratio at the front axle; 5 adds each
+    # sample's DAgger iteration, source and weight; 6 its push labels) read as 2 did: the
+    # features go by their names.
+    with open_dataset(path, "swerve-training-set", 6, "swerve fit", groups=("features", "outputs", "heldout")) as f:
         return TrainingSet(path, [_text(x) for x in f.attrs["feature_names"]],
                            [_text(x) for x in f.attrs["output_names"]], f["features"][()], f["outputs"][()],
                            f["heldout"][()])

@@ -245,6 +245,14 @@ def main():
                 check(r.returncode == 0, f"swerve {name}: exit {r.returncode}: {r.stderr.strip()}")
         if failures:
             return 1
+        # A training set as swerve fit writes it reads back (the schema version the scripts expect is swerve's).
+        fitted = os.path.join(inputs, "fitted.fll")
+        r = run([swerve, "fit", sweep, "-o", fitted, "--quiet"], tmp)
+        check(r.returncode == 0, f"swerve fit: exit {r.returncode}: {r.stderr.strip()}")
+        if r.returncode == 0:
+            ts = swerve_data.load_training_set(os.path.join(inputs, "fitted.train.h5"))
+            check(ts.features.shape == (len(ts.outputs), len(ts.feature_names)) and len(ts.outputs) > 0,
+                  f"fitted.train.h5: features {ts.features.shape}, outputs {ts.outputs.shape}")
         case_files = {"static": static, "sweep": sweep}
         rules = os.path.join(inputs, "avoid.fll")
         with open(rules, "w") as f:
@@ -253,7 +261,7 @@ def main():
         # A training set beside the rulebase (as swerve fit writes it) is overlaid on the surfaces.
         with h5py.File(os.path.join(inputs, "avoid.train.h5"), "w") as f:
             f.attrs["schema"] = "swerve-training-set"
-            f.attrs["schema_version"] = 5
+            f.attrs["schema_version"] = 6
             f.attrs["feature_names"] = ["gap_m", "speed_kmh", "offset_m"]
             f.attrs["output_names"] = ["steer_rad", "brake_n"]
             rng = np.random.default_rng(1)

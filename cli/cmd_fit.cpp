@@ -423,9 +423,10 @@ void add_fit(CLI::App& app) {
                   "sensed speed); absolute: steer_rad, brake_n")
       ->capture_default_str();
   cmd->add_option("--structure", o->structure,
-                  "labels: each cell's lateral-acceleration demand from the optimiser's labels there, steered for through "
-                  "the cascade's yaw loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law "
-                  "only where no label reaches); "
+                  "labels: each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in "
+                  "the nearest labelled cell), the demand steered for through the cascade's yaw loop (inputs "
+                  "brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law only where a brake_ratio term has "
+                  "no label); "
                   "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
                   "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps); tracking-heading: "
                   "the same law damping the heading too (+ heading_rad); cascade: every cell says a clearance/stopping "

@@ -164,9 +164,11 @@ Grid label_grid(const std::vector<Visit>& visits, const Grid& scenarios, const s
   return g;
 }
 
-// The labels of a finished sweep: per state, the re-solve's command
-// `lookahead_s` into its plan, as training samples of iteration `iteration`;
-// returns how many came from a successful re-solve.
+// The labels of a finished sweep, as training samples of iteration
+// `iteration`: per state, what the re-solved plan achieves over its next push
+// (next_push_labels of its trajectory) and, as the sample's outputs, its
+// command `lookahead_s` into the plan; returns how many came from a
+// successful re-solve.
 std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels, const std::vector<Visit>& visits,
                           const Grid& scenarios, std::size_t iteration, double weight, double lookahead_s) {
   const h5::File f = h5::File::open_read(labels);

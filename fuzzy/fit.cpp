@@ -280,7 +280,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     }
   }
   if (o.structure == FitStructure::cascade) cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
-  if (o.structure == FitStructure::labels) {  // each cell's labels, or the prior where none reach
+  if (o.structure == FitStructure::labels) {  // each cell's labels, its nearest labelled cell's, or the prior
     const LabelCells cells = label_cells(L.inputs, x, demand, push_brake, w, rep.cascade_law, o.label_min_weight);
     rep.rules_from_labels = cells.from_labels + cells.from_nearest;
     rep.rules_from_nearest = cells.from_nearest;

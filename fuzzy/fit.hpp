@@ -35,9 +35,11 @@ namespace swerve::fuzzy {
 
 // How the rules are made, by name (`swerve fit --structure`):
 //   labels            the cascade's inputs on a fixed grid, each cell's
-//                     lateral-acceleration demand the labels' weighted mean
-//                     there, steered for through the prior's yaw loop, the
-//                     cascade law only where no label reaches (label_surface.hpp);
+//                     lateral-acceleration demand and brake the labels'
+//                     weighted mean there (or in the nearest labelled cell),
+//                     the demand steered for through the prior's yaw loop; the
+//                     cascade law only in a brake_ratio term without labels
+//                     (label_surface.hpp);
 //   wang-mendel       one rule per visited cell of the chosen inputs;
 //   tracking          every cell says a PD tracking law fitted to the samples;
 //   tracking-heading  the same law damping the heading too;

@@ -2,7 +2,8 @@
 // The rule surface learned from the optimiser's labels (`swerve fit
 // --structure labels`, the default): the cascade's physical inputs
 // (brake_ratio, clear_ratio, stopping_error_m, turn_ratio) on a fixed grid,
-// and every rule's conclusion taken from the labels in its cell.
+// and every rule's conclusion taken from the labels in its cell, or in the
+// nearest cell that has them.
 //
 // What is learned is the cascade's outer loop, the lateral-acceleration
 // demand; the inner yaw loop stays the prior's (fuzzy/cascade_law.hpp):

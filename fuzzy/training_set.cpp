@@ -194,7 +194,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
       if (!settled) last_unsettled = i;
     }
     std::vector<double> turn(n);
-    for (std::size_t i = 0; i < n; ++i) turn[i] = feats[i][feature_index("turn_ratio")];
+    constexpr std::size_t turn_column = feature_index("turn_ratio");
+    for (std::size_t i = 0; i < n; ++i) turn[i] = feats[i][turn_column];
     const PushLabels push = next_push_labels(turn, brake);
     const double t_end = t[last_unsettled] + options.settled_tail_s;
     double next_t = t[0];

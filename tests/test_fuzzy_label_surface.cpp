@@ -1,7 +1,8 @@
 // The rule surface learned from labels (swerve fit --structure labels): each
 // cell's lateral-acceleration demand is the firing-strength-weighted mean of
 // its samples' demand labels, its rules steer for it through the prior's yaw
-// loop, the cascade law only where no label reaches, and the fitted rulebase
+// loop, an unlabelled cell its nearest labelled cell's (the cascade law only
+// where a brake_ratio term has no label), and the fitted rulebase
 // says those conclusions at the cells' centres.
 #include <catch2/catch.hpp>
 

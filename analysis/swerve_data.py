@@ -11,7 +11,7 @@ import h5py
 import numpy as np
 
 SCHEMA_NAME = "swerve-dataset"
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 # SPEC §2's road: not stored in the files because swerve has no option to change it.
 LANE_WIDTH_M = 3.5

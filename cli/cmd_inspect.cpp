@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "generator/sweep/dataset_schema.hpp"
 #include "generator/sweep/inspect.hpp"
+#include "generator/sweep/verify.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -14,7 +15,7 @@ namespace {
 
 struct InspectOptions {
   std::string file;
-  bool json = false, print_schema = false;
+  bool json = false, print_schema = false, verify = false;
 };
 
 void run(const InspectOptions& o) {
@@ -23,6 +24,15 @@ void run(const InspectOptions& o) {
     return;
   }
   if (o.file.empty()) throw InputError("inspect: give a dataset file (or --print-schema)");
+  if (o.verify) {
+    const VerifyReport r = verify_dataset(o.file);
+    fmt::print("{}", verify_text(r));
+    if (!r.ok())
+      throw InputError(fmt::format("{}: damaged ({} case{} and {} other object{}, listed above)", o.file,
+                                   r.cases.size(), r.cases.size() == 1 ? "" : "s", r.other.size(),
+                                   r.other.size() == 1 ? "" : "s"));
+    return;
+  }
   const DatasetOverview ov = inspect_dataset(o.file);
   if (o.json) fmt::print("{}\n", overview_json(ov).dump(2));
   else fmt::print("{}", overview_text(ov));
@@ -38,6 +48,9 @@ void add_inspect(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("inspect", "Summarise a dataset and check it against the schema");
   cmd->add_option("file", o->file, "dataset (.h5) written by swerve generate or solve");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
+  cmd->add_flag("--verify", o->verify,
+                "read every value back, checking each chunk's checksum, and list damaged cases by index "
+                "(exit 2 when any)");
   cmd->add_flag("--print-schema", o->print_schema,
                 "print the machine-readable layout (schema/dataset.schema.json) and exit");
   cmd->callback([o] { run(*o); });

@@ -34,6 +34,7 @@ HEADER = """\
 # [fixtures.NAME]: text = "..." | copy = "path in the source tree"
 #                | swerve = [args] (run in the fixture directory, must exit 0; `output` names
 #                  the file it leaves, default NAME) | truncate = [FIXTURE, bytes]
+#                | flip = [FIXTURE, offset] (one byte XORed with 0x10)
 # [[entry]]: command (the section of the table), input (what is wrong), args, files
 #            (fixtures copied in), stdin (optional), exit, message (stderr; DIR stands for
 #            the entry's directory).
@@ -91,8 +92,13 @@ def build_fixtures(cat, swerve, base):
         elif "truncate" in fx:
             src, size = fx["truncate"]
             target.write_bytes((base / src).read_bytes()[:size])
+        elif "flip" in fx:
+            src, offset = fx["flip"]
+            data = bytearray((base / src).read_bytes())
+            data[offset] ^= 0x10
+            target.write_bytes(bytes(data))
         else:
-            sys.exit(f"bad_input: fixture {name}: no text, copy, swerve or truncate")
+            sys.exit(f"bad_input: fixture {name}: no text, copy, swerve, truncate or flip")
 
 
 def listing(d):

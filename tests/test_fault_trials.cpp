@@ -76,18 +76,9 @@ KillTrial kill_trial(const std::vector<std::string>& args, int kills, double spa
 // CPU times differ between runs; nothing else may).
 std::string replay_bytes_without_timing(const fs::path& p) {
   std::string bytes = test::slurp(p);
-  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  REQUIRE(f >= 0);
   for (const char* name : {"timing/case_index", "timing/fuzzy_cpu_s", "timing/brake_cpu_s", "timing/optimiser_wall_s",
-                           "timing/optimiser_cached"}) {
-    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
-    REQUIRE(d >= 0);
-    const haddr_t offset = H5Dget_offset(d);
-    const hsize_t size = H5Dget_storage_size(d);
-    H5Dclose(d);
-    if (offset != HADDR_UNDEF) bytes.replace(offset, size, size, '\0');
-  }
-  H5Fclose(f);
+                           "timing/optimiser_cached"})
+    test::blank_chunks(bytes, p, name);
   return bytes;
 }
 

@@ -63,17 +63,30 @@ inline std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The file's bytes with the raw data of /timing zeroed: the part of a merged
+// Zeroes the stored chunks (values and checksums) of `dataset` in `bytes`, the content of file `p`.
+inline void blank_chunks(std::string& bytes, const fs::path& p, const char* dataset) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t chunks = 0;
+  H5Dget_num_chunks(d, space, &chunks);
+  for (hsize_t i = 0; i < chunks; ++i) {
+    hsize_t coords[1] = {0}, size = 0;
+    unsigned mask = 0;
+    haddr_t offset = HADDR_UNDEF;
+    H5Dget_chunk_info(d, space, i, coords, &mask, &offset, &size);
+    if (offset != HADDR_UNDEF && offset + size <= bytes.size()) bytes.replace(offset, size, size, '\0');
+  }
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+// The file's bytes with the stored chunks of /timing zeroed: the part of a merged
 // dataset that may differ between runs (created_utc is fixed by the tests).
 inline std::string bytes_without_timing(const fs::path& p) {
   std::string bytes = slurp(p);
-  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t d = H5Dopen2(f, "timing", H5P_DEFAULT);
-  const haddr_t offset = H5Dget_offset(d);
-  const hsize_t size = H5Dget_storage_size(d);
-  H5Dclose(d);
-  H5Fclose(f);
-  if (offset != HADDR_UNDEF && offset + size <= bytes.size()) bytes.replace(offset, size, size, '\0');
+  blank_chunks(bytes, p, "timing");
   return bytes;
 }
 

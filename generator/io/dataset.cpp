@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -12,6 +13,7 @@
 #include <limits>
 #include <variant>
 
+#include "generator/io/h5_digest.hpp"
 #include "generator/io/trajectory_io.hpp"
 #include "generator/util/error.hpp"
 
@@ -282,6 +284,9 @@ std::vector<LayoutItem> case_attribute_layout() {
       {"genes_offset_s", "float64", "s",
        "0, or for label_source continuation: how far the genes' own clock (the encoding of the case it came "
        "from) is ahead of this case's"},
+      {"content_digest", "string", "",
+       "32 hex digits over everything else in the case group as read back (names, types, shapes, values): "
+       "swerve inspect --verify recomputes it"},
       {"trajectory/@stopped", "int64", "", "1 if the car came to rest"},
       {"trajectory/@stop_time_s", "float64", "s", "when it came to rest (NaN: it did not)"},
   };
@@ -308,6 +313,10 @@ std::vector<LayoutItem> case_dataset_layout() {
 }
 
 std::vector<std::string> non_reproducible_paths() { return {"/timing", "/@created_utc"}; }
+
+std::string case_digest(hid_t case_group) {
+  return h5::object_digest(case_group, ".", {std::string(".@") + case_digest_attribute});
+}
 
 std::string case_group_name(std::size_t case_index) { return fmt::format("{:06d}", case_index); }
 
@@ -513,8 +522,8 @@ void write_timing_table(const h5::File& f, const h5::Table& timing) {
   check(H5Tinsert(type.get(), "search_time_s", offsetof(Row, search_time_s), H5T_IEEE_F64LE), "type");
   const hsize_t n = rows.size();
   const h5::Handle space(check(H5Screate_simple(1, &n, nullptr), "shape"), H5Sclose);
-  const h5::Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "properties"), H5Pclose);
-  check(H5Pset_obj_track_times(dcpl.get(), false), "properties");
+  // One chunk, never compact: its bytes then lie apart from everything reproducible.
+  const h5::Handle dcpl = h5::dataset_creation_properties(loc, {n}, sizeof(Row), {false, std::max<std::size_t>(1, n)});
   h5::Dataset ds(h5::Handle(
       check(H5Dcreate2(loc, "timing", type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), "create"),
       H5Dclose));
@@ -614,6 +623,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   h5::write_column(h, "best_feasible", feas, "1", "1 if the best member is feasible");
   h5::write_column(h, "dead", dead, "1", "dead members (thesis flag 4) in the population");
   h5::write_column(h, "evaluations", evals, "1", "cumulative fitness evaluations");
+  g.set_attr(case_digest_attribute, case_digest(g.id()));
 }
 
 }  // namespace

@@ -36,7 +36,7 @@
 namespace swerve {
 
 inline constexpr const char* dataset_schema_name = "swerve-dataset";
-inline constexpr std::int64_t dataset_schema_version = 3;
+inline constexpr std::int64_t dataset_schema_version = 4;
 
 // One attribute, table field or dataset of the layout. `type`: for datasets
 // and table fields one of f64 i64 u64 i32 u8 str; for attributes one of
@@ -62,6 +62,10 @@ std::vector<h5::Field> timing_fields();
 
 // Group name of a case: zero-padded index.
 std::string case_group_name(std::size_t case_index);
+// Every case group carries the digest of the rest of its content
+// (h5_digest.hpp) in this attribute; `swerve inspect --verify` recomputes it.
+inline constexpr const char* case_digest_attribute = "content_digest";
+std::string case_digest(hid_t case_group);
 
 // The resolved settings as JSON (stored as a root attribute and compared by --resume).
 std::string settings_json(const SolveSettings& s);

@@ -108,14 +108,14 @@ hsize_t auto_chunk_rows(std::size_t row_bytes) {
   return std::max<hsize_t>(1, (64 * 1024) / std::max<std::size_t>(1, row_bytes));
 }
 
-// dims[0] is the chunked dimension; the others are kept whole.
-Handle dataset_cpl(hid_t loc, const std::vector<hsize_t>& dims, std::size_t elem_bytes,
-                   bool chunk, bool deflate, std::size_t chunk_rows) {
+// The creation properties of a chunked dataset: dims[0] is the chunked
+// dimension, the others are kept whole. Every chunk carries a Fletcher-32
+// checksum, which HDF5 checks on every read (h5py and h5dump too), so a damaged
+// value fails its read instead of being returned.
+Handle chunked_cpl(hid_t loc, const std::vector<hsize_t>& dims, std::size_t row_bytes, bool deflate,
+                   std::size_t chunk_rows) {
   Handle p = plist(H5P_DATASET_CREATE, loc);
   check(H5Pset_obj_track_times(p.get(), false), loc, "cannot set dataset properties");
-  if (!chunk) return p;
-  std::size_t row_bytes = elem_bytes;
-  for (std::size_t i = 1; i < dims.size(); ++i) row_bytes *= static_cast<std::size_t>(dims[i]);
   std::vector<hsize_t> cdims(dims);
   cdims[0] = chunk_rows ? static_cast<hsize_t>(chunk_rows) : auto_chunk_rows(row_bytes);
   check(H5Pset_chunk(p.get(), static_cast<int>(cdims.size()), cdims.data()), loc, "cannot set chunking");
@@ -125,6 +125,7 @@ Handle dataset_cpl(hid_t loc, const std::vector<hsize_t>& dims, std::size_t elem
     check(H5Pset_shuffle(p.get()), loc, "cannot set shuffle filter");
     check(H5Pset_deflate(p.get(), 4), loc, "cannot set deflate filter");
   }
+  check(H5Pset_fletcher32(p.get()), loc, "cannot set Fletcher-32 filter");
   return p;
 }
 
@@ -525,6 +526,8 @@ std::vector<std::string> attribute_names(hid_t object) {
 
 std::vector<std::string> Group::children() const { return link_names(id()); }
 
+std::string failure_reason() { return hdf5_reason(); }
+
 // ---- Dataset ---------------------------------------------------------------
 
 std::vector<std::size_t> Dataset::shape() const {
@@ -535,6 +538,22 @@ std::vector<std::size_t> Dataset::shape() const {
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   if (rank > 0) check(H5Sget_simple_extent_dims(s.get(), dims.data(), nullptr), id(), "cannot get shape");
   return {dims.begin(), dims.end()};
+}
+
+Handle dataset_creation_properties(hid_t loc, const std::vector<hsize_t>& dims, std::size_t elem_bytes,
+                                   Storage storage) {
+  std::size_t row_bytes = elem_bytes;
+  for (std::size_t i = 1; i < dims.size(); ++i) row_bytes *= static_cast<std::size_t>(dims[i]);
+  const std::size_t rows = dims.empty() ? 1 : static_cast<std::size_t>(dims[0]);
+  const std::size_t bytes = rows * row_bytes;
+  if (bytes > 0 && (bytes > compact_max_bytes || storage.deflate || storage.chunk_rows > 0))
+    return chunked_cpl(loc, dims, row_bytes, storage.deflate,
+                       std::min(rows, storage.chunk_rows ? storage.chunk_rows
+                                                         : static_cast<std::size_t>(auto_chunk_rows(row_bytes))));
+  Handle p = plist(H5P_DATASET_CREATE, loc);
+  check(H5Pset_obj_track_times(p.get(), false), loc, "cannot set dataset properties");
+  if (bytes > 0) check(H5Pset_layout(p.get(), H5D_COMPACT), loc, "cannot set compact layout");
+  return p;
 }
 
 // ---- File ------------------------------------------------------------------
@@ -620,14 +639,7 @@ Dataset write_array(const Group& g, std::string_view name, std::span<const T> va
   hid_t loc = g.id();
   Handle space = space_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), loc);
   // Chunks cannot be empty, so an empty array stays contiguous.
-  bool chunk = (storage.deflate || storage.chunk_rows > 0) && n > 0;
-  std::size_t chunk_rows = 0;
-  if (chunk) {
-    std::size_t rows = static_cast<std::size_t>(dims[0]);
-    chunk_rows = std::min(rows, storage.chunk_rows ? storage.chunk_rows
-                                                   : static_cast<std::size_t>(auto_chunk_rows(sizeof(T) * (n / rows))));
-  }
-  Handle dcpl = dataset_cpl(loc, dims, sizeof(T), chunk, storage.deflate, chunk_rows);
+  Handle dcpl = dataset_creation_properties(loc, dims, sizeof(T), storage);
   std::string nm(name);
   Dataset ds(Handle(check(H5Dcreate2(loc, nm.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT,
                                      dcpl.get(), H5P_DEFAULT),
@@ -826,8 +838,7 @@ TableWriter::TableWriter(const Group& g, std::string_view name, std::vector<Fiel
   Handle ftype = compound_type(fields_, true, loc, offsets);
   hsize_t dims = 0, maxdims = H5S_UNLIMITED;
   Handle space = space_handle(H5Screate_simple(1, &dims, &maxdims), loc);
-  Handle dcpl = dataset_cpl(loc, {0}, H5Tget_size(ftype.get()), true, true,
-                            chunk_rows ? chunk_rows : auto_chunk_rows(H5Tget_size(ftype.get())));
+  Handle dcpl = chunked_cpl(loc, {0}, H5Tget_size(ftype.get()), true, chunk_rows);
   std::string nm(name);
   ds_ = Dataset(Handle(check(H5Dcreate2(loc, nm.c_str(), ftype.get(), space.get(), H5P_DEFAULT, dcpl.get(),
                                         H5P_DEFAULT),

@@ -146,6 +146,9 @@ std::vector<std::string> link_names(hid_t group);
 // The attribute names of an open object, in name order, the same way and for the same reason
 // (more than 8 attributes live in a fractal heap too).
 std::vector<std::string> attribute_names(hid_t object);
+// The reason of the HDF5 call that just failed, in one line (its error stack's
+// outermost and innermost descriptions); call it before any other HDF5 call.
+std::string failure_reason();
 
 class Dataset : public Object {
  public:
@@ -172,13 +175,25 @@ class File {
   Group root_;
 };
 
-// Chunking and compression of a dataset. deflate = shuffle + gzip level 4 on
-// chunks of chunk_rows rows (0: about 64 KiB per chunk). Worth it above ~10^4
-// values; small arrays are stored contiguous.
+// Where a dataset's values are stored; every layout is checked by a checksum
+// that every HDF5 reader verifies as it reads. Up to compact_max_bytes they
+// live in the dataset's object header (compact layout), covered by the
+// header's own checksum; larger arrays, or any with deflate or chunk_rows set,
+// are chunked, each chunk with a Fletcher-32 checksum, in chunks of chunk_rows
+// rows (0: about 64 KiB per chunk). deflate adds shuffle + gzip level 4: worth
+// it above ~10^4 values. (Small arrays are not chunked because each chunked
+// dataset has a chunk index node of about 2 KiB: a sweep's file 39% larger.)
 struct Storage {
   bool deflate = false;
   std::size_t chunk_rows = 0;
 };
+inline constexpr std::size_t compact_max_bytes = 32 * 1024;
+
+// The creation properties of a dataset of `dims` (first dimension chunked) and
+// elements of elem_bytes, with the Storage rules above and no timestamps: for a
+// dataset made with the C API directly (a fixed compound table).
+Handle dataset_creation_properties(hid_t loc, const std::vector<hsize_t>& dims, std::size_t elem_bytes,
+                                   Storage storage = {});
 
 // 1-D arrays. `unit` must not be empty ("1" for dimensionless).
 Dataset write_column(const Group& g, std::string_view name, std::span<const double> values,

@@ -246,7 +246,8 @@ void write_replay_file(const std::filesystem::path& path, const ReplayHeader& h,
       }
     }
 
-    // /timing, last: contiguous columns, so two runs differ only in these values' bytes.
+    // /timing, last, each column one chunk (never compact, which would put the
+    // values in its header): two runs differ only in these chunks' bytes.
     std::vector<std::uint64_t> idx;
     std::vector<double> fz, br, op;
     std::vector<std::uint8_t> cached;
@@ -259,11 +260,14 @@ void write_replay_file(const std::filesystem::path& path, const ReplayHeader& h,
     }
     const h5::Group timing = root.create_group("timing");
     timing.set_attr("description", "per scenario, in case order; not reproducible, kept apart");
-    h5::write_column(timing, "case_index", idx, "1", "position of the scenario in the grid's case list");
-    h5::write_column(timing, "fuzzy_cpu_s", fz, "s", "CPU time of the closed-loop run (one thread)");
-    h5::write_column(timing, "brake_cpu_s", br, "s", "CPU time of the brake-only run");
-    h5::write_column(timing, "optimiser_wall_s", op, "s", "wall time of the optimiser reference (search or cache hit)");
-    h5::write_column(timing, "optimiser_cached", cached, "1", "1 if the optimiser reference came from the cache");
+    const h5::Storage apart{false, std::max<std::size_t>(1, idx.size())};
+    h5::write_column(timing, "case_index", idx, "1", "position of the scenario in the grid's case list", apart);
+    h5::write_column(timing, "fuzzy_cpu_s", fz, "s", "CPU time of the closed-loop run (one thread)", apart);
+    h5::write_column(timing, "brake_cpu_s", br, "s", "CPU time of the brake-only run", apart);
+    h5::write_column(timing, "optimiser_wall_s", op, "s", "wall time of the optimiser reference (search or cache hit)",
+                     apart);
+    h5::write_column(timing, "optimiser_cached", cached, "1", "1 if the optimiser reference came from the cache",
+                     apart);
     f.close();
   }
   out.commit();

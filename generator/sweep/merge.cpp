@@ -13,6 +13,7 @@
 #include "generator/sweep/h5_copy.hpp"
 #include "generator/sweep/selection.hpp"
 #include "generator/sweep/shard.hpp"
+#include "generator/sweep/verify.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -180,6 +181,8 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
   std::vector<h5::Table> summaries, timings;
   std::vector<DatasetRoot> roots;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (const VerifyReport v = verify_dataset(inputs[i]); !v.ok())
+      throw InputError(fmt::format("cannot merge '{}': {}", inputs[i].string(), damage_summary(v)));
     const h5::File f = h5::File::open_read(inputs[i]);
     roots.push_back(read_dataset_root(f));
     if (i > 0) check_same_run(roots.front(), roots[i], inputs.front(), inputs[i], !options.case_selection,

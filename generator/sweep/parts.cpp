@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "generator/io/atomic_file.hpp"
+#include "generator/sweep/verify.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -90,6 +91,9 @@ PartInfo read_part(const fs::path& path) {
     throw InputError(fmt::format("part file '{}' is unreadable ({}); delete it and its cases are computed again",
                                  path.string(), e.what()));
   }
+  if (const VerifyReport v = verify_dataset(path); !v.ok())
+    throw InputError(fmt::format("part file '{}': {}; delete it and its cases are computed again", path.string(),
+                                 damage_summary(v)));
   return info;
 }
 

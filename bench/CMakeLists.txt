@@ -14,6 +14,12 @@ foreach(src ${BENCH_SOURCES})
     endif()
   endif()
   add_executable(${name} ${src})
+  if(name STREQUAL "bench_sim")
+    # The naive anchor: plain scalar code as a straightforward build compiles it.
+    target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/anchor/single_track_anchor.cpp)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/anchor/single_track_anchor.cpp
+      PROPERTIES COMPILE_OPTIONS "-O2;-march=native")
+  endif()
   target_link_libraries(${name} PRIVATE swerve_generator swerve_fuzzy)
   if(benchmark_FOUND)
     target_link_libraries(${name} PRIVATE benchmark::benchmark)

@@ -1,13 +1,22 @@
 // Simulation-core speed: one derivative, one RK4 step, a whole 10 s lane
 // change, for both models, on the scalar reference path and the SIMD batch
-// path. Counters report RK4 steps per second (of one core: run it alone).
+// path, and the naive anchor (bench/anchor/: the single-track model in plain
+// scalar code, -O2 -march=native). Counters report RK4 steps per second (of
+// one core: run it alone); the end of every run prints each single-track
+// benchmark's steps per second over the anchor's (medians when repeated).
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "bench/anchor/single_track_anchor.hpp"
 #include "generator/sim/batch_runner.hpp"
+#include "generator/sim/rk4.hpp"
 #include "generator/sim/simulate.hpp"
 
 using namespace swerve;
@@ -33,6 +42,31 @@ void BM_Derivative(benchmark::State& st) {
     benchmark::DoNotOptimize(model_derivative(m, s, u, p));
   }
   label(st);
+}
+
+// The anchor's RK4 step; `max_diff_vs_product` is the largest state difference
+// from the product's own RK4 of the model after 2 s at a constant steer and
+// brake: the two are the same equations.
+void BM_AnchorRk4Step(benchmark::State& st) {
+  const SingleTrackParams p = resolve_single_track(VehicleConfig{}, Surface::dry, 25.0);
+  anchor::AnchorState a{0, 0, 0, 25.0, 0, 0};
+  const double dt = default_step_s;
+  for (auto _ : st) {
+    a = anchor::rk4_step(a, 0.02, 0.0, dt, p);
+    benchmark::DoNotOptimize(a);
+  }
+  anchor::AnchorState x{0, 0, 0, 25.0, 0, 0};
+  State y{0, 0, 0, 25.0, 0, 0};
+  const Input u{0.03, 2000.0};
+  for (int k = 0; k < 2000; ++k) {
+    x = anchor::rk4_step(x, u.steer_rad, u.brake_n, dt, p);
+    y = rk4_step(y, u, u, dt, [&](const State& s, const Input& in, Forces* f) { return derivative(s, in, p, f); });
+  }
+  st.counters["max_diff_vs_product"] =
+      std::max({std::fabs(x.x - y.x_m), std::fabs(x.y - y.y_m), std::fabs(x.psi - y.psi_rad),
+                std::fabs(x.vx - y.vx_mps), std::fabs(x.vy - y.vy_mps), std::fabs(x.r - y.r_radps)});
+  st.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.SetLabel("single-track anchor");
 }
 
 void BM_Rk4Step(benchmark::State& st) {
@@ -80,9 +114,48 @@ void BM_BatchLaneChange10s(benchmark::State& st) { run_batch(st, step_lanes_kern
 void BM_BatchLaneChange10sSse2(benchmark::State& st) { run_batch(st, step_lanes_sse2(), "sse2"); }
 }  // namespace
 
+// Prints the console report, then each single-track benchmark's steps per
+// second over the anchor's.
+class AnchorRatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      const auto c = r.counters.find("steps_per_s");
+      if (c == r.counters.end() || r.error_occurred) continue;
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (r.run_type == Run::RT_Aggregate && !median) continue;
+      if (median || !rates_.contains(r.run_name.function_name + r.run_name.args))
+        rates_[r.run_name.function_name + r.run_name.args] = c->second.value;
+      if (r.report_label.find("single-track") != std::string::npos)
+        labels_[r.run_name.function_name + r.run_name.args] = r.benchmark_name();
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const auto anchor = rates_.find("BM_AnchorRk4Step");
+    if (anchor == rates_.end()) return;
+    fmt::print("\nsingle-track steps per second over the anchor's ({:.3g} steps/s):\n", anchor->second);
+    for (const auto& [key, name] : labels_)
+      if (key != anchor->first) fmt::print("  {:<44} {:6.2f}x\n", name, rates_[key] / anchor->second);
+  }
+
+ private:
+  std::map<std::string, double> rates_;
+  std::map<std::string, std::string> labels_;
+};
+
 BENCHMARK(BM_Derivative)->Arg(0)->Arg(1);
+BENCHMARK(BM_AnchorRk4Step);
 BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1);
 BENCHMARK(BM_LaneChange10s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchLaneChange10s)->Args({0, 40})->Args({1, 40})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchLaneChange10sSse2)->Args({0, 40})->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  AnchorRatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

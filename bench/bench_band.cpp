@@ -36,6 +36,8 @@ struct Row {
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
   int first_feasible_generation = -1;  // of the search history; -1: never
+  std::size_t searches = 1;             // the first search and its restarts
+  double first_search_violation = 0.0;  // the first search's least violation (0: it found a feasible member)
 };
 
 }  // namespace
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall-tolerance")) base.de.stall_tolerance = next();
+    else if (!std::strcmp(argv[i], "--stall-violation-fraction")) base.de.stall_violation_fraction = next();
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");
@@ -114,6 +117,10 @@ int main(int argc, char** argv) {
     rows[i].below_limit = rows[i].spec.obstacle.gap_m < r.limits.combined_gap_m;
     rows[i].wall_s = r.wall_time_s;
     rows[i].evaluations = r.search.evaluations + r.baseline_evaluations + r.polish_evaluations;
+    for (const DeGeneration& g : r.search.history) {
+      rows[i].searches = g.search + 1;
+      if (g.search == 0) rows[i].first_search_violation = g.best_feasible ? 0.0 : g.best_violation;
+    }
     for (const DeGeneration& g : r.search.history)
       if (g.best_feasible) {
         rows[i].first_feasible_generation = static_cast<int>(g.generation);
@@ -123,9 +130,10 @@ int main(int argc, char** argv) {
   if (per_case)
     for (const Row& r : rows)
       fmt::print("case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} objective {:.6f} [{}] first feasible at generation "
-                 "{}, {} evaluations, {:.2f} CPU s\n",
+                 "{}, {} evaluations, {:.2f} CPU s, {} search{} (the first's least violation {:.3f})\n",
                  to_string(r.spec.surface), r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple,
-                 to_string(r.outcome), r.objective, r.label, r.first_feasible_generation, r.evaluations, r.cpu_s);
+                 to_string(r.outcome), r.objective, r.label, r.first_feasible_generation, r.evaluations, r.cpu_s,
+                 r.searches, r.searches == 1 ? "" : "es", r.first_search_violation);
 
   fmt::print("\n| gap / combined limit |");
   for (Surface s : surfaces) fmt::print(" {} |", to_string(s));

@@ -307,7 +307,8 @@ std::vector<LayoutItem> case_dataset_layout() {
            {"best_violation", "f64", "m", "violation of the generation's best member (0: feasible)"},
            {"best_feasible", "u8", "1", "1 if the best member is feasible"},
            {"dead", "u64", "1", "dead members (thesis flag 4) in the population"},
-           {"evaluations", "u64", "1", "cumulative fitness evaluations"}})
+           {"evaluations", "u64", "1", "cumulative fitness evaluations"},
+           {"search", "u64", "1", "which search of the case: 0 the first, k the k-th restart"}})
     out.push_back({"history/" + h.name, h.type, h.unit, h.description});
   return out;
 }
@@ -398,6 +399,7 @@ std::string settings_json(const SolveSettings& s) {
                     {"death_replacement", d.death_replacement},
                     {"stall_generations", d.stall_generations},
                     {"stall_tolerance", d.stall_tolerance},
+                    {"stall_violation_fraction", d.stall_violation_fraction},
                     {"max_evaluations", d.max_evaluations}};
   j["search_step_s"] = s.search_step_s;
   j["step_s"] = s.step_s;
@@ -606,7 +608,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   write_trajectory(g.create_group("trajectory"), r.trajectory);
 
   const h5::Group h = g.create_group("history");
-  std::vector<std::uint64_t> gen, evals, dead;
+  std::vector<std::uint64_t> gen, evals, dead, search;
   std::vector<double> obj, vio;
   std::vector<std::uint8_t> feas;
   for (const DeGeneration& d : r.search.history) {
@@ -616,6 +618,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
     feas.push_back(d.best_feasible);
     dead.push_back(d.dead);
     evals.push_back(d.evaluations);
+    search.push_back(d.search);
   }
   h5::write_column(h, "generation", gen, "1", "generation (0: the initial population)");
   h5::write_column(h, "best_objective", obj, "1", "objective of the generation's best member");
@@ -623,6 +626,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   h5::write_column(h, "best_feasible", feas, "1", "1 if the best member is feasible");
   h5::write_column(h, "dead", dead, "1", "dead members (thesis flag 4) in the population");
   h5::write_column(h, "evaluations", evals, "1", "cumulative fitness evaluations");
+  h5::write_column(h, "search", search, "1", "which search of the case: 0 the first, k the k-th restart");
   g.set_attr(case_digest_attribute, case_digest(g.id()));
 }
 

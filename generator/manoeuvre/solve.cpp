@@ -51,9 +51,11 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
 // history goes on with `next`'s generations, and its counters count both.
 void append_record(DeResult& into, const DeResult& next) {
   const std::size_t generations = into.generations + 1, evaluations = into.evaluations;
+  const std::size_t search = into.history.empty() ? 1 : into.history.back().search + 1;
   for (DeGeneration g : next.history) {
     g.generation += generations;
     g.evaluations += evaluations;
+    g.search = search;
     into.history.push_back(g);
   }
   into.generations += next.generations + 1;

@@ -86,7 +86,7 @@ class Run {
       pick_dead_for_replacement();
 
       const Evaluation& now = evals_[best_index(evals_)];
-      if (improves(now, reference, s_.stall_tolerance)) {
+      if (improves(now, reference, s_.stall_tolerance, s_.stall_violation_fraction)) {
         reference = now;
         since_improvement = 0;
       } else {
@@ -221,6 +221,8 @@ void validate(const DeSettings& s) {
           [&] { return fmt::format("must be in [0, 1] (got {})", s.mutation_rate); });
   require(probability(s.death_replacement), "death_replacement",
           [&] { return fmt::format("must be in [0, 1] (got {})", s.death_replacement); });
+  require(s.stall_violation_fraction >= 0.0 && s.stall_violation_fraction < 1.0, "stall_violation_fraction",
+          [&] { return fmt::format("must be in [0, 1) (got {})", s.stall_violation_fraction); });
   require(std::isfinite(s.stall_tolerance) && s.stall_tolerance >= 0.0, "stall_tolerance",
           [&] { return fmt::format("must be finite and >= 0 (got {})", s.stall_tolerance); });
   require(s.max_evaluations == 0 || s.max_evaluations >= s.population, "max_evaluations", [&] {

@@ -49,6 +49,10 @@ struct DeSettings {
   double death_replacement = 0.05;    // probability per generation a dead member is replaced
   std::size_t stall_generations = 30; // stop after this many generations without improvement; 0 = never
   double stall_tolerance = 1e-9;      // smallest objective (or violation) decrease that counts
+  // While the best is infeasible, a violation decrease counts only if it is
+  // also at least this fraction of the violation: a search creeping along a
+  // plateau of misses stalls instead of spending its budget there.
+  double stall_violation_fraction = 0.0;
   std::size_t max_evaluations = 0;    // evaluation budget incl. the initial population; 0 = none
 };
 
@@ -69,6 +73,7 @@ struct DeGeneration {
   std::size_t dead = 0;         // dead members in the population
   std::size_t replaced = 0;     // fresh members that replaced dead ones in this generation
   std::size_t evaluations = 0;  // cumulative
+  std::size_t search = 0;       // in a record of several searches (restarts): 0 the first, k the k-th restart
 };
 
 struct DeResult {

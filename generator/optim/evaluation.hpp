@@ -44,13 +44,14 @@ inline bool better(const Evaluation& a, const Evaluation& b) noexcept {
 // that decides between them (objective for two feasible ones, violation for
 // two infeasible ones, then objective). A change of class (dead -> live,
 // infeasible -> feasible) always counts. Used for the stall rule.
-inline bool improves(const Evaluation& now, const Evaluation& before, double tolerance) noexcept {
+inline bool improves(const Evaluation& now, const Evaluation& before, double tolerance,
+                     double violation_fraction = 0.0) noexcept {
   using detail::less_nan_last;
   if (!better(now, before)) return false;
   if (before.dead || feasible(now) != feasible(before)) return true;
   if (feasible(now)) return less_nan_last(now.objective + tolerance, before.objective);
   if (less_nan_last(now.violation, before.violation))
-    return less_nan_last(now.violation + tolerance, before.violation);
+    return less_nan_last(now.violation + tolerance + violation_fraction * before.violation, before.violation);
   return less_nan_last(now.objective + tolerance, before.objective);  // violations tied
 }
 

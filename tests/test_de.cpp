@@ -174,6 +174,17 @@ TEST_CASE("improves() needs more than the tolerance within a class", "[de]") {
   CHECK_FALSE(improves({2.0, 0.0, false}, {1.0, 0.0, false}, 0.0));  // worse never improves
 }
 
+TEST_CASE("improves() with a violation fraction: a miss must shrink by that fraction, a feasible objective need not",
+          "[de]") {
+  // Infeasible: 10.0 -> 9.95 is 0.5%, under a 1% fraction; 10.0 -> 9.8 is 2%.
+  CHECK_FALSE(improves({0.5, 9.95, false}, {0.5, 10.0, false}, 1e-9, 0.01));
+  CHECK(improves({0.5, 9.8, false}, {0.5, 10.0, false}, 1e-9, 0.01));
+  CHECK(improves({0.5, 9.95, false}, {0.5, 10.0, false}, 1e-9, 0.0));  // without it, any decrease counts
+  // Becoming feasible always counts; among feasible members the fraction plays no part.
+  CHECK(improves({0.5, 0.0, false}, {0.5, 1e-3, false}, 1e-9, 0.5));
+  CHECK(improves({0.499, 0.0, false}, {0.5, 0.0, false}, 1e-9, 0.5));
+}
+
 TEST_CASE("Rng is the reference xoshiro256** seeded by splitmix64", "[de][random]") {
   // splitmix64's first output for state 0 (Vigna's reference implementation).
   CHECK(mix64(kGoldenGamma) == 0xE220A8397B1DCDAFULL);

@@ -31,9 +31,10 @@ inline DeSettings default_de_settings() {
   d.mutation_rate = 0.02;
   d.dither = true;
   d.stall_generations = 30;
-  // A search that only creeps along a plateau of misses stalls: 8% fewer
-  // evaluations on a 61-case slice of band.toml, every result the same there
-  // and on the 122-case band study (docs/studies/2026-12-18-restarts.md).
+  // A search that only creeps along a plateau of misses stalls: 23% fewer
+  // evaluations on band.toml's 20-case slice and 15% on a 61-case one, every
+  // result the same there and on the 122-case band study
+  // (docs/studies/2026-12-18-restarts.md).
   d.stall_violation_fraction = 0.01;
   return d;
 }

@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string digest = content_digest(file);
-  std::vector<Range> chunks;
+  std::vector<Range> values;
   haddr_t lo = 0, hi = 0;
   {
     const h5::File f = h5::File::open_read(file);
@@ -129,17 +129,17 @@ int main(int argc, char** argv) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     CaseLayout layout(f, bytes);
     h5::walk(f, layout);
-    chunks = layout.values_;
-    std::sort(chunks.begin(), chunks.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
+    values = layout.values_;
+    std::sort(values.begin(), values.end(), [](const Range& a, const Range& b) { return a.begin < b.begin; });
     lo = *std::min_element(layout.headers.begin(), layout.headers.end());
-    hi = chunks.back().end;
-    for (const Range& r : chunks) lo = std::min(lo, r.begin);
+    hi = values.back().end;
+    for (const Range& r : values) lo = std::min(lo, r.begin);
   }
   std::uint64_t data_bytes = 0;
-  for (const Range& r : chunks) data_bytes += r.end - r.begin;
+  for (const Range& r : values) data_bytes += r.end - r.begin;
   fmt::print("{}: /cases spans bytes {}..{} ({} bytes, {:.1f}% of them the values of {} case datasets)\n", file, lo,
              hi, hi - lo,
-             100.0 * static_cast<double>(data_bytes) / static_cast<double>(hi - lo), chunks.size());
+             100.0 * static_cast<double>(data_bytes) / static_cast<double>(hi - lo), values.size());
 
   const fs::path copy = fs::temp_directory_path() / fmt::format("bench_verify_{}.h5", ::getpid());
   Rng rng(seed);
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
       s.seekp(static_cast<std::streamoff>(at));
       s.put(static_cast<char>(c ^ mask));
     }
-    const bool data = std::any_of(chunks.begin(), chunks.end(), [&](const Range& r) { return at >= r.begin && at < r.end; });
+    const bool data = std::any_of(values.begin(), values.end(), [&](const Range& r) { return at >= r.begin && at < r.end; });
     const bool hit = caught(copy);
     bool harmless = false;
     if (!hit) {

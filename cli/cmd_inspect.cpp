@@ -49,8 +49,8 @@ void add_inspect(CLI::App& app) {
   cmd->add_option("file", o->file, "dataset (.h5) written by swerve generate or solve");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
   cmd->add_flag("--verify", o->verify,
-                "read every value back, checking each chunk's checksum, and list damaged cases by index "
-                "(exit 2 when any)");
+                "read every value back, checking HDF5's checksums and each case's content digest, and list damaged "
+                "cases by index (exit 2 when any)");
   cmd->add_flag("--print-schema", o->print_schema,
                 "print the machine-readable layout (schema/dataset.schema.json) and exit");
   cmd->callback([o] { run(*o); });

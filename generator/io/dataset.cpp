@@ -525,7 +525,7 @@ void write_timing_table(const h5::File& f, const h5::Table& timing) {
   const hsize_t n = rows.size();
   const h5::Handle space(check(H5Screate_simple(1, &n, nullptr), "shape"), H5Sclose);
   // One chunk, never compact: its bytes then lie apart from everything reproducible.
-  const h5::Handle dcpl = h5::dataset_creation_properties(loc, {n}, sizeof(Row), {false, std::max<std::size_t>(1, n)});
+  const h5::Handle dcpl = h5::dataset_creation_properties(loc, {n}, sizeof(Row), h5::one_chunk(n));
   h5::Dataset ds(h5::Handle(
       check(H5Dcreate2(loc, "timing", type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), "create"),
       H5Dclose));

@@ -38,6 +38,7 @@
 //   threads are serialised, not parallel.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -188,6 +189,9 @@ struct Storage {
   std::size_t chunk_rows = 0;
 };
 inline constexpr std::size_t compact_max_bytes = 32 * 1024;
+// One chunk of `rows` rows, never compact: values whose bytes must lie apart
+// from every header (a table that differs between runs, e.g. /timing).
+inline Storage one_chunk(std::size_t rows) { return {false, std::max<std::size_t>(1, rows)}; }
 
 // The creation properties of a dataset of `dims` (first dimension chunked) and
 // elements of elem_bytes, with the Storage rules above and no timestamps: for a

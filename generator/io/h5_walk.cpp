@@ -52,6 +52,19 @@ bool read_values(hid_t object, hid_t type, hid_t space, Read read, Use use, std:
   return true;
 }
 
+// Reads the values of an open attribute or dataset and hands them to `use`,
+// or reports `path` unreadable.
+template <class Read, class Use>
+void visit_values(hid_t object, hid_t type, hid_t space, const std::string& path, Read read, Use use,
+                  Visitor& visitor) {
+  if (type < 0 || space < 0) {
+    visitor.unreadable(path, failure_reason());
+    return;
+  }
+  std::string reason;
+  if (!read_values(object, type, space, read, use, reason)) visitor.unreadable(path, reason);
+}
+
 std::string child_path(const std::string& parent, const std::string& name) {
   return (parent == "/" ? "/" : parent + "/") + name;
 }
@@ -74,15 +87,9 @@ void walk_attributes(hid_t obj, const std::string& path, Visitor& visitor) {
     }
     Handle type(H5Aget_type(a.get()), H5Tclose);
     Handle space(H5Aget_space(a.get()), H5Sclose);
-    std::string reason;
-    if (type.get() < 0 || space.get() < 0) {
-      visitor.unreadable(at, failure_reason());
-      continue;
-    }
-    if (!read_values(
-            a.get(), type.get(), space.get(), [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); },
-            [&](const Values& v) { visitor.attribute(path, name, v); }, reason))
-      visitor.unreadable(at, reason);
+    visit_values(
+        a.get(), type.get(), space.get(), at, [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); },
+        [&](const Values& v) { visitor.attribute(path, name, v); }, visitor);
   }
 }
 
@@ -100,16 +107,10 @@ void walk_object(hid_t parent, const std::string& name, const std::string& path,
     visitor.kind(path, ObjectKind::dataset);
     Handle type(H5Dget_type(obj.get()), H5Tclose);
     Handle space(H5Dget_space(obj.get()), H5Sclose);
-    std::string reason;
-    if (type.get() < 0 || space.get() < 0) {
-      visitor.unreadable(path, failure_reason());
-      return;
-    }
-    if (!read_values(
-            obj.get(), type.get(), space.get(),
-            [&](hid_t mem, void* buf) { return H5Dread(obj.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },
-            [&](const Values& v) { visitor.dataset(path, v); }, reason))
-      visitor.unreadable(path, reason);
+    visit_values(
+        obj.get(), type.get(), space.get(), path,
+        [&](hid_t mem, void* buf) { return H5Dread(obj.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },
+        [&](const Values& v) { visitor.dataset(path, v); }, visitor);
   } else if (info.type == H5O_TYPE_GROUP) {
     visitor.kind(path, ObjectKind::group);
     std::vector<std::string> children;

@@ -260,7 +260,7 @@ void write_replay_file(const std::filesystem::path& path, const ReplayHeader& h,
     }
     const h5::Group timing = root.create_group("timing");
     timing.set_attr("description", "per scenario, in case order; not reproducible, kept apart");
-    const h5::Storage apart{false, std::max<std::size_t>(1, idx.size())};
+    const h5::Storage apart = h5::one_chunk(idx.size());
     h5::write_column(timing, "case_index", idx, "1", "position of the scenario in the grid's case list", apart);
     h5::write_column(timing, "fuzzy_cpu_s", fz, "s", "CPU time of the closed-loop run (one thread)", apart);
     h5::write_column(timing, "brake_cpu_s", br, "s", "CPU time of the brake-only run", apart);

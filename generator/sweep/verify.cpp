@@ -30,6 +30,14 @@ std::optional<std::size_t> case_of(std::string_view path) {
   return index;
 }
 
+std::string case_path(std::size_t index) { return fmt::format("{}{}", cases_prefix, case_group_name(index)); }
+
+// The case index of `path` if it is a case group itself (not an object inside one).
+std::optional<std::size_t> case_group_at(std::string_view path) {
+  const auto c = case_of(path);
+  return c && path == case_path(*c) ? c : std::nullopt;
+}
+
 // Compact values live in the checksummed object header; chunks need Fletcher-32.
 bool has_checksum(hid_t dataset) {
   h5::Handle dcpl(H5Dget_create_plist(dataset), H5Pclose);
@@ -47,17 +55,15 @@ class VerifyVisitor : public h5::Visitor {
 
   void object(const std::string& path) override {
     ++r_.objects;
-    if (const auto c = case_of(path); c && path == fmt::format("{}{}", cases_prefix, case_group_name(*c)))
-      case_groups.insert(*c);
+    if (const auto c = case_group_at(path)) case_groups.insert(*c);
   }
   void attribute(const std::string& path, const std::string& name, const h5::Values& v) override {
     count(v);
     // A case group's name and its case_index attribute must agree.
-    const auto c = case_of(path);
-    const bool case_group = c && path == fmt::format("{}{}", cases_prefix, case_group_name(*c));
-    if (name == case_digest_attribute && case_group && v.is_strings && v.strings.size() == 1)
+    const auto c = case_group_at(path);
+    if (name == case_digest_attribute && c && v.is_strings && v.strings.size() == 1)
       digests[*c] = std::string(v.strings.front());
-    if (name == "case_index" && case_group) {
+    if (name == "case_index" && c) {
       std::uint64_t stored = 0;
       if (v.is_strings || v.bytes.size() != sizeof stored || H5Tget_class(v.type) != H5T_INTEGER) {
         damage(path + "@case_index", "not one integer");
@@ -114,7 +120,7 @@ VerifyReport verify_dataset(const std::filesystem::path& file) {
       ++r.cases_without_digest;
       continue;
     }
-    const std::string path = fmt::format("{}{}", cases_prefix, case_group_name(c));
+    const std::string path = case_path(c);
     try {
       const h5::Group g = cases_group.open_group(case_group_name(c));
       if (const std::string now = case_digest(g.id()); now != stored->second)
@@ -130,9 +136,9 @@ VerifyReport verify_dataset(const std::filesystem::path& file) {
     const std::set<std::size_t> rows(listed.begin(), listed.end());
     for (std::size_t c : rows)
       if (!v.case_groups.contains(c) && !r.cases.contains(c))
-        v.damage(fmt::format("{}{}", cases_prefix, case_group_name(c)), "listed in /summary but not found");
+        v.damage(case_path(c), "listed in /summary but not found");
     for (std::size_t c : v.case_groups)
-      if (!rows.contains(c)) v.damage(fmt::format("{}{}", cases_prefix, case_group_name(c)), "not listed in /summary");
+      if (!rows.contains(c)) v.damage(case_path(c), "not listed in /summary");
   } catch (const InputError& e) {
     if (r.other.empty()) v.damage("/summary", e.what());  // already reported by the walk otherwise
   }

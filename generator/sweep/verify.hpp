@@ -1,7 +1,8 @@
 #pragma once
 // `swerve inspect --verify`: every byte a swerve dataset holds read back and
-// checked. HDF5 checks each chunk's Fletcher-32 checksum (every dataset swerve
-// writes has one) and each object header's own checksum as it reads them. Each
+// checked. HDF5 checks each object header's checksum (which covers the values
+// of compact datasets) and each chunk's Fletcher-32 checksum (which every
+// larger dataset swerve writes has) as it reads them (h5.hpp, Storage). Each
 // case group's content_digest is recomputed: it covers what those checksums do
 // not (variable-length strings in the global heap, chunk indexes, link names).
 // And the case groups' names, their case_index attributes and /summary's
@@ -28,7 +29,7 @@ struct VerifyReport {
   std::size_t objects = 0;     // groups and datasets read
   std::size_t values = 0;      // datasets and attributes read
   std::size_t bytes = 0;       // their values' bytes
-  std::size_t unprotected = 0; // non-empty datasets without a Fletcher-32 checksum (older files)
+  std::size_t unprotected = 0; // non-empty datasets neither compact nor with Fletcher-32 (older files)
   std::size_t cases_without_digest = 0;  // case groups without a content_digest (older files)
   std::map<std::size_t, std::vector<Damage>> cases;  // damage inside /cases/NNNNNN, by case index
   std::vector<Damage> other;                          // damage anywhere else
@@ -43,7 +44,7 @@ VerifyReport verify_dataset(const std::filesystem::path& file);
 // e.g. "case 3 is damaged (/cases/000003/trajectory/vx_mps: ... checksum), and 1 more object".
 std::string damage_summary(const VerifyReport& r);
 
-// "run.h5: verified 2,114 objects (...): OK" or the damage, one line per object.
+// "run.h5: read 612 objects, ...: OK", or that line and the damage, one line per object.
 std::string verify_text(const VerifyReport& r);
 
 }  // namespace swerve

@@ -9,9 +9,9 @@ std::vector<InputVariable> example_inputs() {
              {"mid", Triangle{0.2, 0.5, 0.8}},
              {"high", Trapezoid{0.5, 0.8, infinity, infinity}}};
   InputVariable b{"b", -1.0, 1.0, {}, false};
-  b.terms = {{"neg", Gaussian{-1.0, 0.4}}, {"zero", Gaussian{0.0, 0.3, 0.9}}, {"pos", Triangle{0.0, 1.0, 1.0}}};
+  b.terms = {{"neg", Gaussian{-1.0, 0.4}}, {"zero", Gaussian{0.0, 0.3}}, {"pos", Triangle{0.0, 1.0, 2.0}}};
   InputVariable c{"c", 0.0, 10.0, {}, false};
-  c.terms = {{"small", Triangle{0.0, 0.0, 5.0}}, {"big", Trapezoid{2.0, 6.0, 10.0, 10.0}}};
+  c.terms = {{"small", Triangle{-5.0, 0.0, 5.0}}, {"big", Trapezoid{2.0, 6.0, 10.0, 14.0}}};
   return {a, b, c};
 }
 
@@ -112,6 +112,42 @@ Engine example_full_engine() {
       conjunction_rule({{0, 1}, {3, 0}}, {{0, 0}, {1, 0}, {2, 0}}),
   };
   return Engine("full", std::move(inputs), {y, w, z, v}, {b1, b2});
+}
+
+Engine example_all_terms_engine() {
+  const std::vector<Term> terms = {
+      {"a", Sigmoid{0.5, -20.0}},
+      {"b", ZShape{0.0, 1.0}},
+      {"c", Ramp{1.0, 0.0}},
+      {"d", Triangle{0.5, 1.0, 1.5}},
+      {"e", Trapezoid{1.0, 1.25, 1.75, 2.0}},
+      {"f", Concave{0.85, 0.25}},
+      {"g", Rectangle{1.75, 2.25}},
+      {"h", Discrete{{{2.0, 0.0}, {2.25, 1.0}, {2.5, 0.5}, {2.75, 1.0}, {3.0, 0.0}}}},
+      {"i", Gaussian{3.0, 0.2}},
+      {"j", Cosine{3.25, 0.65}},
+      {"k", GaussianProduct{3.5, 0.1, 3.3, 0.3}},
+      {"l", Spike{3.64, 1.04}},
+      {"m", Bell{4.0, 0.25, 3.0}},
+      {"n", PiShape{4.0, 4.5, 4.5, 5.0}},
+      {"o", Concave{5.65, 6.25}},
+      {"p", SigmoidDifference{4.75, 10.0, 30.0, 5.25}},
+      {"q", SigmoidProduct{5.25, 20.0, -10.0, 5.75}},
+      {"r", Ramp{5.5, 6.5}},
+      {"s", SShape{5.5, 6.5}},
+      {"t", Sigmoid{6.0, 20.0}},
+      {"u", Binary{6.2, 7.0, 0.7}},
+  };
+  InputVariable x{"x", 0.0, 6.5, terms, false};
+  OutputVariable y;
+  y.name = "y";
+  y.minimum = 0.0;
+  y.maximum = 6.5;
+  y.terms = terms;
+  RuleBlock block;
+  block.name = "all_terms";
+  for (std::size_t k = 0; k < terms.size(); ++k) block.rules.push_back(conjunction_rule({{0, k}}, {{0, k}}));
+  return Engine("all_terms", {x}, {y}, {block}, "every term class, after fuzzylite's AllTerms example");
 }
 
 }  // namespace swerve::fuzzy

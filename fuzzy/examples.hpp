@@ -5,11 +5,16 @@
 
 namespace swerve::fuzzy {
 
-// Expressible in all three formats: Min/Max/centroid at resolution 100,
-// triangles, shoulders to +-inf, Gaussians with a height, `not`, `or`,
-// weights, several conclusions per rule, and input regions where no rule
-// fires (outputs take their defaults there).
+// Expressible in all three formats (FIS as MATLAB reads it): Min/Max/centroid
+// at resolution 100, triangles, shoulders to +-inf, output terms with a
+// vertical edge at their range's end, Gaussians, `not`, `or`, weights,
+// several conclusions per rule, and input regions where no rule fires
+// (outputs take their defaults there).
 Engine example_portable_engine();
+
+// Every term class, on one input and one output (after fuzzylite's own
+// AllTerms example): rule k maps the input's k-th term to the output's.
+Engine example_all_terms_engine();
 
 // FLL only: two rule blocks with product / algebraic sum / bounded
 // difference operators, parentheses mixing `and` with `or`, bounded-sum

@@ -13,26 +13,6 @@ namespace {
   throw InputError(fmt::format("engine '{}' cannot be written as FCL: {}", e.name(), why));
 }
 
-std::string_view fcl_name(TNorm t) {
-  switch (t) {
-    case TNorm::minimum: return "MIN";
-    case TNorm::algebraic_product: return "PROD";
-    case TNorm::bounded_difference: return "BDIF";
-    case TNorm::none: break;
-  }
-  return "NONE";
-}
-
-std::string_view fcl_name(SNorm s) {
-  switch (s) {
-    case SNorm::maximum: return "MAX";
-    case SNorm::algebraic_sum: return "ASUM";
-    case SNorm::bounded_sum: return "BSUM";
-    case SNorm::none: break;
-  }
-  return "NONE";
-}
-
 std::string fcl_term(const Term& t) {
   // A bare number is how FCL (and fuzzylite) spells a Constant.
   if (const auto* k = std::get_if<Constant>(&t.shape)) return format_number(k->value);
@@ -70,7 +50,7 @@ std::string to_fcl(const Engine& e) {
     s += "\nDEFUZZIFY " + v.name + "\n" + range(v.minimum, v.maximum);
     for (const Term& t : v.terms) s += fmt::format("  TERM {} := {};\n", t.name, fcl_term(t));
     s += fmt::format("  METHOD : {};\n", v.defuzzifier == Defuzzifier::centroid ? "COG" : "COGS");
-    if (v.aggregation != SNorm::none) s += fmt::format("  ACCU : {};\n", fcl_name(v.aggregation));
+    if (v.aggregation != SNorm::none) s += fmt::format("  ACCU : {};\n", names(v.aggregation).fcl);
     // fuzzylite: LOCK sets lock-previous outright, DEFAULT's "| NC" only adds
     // to it, so the locks go on their own line and DEFAULT stays plain.
     if (v.lock_previous && v.lock_range) s += "  LOCK : PREVIOUS | RANGE;\n";
@@ -81,8 +61,8 @@ std::string to_fcl(const Engine& e) {
   }
   for (const RuleBlock& b : e.rule_blocks()) {
     s += "\nRULEBLOCK " + b.name + "\n";
-    s += fmt::format("  AND : {};\n  OR : {};\n  ACT : {};\n", fcl_name(b.conjunction), fcl_name(b.disjunction),
-                     fcl_name(b.implication));
+    s += fmt::format("  AND : {};\n  OR : {};\n  ACT : {};\n", names(b.conjunction).fcl, names(b.disjunction).fcl,
+                     names(b.implication).fcl);
     for (std::size_t r = 0; r < b.rules.size(); ++r) {
       s += fmt::format("  RULE {} : {};\n", r + 1, rule_text(b.rules[r], e.inputs(), e.outputs()));
     }

@@ -2,49 +2,86 @@
 
 #include <fmt/core.h>
 
+#include <type_traits>
+
 #include "fuzzy/number_format.hpp"
 
 namespace swerve::fuzzy {
 namespace {
 
-std::string join(std::initializer_list<double> values, double height) {
-  std::string s;
-  for (double v : values) {
-    if (!s.empty()) s += ' ';
-    s += format_number(v);
+template <class T>
+constexpr bool has_height = !std::is_same_v<T, Constant>;
+
+// Every class with its fixed parameter count (Discrete takes any even count).
+template <class T>
+constexpr std::size_t arity = std::tuple_size_v<decltype(std::declval<T>().parameters())>;
+
+template <class T>
+T make(const std::vector<double>& p) {
+  if constexpr (std::is_same_v<T, Discrete>) {
+    Discrete d;
+    const std::size_t pairs = p.size() / 2;
+    for (std::size_t i = 0; i < pairs; ++i) d.xy.emplace_back(p[2 * i], p[2 * i + 1]);
+    if (p.size() % 2 == 1) d.height = p.back();
+    return d;
+  } else {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      if constexpr (has_height<T>) return T{p[I]..., p.size() > arity<T> ? p[arity<T>] : 1.0};
+      else return T{p[I]...};
+    }(std::make_index_sequence<arity<T>>{});
   }
-  if (height != 1.0) s += ' ' + format_number(height);
-  return s;
+}
+
+template <class T>
+std::string arity_problem(const std::vector<double>& p) {
+  if constexpr (std::is_same_v<T, Discrete>) {
+    if (p.size() >= 2) return {};
+    return fmt::format("Discrete takes (x, y) pairs (+ optional height), found {} parameter(s)", p.size());
+  } else {
+    constexpr std::size_t n = arity<T>;
+    if (p.size() == n || (has_height<T> && p.size() == n + 1)) return {};
+    return has_height<T> ? fmt::format("{} takes {} parameters (+ optional height), found {}", T::fll_class, n, p.size())
+                         : fmt::format("{} takes {} parameter(s), found {}", T::fll_class, n, p.size());
+  }
+}
+
+template <std::size_t I = 0>
+std::string parse_as(const std::string& name, const std::vector<double>& p, Shape& out) {
+  if constexpr (I == std::variant_size_v<Shape>) {
+    std::string known;
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      ((known += (K ? ", " : "") + std::string(std::variant_alternative_t<K, Shape>::fll_class)), ...);
+    }(std::make_index_sequence<std::variant_size_v<Shape>>{});
+    return fmt::format("unsupported term class '{}' (known: {})", name, known);
+  } else {
+    using T = std::variant_alternative_t<I, Shape>;
+    if (name != T::fll_class) return parse_as<I + 1>(name, p, out);
+    if (auto problem = arity_problem<T>(p); !problem.empty()) return problem;
+    out = make<T>(p);
+    return {};
+  }
 }
 
 }  // namespace
 
 std::string shape_parameters(const Shape& s) {
-  if (const auto* t = std::get_if<Triangle>(&s)) return join({t->a, t->b, t->c}, t->height);
-  if (const auto* t = std::get_if<Trapezoid>(&s)) return join({t->a, t->b, t->c, t->d}, t->height);
-  if (const auto* g = std::get_if<Gaussian>(&s)) return join({g->mean, g->standard_deviation}, g->height);
-  return format_number(std::get<Constant>(s).value);
+  return std::visit(
+      [](const auto& t) {
+        std::string text;
+        for (double v : t.parameters()) {
+          if (!text.empty()) text += ' ';
+          text += format_number(v);
+        }
+        if constexpr (has_height<std::decay_t<decltype(t)>>) {
+          if (t.height != 1.0) text += ' ' + format_number(t.height);
+        }
+        return text;
+      },
+      s);
 }
 
 std::string parse_shape(const std::string& class_name, const std::vector<double>& p, Shape& out) {
-  const auto arity = [&](std::size_t n, bool height) -> std::string {
-    if (p.size() == n || (height && p.size() == n + 1)) return {};
-    return height ? fmt::format("{} takes {} parameters (+ optional height), found {}", class_name, n, p.size())
-                  : fmt::format("{} takes {} parameter(s), found {}", class_name, n, p.size());
-  };
-  std::string problem;
-  if (class_name == "Triangle") {
-    if ((problem = arity(3, true)).empty()) out = Triangle{p[0], p[1], p[2], p.size() > 3 ? p[3] : 1.0};
-  } else if (class_name == "Trapezoid") {
-    if ((problem = arity(4, true)).empty()) out = Trapezoid{p[0], p[1], p[2], p[3], p.size() > 4 ? p[4] : 1.0};
-  } else if (class_name == "Gaussian") {
-    if ((problem = arity(2, true)).empty()) out = Gaussian{p[0], p[1], p.size() > 2 ? p[2] : 1.0};
-  } else if (class_name == "Constant") {
-    if ((problem = arity(1, false)).empty()) out = Constant{p[0]};
-  } else {
-    problem = fmt::format("unsupported term class '{}' (Triangle, Trapezoid, Gaussian, Constant)", class_name);
-  }
-  return problem;
+  return parse_as(class_name, p, out);
 }
 
 }  // namespace swerve::fuzzy

@@ -136,6 +136,8 @@ inline double compare(fz::Engine engine, const std::string& text, const std::str
     const auto ours = engine.process(points[n]);
     for (std::size_t o = 0; o < ours.size(); ++o) {
       INFO("point " << n << ", output " << engine.outputs()[o].name);
+      // NaN only where both say so: no rule fired and the default is NaN.
+      if (std::isnan(ours[o]) && std::isnan(theirs[n][o])) continue;
       REQUIRE(std::isfinite(ours[o]));
       REQUIRE(std::isfinite(theirs[n][o]));
       const auto& v = engine.outputs()[o];

@@ -60,7 +60,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 
 TEST_CASE("FLL round-trips an engine exactly", "[fuzzy]") {
   std::vector<fz::Engine> engines = {fz::example_portable_engine(), fz::example_full_engine(),
-                                     fz::read_fll(good, "good.fll")};
+                                     fz::example_all_terms_engine(), fz::read_fll(good, "good.fll")};
   {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -149,8 +149,17 @@ TEST_CASE("malformed FLL names file, line and problem", "[fuzzy]") {
         "rules.fll:25: rule names missing term 'full' of output variable 'brake'");
   CHECK(error_of(replace(good, "term: far Trapezoid 10 40 inf inf", "term: far Trapezoid 10 4O inf inf")) ==
         "rules.fll:8: 'term': '4O' is not a number");
-  CHECK(error_of(replace(good, "term: far Trapezoid", "term: far Bell")) ==
-        "rules.fll:8: term: unsupported term class 'Bell' (Triangle, Trapezoid, Gaussian, Constant)");
+  CHECK_THAT(error_of(replace(good, "term: far Trapezoid", "term: far Function")),
+             Catch::StartsWith("rules.fll:8: term: unsupported term class 'Function' (known: Triangle, Trapezoid, "
+                               "Gaussian, Constant, Bell, "));
+  CHECK(error_of(replace(good, "term: far Trapezoid 10 40 inf inf", "term: far Bell 40 0 2")) ==
+        "rules.fll:8: term 'far': Bell width must not be 0");
+  CHECK(error_of(replace(good, "term: far Trapezoid 10 40 inf inf", "term: far Discrete 10 0 5 1")) ==
+        "rules.fll:8: term 'far': Discrete x values must be strictly increasing");
+  CHECK(error_of(replace(good, "term: far Trapezoid 10 40 inf inf", "term: far Sigmoid 40 inf")) ==
+        "rules.fll:8: term 'far': Sigmoid parameters must be finite");
+  CHECK(error_of(replace(good, "term: far Trapezoid 10 40 inf inf", "term: far SShape 200 300")) ==
+        "rules.fll:8: term 'far' outside its range [0, 100] of variable 'gap_m'");
   CHECK(error_of(replace(good, "activation: General", "activation: Highest 2")) ==
         "rules.fll:24: unsupported activation 'Highest 2' (only General)");
   CHECK(error_of(replace(good, "  lock-range: false\n  aggregation", "  lock-range false\n  aggregation")) ==

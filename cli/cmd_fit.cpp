@@ -23,8 +23,7 @@
 #include "fuzzy/cascade_law.hpp"
 #include "fuzzy/dagger.hpp"
 #include "fuzzy/closed_loop_tune.hpp"
-#include "fuzzy/fcl.hpp"
-#include "fuzzy/fis.hpp"
+#include "fuzzy/exports.hpp"
 #include "fuzzy/fit.hpp"
 #include "fuzzy/fll.hpp"
 #include "fuzzy/training_set.hpp"
@@ -42,6 +41,7 @@ struct FitCliOptions {
   std::string input;
   std::string output;
   std::string formats = "fll";
+  std::string c_real = "double";
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
   std::string structure{to_string(fuzzy::FitOptions{}.structure)};
@@ -76,8 +76,9 @@ std::vector<std::string> parse_formats(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);
   for (std::string f; std::getline(ss, f, ',');) {
-    if (f != "fll" && f != "fis" && f != "fcl") {
-      throw InputError(fmt::format("--formats: unknown format '{}' (give a comma-separated list of fll, fis, fcl)", f));
+    if (!fuzzy::is_export_format(f)) {
+      throw InputError(fmt::format("--formats: unknown format '{}' (give a comma-separated list of {})", f,
+                                   fuzzy::export_format_list()));
     }
     if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
   }
@@ -99,6 +100,7 @@ nlohmann::ordered_json figures_json(const fuzzy::ErrorFigures& e) {
 
 void run(const FitCliOptions& o) {
   const std::vector<std::string> formats = parse_formats(o.formats);
+  const fuzzy::CReal c_real = fuzzy::parse_c_real(o.c_real, "--c-real");
   const std::filesystem::path fll(o.output);
   if (fll.extension() != ".fll") throw InputError(fmt::format("-o {}: the rulebase file must end in .fll", o.output));
   if (o.threads < 0 || o.threads > 1024) throw InputError(fmt::format("--threads: must be 0-1024 (got {})", o.threads));
@@ -257,10 +259,11 @@ void run(const FitCliOptions& o) {
 
   std::vector<std::string> written;
   for (const std::string& f : formats) {
-    const std::string text = f == "fll" ? fuzzy::to_fll(fit.engine) : f == "fis" ? fuzzy::to_fis(fit.engine) : fuzzy::to_fcl(fit.engine);
-    AtomicOutput* out = stage("." + f);
-    write_text(out->temp(), text);
-    written.push_back(out->final_path().string());
+    for (const fuzzy::ExportFile& file : fuzzy::export_engine(fit.engine, f, fll.stem().string(), c_real)) {
+      AtomicOutput* out = stage(file.extension);
+      write_text(out->temp(), file.text);
+      written.push_back(out->final_path().string());
+    }
   }
   AtomicOutput* train = stage(".train.h5");
   fuzzy::write_training_set(train->temp(), set);
@@ -414,7 +417,9 @@ void add_fit(CLI::App& app) {
              "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
   cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")->required();
   cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();
-  cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl")->capture_default_str();
+  cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl, c (OUTPUT.c and OUTPUT.h)")
+      ->capture_default_str();
+  cmd->add_option("--c-real", o->c_real, "arithmetic of the c format: double or float")->capture_default_str();
   cmd->add_option("--inputs", o->inputs,
                   "comma-separated features the rulebase reads (default: brake_ratio,phase,lateral_error_m,"
                   "lateral_speed_mps,speed_mps,friction)");

@@ -9,6 +9,7 @@ namespace swerve::cli {
 void add_simulate(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_eval(CLI::App& app);
+void add_export(CLI::App& app);
 void add_generate(CLI::App& app);
 void add_inspect(CLI::App& app);
 void add_merge(CLI::App& app);

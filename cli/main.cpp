@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   swerve::cli::add_simulate(app);
   swerve::cli::add_solve(app);
   swerve::cli::add_eval(app);
+  swerve::cli::add_export(app);
   swerve::cli::add_generate(app);
   swerve::cli::add_inspect(app);
   swerve::cli::add_merge(app);

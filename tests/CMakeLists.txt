@@ -7,7 +7,8 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(swerve_tests ${TEST_SOURCES})
 target_link_libraries(swerve_tests PRIVATE swerve_generator swerve_fuzzy swerve_fuzz_entry Catch2::Catch2)
 target_compile_definitions(swerve_tests PRIVATE
-  SWERVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWERVE_BINARY="$<TARGET_FILE:swerve>")
+  SWERVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWERVE_BINARY="$<TARGET_FILE:swerve>"
+  SWERVE_C_COMPILER="${CMAKE_C_COMPILER}")
 add_dependencies(swerve_tests swerve)
 catch_discover_tests(swerve_tests TEST_SPEC "~[slow]" PROPERTIES LABELS unit)
 catch_discover_tests(swerve_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS slow)

@@ -43,7 +43,12 @@ void run_export(const ExportOptions& o) {
   const fuzzy::Engine engine = fuzzy::read_fll_file(o.rules);
   std::filesystem::path stem = out;
   stem.replace_extension();
-  const std::vector<fuzzy::ExportFile> files = fuzzy::export_engine(engine, format, stem.string(), real);
+  std::vector<fuzzy::ExportFile> files;
+  try {
+    files = fuzzy::export_engine(engine, format, stem.string(), real);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", o.output, e.what()));
+  }
 
   // All files staged first, committed together: no half-written export.
   std::vector<std::unique_ptr<AtomicOutput>> staged;

@@ -25,3 +25,9 @@ set_tests_properties(bad_input_catalogue PROPERTIES LABELS unit TIMEOUT 300)
 # runs it after the unit tests. Exit 77 (no Slurm here) counts as skipped.
 add_test(NAME slurm_array COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_array.sh $<TARGET_FILE:swerve>)
 set_tests_properties(slurm_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
+# GNU Octave's fuzzy-logic-toolkit reads the FIS exports unchanged and agrees with
+# `swerve eval` within the two centroid rules' difference. Label `octave`, not
+# `unit` (a minute, and Octave is not in install-deps.sh: scripts/install-octave.sh);
+# .ci/run installs it and runs this. Exit 77 (no Octave here) counts as skipped.
+add_test(NAME octave_fis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/octave/test_fis_octave.py $<TARGET_FILE:swerve>)
+set_tests_properties(octave_fis PROPERTIES LABELS octave SKIP_RETURN_CODE 77 TIMEOUT 600)

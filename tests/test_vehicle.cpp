@@ -143,6 +143,36 @@ TEST_CASE("full braking distance matches the closed form on every surface", "[ve
   }
 }
 
+TEST_CASE("actuator lags: a pre-filter on the command, costing at most a delay of tau", "[vehicle]") {
+  // The lags act before the car: braking through a lagged brake is braking
+  // through an ideal one fed the lagged command. A first-order build-up
+  // withholds as much force as a pure delay of tau before saturation and less
+  // after it, so it costs between 0 and v0 tau of stopping distance.
+  for (Surface s : {Surface::dry, Surface::wet, Surface::snow}) {
+    for (double tau : {0.1, 0.3}) {
+      VehicleConfig lagged;
+      lagged.actuators.brake_time_constant_s = tau;
+      const double v0 = 90.0 / 3.6, D = lagged.surfaces.tyre(s, lagged.switches).D;
+      const double duration = 1.5 * v0 / (D * lagged.vehicle.gravity_mps2) + 2.0;
+      const double cap = resolved_brake_max_n(lagged.actuators, lagged.vehicle, lagged.switches, D);
+      const Trajectory ideal = run([](double) { return Input{0.0, 1e9}; }, v0, duration, s);
+      const Trajectory slow = run([](double) { return Input{0.0, 1e9}; }, v0, duration, s, lagged);
+      const Trajectory filtered =
+          run([&](double t) { return Input{0.0, cap * (1.0 - std::exp(-t / tau))}; }, v0, duration, s);
+      INFO(to_string(s) << ", tau " << tau << " s");
+      REQUIRE(slow.stopped);
+      REQUIRE(slow.samples.size() == filtered.samples.size());
+      for (std::size_t k = 0; k < slow.samples.size(); k += 50) {
+        REQUIRE(slow.samples[k].x_m == Approx(filtered.samples[k].x_m).margin(1e-9));
+        REQUIRE(slow.samples[k].brake_n == Approx(filtered.samples[k].brake_n).margin(1e-6));
+      }
+      const double lost = slow.samples.back().x_m - ideal.samples.back().x_m;
+      CHECK(lost > 0.2 * v0 * tau);
+      CHECK(lost <= v0 * tau);
+    }
+  }
+}
+
 TEST_CASE("small-angle steady yaw rate matches the linear bicycle model", "[vehicle]") {
   for (bool corrected : {true, false}) {
     VehicleConfig cfg;

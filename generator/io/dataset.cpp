@@ -357,7 +357,9 @@ std::string vehicle_json(const VehicleConfig& c) {
   j["actuators"] = {{"steer_max_rad", c.actuators.steer_max_rad},
                     {"steer_rate_max_radps", c.actuators.steer_rate_max_radps},
                     {"brake_max_n", c.actuators.brake_max_n},
-                    {"delay_s", c.actuators.delay_s}};
+                    {"delay_s", c.actuators.delay_s},
+                    {"brake_time_constant_s", c.actuators.brake_time_constant_s},
+                    {"steer_time_constant_s", c.actuators.steer_time_constant_s}};
   return j.dump();
 }
 

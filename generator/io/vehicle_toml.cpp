@@ -73,6 +73,8 @@ void read_actuators(TomlSection& s, ActuatorLimits& a) {
   s.read("steer_rate_max_degps", rate_deg, NumberCheck{0.0, 1000.0, true});
   s.read("brake_max_n", a.brake_max_n, between(0.0, 1e6));
   s.read("delay_s", a.delay_s, NumberCheck::between(0.0, 5.0));
+  s.read("brake_time_constant_s", a.brake_time_constant_s, NumberCheck::between(0.0, 2.0));
+  s.read("steer_time_constant_s", a.steer_time_constant_s, NumberCheck::between(0.0, 2.0));
   a.steer_max_rad = steer_max_deg * deg;
   a.steer_rate_max_radps = rate_deg * deg;
   s.finish();

@@ -109,7 +109,11 @@ double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
   // changes of 2 sqrt(w / a) each.
   const double t_return = 4.0 * std::sqrt(Road{}.lane_width_m / (0.5 * mu * g));
   const double t_settle = std::max(1.5, lateral_time_constants_s(4.0, c.current_speed_mps(), tyre, g));
-  return std::clamp(t_reach + t_pass + t_return + t_settle + cfg.actuators.delay_s, 3.0, 40.0);
+  // The lags delay every response by about their time constant.
+  const ActuatorLimits& a = cfg.actuators;
+  return std::clamp(t_reach + t_pass + t_return + t_settle + a.delay_s + a.brake_time_constant_s +
+                        a.steer_time_constant_s,
+                    3.0, 40.0);
 }
 
 PassingShift passing_shift(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m) {

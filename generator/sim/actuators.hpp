@@ -51,31 +51,45 @@ class DelayLine {
   std::size_t head_ = 0;
 };
 
-// The actuators of one vehicle: delay, steer angle and rate limits, brake range.
+// The fraction of a first-order lag's error left after dt: exp(-dt / tau),
+// 0 for an ideal actuator (tau = 0).
+inline double lag_retained(double time_constant_s, double dt_s) {
+  return time_constant_s > 0.0 ? std::exp(-dt_s / time_constant_s) : 0.0;
+}
+
+// The actuators of one vehicle: delay, then a first-order lag on each
+// command (steer bandwidth, brake build-up), steer angle and rate limits,
+// brake range.
 struct ActuatorModel {
   double steer_max_rad, steer_rate_max_radps, brake_max_n, step_s;
   std::size_t delay_steps;
+  double steer_retained = 0.0;  // lag_retained(steer time constant, step)
+  double brake_retained = 0.0;  // lag_retained(brake time constant, step)
 };
 
 class Actuator {
  public:
   // `holding`: what the wheels have and were last commanded to (mid-manoeuvre
-  // starts); with a delay, the commands on their way are taken to be the same.
+  // starts); with a delay or a lag, the commands on their way are taken to be
+  // the same, so a start at rest in its commands stays there.
   explicit Actuator(const ActuatorModel& m, const Input& holding = {})
       : delay_(m.delay_steps, holding), last_steer_(holding.steer_rad) {}
   // The wheels' input at the end of a step, from the driver's wish for that
-  // instant and what the wheels had at its start.
+  // instant and what the wheels had at its start. A lag is stepped exactly for
+  // a command held over the step: x1 = c + (x0 - c) exp(-dt / tau).
   Input step(const ActuatorModel& m, const Input& wish, const Input& applied) {
     const Input cmd = delay_.push(wish);
-    const double c1 = std::clamp(cmd.steer_rad, -m.steer_max_rad, m.steer_max_rad);
+    const double target = std::clamp(cmd.steer_rad, -m.steer_max_rad, m.steer_max_rad);
+    const double c1 = target + (last_steer_ - target) * m.steer_retained;
     const double steer = rate_limited(applied.steer_rad, last_steer_, c1, m.steer_rate_max_radps, m.step_s);
     last_steer_ = c1;
-    return {steer, std::clamp(cmd.brake_n, 0.0, m.brake_max_n)};
+    const double brake = std::clamp(cmd.brake_n, 0.0, m.brake_max_n);
+    return {steer, brake + (applied.brake_n - brake) * m.brake_retained};
   }
 
  private:
   DelayLine delay_;
-  double last_steer_ = 0.0;  // the (delayed, clamped) command at the start of the step
+  double last_steer_ = 0.0;  // the lagged (delayed, clamped) steer command at the start of the step
 };
 
 }  // namespace swerve

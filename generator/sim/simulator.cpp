@@ -16,9 +16,13 @@ Model parse_model(std::string_view name, std::string_view where) {
 }
 
 ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, double step_s) {
-  return {cfg.actuators.steer_max_rad, cfg.actuators.steer_rate_max_radps,
-          resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, peak_friction), step_s,
-          static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s))};
+  return {cfg.actuators.steer_max_rad,
+          cfg.actuators.steer_rate_max_radps,
+          resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, peak_friction),
+          step_s,
+          static_cast<std::size_t>(std::lround(cfg.actuators.delay_s / step_s)),
+          lag_retained(cfg.actuators.steer_time_constant_s, step_s),
+          lag_retained(cfg.actuators.brake_time_constant_s, step_s)};
 }
 
 Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,

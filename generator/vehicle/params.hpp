@@ -81,7 +81,13 @@ struct ActuatorLimits {
   // <= 0 means "ideal ABS": large enough for both axles to reach their friction caps
   // under the brake split (see resolved_brake_max_n).
   double brake_max_n = 0.0;
-  double delay_s = 0.0;  // pure delay on both actuators (reaction time)
+  double delay_s = 0.0;  // pure delay on both actuators (reaction time, actuator dead time)
+  // First-order lags after the delay, 0 = ideal. A hydraulic brake builds its
+  // pressure over 100-300 ms (time constant ~ a third of the rise time); an
+  // electric steering actuator follows with a bandwidth of a few hertz
+  // (bandwidth 1 / (2 pi tau)).
+  double brake_time_constant_s = 0.0;
+  double steer_time_constant_s = 0.0;
 };
 
 struct AxleLoads {

@@ -91,6 +91,19 @@ void add_replay(CLI::App& app) {
   cmd->add_option("--sensor-noise", o->loop.sensor_noise,
                   "sensing noise as a multiple of the standard deviations in README (0: exact)")
       ->capture_default_str();
+  SensingSettings& sensing = o->loop.sensing;
+  cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
+                  "obstacle track noise as a multiple of its standard deviations in README (0: exact)")
+      ->capture_default_str();
+  cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
+      ->capture_default_str();
+  cmd->add_option("--friction-bias", sensing.friction_bias,
+                  "the controller's friction estimate: (1 + bias) x the surface's peak mu, bias in (-1, 1)")
+      ->capture_default_str();
+  cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
+                "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's");
+  cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
+                "the controller estimates the lead's deceleration from the sensed speeds instead of being told");
   cmd->add_option("--seed", o->loop.seed, "sensor-noise seed (each scenario derives its own)")->capture_default_str();
   cmd->add_option("--cache", o->cache, "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");
   cmd->add_flag("--no-cache", o->no_cache, "always run the optimiser, store nothing");

@@ -71,8 +71,8 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   ws_.restart();
 }
 
-Input FuzzyController::command(double t_s, const State& sensed, double* log) {
-  const Features f = features(sensed, sense_obstacle(sc_, vehicle_, t_s), sc_.road, vehicle_, tyre_, side_);
+Input FuzzyController::command(double, const State& sensed, const SensedObstacle& obstacle, double* log) {
+  const Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
   for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
   engine_.process(in_.data(), out_.data(), ws_);
   if (log) {

@@ -35,7 +35,7 @@ class FuzzyController final : public Controller {
   // `engine` must outlive the controller (one engine, one workspace per controller).
   FuzzyController(const Engine& engine, FeatureBinding binding);
   void start(const Scenario& sc, const VehicleConfig& cfg) override;
-  Input command(double t_s, const State& sensed, double* log) override;
+  Input command(double t_s, const State& sensed, const SensedObstacle& obstacle, double* log) override;
   // The full feature vector, then the side sign (+1 left, -1 right).
   std::vector<std::string> log_names() const override;
 

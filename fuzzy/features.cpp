@@ -25,15 +25,6 @@ double near_side_clearance_m(double clearance_needed_m, double heading_rad, cons
 
 std::string_view to_string(Side side) noexcept { return side == Side::left ? "left" : "right"; }
 
-SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& vehicle, double t_s) {
-  if (!scenario.obstacle) return {};
-  const Obstacle& o = *scenario.obstacle;
-  const Rect r = obstacle_rect(o, vehicle, scenario.road, t_s);
-  const double speed_mps = obstacle_speed_mps(o, t_s);
-  return {true,         r.centre_x_m - r.half_length_m, r.centre_y_m, 2.0 * r.half_width_m, 2.0 * r.half_length_m,
-          speed_mps,    speed_mps > 0.0 ? o.decel_mps2 : 0.0};
-}
-
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
                   const TyreParams& tyre, Side side) {
   const double friction = tyre.D;

@@ -26,6 +26,7 @@
 #include <string_view>
 
 #include "generator/geometry/road.hpp"
+#include "generator/replay/sensing.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/vehicle/params.hpp"
 #include "generator/vehicle/tyre.hpp"
@@ -36,19 +37,8 @@ namespace swerve::fuzzy {
 enum class Side { left, right };
 std::string_view to_string(Side side) noexcept;
 
-// The obstacle as a sensor reports it at one instant (ground frame).
-struct SensedObstacle {
-  bool present = false;
-  double rear_x_m = 0.0;    // rear face position along the road
-  double centre_y_m = 0.0;  // centre across the road
-  double width_m = 0.0;
-  double length_m = 0.0;
-  double speed_mps = 0.0;   // along +x
-  double decel_mps2 = 0.0;  // >= 0 while it brakes (a radar's range-rate derivative), 0 once stopped
-};
-
-// Where the scenario's obstacle is at time t (obstacle_rect, obstacle_speed_mps).
-SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& vehicle, double t_s);
+// The obstacle as the car senses it: SensedObstacle and the true
+// sense_obstacle() are in generator/replay/sensing.hpp.
 
 // The inputs a rulebase may use, in this order (the FLL input variable
 // names; a rulebase uses any subset, `swerve fit --inputs` picks it). The

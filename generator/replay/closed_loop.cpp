@@ -13,30 +13,6 @@ namespace swerve {
 
 namespace {
 
-// Standard normal by Box-Muller from the platform-independent Rng, so noisy
-// runs give the same bytes everywhere.
-class Gaussian {
- public:
-  explicit Gaussian(std::uint64_t seed) : rng_(seed) {}
-  double operator()() {
-    if (have_) {
-      have_ = false;
-      return spare_;
-    }
-    const double u1 = 1.0 - rng_.uniform();  // (0, 1]
-    const double u2 = rng_.uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1)), a = 2.0 * 3.14159265358979323846 * u2;
-    spare_ = r * std::sin(a);
-    have_ = true;
-    return r * std::cos(a);
-  }
-
- private:
-  Rng rng_;
-  double spare_ = 0.0;
-  bool have_ = false;
-};
-
 std::size_t control_period_steps(double rate_hz, double step_s) {
   return static_cast<std::size_t>(std::llround(1.0 / (rate_hz * step_s)));
 }
@@ -56,6 +32,7 @@ void validate(const ClosedLoopSettings& s, double step_s) {
     throw InputError(fmt::format("--delay-s: must be between 0 and 2 s (got {:g})", s.delay_s));
   if (!(s.sensor_noise >= 0.0 && s.sensor_noise <= 100.0))
     throw InputError(fmt::format("--sensor-noise: must be between 0 and 100 (got {:g})", s.sensor_noise));
+  validate(s.sensing);
 }
 
 Assessment assess_run(const RunMetrics& m, const SolveSettings& s) {
@@ -69,13 +46,16 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
   driven.vehicle.actuators.delay_s += loop.delay_s;
   const std::size_t every = control_period_steps(loop.control_rate_hz, s.step_s);
   const Scenario sc = c.scenario();
-  controller.start(sc, driven.vehicle);
+  controller.start(sc, believed_vehicle(driven.vehicle, loop.sensing));
 
   DriverRun out;
   ControlLog& log = out.controls;
   log.names = controller.log_names();
   std::vector<double> row(log.names.size());
   Gaussian noise(case_seed(loop.seed, c));
+  // The obstacle track draws from a stream of its own, so adding obstacle
+  // noise leaves the ego noise of a seed as it was.
+  ObstacleSensor sensor(loop.sensing, case_seed(loop.seed ^ 0x6f62737461636c65ull, c));
   const SensorNoiseSigmas& sd = loop.sigmas;
   const double k = loop.sensor_noise;
   Input held{};
@@ -93,7 +73,8 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
           seen.vy_mps += k * sd.vy_mps * noise();
           seen.r_radps += k * sd.r_radps * noise();
         }
-        held = controller.command(sim.time_s(), seen, row.empty() ? nullptr : row.data());
+        const SensedObstacle obstacle = sensor.sense(sc, driven.vehicle.vehicle, sim.time_s());
+        held = controller.command(sim.time_s(), seen, obstacle, row.empty() ? nullptr : row.data());
         log.t_s.push_back(sim.time_s());
         log.steer_rad.push_back(held.steer_rad);
         log.brake_n.push_back(held.brake_n);

@@ -9,6 +9,7 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/replay/controller.hpp"
+#include "generator/replay/sensing.hpp"
 
 namespace swerve {
 
@@ -26,11 +27,13 @@ struct ClosedLoopSettings {
   double delay_s = 0.0;            // added pure delay on the controller's commands (reaction time)
   double sensor_noise = 0.0;       // multiple of SensorNoiseSigmas; 0 = exact sensing
   SensorNoiseSigmas sigmas;
+  SensingSettings sensing;         // the obstacle track and the controller's beliefs
   std::uint64_t seed = 1;          // noise seed; each scenario derives its own (case_seed)
 };
 
 // Throws InputError naming the option: the control period must be a whole
-// number (>= 1) of integration steps, the delay in [0, 2] s, the noise in [0, 100].
+// number (>= 1) of integration steps, the delay in [0, 2] s, the noise in
+// [0, 100], and the sensing settings as sensing.hpp's validate() says.
 void validate(const ClosedLoopSettings& s, double step_s);
 
 // What the controller commanded at its control instants.

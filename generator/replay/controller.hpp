@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "generator/replay/sensing.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/vehicle/params.hpp"
 #include "generator/vehicle/state.hpp"
@@ -19,12 +20,14 @@ namespace swerve {
 class Controller {
  public:
   virtual ~Controller() = default;
-  // Once, before the first command, with the scenario as sensed at t = 0.
-  virtual void start(const Scenario& sc, const VehicleConfig& cfg) = 0;
-  // The wish for the coming control period, from the sensed state at time t
-  // (t only places the obstacle, which the car senses; it is not an input).
-  // `log`, when given, receives log_names().size() values (the features).
-  virtual Input command(double t_s, const State& sensed, double* log) = 0;
+  // Once, before the first command, with the scenario as sensed at t = 0 and
+  // the vehicle as the controller believes it to be (sensing.hpp's
+  // believed_vehicle: its friction estimate and nominal tyre shape).
+  virtual void start(const Scenario& sc, const VehicleConfig& believed) = 0;
+  // The wish for the coming control period, from the sensed ego state and
+  // obstacle track at time t. `log`, when given, receives log_names().size()
+  // values (the features).
+  virtual Input command(double t_s, const State& sensed, const SensedObstacle& obstacle, double* log) = 0;
   // Names (with units) of the values command() logs.
   virtual std::vector<std::string> log_names() const { return {}; }
 };

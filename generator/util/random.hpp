@@ -5,6 +5,7 @@
 // implementation-defined). xoshiro256** (Blackman & Vigna 2018), seeded by
 // splitmix64 so that any 64-bit seed, including 0, gives a good state.
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -77,6 +78,30 @@ class Rng {
 
  private:
   std::uint64_t state_[4];
+};
+
+// Standard normal draws by Box-Muller from an Rng, so noisy runs give the
+// same bytes everywhere (std::normal_distribution's algorithm is not fixed).
+class Gaussian {
+ public:
+  explicit Gaussian(std::uint64_t seed) noexcept : rng_(seed) {}
+  double operator()() noexcept {
+    if (have_spare_) {
+      have_spare_ = false;
+      return spare_;
+    }
+    const double u1 = 1.0 - rng_.uniform();  // (0, 1]
+    const double u2 = rng_.uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1)), a = 2.0 * 3.14159265358979323846 * u2;
+    spare_ = r * std::sin(a);
+    have_spare_ = true;
+    return r * std::cos(a);
+  }
+
+ private:
+  Rng rng_;
+  double spare_ = 0.0;
+  bool have_spare_ = false;
 };
 
 }  // namespace swerve

@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "fuzzy/closed_loop.hpp"
+#include "generator/io/vehicle_toml.hpp"
 #include "fuzzy/fll.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/replay/replay_file.hpp"
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ReplayCliOptions {
-  std::string rules, scenarios, output, cache;
+  std::string rules, scenarios, output, cache, vehicle;
   int threads = 0;
   bool json = false, quiet = false, no_cache = false;
   ClosedLoopSettings loop;
@@ -37,7 +38,9 @@ void run(const ReplayCliOptions& o) {
   const std::string fll = fuzzy::read_fll_text(o.rules);
   const fuzzy::Engine engine = fuzzy::read_fll(fll, o.rules);
   const fuzzy::FeatureBinding binding = fuzzy::bind_features(engine, o.rules);
-  const Grid grid = read_grid_file(o.scenarios);
+  Grid grid = read_grid_file(o.scenarios);
+  // Another car under the same scenarios: for the plant and the optimiser alike.
+  if (!o.vehicle.empty()) apply_vehicle_file(o.vehicle, grid.settings.vehicle);
   validate(o.loop, grid.settings.step_s);
 
   ReplayOptions ro;
@@ -85,6 +88,9 @@ void add_replay(CLI::App& app) {
   cmd->add_option("scenarios", o->scenarios, "scenario grid (TOML, the format of swerve generate)")->required();
   cmd->add_option("-o,--output", o->output, "replay file to write (.h5, schema swerve-replay)")->required();
   cmd->add_option("--threads", o->threads, "scenarios run at once (0: every core)")->capture_default_str();
+  cmd->add_option("--vehicle", o->vehicle,
+                  "TOML file overriding the grid's vehicle, tyre, switch and actuator parameters (the car driven and "
+                  "the optimiser's alike; examples/vehicles/)");
   cmd->add_option("--control-rate-hz", o->loop.control_rate_hz, "controller evaluations per second (commands held between)")
       ->capture_default_str();
   cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();

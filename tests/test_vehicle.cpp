@@ -3,9 +3,12 @@
 // mirror symmetry, step convergence, robustness).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include <cmath>
 #include <numbers>
 
+#include "generator/io/vehicle_toml.hpp"
 #include "generator/sim/simulate.hpp"
 #include "generator/util/random.hpp"
 
@@ -171,6 +174,38 @@ TEST_CASE("actuator lags: a pre-filter on the command, costing at most a delay o
       CHECK(lost <= v0 * tau);
     }
   }
+}
+
+TEST_CASE("the example vehicles load and obey the closed forms", "[vehicle]") {
+  // examples/vehicles/: other cars with published parameters. Each must be a
+  // valid file, brake to the closed-form distance and turn at the linear
+  // bicycle model's steady yaw rate, like the default car.
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/vehicles")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++n;
+    const VehicleConfig cfg = load_vehicle_file(entry.path().string());
+    const VehicleParams& v = cfg.vehicle;
+    INFO(entry.path().filename().string());
+    CHECK(v.mass_kg != VehicleConfig{}.vehicle.mass_kg);  // really another car
+    const double k = 0.5 * v.air_density_kgpm3 * v.frontal_area_m2 * v.drag_coefficient;
+    const double v0 = 80.0 / 3.6, D = cfg.surfaces.dry.D;
+    const double expected = v.mass_kg / (2.0 * k) * std::log1p(k * v0 * v0 / (v.mass_kg * D * v.gravity_mps2));
+    const Trajectory stop = run([](double) { return Input{0.0, 1e9}; }, v0, 1.5 * v0 / (D * 9.81) + 1.0,
+                                Surface::dry, cfg);
+    REQUIRE(stop.stopped);
+    CHECK(stop.samples.back().x_m == Approx(expected).epsilon(0.02));
+    const double delta = 0.3 * deg, speed = 20.0;
+    const Trajectory turn = run([=](double) { return Input{delta, 0.0}; }, speed, 8.0, Surface::dry, cfg);
+    const Sample& end = turn.samples.back();
+    const TyreParams t = cfg.surfaces.dry;
+    const AxleLoads loads = static_axle_loads(v, cfg.switches);
+    const double cf = t.B * t.C * t.D * loads.front_n, cr = t.B * t.C * t.D * loads.rear_n;
+    const double L = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
+    const double understeer = v.mass_kg / L * (b / cf - a / cr);
+    CHECK(end.r_radps == Approx(end.vx_mps * delta / (L + understeer * end.vx_mps * end.vx_mps)).epsilon(0.02));
+  }
+  CHECK(n >= 2);
 }
 
 TEST_CASE("small-angle steady yaw rate matches the linear bicycle model", "[vehicle]") {

@@ -20,6 +20,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench/median_reporter.hpp"
 #include "fuzzy/fll.hpp"
 
 extern "C" {
@@ -91,19 +92,6 @@ void BM_c_float(benchmark::State& s) {
   run(s, [](const double* x, double* y) { fixture->c_float(x, y); });
 }
 
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  using ConsoleReporter::ConsoleReporter;
-  std::map<std::string, double> real_us, cpu_us;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      real_us[r.run_name.function_name] = r.GetAdjustedRealTime();
-      cpu_us[r.run_name.function_name] = r.GetAdjustedCPUTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 }  // namespace
 
@@ -142,7 +130,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(name, f)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
-  MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
+  swerve::bench::MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
                                        : benchmark::ConsoleReporter::OO_Tabular);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

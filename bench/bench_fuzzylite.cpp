@@ -20,6 +20,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "bench/median_reporter.hpp"
 #include "fuzzy/fll.hpp"
 #include "fuzzy/wang_mendel.hpp"
 
@@ -86,20 +87,6 @@ void BM_fuzzylite(benchmark::State& state) {
   }
 }
 
-// Keeps the median of each benchmark to print the ratio at the end.
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  using ConsoleReporter::ConsoleReporter;
-  std::map<std::string, double> real_us, cpu_us;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      real_us[r.run_name.function_name] = r.GetAdjustedRealTime();
-      cpu_us[r.run_name.function_name] = r.GetAdjustedCPUTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 }  // namespace
 
@@ -142,7 +129,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_fuzzylite", BM_fuzzylite)->Unit(benchmark::kMicrosecond)->Repetitions(5)
       ->ReportAggregatesOnly(true);
   benchmark::Initialize(&rest_argc, rest.data());
-  MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
+  swerve::bench::MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
                                        : benchmark::ConsoleReporter::OO_Tabular);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

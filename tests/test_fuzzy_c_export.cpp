@@ -18,6 +18,7 @@
 #include "fuzzy/examples.hpp"
 #include "fuzzy/exports.hpp"
 #include "fuzzy/fll.hpp"
+#include "fuzzylite_check.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;
@@ -25,18 +26,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() / fmt::format("swerve_c_export_{}_{}", ::getpid(), counter++);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // A driver that reads rows of inputs (text) and prints rows of outputs.
 constexpr const char* driver = R"(#include <stdio.h>
@@ -76,7 +65,7 @@ std::vector<std::vector<double>> points(const fz::Engine& e, std::size_t count) 
 
 // Worst |C - engine| / output range over the points (NaN only where both are).
 double worst_difference(fz::Engine engine, fz::CReal real, std::size_t count) {
-  TempDir dir;
+  swerve::test::fuzzylite::TempDir dir;
   const fz::CSource c = fz::to_c(engine, "engine", real);
   std::ofstream(dir.path / "engine.h") << c.header;
   std::ofstream(dir.path / "engine.c") << c.source;

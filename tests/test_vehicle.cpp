@@ -31,6 +31,28 @@ Trajectory run(const std::function<Input(double)>& cmd, double speed_mps, double
 
 Input none(double) { return {}; }
 
+// Full braking with both axles at their caps: the brake plus rolling
+// resistance transmit D m g in total whatever the load transfer, and drag
+// adds k v^2: d = m / (2k) ln(1 + k v0^2 / (m D g)).
+double closed_form_stop_m(const VehicleConfig& cfg, Surface s, double v0) {
+  const VehicleParams& v = cfg.vehicle;
+  const double k = 0.5 * v.air_density_kgpm3 * v.frontal_area_m2 * v.drag_coefficient;
+  const double D = cfg.surfaces.tyre(s, cfg.switches).D;
+  return v.mass_kg / (2.0 * k) * std::log1p(k * v0 * v0 / (v.mass_kg * D * v.gravity_mps2));
+}
+
+// The linear bicycle model's steady yaw rate at speed vx and road-wheel angle
+// delta, from the axles' cornering stiffnesses B C D Fz on dry.
+double linear_yaw_rate_radps(const VehicleConfig& cfg, double vx, double delta) {
+  const VehicleParams& v = cfg.vehicle;
+  const TyreParams t = cfg.surfaces.dry;
+  const AxleLoads loads = static_axle_loads(v, cfg.switches);
+  const double cf = t.B * t.C * t.D * loads.front_n, cr = t.B * t.C * t.D * loads.rear_n;
+  const double L = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
+  const double understeer = v.mass_kg / L * (b / cf - a / cr);
+  return vx * delta / (L + understeer * vx * vx);
+}
+
 // A smooth lane change: one full sine period of steer.
 std::function<Input(double)> lane_change(double amplitude_rad, double start_s, double period_s) {
   return [=](double t) {
@@ -128,14 +150,10 @@ TEST_CASE("steer one way then the other: a lane change ends nearly straight", "[
 TEST_CASE("full braking distance matches the closed form on every surface", "[vehicle]") {
   const VehicleConfig cfg;
   const VehicleParams& v = cfg.vehicle;
-  const double k = 0.5 * v.air_density_kgpm3 * v.frontal_area_m2 * v.drag_coefficient;
   for (Surface s : all_surfaces) {
     for (double kmh : {30.0, 80.0, 130.0}) {
       const double v0 = kmh / 3.6, D = cfg.surfaces.tyre(s, cfg.switches).D;
-      // Both axles at their caps: the brake plus rolling resistance transmit D m g
-      // in total whatever the load transfer, and drag adds k v^2:
-      // d = m / (2k) ln(1 + k v0^2 / (m D g)).
-      const double expected = v.mass_kg / (2.0 * k) * std::log1p(k * v0 * v0 / (v.mass_kg * D * v.gravity_mps2));
+      const double expected = closed_form_stop_m(cfg, s, v0);
       const double duration = 1.5 * v0 / (D * v.gravity_mps2) + 1.0;
       const Trajectory tr = run([](double) { return Input{0.0, 1e9}; }, v0, duration, s);
       INFO(to_string(s) << " " << kmh << " km/h");
@@ -188,22 +206,15 @@ TEST_CASE("the example vehicles load and obey the closed forms", "[vehicle]") {
     const VehicleParams& v = cfg.vehicle;
     INFO(entry.path().filename().string());
     CHECK(v.mass_kg != VehicleConfig{}.vehicle.mass_kg);  // really another car
-    const double k = 0.5 * v.air_density_kgpm3 * v.frontal_area_m2 * v.drag_coefficient;
     const double v0 = 80.0 / 3.6, D = cfg.surfaces.dry.D;
-    const double expected = v.mass_kg / (2.0 * k) * std::log1p(k * v0 * v0 / (v.mass_kg * D * v.gravity_mps2));
-    const Trajectory stop = run([](double) { return Input{0.0, 1e9}; }, v0, 1.5 * v0 / (D * 9.81) + 1.0,
+    const Trajectory stop = run([](double) { return Input{0.0, 1e9}; }, v0, 1.5 * v0 / (D * v.gravity_mps2) + 1.0,
                                 Surface::dry, cfg);
     REQUIRE(stop.stopped);
-    CHECK(stop.samples.back().x_m == Approx(expected).epsilon(0.02));
-    const double delta = 0.3 * deg, speed = 20.0;
-    const Trajectory turn = run([=](double) { return Input{delta, 0.0}; }, speed, 8.0, Surface::dry, cfg);
+    CHECK(stop.samples.back().x_m == Approx(closed_form_stop_m(cfg, Surface::dry, v0)).epsilon(0.02));
+    const double delta = 0.3 * deg;
+    const Trajectory turn = run([=](double) { return Input{delta, 0.0}; }, 20.0, 8.0, Surface::dry, cfg);
     const Sample& end = turn.samples.back();
-    const TyreParams t = cfg.surfaces.dry;
-    const AxleLoads loads = static_axle_loads(v, cfg.switches);
-    const double cf = t.B * t.C * t.D * loads.front_n, cr = t.B * t.C * t.D * loads.rear_n;
-    const double L = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
-    const double understeer = v.mass_kg / L * (b / cf - a / cr);
-    CHECK(end.r_radps == Approx(end.vx_mps * delta / (L + understeer * end.vx_mps * end.vx_mps)).epsilon(0.02));
+    CHECK(end.r_radps == Approx(linear_yaw_rate_radps(cfg, end.vx_mps, delta)).epsilon(0.02));
   }
   CHECK(n >= 2);
 }
@@ -212,17 +223,11 @@ TEST_CASE("small-angle steady yaw rate matches the linear bicycle model", "[vehi
   for (bool corrected : {true, false}) {
     VehicleConfig cfg;
     cfg.switches.corrected_static_loads = corrected;
-    const VehicleParams& v = cfg.vehicle;
     const double delta = 0.3 * deg;
     for (double speed : {10.0, 20.0, 30.0}) {
       const Trajectory tr = run([=](double) { return Input{delta, 0.0}; }, speed, 8.0, Surface::dry, cfg);
       const Sample& end = tr.samples.back();
-      const TyreParams t = cfg.surfaces.dry;
-      const AxleLoads loads = static_axle_loads(v, cfg.switches);
-      const double cf = t.B * t.C * t.D * loads.front_n, cr = t.B * t.C * t.D * loads.rear_n;
-      const double L = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
-      const double understeer = v.mass_kg / L * (b / cf - a / cr);
-      const double expected = end.vx_mps * delta / (L + understeer * end.vx_mps * end.vx_mps);
+      const double expected = linear_yaw_rate_radps(cfg, end.vx_mps, delta);
       INFO("corrected loads " << corrected << ", " << speed << " m/s");
       CHECK(end.r_radps == Approx(expected).epsilon(0.02));
     }

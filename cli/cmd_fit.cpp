@@ -70,6 +70,7 @@ struct FitCliOptions {
   double dagger_lookahead_s = fuzzy::DaggerOptions{}.label_lookahead_s;
   double dagger_trajectory_weight = fuzzy::DaggerOptions{}.trajectory_weight;
   double label_min_weight = fuzzy::FitOptions{}.label_min_weight;
+  SensingRandomisation dagger_randomise;
 };
 
 std::vector<std::string> parse_formats(const std::string& text) {
@@ -129,6 +130,7 @@ void run(const FitCliOptions& o) {
     d.label_weight = o.dagger_label_weight;
     d.label_lookahead_s = o.dagger_lookahead_s;
     d.trajectory_weight = o.dagger_trajectory_weight;
+    d.randomise = o.dagger_randomise;
     fuzzy::validate(d);
     if (fuzzy::is_training_set_file(o.input))
       throw InputError(fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
@@ -456,6 +458,18 @@ void add_fit(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--dagger-trajectory-weight", o->dagger_trajectory_weight,
                   "what the dataset's trajectory samples weigh beside the DAgger labels (0: start from the prior)")
+      ->capture_default_str();
+  cmd->add_option("--dagger-friction-bias-max", o->dagger_randomise.friction_bias_max,
+                  "domain randomisation: each DAgger replay's friction estimate bias ~ U(-max, max)")
+      ->capture_default_str();
+  cmd->add_option("--dagger-noise-max", o->dagger_randomise.noise_max,
+                  "domain randomisation: each replay's ego and obstacle sensing noise multiple ~ U(0, max)")
+      ->capture_default_str();
+  cmd->add_option("--dagger-latency-max-s", o->dagger_randomise.latency_max_s,
+                  "domain randomisation: each replay's obstacle latency ~ U(0, max) [s]")
+      ->capture_default_str();
+  cmd->add_option("--dagger-lead-decel-share", o->dagger_randomise.lead_decel_share,
+                  "domain randomisation: the share of replays that estimate the lead's deceleration")
       ->capture_default_str();
   cmd->add_option("--dagger-dir", o->dagger_dir,
                   "where DAgger keeps its labels (default: OUTPUT with .dagger for .fll); run the same command "

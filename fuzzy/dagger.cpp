@@ -30,6 +30,7 @@ void validate(const DaggerOptions& o) {
     throw InputError(fmt::format("--dagger-label-lookahead-s: must be between 0 and 1 s (got {})", o.label_lookahead_s));
   if (!(o.trajectory_weight >= 0.0))
     throw InputError(fmt::format("--dagger-trajectory-weight: must be >= 0 (got {})", o.trajectory_weight));
+  validate(o.randomise);
 }
 
 SolveSettings label_solve_settings(SolveSettings s) {
@@ -96,7 +97,7 @@ struct Replay {
 // Drives `engine` on every scenario (in parallel, one controller each) and,
 // with `states` > 0, keeps that many of the states each run visits.
 std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const ClosedLoopSettings& loop,
-                           std::size_t states) {
+                           const SensingRandomisation& randomise, std::size_t iteration, std::size_t states) {
   SolveSettings settings = scenarios.settings;
   settings.parallel = false;
   const FeatureBinding binding = bind_features(engine, engine.name());
@@ -110,7 +111,8 @@ std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const Cl
     const double last_s = horizon_s - 1.0;
     std::vector<Visit> candidates;
     FuzzyController controller(engine, binding);
-    const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, loop, [&](const Simulator& sim, const RunMetrics& so_far) {
+    const ClosedLoopSettings drawn = randomised(loop, randomise, case_seed(mix64(loop.seed + iteration), c));
+    const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, drawn, [&](const Simulator& sim, const RunMetrics& so_far) {
       if (states == 0 || sim.steps() == 0 || sim.steps() % every != 0 || sim.stopped() || sim.time_s() > last_s) return;
       if (sim.state().vx_mps < 1.0) return;
       CaseSpec from = case_from(c, sim, so_far);
@@ -247,7 +249,8 @@ DaggerResult run_dagger(const TrainingSet& base, const std::filesystem::path& da
     it.rules_from_prior = fit.report.rules_from_prior;
     t0 = std::chrono::steady_clock::now();
     const bool label = k < o.iterations;
-    const std::vector<Replay> runs = replay(fit.engine, scenarios, o.loop, label ? o.states_per_scenario : 0);
+    const std::vector<Replay> runs =
+        replay(fit.engine, scenarios, o.loop, o.randomise, k, label ? o.states_per_scenario : 0);
     it.replay_wall_s = seconds_since(t0);
     double cost = 0.0;
     std::vector<Visit> visits;

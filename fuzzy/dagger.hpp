@@ -55,6 +55,11 @@ struct DaggerOptions {
   double trajectory_weight = 1.0;
   double label_lookahead_s = 0.1;
   ClosedLoopSettings loop;
+  // Each scenario's replay in each iteration draws its own sensing (domain
+  // randomisation; off by default): the states it visits, and so its labels,
+  // include those that sensing errors lead to; the kept iteration is the best
+  // under them.
+  SensingRandomisation randomise;
   FitOptions fit;
   SweepOptions sweep;                  // threads, progress, stop; resume is always on
 };

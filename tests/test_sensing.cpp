@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "generator/replay/closed_loop.hpp"
 #include "generator/replay/sensing.hpp"
 #include "generator/util/error.hpp"
 
@@ -130,4 +131,31 @@ TEST_CASE("sensing: bad settings name the option", "[sensing]") {
   s = {};
   s.obstacle_noise = -1.0;
   CHECK_THROWS_WITH(validate(s), "--obstacle-noise: must be between 0 and 100 (got -1)");
+}
+
+TEST_CASE("sensing: domain randomisation draws within its bounds, by seed", "[sensing]") {
+  ClosedLoopSettings base;
+  base.seed = 5;
+  CHECK(randomised(base, {}, 1).sensing.friction_bias == 0.0);  // inactive: the base itself
+  CHECK(randomised(base, {}, 1).seed == 5);
+  SensingRandomisation r{0.2, 1.0, 0.05, 0.5};
+  std::size_t estimating = 0;
+  double lowest = 1.0, highest = -1.0;
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    const ClosedLoopSettings l = randomised(base, r, seed);
+    REQUIRE(std::abs(l.sensing.friction_bias) <= 0.2);
+    REQUIRE(l.sensor_noise >= 0.0);
+    REQUIRE(l.sensor_noise <= 1.0);
+    REQUIRE(l.sensing.obstacle_noise == l.sensor_noise);
+    REQUIRE(l.sensing.obstacle_latency_s <= 0.05);
+    REQUIRE(randomised(base, r, seed).sensing.friction_bias == l.sensing.friction_bias);  // same seed, same draw
+    lowest = std::min(lowest, l.sensing.friction_bias);
+    highest = std::max(highest, l.sensing.friction_bias);
+    estimating += l.sensing.estimate_lead_decel ? 1 : 0;
+  }
+  CHECK(lowest < -0.19);
+  CHECK(highest > 0.19);
+  CHECK(estimating == Approx(1000).margin(100));
+  CHECK_THROWS_WITH(validate(SensingRandomisation{1.0, 0, 0, 0}),
+                    "--dagger-friction-bias-max: must be in [0, 1) (got 1)");
 }

@@ -35,6 +35,20 @@ void validate(const ClosedLoopSettings& s, double step_s) {
   validate(s.sensing);
 }
 
+ClosedLoopSettings randomised(const ClosedLoopSettings& base, const SensingRandomisation& r, std::uint64_t seed) {
+  if (!r.active()) return base;
+  Rng rng(seed);
+  ClosedLoopSettings l = base;
+  l.sensing.friction_bias = rng.uniform(-r.friction_bias_max, r.friction_bias_max);
+  const double noise = rng.uniform(0.0, r.noise_max);
+  l.sensor_noise = noise;
+  l.sensing.obstacle_noise = noise;
+  l.sensing.obstacle_latency_s = rng.uniform(0.0, r.latency_max_s);
+  l.sensing.estimate_lead_decel = rng.uniform() < r.lead_decel_share;
+  l.seed = rng.next();
+  return l;
+}
+
 Assessment assess_run(const RunMetrics& m, const SolveSettings& s) {
   return assess(m, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);
 }

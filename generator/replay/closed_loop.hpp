@@ -36,6 +36,10 @@ struct ClosedLoopSettings {
 // [0, 100], and the sensing settings as sensing.hpp's validate() says.
 void validate(const ClosedLoopSettings& s, double step_s);
 
+// `base` with one scenario's sensing drawn from `r` by `seed` (the same seed,
+// the same draw); `base` itself when r is not active().
+ClosedLoopSettings randomised(const ClosedLoopSettings& base, const SensingRandomisation& r, std::uint64_t seed);
+
 // What the controller commanded at its control instants.
 struct ControlLog {
   std::vector<std::string> names;  // the controller's log_names()

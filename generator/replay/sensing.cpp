@@ -31,6 +31,17 @@ void validate(const SensingSettings& s) {
                                  s.decel_filter_time_constant_s));
 }
 
+void validate(const SensingRandomisation& r) {
+  if (!(r.friction_bias_max >= 0.0 && r.friction_bias_max < 1.0))
+    throw InputError(fmt::format("--dagger-friction-bias-max: must be in [0, 1) (got {:g})", r.friction_bias_max));
+  if (!(r.noise_max >= 0.0 && r.noise_max <= 100.0))
+    throw InputError(fmt::format("--dagger-noise-max: must be between 0 and 100 (got {:g})", r.noise_max));
+  if (!(r.latency_max_s >= 0.0 && r.latency_max_s <= 2.0))
+    throw InputError(fmt::format("--dagger-latency-max-s: must be between 0 and 2 s (got {:g})", r.latency_max_s));
+  if (!(r.lead_decel_share >= 0.0 && r.lead_decel_share <= 1.0))
+    throw InputError(fmt::format("--dagger-lead-decel-share: must be in [0, 1] (got {:g})", r.lead_decel_share));
+}
+
 VehicleConfig believed_vehicle(const VehicleConfig& truth, const SensingSettings& s) {
   VehicleConfig b = truth;
   const SurfaceTable nominal;

@@ -57,6 +57,22 @@ void validate(const SensingSettings& s);
 // replaced by the default car's.
 VehicleConfig believed_vehicle(const VehicleConfig& truth, const SensingSettings& s);
 
+// Domain randomisation for training (DAgger's replays): each scenario drawn
+// its own sensing, uniformly up to these bounds, so that the states a
+// controller learns from include those its sensing errors lead to. All 0:
+// off (the base settings as given).
+struct SensingRandomisation {
+  double friction_bias_max = 0.0;   // bias ~ U(-max, max)
+  double noise_max = 0.0;           // ego and obstacle noise multiples ~ U(0, max)
+  double latency_max_s = 0.0;       // obstacle latency ~ U(0, max)
+  double lead_decel_share = 0.0;    // the share of scenarios that estimate the lead's deceleration
+  bool active() const {
+    return friction_bias_max > 0.0 || noise_max > 0.0 || latency_max_s > 0.0 || lead_decel_share > 0.0;
+  }
+};
+// Throws InputError naming the option (--dagger-friction-bias-max, ...).
+void validate(const SensingRandomisation& r);
+
 // One scenario's obstacle track, sampled at the control instants in order.
 class ObstacleSensor {
  public:

@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
       ReplayOptions ro;
       ro.threads = threads;
       ro.loop.seed = seed;
+      ro.loop.sensing = grid.sensing;  // the grid's [sensing], then the row's perturbation
       p.apply(grid.settings, ro.loop);
       validate(ro.loop, grid.settings.step_s);
       ro.cache_dir = cache;

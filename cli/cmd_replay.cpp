@@ -27,7 +27,22 @@ struct ReplayCliOptions {
   int threads = 0;
   bool json = false, quiet = false, no_cache = false;
   ClosedLoopSettings loop;
+  // The sensing options given on the command line (the rest come from the grid's [sensing]).
+  CLI::Option *obstacle_noise = nullptr, *obstacle_latency = nullptr, *friction_bias = nullptr;
+  CLI::Option *nominal_tyres = nullptr, *estimate_lead_decel = nullptr;
 };
+
+// The grid's [sensing] with every option the command line gives on top.
+SensingSettings sensing_for(const ReplayCliOptions& o, const Grid& grid) {
+  SensingSettings s = grid.sensing;
+  const SensingSettings& cli = o.loop.sensing;
+  if (o.obstacle_noise->count()) s.obstacle_noise = cli.obstacle_noise;
+  if (o.obstacle_latency->count()) s.obstacle_latency_s = cli.obstacle_latency_s;
+  if (o.friction_bias->count()) s.friction_bias = cli.friction_bias;
+  if (o.nominal_tyres->count()) s.nominal_tyres = true;
+  if (o.estimate_lead_decel->count()) s.estimate_lead_decel = true;
+  return s;
+}
 
 void run(const ReplayCliOptions& o) {
   const fs::path out(o.output);
@@ -41,11 +56,13 @@ void run(const ReplayCliOptions& o) {
   Grid grid = read_grid_file(o.scenarios);
   // Another car under the same scenarios: for the plant and the optimiser alike.
   if (!o.vehicle.empty()) apply_vehicle_file(o.vehicle, grid.settings.vehicle);
-  validate(o.loop, grid.settings.step_s);
+  ClosedLoopSettings loop = o.loop;
+  loop.sensing = sensing_for(o, grid);
+  validate(loop, grid.settings.step_s);
 
   ReplayOptions ro;
   ro.threads = o.threads;
-  ro.loop = o.loop;
+  ro.loop = loop;
   if (!o.no_cache) {
     ro.cache_dir = o.cache.empty() ? out.parent_path() / (out.stem().string() + ".optimiser-cache") : fs::path(o.cache);
     check_creatable_directory(ro.cache_dir);  // before the first search, not after it
@@ -70,7 +87,7 @@ void run(const ReplayCliOptions& o) {
   h.grid_name = grid.name;
   h.settings = grid.settings;
   h.settings.parallel = false;
-  h.loop = o.loop;
+  h.loop = loop;
   write_replay_file(out, h, run);
 
   const ReplayFigures f = replay_figures(run);
@@ -98,17 +115,17 @@ void add_replay(CLI::App& app) {
                   "sensing noise as a multiple of the standard deviations in README (0: exact)")
       ->capture_default_str();
   SensingSettings& sensing = o->loop.sensing;
-  cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
+  o->obstacle_noise = cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
                   "obstacle track noise as a multiple of its standard deviations in README (0: exact)")
       ->capture_default_str();
-  cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
+  o->obstacle_latency = cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
       ->capture_default_str();
-  cmd->add_option("--friction-bias", sensing.friction_bias,
+  o->friction_bias = cmd->add_option("--friction-bias", sensing.friction_bias,
                   "the controller's friction estimate: (1 + bias) x the surface's peak mu, bias in (-1, 1)")
       ->capture_default_str();
-  cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
+  o->nominal_tyres = cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
                 "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's");
-  cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
+  o->estimate_lead_decel = cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
                 "the controller estimates the lead's deceleration from the sensed speeds instead of being told");
   cmd->add_option("--seed", o->loop.seed, "sensor-noise seed (each scenario derives its own)")->capture_default_str();
   cmd->add_option("--cache", o->cache, "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");

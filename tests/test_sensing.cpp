@@ -8,6 +8,7 @@
 
 #include "generator/replay/closed_loop.hpp"
 #include "generator/replay/sensing.hpp"
+#include "generator/sweep/grid.hpp"
 #include "generator/util/error.hpp"
 
 using namespace swerve;
@@ -158,4 +159,22 @@ TEST_CASE("sensing: domain randomisation draws within its bounds, by seed", "[se
   CHECK(estimating == Approx(1000).margin(100));
   CHECK_THROWS_WITH(validate(SensingRandomisation{1.0, 0, 0, 0}),
                     "--dagger-friction-bias-max: must be in [0, 1) (got 1)");
+}
+
+TEST_CASE("sensing: a grid's [sensing] section", "[sensing]") {
+  const std::string cases = "[cases]\nspeed_kmh = 80\ngap_m = 40\n";
+  const Grid plain = parse_grid(cases, "plain.toml");
+  CHECK(plain.sensing.friction_bias == 0.0);
+  CHECK_FALSE(plain.sensing.estimate_lead_decel);
+  const Grid g = parse_grid("[sensing]\nfriction_bias = -0.2\nobstacle_latency_s = 0.05\nobstacle_noise = 1\n"
+                            "estimate_lead_decel = true\nnominal_tyres = true\n" + cases,
+                            "g.toml");
+  CHECK(g.sensing.friction_bias == -0.2);
+  CHECK(g.sensing.obstacle_latency_s == 0.05);
+  CHECK(g.sensing.obstacle_noise == 1.0);
+  CHECK(g.sensing.estimate_lead_decel);
+  CHECK(g.sensing.nominal_tyres);
+  CHECK_THROWS_WITH(parse_grid("[sensing]\nfriction_bias = 1\n" + cases, "bad.toml"),
+                    Catch::Contains("bad.toml") && Catch::Contains("friction_bias") && Catch::Contains("(-1, 1)"));
+  CHECK_THROWS_WITH(parse_grid("[sensing]\nlatency = 1\n" + cases, "bad.toml"), Catch::Contains("latency"));
 }

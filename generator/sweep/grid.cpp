@@ -151,6 +151,7 @@ Grid parse_grid(std::string_view text, const std::string& file) {
   root.read("name", g.name);
   root.read("description", g.description);
   read_settings_sections(root, g.settings);
+  read_sensing_section(root, g.sensing);
 
   const toml::node* cases = root.node("cases");
   if (!cases) root.fail("cases", "missing (a grid needs a [cases] table or [[cases]] blocks)");

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/replay/sensing.hpp"
 
 namespace swerve {
 
@@ -40,6 +41,9 @@ struct Grid {
   std::string text;  // the file's exact text: stored in the dataset, compared by --resume
   std::string name, description;
   SolveSettings settings;
+  // [sensing]: what a controller replayed on these scenarios senses (swerve
+  // replay's options override it); the optimiser and generate ignore it.
+  SensingSettings sensing;
   std::vector<CaseSpec> cases;
   // Empty, or one per case: the manoeuvre a mid-manoeuvre case was on, which
   // solve() judges beside its own result (DAgger's labels; not from a file);

@@ -146,4 +146,17 @@ void read_settings_sections(TomlSection& root, SolveSettings& s) {
   }
 }
 
+void read_sensing_section(TomlSection& root, SensingSettings& s) {
+  auto sec = root.section("sensing");
+  if (!sec) return;
+  sec->read("obstacle_noise", s.obstacle_noise, NumberCheck::between(0.0, 100.0));
+  sec->read("obstacle_latency_s", s.obstacle_latency_s, NumberCheck::between(0.0, 2.0));
+  sec->read("friction_bias", s.friction_bias, NumberCheck::between(-1.0, 1.0));
+  if (std::abs(s.friction_bias) >= 1.0) sec->fail("friction_bias", "must be in (-1, 1)");
+  sec->read("nominal_tyres", s.nominal_tyres);
+  sec->read("estimate_lead_decel", s.estimate_lead_decel);
+  sec->read("decel_filter_time_constant_s", s.decel_filter_time_constant_s, NumberCheck{0.0, 10.0, true});
+  sec->finish();
+}
+
 }  // namespace swerve

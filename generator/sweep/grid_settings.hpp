@@ -16,13 +16,19 @@
 //                crossover_rate, mutation_rate, death_replacement, stall_generations,
 //                stall_tolerance, stall_violation_fraction, max_evaluations
 //   [vehicle] [tyres.*] [switches] [actuators]   as in vehicle files (generator/io/vehicle_toml.hpp)
+//   [sensing]    obstacle_noise, obstacle_latency_s, friction_bias, nominal_tyres,
+//                estimate_lead_decel, decel_filter_time_constant_s (replay only)
 #include "generator/io/toml_reader.hpp"
 #include "generator/manoeuvre/solve.hpp"
+#include "generator/replay/sensing.hpp"
 
 namespace swerve {
 
 // Reads the sections above from `root` (marking them known) into `s`, then
 // checks the cross-field rules (validate(SolveSettings)); an error there names the file.
 void read_settings_sections(TomlSection& root, SolveSettings& s);
+
+// The [sensing] section, if any, into `s`.
+void read_sensing_section(TomlSection& root, SensingSettings& s);
 
 }  // namespace swerve

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -48,21 +47,6 @@ int main(void) {
 }
 )";
 
-// Points over each input's range widened by 20%, plus rows of NaN inputs.
-std::vector<std::vector<double>> points(const fz::Engine& e, std::size_t count) {
-  std::mt19937_64 rng(424242);
-  std::vector<std::vector<double>> out;
-  for (std::size_t n = 0; n < count; ++n) {
-    std::vector<double> p;
-    for (const auto& v : e.inputs()) {
-      const double span = v.maximum - v.minimum;
-      p.push_back(std::uniform_real_distribution<double>(v.minimum - 0.2 * span, v.maximum + 0.2 * span)(rng));
-    }
-    out.push_back(p);
-  }
-  return out;
-}
-
 // Worst |C - engine| / output range over the points (NaN only where both are).
 double worst_difference(fz::Engine engine, fz::CReal real, std::size_t count) {
   swerve::test::fuzzylite::TempDir dir;
@@ -80,7 +64,9 @@ double worst_difference(fz::Engine engine, fz::CReal real, std::size_t count) {
     s << err.rdbuf();
     FAIL("the C export does not compile: " << s.str());
   }
-  const auto rows = points(engine, count);
+  // fuzzylite_check's probes: random points over the widened ranges, then
+  // every term vertex and +-5e-7 beside it (fuzzylite's 1e-6 tolerance).
+  const auto rows = swerve::test::fuzzylite::probe_points(engine, count);
   {
     std::ofstream in(dir.path / "in.txt");
     for (const auto& p : rows) {

@@ -105,7 +105,7 @@ struct EnergyBudget {
 struct StepChecker {
   Model model;
   double v0_mps, ay_limit_mps2, steer_max_rad, brake_max_n;
-  const SingleTrackParams* params;
+  const ModelParams* params;
   double energy_j(const State& s) const {
     return 0.5 * params->mass_kg * (s.vx_mps * s.vx_mps + s.vy_mps * s.vy_mps) +
            0.5 * params->yaw_inertia_kgm2 * s.r_radps * s.r_radps;

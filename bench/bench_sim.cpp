@@ -34,7 +34,7 @@ void label(benchmark::State& st) { st.SetLabel(std::string(to_string(model_of(st
 
 void BM_Derivative(benchmark::State& st) {
   const Model m = model_of(st);
-  const SingleTrackParams p = resolve_single_track(VehicleConfig{}, Surface::dry, 25.0);
+  const ModelParams p = resolve_model_params(VehicleConfig{}, Surface::dry, 25.0);
   State s{0, 0, 0.01, 25.0, -0.3, 0.2};
   Input u{0.05, 0.0};
   for (auto _ : st) {
@@ -48,7 +48,7 @@ void BM_Derivative(benchmark::State& st) {
 // from the product's own RK4 of the model after 2 s at a constant steer and
 // brake: the two are the same equations.
 void BM_AnchorRk4Step(benchmark::State& st) {
-  const SingleTrackParams p = resolve_single_track(VehicleConfig{}, Surface::dry, 25.0);
+  const ModelParams p = resolve_model_params(VehicleConfig{}, Surface::dry, 25.0);
   anchor::AnchorState a{0, 0, 0, 25.0, 0, 0};
   const double dt = default_step_s;
   for (auto _ : st) {

@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ReplayCliOptions {
-  std::string rules, scenarios, output, cache, vehicle;
+  std::string rules, scenarios, output, cache, vehicle, model;
   int threads = 0;
   bool json = false, quiet = false, no_cache = false;
   ClosedLoopSettings loop;
@@ -56,6 +56,8 @@ void run(const ReplayCliOptions& o) {
   Grid grid = read_grid_file(o.scenarios);
   // Another car under the same scenarios: for the plant and the optimiser alike.
   if (!o.vehicle.empty()) apply_vehicle_file(o.vehicle, grid.settings.vehicle);
+  // The same scenarios on another model of the car: a controller met on a plant it was not trained on.
+  if (!o.model.empty()) grid.settings.model = parse_model(o.model, "--model");
   ClosedLoopSettings loop = o.loop;
   loop.sensing = sensing_for(o, grid);
   validate(loop, grid.settings.step_s);
@@ -108,6 +110,9 @@ void add_replay(CLI::App& app) {
   cmd->add_option("--vehicle", o->vehicle,
                   "TOML file overriding the grid's vehicle, tyre, switch and actuator parameters (the car driven and "
                   "the optimiser's alike; examples/vehicles/)");
+  cmd->add_option("--model", o->model,
+                  "vehicle model of the plant and the optimiser alike, over the grid's [solve] model: single-track, "
+                  "double-track or point");
   cmd->add_option("--control-rate-hz", o->loop.control_rate_hz, "controller evaluations per second (commands held between)")
       ->capture_default_str();
   cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();

@@ -10,7 +10,7 @@ namespace swerve::cli {
 void CaseOptions::add_to(CLI::App& cmd, bool obstacle_required) {
   cmd.add_option("--speed-kmh", speed_kmh, "initial ego speed [km/h], 1-250")->required();
   cmd.add_option("--surface", surface, "road surface: dry, wet, snow or ice")->capture_default_str();
-  cmd.add_option("--model", model, "vehicle model: single-track or point")->capture_default_str();
+  cmd.add_option("--model", model, "vehicle model: single-track, double-track or point")->capture_default_str();
   auto* gap = cmd.add_option("--gap-m", gap_m, "ego front bumper to obstacle rear at t = 0 [m]; "
                                               "without it there is no obstacle");
   if (obstacle_required) gap->required();

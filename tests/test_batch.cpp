@@ -62,7 +62,7 @@ Recorder run_batch(const std::vector<Profile>& profiles, Model model, Surface su
 
 TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
   Rng rng(7);
-  for (Model model : {Model::single_track, Model::point}) {
+  for (Model model : {Model::single_track, Model::double_track, Model::point}) {
     for (Surface surface : all_surfaces) {
       std::vector<Profile> profiles;
       for (int i = 0; i < 11; ++i) profiles.push_back(random_profile(rng));  // not a multiple of the width
@@ -95,12 +95,14 @@ TEST_CASE("the AVX2 and SSE2 kernels give identical bits", "[batch]") {
   Rng rng(11);
   std::vector<Profile> profiles;
   for (int i = 0; i < 16; ++i) profiles.push_back(random_profile(rng));
-  const Recorder a = run_batch(profiles, Model::single_track, Surface::wet, 25.0, 0.004, 1500, step_lanes_kernel());
-  const Recorder b = run_batch(profiles, Model::single_track, Surface::wet, 25.0, 0.004, 1500, step_lanes_sse2());
-  for (std::size_t i = 0; i < profiles.size(); ++i) {
-    REQUIRE(a.last[i].state.x_m == b.last[i].state.x_m);
-    REQUIRE(a.last[i].state.y_m == b.last[i].state.y_m);
-    REQUIRE(a.last[i].state.r_radps == b.last[i].state.r_radps);
+  for (Model model : {Model::single_track, Model::double_track}) {
+    const Recorder a = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, step_lanes_kernel());
+    const Recorder b = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, step_lanes_sse2());
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+      REQUIRE(a.last[i].state.x_m == b.last[i].state.x_m);
+      REQUIRE(a.last[i].state.y_m == b.last[i].state.y_m);
+      REQUIRE(a.last[i].state.r_radps == b.last[i].state.r_radps);
+    }
   }
 }
 

@@ -63,7 +63,7 @@ std::function<Input(double)> lane_change(double amplitude_rad, double start_s, d
 }  // namespace
 
 TEST_CASE("no input: straight ahead at constant speed", "[vehicle]") {
-  for (Model m : {Model::single_track, Model::point}) {
+  for (Model m : {Model::single_track, Model::double_track, Model::point}) {
     const Trajectory tr = run(none, 20.0, 10.0, Surface::dry, {}, m);
     const Sample& end = tr.samples.back();
     CHECK(end.y_m == Approx(0.0).margin(1e-12));
@@ -260,7 +260,7 @@ TEST_CASE("a mirrored steer input gives a mirrored path", "[vehicle]") {
     u.brake_n = t > 1.0 && t < 2.0 ? 3000.0 : 0.0;
     return u;
   };
-  for (Model m : {Model::single_track, Model::point}) {
+  for (Model m : {Model::single_track, Model::double_track, Model::point}) {
     const Trajectory a = run(braked, 25.0, 6.0, Surface::wet, {}, m);
     const Trajectory b = run(mirrored, 25.0, 6.0, Surface::wet, {}, m);
     REQUIRE(a.samples.size() == b.samples.size());
@@ -281,18 +281,20 @@ TEST_CASE("halving the default step moves the end of a 10 s manoeuvre by under 1
     if (t > 3.0 && t < 6.0) u.brake_n = 4000.0 * (1.0 - std::cos(2.0 * std::numbers::pi * (t - 3.0) / 3.0));
     return u;
   };
-  for (Surface s : all_surfaces) {
-    const Trajectory a = run(cmd, 30.0, 10.0, s, {}, Model::single_track, default_step_s);
-    const Trajectory b = run(cmd, 30.0, 10.0, s, {}, Model::single_track, 0.5 * default_step_s);
-    const double moved = std::hypot(a.samples.back().x_m - b.samples.back().x_m,
-                                    a.samples.back().y_m - b.samples.back().y_m);
-    INFO(to_string(s) << ": end moved " << moved << " m");
-    CHECK(moved < 1e-3);
+  for (Model m : {Model::single_track, Model::double_track}) {
+    for (Surface s : all_surfaces) {
+      const Trajectory a = run(cmd, 30.0, 10.0, s, {}, m, default_step_s);
+      const Trajectory b = run(cmd, 30.0, 10.0, s, {}, m, 0.5 * default_step_s);
+      const double moved = std::hypot(a.samples.back().x_m - b.samples.back().x_m,
+                                      a.samples.back().y_m - b.samples.back().y_m);
+      INFO(to_string(m) << ", " << to_string(s) << ": end moved " << moved << " m");
+      CHECK(moved < 1e-3);
+    }
   }
 }
 
 TEST_CASE("braking to a standstill while steering: no NaN, no reversing, a clean stop", "[vehicle]") {
-  for (Model m : {Model::single_track, Model::point}) {
+  for (Model m : {Model::single_track, Model::double_track, Model::point}) {
     for (Surface s : all_surfaces) {
       auto cmd = [](double t) { return Input{10.0 * deg * std::sin(t), 30000.0}; };
       const Trajectory tr = run(cmd, 8.0, 15.0, s, {}, m);
@@ -330,7 +332,7 @@ TEST_CASE("10,000 random smooth input profiles: no NaN or inf, no reversing", "[
     };
     const Surface surface = all_surfaces[rng.index(4)];
     const double speed = rng.uniform(1.0, 250.0) / 3.6;
-    const Model model = trial % 5 == 0 ? Model::point : Model::single_track;
+    const Model model = trial % 5 == 0 ? Model::point : trial % 5 == 1 ? Model::double_track : Model::single_track;
     Scenario sc;
     sc.speed_mps = speed;
     sc.surface = surface;

@@ -12,7 +12,7 @@ double lateral_force(double alpha, double fz, const TyreParams& t) {
   return t.D * fz * std::sin(t.C * std::atan(ba - t.E * (ba - std::atan(ba))));
 }
 
-AnchorState derivative(const AnchorState& s, double delta, double brake, const SingleTrackParams& p) {
+AnchorState derivative(const AnchorState& s, double delta, double brake, const ModelParams& p) {
   const double L = p.a_m + p.b_m, m = p.mass_kg;
   const double v100 = s.vx * 0.036, v2 = v100 * v100;
   const double f_roll = p.fr0 + p.fr1 * v100 + p.fr4 * v2 * v2;
@@ -67,7 +67,7 @@ AnchorState add(const AnchorState& s, const AnchorState& d, double h) {
 
 }  // namespace
 
-AnchorState rk4_step(const AnchorState& s, double steer, double brake, double dt, const SingleTrackParams& p) {
+AnchorState rk4_step(const AnchorState& s, double steer, double brake, double dt, const ModelParams& p) {
   const AnchorState k1 = derivative(s, steer, brake, p);
   const AnchorState k2 = derivative(add(s, k1, 0.5 * dt), steer, brake, p);
   const AnchorState k3 = derivative(add(s, k2, 0.5 * dt), steer, brake, p);

@@ -15,6 +15,6 @@ struct AnchorState {
 };
 
 // One RK4 step of dt with road-wheel angle `steer` and total brake force `brake`.
-AnchorState rk4_step(const AnchorState& s, double steer, double brake, double dt, const SingleTrackParams& p);
+AnchorState rk4_step(const AnchorState& s, double steer, double brake, double dt, const ModelParams& p);
 
 }  // namespace swerve::anchor

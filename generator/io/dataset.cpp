@@ -333,6 +333,8 @@ std::string vehicle_json(const VehicleConfig& c) {
                   {"cg_height_m", v.cg_height_m},
                   {"cg_to_pressure_centre_m", v.cg_to_pressure_centre_m},
                   {"track_width_m", v.track_width_m},
+                  {"roll_stiffness_front_share", v.roll_stiffness_front_share},
+                  {"tyre_load_sensitivity", v.tyre_load_sensitivity},
                   {"wheel_radius_m", v.wheel_radius_m},
                   {"drag_coefficient", v.drag_coefficient},
                   {"air_density_kgpm3", v.air_density_kgpm3},
@@ -353,7 +355,8 @@ std::string vehicle_json(const VehicleConfig& c) {
                    {"load_transfer", c.switches.load_transfer},
                    {"friction_ellipse", c.switches.friction_ellipse},
                    {"drive_release", c.switches.drive_release},
-                   {"wet_published_c", c.switches.wet_published_c}};
+                   {"wet_published_c", c.switches.wet_published_c},
+                   {"lateral_load_transfer", c.switches.lateral_load_transfer}};
   j["actuators"] = {{"steer_max_rad", c.actuators.steer_max_rad},
                     {"steer_rate_max_radps", c.actuators.steer_rate_max_radps},
                     {"brake_max_n", c.actuators.brake_max_n},

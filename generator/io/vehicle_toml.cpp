@@ -46,6 +46,10 @@ void read_vehicle(TomlSection& s, VehicleParams& v) {
   s.read("front_overhang_m", v.front_overhang_m, between(0.0, 10.0));
   s.read("rear_overhang_m", v.rear_overhang_m, between(0.0, 10.0));
   s.read("body_width_m", v.body_width_m, between(0.5, 5.0));
+  s.read("roll_stiffness_front_share", v.roll_stiffness_front_share, NumberCheck::between(0.0, 1.0));
+  // Published load sensitivities of the peak friction lie between about -0.3
+  // and 0; a positive one (grip growing faster than the load) no tyre shows.
+  s.read("tyre_load_sensitivity", v.tyre_load_sensitivity, NumberCheck::between(-0.9, 0.0));
   // The yaw inertia against m a b (the dynamic index, about 1 for cars): far
   // from it the yaw mode is too fast or too slow for any real vehicle.
   const double index = v.yaw_inertia_kgm2 / (v.mass_kg * v.cg_to_front_axle_m * v.cg_to_rear_axle_m);
@@ -63,6 +67,7 @@ void read_switches(TomlSection& s, ModelSwitches& sw) {
   s.read("friction_ellipse", sw.friction_ellipse);
   s.read("drive_release", sw.drive_release);
   s.read("wet_published_c", sw.wet_published_c);
+  s.read("lateral_load_transfer", sw.lateral_load_transfer);
   s.finish();
 }
 

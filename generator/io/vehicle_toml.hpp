@@ -5,7 +5,8 @@
 //
 //   [vehicle]      mass_kg, yaw_inertia_kgm2, cg_to_front_axle_m, ... (VehicleParams names)
 //   [tyres.dry]    B, C, D, E   (likewise wet, snow, ice; [tyres] wet_thesis_c)
-//   [switches]     corrected_static_loads, load_transfer, friction_ellipse, drive_release, wet_published_c
+//   [switches]     corrected_static_loads, load_transfer, friction_ellipse, drive_release, wet_published_c,
+//                  lateral_load_transfer
 //   [actuators]    steer_max_deg, steer_rate_max_degps, brake_max_n, delay_s,
 //                  brake_time_constant_s, steer_time_constant_s
 //

@@ -2,7 +2,7 @@
 
 namespace swerve {
 
-void step_lanes_avx2(Model, const SingleTrackParams&, double, std::size_t, const LaneBlock&, const LaneInputs&,
+void step_lanes_avx2(Model, const ModelParams&, double, std::size_t, const LaneBlock&, const LaneInputs&,
                      double*);
 
 namespace {

@@ -11,7 +11,7 @@
 namespace swerve::detail {
 
 template <class Arch>
-void step_lanes_impl(Model model, const SingleTrackParams& p, double dt, std::size_t n, const LaneBlock& s,
+void step_lanes_impl(Model model, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s,
                      const LaneInputs& u, double* ay_begin_mps2) {
   using B = xsimd::batch<double, Arch>;
   constexpr std::size_t W = B::size;

@@ -20,7 +20,7 @@ struct LaneInputs {
 
 // Advances lanes [0, n) by one RK4 step (n a multiple of lane_padding) and
 // writes each lane's lateral acceleration at the start of the step.
-using StepLanesFn = void (*)(Model, const SingleTrackParams&, double dt, std::size_t n, const LaneBlock&,
+using StepLanesFn = void (*)(Model, const ModelParams&, double dt, std::size_t n, const LaneBlock&,
                              const LaneInputs&, double* ay_begin_mps2);
 
 // The widest kernel this CPU runs: AVX2 where available, else SSE2.

@@ -5,7 +5,7 @@ namespace swerve {
 BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps,
                          double step_s, const std::optional<VehicleStart>& start, StepLanesFn kernel)
     : model_(model),
-      params_(resolve_single_track(cfg, surface, cruise_speed_mps)),
+      params_(resolve_model_params(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),
       start_(start.value_or(lane_start(cruise_speed_mps))),
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),

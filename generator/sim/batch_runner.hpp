@@ -33,7 +33,7 @@ class BatchRunner {
               const std::optional<VehicleStart>& start = {}, StepLanesFn kernel = step_lanes_kernel());
 
   double step_s() const { return step_s_; }
-  const SingleTrackParams& params() const { return params_; }
+  const ModelParams& params() const { return params_; }
   double brake_max_n() const { return actuator_model_.brake_max_n; }
 
   // Simulates members [0, count) for up to `steps` steps, or until every member is done.
@@ -45,7 +45,7 @@ class BatchRunner {
   LaneSample sample(std::size_t i, double t_s, double ay) const;
 
   Model model_;
-  SingleTrackParams params_;
+  ModelParams params_;
   double step_s_;
   VehicleStart start_;
   ActuatorModel actuator_model_;

@@ -7,12 +7,32 @@
 
 namespace swerve {
 
-std::string_view to_string(Model m) { return m == Model::point ? "point" : "single-track"; }
+namespace {
+struct ModelName {
+  Model model;
+  std::string_view name;
+};
+constexpr ModelName model_table[] = {
+    {Model::single_track, "single-track"}, {Model::double_track, "double-track"}, {Model::point, "point"}};
+}  // namespace
+
+std::string_view to_string(Model m) {
+  for (const ModelName& n : model_table)
+    if (n.model == m) return n.name;
+  return "?";
+}
+
+std::vector<std::string_view> model_names() {
+  std::vector<std::string_view> out;
+  for (const ModelName& n : model_table) out.push_back(n.name);
+  return out;
+}
 
 Model parse_model(std::string_view name, std::string_view where) {
-  if (name == "single-track") return Model::single_track;
-  if (name == "point") return Model::point;
-  throw InputError(std::string(where) + ": unknown model '" + std::string(name) + "' (expected single-track or point)");
+  for (const ModelName& n : model_table)
+    if (n.name == name) return n.model;
+  throw InputError(std::string(where) + ": unknown model '" + std::string(name) +
+                   "' (expected single-track, double-track or point)");
 }
 
 ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, double step_s) {
@@ -32,7 +52,7 @@ Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, dou
 Simulator::Simulator(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
                      const VehicleStart& start)
     : model_(model),
-      params_(resolve_single_track(cfg, surface, cruise_speed_mps)),
+      params_(resolve_model_params(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
       actuator_(actuator_model_, start.applied),

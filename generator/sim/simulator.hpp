@@ -44,7 +44,7 @@ class Simulator {
   const Input& applied() const { return applied_; }  // at the road wheels, now
   bool stopped() const { return stopped_; }
   double stop_time_s() const { return stop_time_s_; }
-  const SingleTrackParams& params() const { return params_; }
+  const ModelParams& params() const { return params_; }
   Model model() const { return model_; }
   // Tyre quantities and the state derivative at the current instant.
   Forces forces(State* derivative_out = nullptr) const;
@@ -54,7 +54,7 @@ class Simulator {
             const VehicleStart& start);
 
   Model model_;
-  SingleTrackParams params_;
+  ModelParams params_;
   double step_s_;
   ActuatorModel actuator_model_;
   Actuator actuator_;

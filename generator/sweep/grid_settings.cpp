@@ -23,7 +23,7 @@ void read_count(TomlSection& s, std::string_view key, std::size_t& out, std::int
   out = static_cast<std::size_t>(*i);
 }
 
-void read_choice(TomlSection& s, std::string_view key, std::string& out, std::initializer_list<std::string_view> ok) {
+void read_choice(TomlSection& s, std::string_view key, std::string& out, const std::vector<std::string_view>& ok) {
   s.read(key, out);
   for (std::string_view v : ok)
     if (out == v) return;
@@ -34,7 +34,7 @@ void read_choice(TomlSection& s, std::string_view key, std::string& out, std::in
 
 void read_solve(TomlSection& s, SolveSettings& out) {
   std::string model(to_string(out.model));
-  read_choice(s, "model", model, {"single-track", "point"});
+  read_choice(s, "model", model, model_names());
   out.model = parse_model(model, "solve.model");
   if (s.has("horizon_s")) {
     double h = 0;

@@ -30,6 +30,16 @@ struct VehicleParams {
   double front_overhang_m = 0.90;
   double rear_overhang_m = 0.82;
   double body_width_m = 1.83;
+  // Double-track model only (docs/double-track.md). The share of the total
+  // roll stiffness on the front axle decides how the lateral load transfer
+  // m a_y h / t splits between the axles: 0.59 is the springs and anti-roll
+  // bars of CommonRoad's vehicle 1 (K_sf T_f^2 / 2 + |K_tsf| over both axles).
+  double roll_stiffness_front_share = 0.59;
+  // Tyre load sensitivity of the peak friction, D(Fz) = D (1 + s (Fz - Fz0) / Fz0)
+  // with Fz0 the car's mean static wheel load: s = p_Dy2 / p_Dy1 of the MF-Tyre
+  // set in CommonRoad's multi-body model (-0.18033 / 1.0489). Negative: a
+  // loaded tyre grips less per newton, so load transfer costs grip.
+  double tyre_load_sensitivity = -0.17192;
 
   double wheelbase_m() const { return cg_to_front_axle_m + cg_to_rear_axle_m; }
   double body_length_m() const { return cg_to_front_axle_m + front_overhang_m + cg_to_rear_axle_m + rear_overhang_m; }
@@ -60,8 +70,12 @@ struct ModelSwitches {
   bool friction_ellipse = true;        // |Fx| <= D Fz, lateral scaled by sqrt(1 - (Fx/DFz)^2)
   bool drive_release = true;           // drive force released while braking
   bool wet_published_c = true;         // wet C = 2.3 (published) instead of the thesis's 1.3
-  // The thesis's own variant: every correction off.
-  static ModelSwitches thesis() { return {false, false, false, false, false}; }
+  // Double-track model only: lateral transfer between the left and right
+  // wheels through the roll stiffnesses (off, with a zero track and no load
+  // sensitivity, the model reduces to the single-track model).
+  bool lateral_load_transfer = true;
+  // The thesis's own variant: every correction off (the thesis has no double-track model).
+  static ModelSwitches thesis() { return {false, false, false, false, false, true}; }
 };
 
 // Tyre coefficients of each surface; per-surface overrides live in SurfaceTable.

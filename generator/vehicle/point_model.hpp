@@ -14,7 +14,7 @@ namespace swerve {
 // The state reuses the single-track layout: vx is the speed along the heading
 // psi, vy stays 0, and r holds the heading rate of the last derivative.
 template <class T>
-BasicState<T> point_derivative(const BasicState<T>& s, const BasicInput<T>& u, const SingleTrackParams& p,
+BasicState<T> point_derivative(const BasicState<T>& s, const BasicInput<T>& u, const ModelParams& p,
                                BasicForces<T>* forces = nullptr) {
   const double L = p.a_m + p.b_m, weight = p.mass_kg * p.gravity_mps2, grip = p.tyre.D * weight;
   const T v = s.vx_mps;

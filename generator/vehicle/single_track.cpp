@@ -2,15 +2,19 @@
 
 namespace swerve {
 
-SingleTrackParams resolve_single_track(const VehicleConfig& cfg, Surface surface, double initial_speed_mps) {
+ModelParams resolve_model_params(const VehicleConfig& cfg, Surface surface, double initial_speed_mps) {
   const VehicleParams& v = cfg.vehicle;
-  SingleTrackParams p{};
+  ModelParams p{};
   p.mass_kg = v.mass_kg;
   p.yaw_inertia_kgm2 = v.yaw_inertia_kgm2;
   p.a_m = v.cg_to_front_axle_m;
   p.b_m = v.cg_to_rear_axle_m;
   p.cg_height_m = v.cg_height_m;
   p.gravity_mps2 = v.gravity_mps2;
+  p.half_track_m = 0.5 * v.track_width_m;
+  p.roll_stiffness_front_share = v.roll_stiffness_front_share;
+  p.tyre_load_sensitivity = v.tyre_load_sensitivity;
+  p.nominal_wheel_load_n = 0.25 * v.mass_kg * v.gravity_mps2;
   p.aero_n_per_mps2 = 0.5 * v.air_density_kgpm3 * v.frontal_area_m2 * v.drag_coefficient;
   p.fr0 = v.rolling_fr0;
   p.fr1 = v.rolling_fr1;

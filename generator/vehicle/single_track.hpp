@@ -9,10 +9,13 @@
 
 namespace swerve {
 
-// Everything the derivative needs for one run, resolved from a VehicleConfig,
-// a surface and the initial speed (which fixes the drive force).
-struct SingleTrackParams {
+// Everything a model's derivative needs for one run, resolved from a
+// VehicleConfig, a surface and the initial speed (which fixes the drive force).
+struct ModelParams {
   double mass_kg, yaw_inertia_kgm2, a_m, b_m, cg_height_m, gravity_mps2;
+  // The double-track model's: half the track, the front share of the roll
+  // stiffness, the tyre load sensitivity and the load Fz0 it is relative to.
+  double half_track_m, roll_stiffness_front_share, tyre_load_sensitivity, nominal_wheel_load_n;
   double aero_n_per_mps2;  // 1/2 rho A Cw
   double fr0, fr1, fr4;
   double brake_front_share;
@@ -32,11 +35,11 @@ struct SingleTrackParams {
   double kinematic_time_constant_s = 0.02;
 };
 
-SingleTrackParams resolve_single_track(const VehicleConfig& cfg, Surface surface, double initial_speed_mps);
+ModelParams resolve_model_params(const VehicleConfig& cfg, Surface surface, double initial_speed_mps);
 
 // f_R(V), V the forward speed (the thesis's fit takes km/h).
 template <class T>
-T rolling_coefficient(const T& vx_mps, const SingleTrackParams& p) {
+T rolling_coefficient(const T& vx_mps, const ModelParams& p) {
   const T v100 = vx_mps * (3.6 / 100.0);
   const T v2 = v100 * v100;
   return p.fr0 + p.fr1 * v100 + p.fr4 * (v2 * v2);
@@ -46,12 +49,12 @@ namespace detail {
 // Brake force an axle can transmit on top of its rolling resistance before it
 // reaches the friction cap D Fz (ideal ABS); uncapped without the friction ellipse.
 template <class T>
-T axle_brake_n(const T& demand_n, const T& fz_n, const T& rolling_n, const SingleTrackParams& p) {
+T axle_brake_n(const T& demand_n, const T& fz_n, const T& rolling_n, const ModelParams& p) {
   if (!p.switches.friction_ellipse) return demand_n;
   return lane::max(T(0.0), lane::min(demand_n, p.tyre.D * fz_n - rolling_n));
 }
 template <class T>
-T ellipse_scale(const T& fx_n, const T& fz_n, const SingleTrackParams& p) {
+T ellipse_scale(const T& fx_n, const T& fz_n, const ModelParams& p) {
   if (!p.switches.friction_ellipse) return T(1.0);
   const T cap = lane::max(p.tyre.D * fz_n, T(1e-9));
   const T u = fx_n / cap;
@@ -62,7 +65,7 @@ T ellipse_scale(const T& fx_n, const T& fz_n, const SingleTrackParams& p) {
 // Body-frame Newton-Euler equations; `forces`, when given, receives the tyre
 // quantities behind the derivative.
 template <class T>
-BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const SingleTrackParams& p,
+BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const ModelParams& p,
                          BasicForces<T>* forces = nullptr) {
   const double L = p.a_m + p.b_m;
   const T vx = s.vx_mps, vy = s.vy_mps, r = s.r_radps, delta = u.steer_rad;

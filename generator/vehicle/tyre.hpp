@@ -6,12 +6,18 @@
 
 namespace swerve {
 
-// Pacejka's magic formula for the lateral force of an axle, no shifts:
-// Fy = D Fz sin(C atan(B a - E (B a - atan(B a)))), slip angle a in radians.
+// The shape of Pacejka's magic formula, no shifts: the lateral force per unit
+// peak, sin(C atan(B a - E (B a - atan(B a)))), slip angle a in radians.
+template <class T>
+T magic_formula_shape(const T& slip_rad, const TyreParams& t) {
+  const T ba = t.B * slip_rad;
+  return lane::sin(t.C * lane::atan(ba - t.E * (ba - lane::atan(ba))));
+}
+
+// The lateral force of an axle or a wheel: Fy = D Fz shape(a).
 template <class T>
 T magic_formula_lateral_n(const T& slip_rad, const T& fz_n, const TyreParams& t) {
-  const T ba = t.B * slip_rad;
-  return t.D * fz_n * lane::sin(t.C * lane::atan(ba - t.E * (ba - lane::atan(ba))));
+  return t.D * fz_n * magic_formula_shape(slip_rad, t);
 }
 
 // The smallest slip angle at which the lateral force reaches `fraction` of

@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
+//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");
     else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) base.model = parse_model(argv[++i], "--model");
     else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc) base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
     else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc) base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");

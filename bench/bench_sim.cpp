@@ -1,5 +1,5 @@
 // Simulation-core speed: one derivative, one RK4 step, a whole 10 s lane
-// change, for both models, on the scalar reference path and the SIMD batch
+// change, for each model, on the scalar reference path and the SIMD batch
 // path, and the naive anchor (bench/anchor/: the single-track model in plain
 // scalar code, -O2 -march=native). Counters report RK4 steps per second (of
 // one core: run it alone); the end of every run prints each single-track
@@ -29,7 +29,11 @@ Input lane_change(double t) {
   return {4.0 * deg * std::sin(2.0 * std::numbers::pi * (t - 0.5) / 3.0), 0.0};
 }
 
-Model model_of(const benchmark::State& st) { return st.range(0) == 0 ? Model::single_track : Model::point; }
+// range(0): 0 the single-track model, 1 the point model, 2 the double-track model.
+Model model_of(const benchmark::State& st) {
+  constexpr Model models[] = {Model::single_track, Model::point, Model::double_track};
+  return models[st.range(0)];
+}
 void label(benchmark::State& st) { st.SetLabel(std::string(to_string(model_of(st)))); }
 
 void BM_Derivative(benchmark::State& st) {
@@ -115,7 +119,8 @@ void BM_BatchLaneChange10sSse2(benchmark::State& st) { run_batch(st, step_lanes_
 }  // namespace
 
 // Prints the console report, then each single-track benchmark's steps per
-// second over the anchor's.
+// second over the anchor's, and each double-track benchmark's over the same
+// benchmark's on the single-track model.
 class AnchorRatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -129,6 +134,9 @@ class AnchorRatioReporter : public benchmark::ConsoleReporter {
         rates_[r.run_name.function_name + r.run_name.args] = c->second.value;
       if (r.report_label.find("single-track") != std::string::npos)
         labels_[r.run_name.function_name + r.run_name.args] = r.benchmark_name();
+      if (r.report_label.find("double-track") != std::string::npos)
+        double_track_[r.run_name.function_name + r.run_name.args] = {
+            r.benchmark_name(), r.run_name.function_name + "0" + r.run_name.args.substr(1)};
     }
   }
   void Finalize() override {
@@ -138,19 +146,24 @@ class AnchorRatioReporter : public benchmark::ConsoleReporter {
     fmt::print("\nsingle-track steps per second over the anchor's ({:.3g} steps/s):\n", anchor->second);
     for (const auto& [key, name] : labels_)
       if (key != anchor->first) fmt::print("  {:<44} {:6.2f}x\n", name, rates_[key] / anchor->second);
+    fmt::print("\ndouble-track steps per second over the single-track model's in the same benchmark:\n");
+    for (const auto& [key, pair] : double_track_)
+      if (rates_.contains(pair.second))
+        fmt::print("  {:<44} {:6.2f}\n", pair.first, rates_[key] / rates_[pair.second]);
   }
 
  private:
   std::map<std::string, double> rates_;
   std::map<std::string, std::string> labels_;
+  std::map<std::string, std::pair<std::string, std::string>> double_track_;  // name, single-track key
 };
 
-BENCHMARK(BM_Derivative)->Arg(0)->Arg(1);
+BENCHMARK(BM_Derivative)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_AnchorRk4Step);
-BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1);
-BENCHMARK(BM_LaneChange10s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BatchLaneChange10s)->Args({0, 40})->Args({1, 40})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BatchLaneChange10sSse2)->Args({0, 40})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_LaneChange10s)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchLaneChange10s)->Args({0, 40})->Args({1, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchLaneChange10sSse2)->Args({0, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "cli/stop_signal.hpp"
 #include "fuzzy/cascade_law.hpp"
 #include "fuzzy/dagger.hpp"
@@ -63,6 +64,7 @@ struct FitCliOptions {
   bool closed_loop_rules = false;
   bool fill_cells = false;
   std::string dagger_grid;  // empty: no DAgger
+  GridModelOption model;    // of the --dagger and --closed-loop-tune scenarios
   std::string dagger_dir;   // empty: OUTPUT.dagger/
   std::size_t iterations = fuzzy::DaggerOptions{}.iterations;
   std::size_t dagger_states = fuzzy::DaggerOptions{}.states_per_scenario;
@@ -113,6 +115,7 @@ void run(const FitCliOptions& o) {
   std::optional<Grid> tune_grid;
   if (!o.closed_loop_grid.empty()) {
     tune_grid = read_grid_file(o.closed_loop_grid);
+    o.model.apply(*tune_grid);
     const auto picked = selected_cases(parse_case_selection(o.closed_loop_cases, "--closed-loop-cases"),
                                        tune_grid->cases.size(), "--closed-loop-cases");
     std::vector<CaseSpec> cases;
@@ -125,6 +128,7 @@ void run(const FitCliOptions& o) {
   fuzzy::DaggerOptions d;
   if (!o.dagger_grid.empty()) {
     dagger_grid = read_grid_file(o.dagger_grid);
+    o.model.apply(*dagger_grid);
     d.iterations = o.iterations;
     d.states_per_scenario = o.dagger_states;
     d.label_weight = o.dagger_label_weight;
@@ -446,6 +450,7 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--dagger", o->dagger_grid,
                   "DAgger on these scenarios (a grid file): replay, label the visited states by solving again from "
                   "them, refit; keeps the iteration with the most closed-loop successes (resumable)");
+  o->model.add_to(*cmd, "the --dagger and --closed-loop-tune scenarios are driven and solved on");
   cmd->add_option("--iterations", o->iterations, "DAgger's rounds of labelling")->capture_default_str();
   cmd->add_option("--dagger-states", o->dagger_states, "visited states labelled per scenario and iteration")
       ->capture_default_str();

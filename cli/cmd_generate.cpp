@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "cli/stop_signal.hpp"
 #include "generator/sweep/digest.hpp"
 #include "generator/sweep/estimate.hpp"
@@ -29,10 +30,12 @@ struct GenerateOptions {
   std::string shard;  // "" = auto when in a Slurm job array, else none
   std::size_t commit_cases = 16;
   double commit_interval_s = 30.0;
+  GridModelOption model;
 };
 
 void run(const GenerateOptions& o) {
-  const Grid grid = read_grid_file(o.grid);
+  Grid grid = read_grid_file(o.grid);
+  o.model.apply(grid);
   SweepOptions so;
   so.selection = parse_case_selection(o.cases, "--cases");
   std::vector<std::size_t> selected = selected_cases(so.selection, grid.cases.size(), "--cases");
@@ -101,6 +104,7 @@ void add_generate(CLI::App& app) {
   cmd->add_option("grid", o->grid, "grid file (TOML; see grids/ and README)")->required();
   cmd->add_option("-o,--output", o->output, "dataset to write (.h5, the layout of schema/dataset.md)");
   cmd->add_option("--threads", o->threads, "cases solved at once (0: every core)")->capture_default_str();
+  o->model.add_to(*cmd, "the cases are solved on");
   cmd->add_flag("--resume", o->resume,
                 "continue an interrupted run from OUTPUT.parts/ (same grid file, settings and build)");
   cmd->add_flag("--dry-run", o->dry_run, "validate the grid, print the case count and an estimated duration");

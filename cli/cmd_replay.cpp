@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "fuzzy/closed_loop.hpp"
 #include "generator/io/vehicle_toml.hpp"
 #include "fuzzy/fll.hpp"
@@ -23,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ReplayCliOptions {
-  std::string rules, scenarios, output, cache, vehicle, model;
+  std::string rules, scenarios, output, cache, vehicle;
+  GridModelOption model;
   int threads = 0;
   bool json = false, quiet = false, no_cache = false;
   ClosedLoopSettings loop;
@@ -57,7 +59,7 @@ void run(const ReplayCliOptions& o) {
   // Another car under the same scenarios: for the plant and the optimiser alike.
   if (!o.vehicle.empty()) apply_vehicle_file(o.vehicle, grid.settings.vehicle);
   // The same scenarios on another model of the car: a controller met on a plant it was not trained on.
-  if (!o.model.empty()) grid.settings.model = parse_model(o.model, "--model");
+  o.model.apply(grid);
   ClosedLoopSettings loop = o.loop;
   loop.sensing = sensing_for(o, grid);
   validate(loop, grid.settings.step_s);
@@ -110,9 +112,7 @@ void add_replay(CLI::App& app) {
   cmd->add_option("--vehicle", o->vehicle,
                   "TOML file overriding the grid's vehicle, tyre, switch and actuator parameters (the car driven and "
                   "the optimiser's alike; examples/vehicles/)");
-  cmd->add_option("--model", o->model,
-                  "vehicle model of the plant and the optimiser alike, over the grid's [solve] model: single-track, "
-                  "double-track or point");
+  o->model.add_to(*cmd, "of the plant and the optimiser alike");
   cmd->add_option("--control-rate-hz", o->loop.control_rate_hz, "controller evaluations per second (commands held between)")
       ->capture_default_str();
   cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();

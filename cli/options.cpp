@@ -66,4 +66,13 @@ VehicleConfig CaseOptions::vehicle() const {
   return cfg;
 }
 
+void GridModelOption::add_to(CLI::App& cmd, std::string_view what) {
+  cmd.add_option("--model", model,
+                 fmt::format("vehicle model {}, over the grid's [solve] model: single-track, double-track or point", what));
+}
+
+void GridModelOption::apply(Grid& grid) const {
+  if (!model.empty()) grid.settings.model = parse_model(model, "--model");
+}
+
 }  // namespace swerve::cli

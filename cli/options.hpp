@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/sim/model.hpp"
+#include "generator/sweep/grid.hpp"
 
 namespace swerve::cli {
 
@@ -29,6 +30,14 @@ struct CaseOptions {
   Scenario scenario() const;
   Model parsed_model() const;
   VehicleConfig vehicle() const;
+};
+
+// `--model` over a grid's [solve] model: the same scenarios on another model
+// of the car (generate, fit, replay). Empty: the grid's own.
+struct GridModelOption {
+  std::string model;
+  void add_to(CLI::App& cmd, std::string_view what);
+  void apply(Grid& grid) const;  // throws InputError naming --model
 };
 
 }  // namespace swerve::cli

@@ -110,7 +110,7 @@ Verdict vehicle_input(std::string_view text) {
     st.duration_s = 2.0;
     st.output_interval_s = 0.1;
     const auto command = [](double t) { return Input{0.1 * std::sin(3.0 * t), t > 0.5 ? 8000.0 : 0.0}; };
-    for (Model model : {Model::single_track, Model::point})
+    for (Model model : {Model::single_track, Model::double_track, Model::point})
       require_finite(simulate(model, cfg, sc, st, command), "vehicle file trajectory");
     CaseSpec c;
     c.speed_mps = 25.0;

@@ -142,35 +142,14 @@ BasicState<T> double_track_derivative(const BasicState<T>& s, const BasicInput<T
   const T yaw_acc = body.mz_nm / p.yaw_inertia_kgm2;
 
   // Below walking pace, the single-track model's kinematic blend.
-  const T r_kin = vx * lane::tan(delta) / L;
-  const T vy_kin = p.b_m * r_kin;
-  const T tau = T(p.kinematic_time_constant_s);
-  const T blend = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
-                                                           (p.dynamic_above_mps - p.kinematic_below_mps)));
   const T ax_kin = (wheel_fx_sum(w) - f_aero) / p.mass_kg;
-
-  BasicState<T> d;
-  const T cp = lane::cos(s.psi_rad), sp = lane::sin(s.psi_rad);
-  d.x_m = vx * cp - vy * sp;
-  d.y_m = vx * sp + vy * cp;
-  d.psi_rad = r;
-  d.vx_mps = blend * (ax_body + r * vy) + (1.0 - blend) * ax_kin;
-  d.vy_mps = blend * (ay_body - r * vx) + (1.0 - blend) * (vy_kin - vy) / tau;
-  d.r_radps = blend * yaw_acc + (1.0 - blend) * (r_kin - r) / tau;
-
+  const detail::Blended<T> b = detail::blend_kinematic(s, delta, {ax_body, ay_body, yaw_acc, ax_kin}, p);
   if (forces) {
-    *forces = {0.5 * (alpha_fl + alpha_fr),
-               0.5 * (alpha_rl + alpha_rr),
-               w.fl.fz_n + w.fr.fz_n,
-               w.rl.fz_n + w.rr.fz_n,
-               w.fl.fx_n + w.fr.fx_n,
-               w.rl.fx_n + w.rr.fx_n,
-               w.fl.fy_n + w.fr.fy_n,
-               w.rl.fy_n + w.rr.fy_n,
-               blend * ax_body + (1.0 - blend) * ax_kin,
-               blend * ay_body + (1.0 - blend) * (vx * r_kin)};
+    *forces = {0.5 * (alpha_fl + alpha_fr), 0.5 * (alpha_rl + alpha_rr), w.fl.fz_n + w.fr.fz_n, w.rl.fz_n + w.rr.fz_n,
+               w.fl.fx_n + w.fr.fx_n,       w.rl.fx_n + w.rr.fx_n,       w.fl.fy_n + w.fr.fy_n, w.rl.fy_n + w.rr.fy_n,
+               b.ax_mps2,                   b.ay_mps2};
   }
-  return d;
+  return b.d;
 }
 
 }  // namespace swerve

@@ -60,6 +60,44 @@ T ellipse_scale(const T& fx_n, const T& fz_n, const ModelParams& p) {
   const T u = fx_n / cap;
   return lane::sqrt(lane::max(T(0.0), T(1.0) - u * u));
 }
+
+// The body's derivative from its accelerations, blended at low speed into the
+// kinematic single-track model (no tyre slip, so the yaw rate and lateral
+// speed follow the steer and the dynamics relax onto them): every planar model
+// with tyres ends so.
+template <class T>
+struct BodyAccelerations {
+  T ax_body, ay_body;  // body frame: dvx/dt - r vy and dvy/dt + r vx
+  T yaw_acc;
+  T ax_kin;  // the kinematic model's dvx/dt
+};
+template <class T>
+struct Blended {
+  BasicState<T> d;
+  T ax_mps2, ay_mps2;  // the CG's body-frame accelerations, blended alike
+};
+template <class T>
+Blended<T> blend_kinematic(const BasicState<T>& s, const T& delta, const BodyAccelerations<T>& a,
+                           const ModelParams& p) {
+  const double L = p.a_m + p.b_m;
+  const T vx = s.vx_mps, vy = s.vy_mps, r = s.r_radps;
+  const T r_kin = vx * lane::tan(delta) / L;
+  const T vy_kin = p.b_m * r_kin;
+  const T tau = T(p.kinematic_time_constant_s);
+  const T w = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
+                                                       (p.dynamic_above_mps - p.kinematic_below_mps)));
+  Blended<T> out;
+  const T cp = lane::cos(s.psi_rad), sp = lane::sin(s.psi_rad);
+  out.d.x_m = vx * cp - vy * sp;
+  out.d.y_m = vx * sp + vy * cp;
+  out.d.psi_rad = r;
+  out.d.vx_mps = w * (a.ax_body + r * vy) + (1.0 - w) * a.ax_kin;
+  out.d.vy_mps = w * (a.ay_body - r * vx) + (1.0 - w) * (vy_kin - vy) / tau;
+  out.d.r_radps = w * a.yaw_acc + (1.0 - w) * (r_kin - r) / tau;
+  out.ax_mps2 = w * a.ax_body + (1.0 - w) * a.ax_kin;
+  out.ay_mps2 = w * a.ay_body + (1.0 - w) * (vx * r_kin);
+  return out;
+}
 }  // namespace detail
 
 // Body-frame Newton-Euler equations; `forces`, when given, receives the tyre
@@ -103,29 +141,10 @@ BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const M
   const T ay_body = (fy_r + fx_f * sd + fy_f * cd) / p.mass_kg;           // = dvy/dt + r vx
   const T yaw_acc = (p.a_m * (fy_f * cd + fx_f * sd) - p.b_m * fy_r) / p.yaw_inertia_kgm2;
 
-  // Kinematic single-track model for low speed: no tyre slip, so the yaw rate
-  // and lateral speed follow the steer; the dynamics relax onto it.
-  const T r_kin = vx * lane::tan(delta) / L;
-  const T vy_kin = p.b_m * r_kin;
-  const T tau = T(p.kinematic_time_constant_s);
-  const T w = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
-                                                       (p.dynamic_above_mps - p.kinematic_below_mps)));
   const T ax_kin = (fx_f + fx_r - f_aero) / p.mass_kg;
-
-  BasicState<T> d;
-  const T cp = lane::cos(s.psi_rad), sp = lane::sin(s.psi_rad);
-  d.x_m = vx * cp - vy * sp;
-  d.y_m = vx * sp + vy * cp;
-  d.psi_rad = r;
-  d.vx_mps = w * (ax_body + r * vy) + (1.0 - w) * ax_kin;
-  d.vy_mps = w * (ay_body - r * vx) + (1.0 - w) * (vy_kin - vy) / tau;
-  d.r_radps = w * yaw_acc + (1.0 - w) * (r_kin - r) / tau;
-
-  if (forces) {
-    *forces = {alpha_f, alpha_r, fz_f, fz_r, fx_f, fx_r, fy_f, fy_r,
-               w * ax_body + (1.0 - w) * ax_kin, w * ay_body + (1.0 - w) * (vx * r_kin)};
-  }
-  return d;
+  const detail::Blended<T> b = detail::blend_kinematic(s, delta, {ax_body, ay_body, yaw_acc, ax_kin}, p);
+  if (forces) *forces = {alpha_f, alpha_r, fz_f, fz_r, fx_f, fx_r, fy_f, fy_r, b.ax_mps2, b.ay_mps2};
+  return b.d;
 }
 
 }  // namespace swerve

@@ -1,11 +1,11 @@
-// The shipped learned rulebase (examples/replay/learned.fll, made by the
-// DAgger command in README "DAgger"), in closed loop on the single-track
-// model: it swerves where braking cannot stop the car, and brakes without
-// swerving where braking suffices. Training scenarios of grids/learn.toml,
-// where the rulebase succeeded when it was made; a refit that loses either
-// behaviour fails here.
+// The shipped learned rulebases in closed loop on the model each was trained
+// on: examples/replay/learned.fll (README "DAgger") on the single-track model,
+// examples/replay/learned_double_track.fll (DAgger on the double-track model,
+// docs/studies/2026-12-18-double-track.md) on the double-track model. Each
+// swerves where braking cannot stop the car, and brakes without swerving where
+// braking suffices. Training scenarios of grids/learn.toml, where the rulebase
+// succeeded when it was made; a refit that loses either behaviour fails here.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 
 #include "fuzzy/closed_loop.hpp"
@@ -22,8 +22,15 @@ struct Runs {
   DriverRun fuzzy, brake_only;
 };
 
-Runs drive(const CaseSpec& c, const SolveSettings& settings) {
-  const std::filesystem::path file = std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/replay/learned.fll";
+struct Shipped {
+  const char* file;
+  Model model;
+};
+constexpr Shipped shipped[] = {{"learned.fll", Model::single_track}, {"learned_double_track.fll", Model::double_track}};
+
+Runs drive(const CaseSpec& c, SolveSettings settings, const Shipped& rules) {
+  settings.model = rules.model;
+  const std::filesystem::path file = std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/replay" / rules.file;
   const fz::Engine engine = fz::read_fll_file(file.string());
   fz::FuzzyController controller(engine, fz::bind_features(engine, file.string()));
   const double horizon_s = estimate_horizon_s(c, settings.vehicle);
@@ -32,9 +39,11 @@ Runs drive(const CaseSpec& c, const SolveSettings& settings) {
 
 }  // namespace
 
-TEST_CASE("the shipped learned rulebase swerves where braking fails and brakes where braking suffices",
+TEST_CASE("the shipped learned rulebases swerve where braking fails and brake where braking suffices",
           "[fuzzy][replay]") {
-  const Grid swerves = parse_grid(R"(name = "learned-swerves"
+  for (const Shipped& rules : shipped) {
+    INFO(rules.file << " on the " << to_string(rules.model) << " model");
+    const Grid swerves = parse_grid(R"(name = "learned-swerves"
 [[cases]]
 speed_kmh = 90
 surface = "dry"
@@ -48,34 +57,36 @@ speed_kmh = 50
 surface = "snow"
 gap_over_limit = 1.6
 )",
-                                  "learned-swerves.toml");
-  for (const CaseSpec& c : swerves.cases) {
-    INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
-    const Runs r = drive(c, swerves.settings);
-    CHECK(r.brake_only.assessment.outcome != Outcome::success);
-    CHECK(r.fuzzy.assessment.outcome == Outcome::success);
-    CHECK(r.fuzzy.metrics.min_clearance_m >= 0.2);
-    const VehicleConfig& v = swerves.settings.vehicle;
-    const double mu_g = v.surfaces.tyre(c.surface, v.switches).D * v.vehicle.gravity_mps2;
-    CHECK(r.fuzzy.metrics.peak_ay_mps2 > 0.5 * mu_g);  // a swerve, not a token steer
-  }
-  const Grid brakes = parse_grid(R"(name = "learned-brakes"
+                                    "learned-swerves.toml");
+    for (const CaseSpec& c : swerves.cases) {
+      INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
+      const Runs r = drive(c, swerves.settings, rules);
+      CHECK(r.brake_only.assessment.outcome != Outcome::success);
+      CHECK(r.fuzzy.assessment.outcome == Outcome::success);
+      CHECK(r.fuzzy.metrics.min_clearance_m >= 0.2);
+      const VehicleConfig& v = swerves.settings.vehicle;
+      const double mu_g = v.surfaces.tyre(c.surface, v.switches).D * v.vehicle.gravity_mps2;
+      CHECK(r.fuzzy.metrics.peak_ay_mps2 > 0.5 * mu_g);  // a swerve, not a token steer
+    }
+    // 1.6x at 50 km/h: at 1.3x the double-track car's longer stop no longer makes it.
+    const Grid brakes = parse_grid(R"(name = "learned-brakes"
 [[cases]]
 speed_kmh = 50
 surface = "dry"
-gap_over_limit = 1.3
+gap_over_limit = 1.6
 [[cases]]
 speed_kmh = 60
 surface = "dry"
 obstacle_speed_kmh = 20
 gap_over_limit = 1.3
 )",
-                                 "learned-brakes.toml");
-  for (const CaseSpec& c : brakes.cases) {
-    INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
-    const Runs r = drive(c, brakes.settings);
-    REQUIRE(r.brake_only.assessment.outcome == Outcome::success);
-    CHECK(r.fuzzy.assessment.outcome == Outcome::success);
-    CHECK(r.fuzzy.metrics.peak_ay_mps2 < 0.1);  // no swerve
+                                   "learned-brakes.toml");
+    for (const CaseSpec& c : brakes.cases) {
+      INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
+      const Runs r = drive(c, brakes.settings, rules);
+      REQUIRE(r.brake_only.assessment.outcome == Outcome::success);
+      CHECK(r.fuzzy.assessment.outcome == Outcome::success);
+      CHECK(r.fuzzy.metrics.peak_ay_mps2 < 0.1);  // no swerve
+    }
   }
 }

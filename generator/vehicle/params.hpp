@@ -33,11 +33,12 @@ struct VehicleParams {
   // Double-track model only (docs/double-track.md). The share of the total
   // roll stiffness on the front axle decides how the lateral load transfer
   // m a_y h / t splits between the axles: 0.59 is the springs and anti-roll
-  // bars of CommonRoad's vehicle 1 (K_sf T_f^2 / 2 + |K_tsf| over both axles).
+  // bars of CommonRoad's vehicle 2, a BMW 320i (K_sf T_f^2 / 2 + |K_tsf| over
+  // both axles; docs/double-track.md).
   double roll_stiffness_front_share = 0.59;
   // Tyre load sensitivity of the peak friction, D(Fz) = D (1 + s (Fz - Fz0) / Fz0)
   // with Fz0 the car's mean static wheel load: s = p_Dy2 / p_Dy1 of the MF-Tyre
-  // set in CommonRoad's multi-body model (-0.18033 / 1.0489). Negative: a
+  // set of the same car's multi-body model (-0.18033 / 1.0489). Negative: a
   // loaded tyre grips less per newton, so load transfer costs grip.
   double tyre_load_sensitivity = -0.17192;
 

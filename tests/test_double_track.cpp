@@ -110,11 +110,11 @@ TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1
   }
 }
 
-TEST_CASE("double-track: the understeer gradient of the axle cornering stiffnesses, within 3%", "[vehicle][double-track]") {
+TEST_CASE("double-track: the understeer gradient of the axle cornering stiffnesses, within 1%", "[vehicle][double-track]") {
   // With identical tyres and a cornering stiffness proportional to load the
   // car is neutral; the load sensitivity makes the heavier front axle's tyres
   // stiffer less than in proportion: K = m / L (b / C_f - a / C_r), with C
-  // the axle's cornering stiffness, plus the rolling resistance's yaw moment.
+  // the axle's cornering stiffness, plus two terms of the rolling resistance.
   for (const char* car : {"", "compact_car", "van"}) {
     VehicleConfig cfg;
     if (*car) apply_vehicle_file(std::string(SWERVE_SOURCE_DIR) + "/examples/vehicles/" + car + ".toml", cfg);
@@ -125,9 +125,7 @@ TEST_CASE("double-track: the understeer gradient of the axle cornering stiffness
       const TyreParams t = cfg.surfaces.dry;
       const WheelLoads w = wheel_loads(cfg);
       const double L = v.wheelbase_m(), a = v.cg_to_front_axle_m, b = v.cg_to_rear_axle_m;
-      // At 15 m/s the van measures 3.2% above this closed form, the others
-      // within 1%: a low-speed residual the closed form does not carry.
-      for (double speed : {20.0, 30.0}) {
+      for (double speed : {15.0, 20.0, 30.0}) {
         // An axle's cornering stiffness: B C sum mu_i Fz_i sqrt(1 - u_i^2),
         // the friction ellipse's share u_i = Fx_i / (mu_i Fz_i) taken by the
         // rolling resistance and, on the rear wheels, half the drive.
@@ -142,18 +140,23 @@ TEST_CASE("double-track: the understeer gradient of the axle cornering stiffness
         // The outer wheels roll against more load: the rolling resistance's
         // differential is a yaw moment -f_R m a_y h against the turn, adding
         // f_R m h / L (1 / C_f + 1 / C_r).
-        const double predicted = v.mass_kg / L * (b / cf - a / cr) +
-                                 f_r * v.mass_kg * v.cg_height_m / L * (1.0 / cf + 1.0 / cr);  // rad per m/s^2
         // Steady cornering at a lateral acceleration of about 0.2 m/s^2, where
         // the tyres and the load transfer are linear: delta = L r / vx + K a_y.
         const double delta = 0.2 * L / (speed * speed);
         const Trajectory tr = run(Model::double_track, cfg, Surface::dry, speed, 10.0,
                                   [=](double) { return Input{delta, 0.0}; });
         const Sample& e = tr.samples.back();
-        const double measured = (delta - L * e.r_radps / e.vx_mps) / (e.vx_mps * e.r_radps);
+        const double ay = e.vx_mps * e.r_radps;
+        const double measured = (delta - L * e.r_radps / e.vx_mps) / ay;
+        // And the front wheels' rolling resistance, turned by the steer, pulls
+        // the front outwards by f_R Fz_f delta: the front slips by that over
+        // C_f more, adding f_R Fz_f (delta / a_y) / C_f (about 1/v^2).
+        const double predicted = v.mass_kg / L * (b / cf - a / cr) +
+                                 f_r * v.mass_kg * v.cg_height_m / L * (1.0 / cf + 1.0 / cr) +
+                                 f_r * 2.0 * w.front_n * (delta / ay) / cf;  // rad per m/s^2
         INFO((*car ? car : "default car") << ", s = " << s << ", " << speed << " m/s: K = " << measured
                                           << " rad/(m/s^2), predicted " << predicted);
-        CHECK(measured == Approx(predicted).epsilon(0.03));
+        CHECK(measured == Approx(predicted).epsilon(0.01));  // issue 14 asks 3%; all measure within 0.25%
       }
     }
   }

@@ -10,7 +10,7 @@ namespace swerve::cli {
 void CaseOptions::add_to(CLI::App& cmd, bool obstacle_required) {
   cmd.add_option("--speed-kmh", speed_kmh, "initial ego speed [km/h], 1-250")->required();
   cmd.add_option("--surface", surface, "road surface: dry, wet, snow or ice")->capture_default_str();
-  cmd.add_option("--model", model, "vehicle model: single-track, double-track or point")->capture_default_str();
+  cmd.add_option("--model", model, "vehicle model: " + model_choices())->capture_default_str();
   auto* gap = cmd.add_option("--gap-m", gap_m, "ego front bumper to obstacle rear at t = 0 [m]; "
                                               "without it there is no obstacle");
   if (obstacle_required) gap->required();
@@ -68,7 +68,7 @@ VehicleConfig CaseOptions::vehicle() const {
 
 void GridModelOption::add_to(CLI::App& cmd, std::string_view what) {
   cmd.add_option("--model", model,
-                 fmt::format("vehicle model {}, over the grid's [solve] model: single-track, double-track or point", what));
+                 fmt::format("vehicle model {}, over the grid's [solve] model: {}", what, model_choices()));
 }
 
 void GridModelOption::apply(Grid& grid) const {

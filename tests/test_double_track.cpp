@@ -10,9 +10,11 @@
 
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/sim/simulate.hpp"
+#include "tests/open_loop.hpp"
 #include "generator/util/random.hpp"
 
 using namespace swerve;
+using swerve::test::run;
 
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
@@ -24,17 +26,6 @@ VehicleConfig one_track() {
   cfg.vehicle.tyre_load_sensitivity = 0.0;
   cfg.switches.lateral_load_transfer = false;
   return cfg;
-}
-
-Trajectory run(Model model, const VehicleConfig& cfg, Surface surface, double speed_mps, double duration_s,
-               const std::function<Input(double)>& cmd, double step_s = default_step_s) {
-  Scenario sc;
-  sc.speed_mps = speed_mps;
-  sc.surface = surface;
-  SimSettings st;
-  st.step_s = step_s;
-  st.duration_s = duration_s;
-  return simulate(model, cfg, sc, st, cmd);
 }
 
 // |a - b| relative to the larger magnitude, with `floor` for values near zero.
@@ -96,8 +87,8 @@ TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1
       return u;
     };
     for (Surface surface : all_surfaces) {
-      const Trajectory a = run(Model::single_track, cfg, surface, 25.0, 12.0, cmd);
-      const Trajectory b = run(Model::double_track, cfg, surface, 25.0, 12.0, cmd);
+      const Trajectory a = run(cmd, 25.0, 12.0, surface, cfg, Model::single_track);
+      const Trajectory b = run(cmd, 25.0, 12.0, surface, cfg, Model::double_track);
       REQUIRE(a.samples.size() == b.samples.size());
       double worst = 0.0;
       for (std::size_t k = 0; k < a.samples.size(); ++k)
@@ -137,17 +128,17 @@ TEST_CASE("double-track: the understeer gradient of the axle cornering stiffness
         };
         const double cf = stiffness(w.front_n, f_r * w.front_n);
         const double cr = stiffness(w.rear_n, 0.5 * p.drive_force_n - f_r * w.rear_n);
-        // The outer wheels roll against more load: the rolling resistance's
-        // differential is a yaw moment -f_R m a_y h against the turn, adding
-        // f_R m h / L (1 / C_f + 1 / C_r).
         // Steady cornering at a lateral acceleration of about 0.2 m/s^2, where
         // the tyres and the load transfer are linear: delta = L r / vx + K a_y.
         const double delta = 0.2 * L / (speed * speed);
-        const Trajectory tr = run(Model::double_track, cfg, Surface::dry, speed, 10.0,
-                                  [=](double) { return Input{delta, 0.0}; });
+        const Trajectory tr = run([=](double) { return Input{delta, 0.0}; }, speed, 10.0, Surface::dry, cfg,
+                                  Model::double_track);
         const Sample& e = tr.samples.back();
         const double ay = e.vx_mps * e.r_radps;
         const double measured = (delta - L * e.r_radps / e.vx_mps) / ay;
+        // The outer wheels roll against more load: the rolling resistance's
+        // differential is a yaw moment -f_R m a_y h against the turn, adding
+        // f_R m h / L (1 / C_f + 1 / C_r).
         // And the front wheels' rolling resistance, turned by the steer, pulls
         // the front outwards by f_R Fz_f delta: the front slips by that over
         // C_f more, adding f_R Fz_f (delta / a_y) / C_f (about 1/v^2).
@@ -178,8 +169,8 @@ TEST_CASE("double-track: a ramp steer reaches the lateral limit the load sensiti
   const WheelLoads w = wheel_loads(cfg);
   const double s = cfg.vehicle.tyre_load_sensitivity, mg = cfg.vehicle.mass_kg * cfg.vehicle.gravity_mps2;
   auto peak_ay = [&](const VehicleConfig& c, Surface surface) {
-    const Trajectory tr = run(Model::double_track, c, surface, 20.0, 30.0,
-                              [](double t) { return Input{std::min(t, 30.0) * deg, 0.0}; });
+    const Trajectory tr = run([](double t) { return Input{std::min(t, 30.0) * deg, 0.0}; }, 20.0, 30.0, surface, c,
+                              Model::double_track);
     double peak = 0.0;
     for (const Sample& smp : tr.samples) peak = std::max(peak, std::fabs(smp.ay_mps2));
     return peak;
@@ -232,8 +223,8 @@ TEST_CASE("double-track: a mirrored input gives a mirrored path", "[vehicle][dou
     return u;
   };
   for (Surface surface : {Surface::dry, Surface::snow}) {
-    const Trajectory a = run(Model::double_track, {}, surface, 25.0, 6.0, cmd);
-    const Trajectory b = run(Model::double_track, {}, surface, 25.0, 6.0, mirrored);
+    const Trajectory a = run(cmd, 25.0, 6.0, surface, {}, Model::double_track);
+    const Trajectory b = run(mirrored, 25.0, 6.0, surface, {}, Model::double_track);
     REQUIRE(a.samples.size() == b.samples.size());
     for (std::size_t k = 0; k < a.samples.size(); ++k) {
       REQUIRE(a.samples[k].x_m == Approx(b.samples[k].x_m).margin(1e-9));
@@ -252,7 +243,7 @@ TEST_CASE("every model: with the brake on, the kinetic energy only falls", "[veh
   auto cmd = [](double t) { return Input{8.0 * deg * std::sin(1.5 * t), 3000.0}; };
   for (Model m : {Model::single_track, Model::double_track, Model::point}) {
     for (Surface surface : all_surfaces) {
-      const Trajectory tr = run(m, cfg, surface, 25.0, 8.0, cmd);
+      const Trajectory tr = run(cmd, 25.0, 8.0, surface, cfg, m);
       auto energy = [&](const Sample& s) {
         return 0.5 * cfg.vehicle.mass_kg * (s.vx_mps * s.vx_mps + s.vy_mps * s.vy_mps) +
                0.5 * cfg.vehicle.yaw_inertia_kgm2 * s.r_radps * s.r_radps;
@@ -271,8 +262,8 @@ TEST_CASE("double-track: full lock at a standstill and at speed, no NaN and no r
   const double lock = van.actuators.steer_max_rad;
   for (Surface surface : all_surfaces) {
     for (double v0 : {0.0, 0.5, 15.0}) {
-      const Trajectory tr = run(Model::double_track, van, surface, v0, 6.0,
-                                [=](double t) { return Input{lock, t > 2.0 ? 40000.0 : 0.0}; });
+      const Trajectory tr = run([=](double t) { return Input{lock, t > 2.0 ? 40000.0 : 0.0}; }, v0, 6.0, surface, van,
+                                Model::double_track);
       for (const Sample& smp : tr.samples) {
         INFO(to_string(surface) << ", from " << v0 << " m/s, t = " << smp.t_s);
         REQUIRE(std::isfinite(smp.x_m));

@@ -11,23 +11,13 @@
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/sim/simulate.hpp"
 #include "generator/util/random.hpp"
+#include "tests/open_loop.hpp"
 
 using namespace swerve;
+using swerve::test::run;
 
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
-
-Trajectory run(const std::function<Input(double)>& cmd, double speed_mps, double duration_s,
-               Surface surface = Surface::dry, VehicleConfig cfg = {}, Model model = Model::single_track,
-               double step_s = default_step_s) {
-  Scenario sc;
-  sc.speed_mps = speed_mps;
-  sc.surface = surface;
-  SimSettings st;
-  st.step_s = step_s;
-  st.duration_s = duration_s;
-  return simulate(model, cfg, sc, st, cmd);
-}
 
 Input none(double) { return {}; }
 

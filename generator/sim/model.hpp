@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -12,6 +13,7 @@ enum class Model { single_track, double_track, point };
 
 std::string_view to_string(Model m);
 std::vector<std::string_view> model_names();  // every model's name, in the order of the enum
+std::string model_choices();                  // the same as prose: "single-track, double-track or point"
 Model parse_model(std::string_view name, std::string_view where);  // throws InputError
 
 // The chosen model's derivative, for any lane type.

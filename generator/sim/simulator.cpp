@@ -1,6 +1,7 @@
 #include "generator/sim/simulator.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "generator/util/error.hpp"
@@ -28,11 +29,19 @@ std::vector<std::string_view> model_names() {
   return out;
 }
 
+std::string model_choices() {
+  std::string out;
+  const std::size_t n = std::size(model_table);
+  for (std::size_t i = 0; i < n; ++i)
+    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(model_table[i].name);
+  return out;
+}
+
 Model parse_model(std::string_view name, std::string_view where) {
   for (const ModelName& n : model_table)
     if (n.name == name) return n.model;
-  throw InputError(std::string(where) + ": unknown model '" + std::string(name) +
-                   "' (expected single-track, double-track or point)");
+  throw InputError(std::string(where) + ": unknown model '" + std::string(name) + "' (expected " + model_choices() +
+                   ")");
 }
 
 ActuatorModel actuator_model(const VehicleConfig& cfg, double peak_friction, double step_s) {

@@ -33,15 +33,8 @@ WheelForces<T> wheel_forces(const T& fz_n, const T& drive_n, const T& brake_dema
                             const T& rolling_coefficient, const ModelParams& p) {
   const T peak_n = wheel_peak_friction(fz_n, p) * fz_n;
   const T roll_n = rolling_coefficient * fz_n;
-  // Ideal ABS: the brake takes what the tyre can transmit on top of its rolling resistance.
-  const T brake_n = p.switches.friction_ellipse ? lane::max(T(0.0), lane::min(brake_demand_n, peak_n - roll_n))
-                                                : brake_demand_n;
-  const T fx_n = drive_n - brake_n - roll_n;
-  T scale = T(1.0);
-  if (p.switches.friction_ellipse) {
-    const T u = fx_n / lane::max(peak_n, T(1e-9));
-    scale = lane::sqrt(lane::max(T(0.0), T(1.0) - u * u));
-  }
+  const T fx_n = drive_n - capped_brake_n(brake_demand_n, peak_n, roll_n, p) - roll_n;
+  const T scale = ellipse_scale(fx_n, peak_n, p);
   return {fz_n, fx_n, peak_n * shape * scale};
 }
 

@@ -46,18 +46,19 @@ T rolling_coefficient(const T& vx_mps, const ModelParams& p) {
 }
 
 namespace detail {
-// Brake force an axle can transmit on top of its rolling resistance before it
-// reaches the friction cap D Fz (ideal ABS); uncapped without the friction ellipse.
+// Brake force an axle or a wheel can transmit on top of its rolling resistance
+// before it reaches its friction cap, the peak force mu Fz (ideal ABS);
+// uncapped without the friction ellipse.
 template <class T>
-T axle_brake_n(const T& demand_n, const T& fz_n, const T& rolling_n, const ModelParams& p) {
+T capped_brake_n(const T& demand_n, const T& peak_n, const T& rolling_n, const ModelParams& p) {
   if (!p.switches.friction_ellipse) return demand_n;
-  return lane::max(T(0.0), lane::min(demand_n, p.tyre.D * fz_n - rolling_n));
+  return lane::max(T(0.0), lane::min(demand_n, peak_n - rolling_n));
 }
+// The friction ellipse: the share of the lateral peak a longitudinal force fx leaves.
 template <class T>
-T ellipse_scale(const T& fx_n, const T& fz_n, const ModelParams& p) {
+T ellipse_scale(const T& fx_n, const T& peak_n, const ModelParams& p) {
   if (!p.switches.friction_ellipse) return T(1.0);
-  const T cap = lane::max(p.tyre.D * fz_n, T(1e-9));
-  const T u = fx_n / cap;
+  const T u = fx_n / lane::max(peak_n, T(1e-9));
   return lane::sqrt(lane::max(T(0.0), T(1.0) - u * u));
 }
 
@@ -115,8 +116,8 @@ BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const M
 
   auto longitudinal = [&](const T& fz_f, const T& fz_r, T& fx_f, T& fx_r) {
     const T roll_f = f_roll * fz_f, roll_r = f_roll * fz_r;
-    fx_f = -detail::axle_brake_n(demand_f, fz_f, roll_f, p) - roll_f;
-    fx_r = drive - detail::axle_brake_n(demand_r, fz_r, roll_r, p) - roll_r;
+    fx_f = -detail::capped_brake_n(demand_f, p.tyre.D * fz_f, roll_f, p) - roll_f;
+    fx_r = drive - detail::capped_brake_n(demand_r, p.tyre.D * fz_r, roll_r, p) - roll_r;
   };
 
   T fz_f = T(p.static_loads.front_n), fz_r = T(p.static_loads.rear_n), fx_f, fx_r;
@@ -133,8 +134,8 @@ BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const M
 
   const T alpha_f = delta - lane::atan2(vy + p.a_m * r, vx);
   const T alpha_r = -lane::atan2(vy - p.b_m * r, vx);
-  const T fy_f = magic_formula_lateral_n(alpha_f, fz_f, p.tyre) * detail::ellipse_scale(fx_f, fz_f, p);
-  const T fy_r = magic_formula_lateral_n(alpha_r, fz_r, p.tyre) * detail::ellipse_scale(fx_r, fz_r, p);
+  const T fy_f = magic_formula_lateral_n(alpha_f, fz_f, p.tyre) * detail::ellipse_scale(fx_f, p.tyre.D * fz_f, p);
+  const T fy_r = magic_formula_lateral_n(alpha_r, fz_r, p.tyre) * detail::ellipse_scale(fx_r, p.tyre.D * fz_r, p);
 
   const T cd = lane::cos(delta), sd = lane::sin(delta);
   const T ax_body = (fx_r + fx_f * cd - fy_f * sd - f_aero) / p.mass_kg;  // = dvx/dt - r vy

@@ -10,7 +10,7 @@ import statistics
 import sys
 
 LINE = re.compile(r"^case (\S+) (\S+) km/h obstacle (\S+) km/h (\S+)x: (\S+) objective (\S+) \[(\S+)\].*?"
-                  r"(\d+) evaluations, (\S+) CPU s$")
+                  r"(\d+) evaluations, (\S+) CPU s\b")
 
 
 def read(path):

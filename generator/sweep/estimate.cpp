@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cmath>
 
+#include "generator/manoeuvre/baselines.hpp"
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/util/cpu_time.hpp"
 #include "generator/util/random.hpp"
@@ -23,10 +24,21 @@ std::size_t evaluation_budget(const DeSettings& de) {
   return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
 }
 
+std::size_t case_evaluations_max(const CaseSpec& c, const SolveSettings& s) {
+  const EncodingSettings enc = encoding_for(c, s, horizon_of(c, s));
+  std::size_t baselines = 0;
+  for (LabelSource source : baseline_sources)
+    baselines += baseline_family(source, enc, 0.0, 1.0, c.current_speed_mps(), PassSide::left).size();
+  baselines /= gene_count(enc);
+  const std::size_t polish = s.polish.method == PolishMethod::none ? 0 : s.polish.max_evaluations;
+  return baselines + static_cast<std::size_t>(1 + s.restarts) * evaluation_budget(s.de) + polish;
+}
+
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
   const double horizon = horizon_of(c, s);
-  return {evaluation_budget(s.de) * static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s)),
-          s.reference_candidates * static_cast<std::uint64_t>(std::ceil(horizon / s.step_s))};
+  return {case_evaluations_max(c, s) * static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s)),
+          (baseline_sources.size() + s.reference_candidates + 1) *
+              static_cast<std::uint64_t>(std::ceil(horizon / s.step_s))};
 }
 
 SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,

@@ -67,6 +67,7 @@ struct Tally {
       evaluation_nonfinite, cross_check_mismatch, decode_nonfinite;
   double worst_ay_ratio = 0.0;        // max |a_y| / (D g)
   double worst_overspeed_mps = 0.0;   // max (|v| - V0), single-track (yaw energy may turn into speed)
+  double worst_point_overspeed = 0.0;  // max (|v| - V0) / V0, point model
   double worst_energy_gain = -1.0;    // max (E - E0 - W_drive) / (E0 + W_drive)
   double min_vx_mps = std::numeric_limits<double>::infinity();
   void merge(const Tally& o) {
@@ -80,6 +81,7 @@ struct Tally {
       a->merge(*b);
     worst_ay_ratio = std::max(worst_ay_ratio, o.worst_ay_ratio);
     worst_overspeed_mps = std::max(worst_overspeed_mps, o.worst_overspeed_mps);
+    worst_point_overspeed = std::max(worst_point_overspeed, o.worst_point_overspeed);
     worst_energy_gain = std::max(worst_energy_gain, o.worst_energy_gain);
     min_vx_mps = std::min(min_vx_mps, o.min_vx_mps);
   }
@@ -89,7 +91,9 @@ struct Tally {
 // of the energy budget from nowhere, would already be a modelling error.
 constexpr double ay_tolerance = 1e-3;
 constexpr double energy_tolerance = 1e-3;
-constexpr double point_overspeed_tolerance_mps = 1e-6;
+// The point model holds V0 at most: above it by a relative 1e-6 (8 ulps of the
+// search's float lanes, which see the speed rounded to float) is energy from nowhere.
+constexpr double point_overspeed_tolerance = 1e-6;
 
 bool finite(const State& s) {
   return std::isfinite(s.x_m) && std::isfinite(s.y_m) && std::isfinite(s.psi_rad) && std::isfinite(s.vx_mps) &&
@@ -132,7 +136,8 @@ struct StepChecker {
     }
     const double over = std::hypot(s.vx_mps, s.vy_mps) - v0_mps;
     if (model == Model::point) {
-      if (over > point_overspeed_tolerance_mps) t.energy_gain.add(b);
+      t.worst_point_overspeed = std::max(t.worst_point_overspeed, over / v0_mps);
+      if (over > point_overspeed_tolerance * v0_mps) t.energy_gain.add(b);
     } else {
       t.worst_overspeed_mps = std::max(t.worst_overspeed_mps, over);
       const double e0 = 0.5 * params->mass_kg * v0_mps * v0_mps, budget = e0 + e.drive_work_j;
@@ -343,8 +348,9 @@ int main(int argc, char** argv) {
   line("metrics differ from the solver's (runs)", t.cross_check_mismatch);
   fmt::print("  worst |a_y| / (D g) {:.6f}; worst energy above E0 + drive work {:.3e} of it; least vx {:.3e} m/s\n",
              t.worst_ay_ratio, t.worst_energy_gain, t.min_vx_mps);
-  fmt::print("  (single-track: speed above V0 by up to {:.3e} m/s, yaw energy turned into speed and the drive's work)\n",
-             t.worst_overspeed_mps);
+  fmt::print("  (single-track: speed above V0 by up to {:.3e} m/s, yaw energy turned into speed and the drive's work;\n"
+             "  point model: above V0 by up to {:.3e} of it)\n",
+             t.worst_overspeed_mps, t.worst_point_overspeed);
   fmt::print("  time: {:.1f} s CPU, {:.1f} s wall on {} threads\n", cpu_s, wall_s, threads);
   const std::uint64_t bad = t.nonfinite.count + t.decode_nonfinite.count + t.reversing.count +
                             t.ay_over_limit.count + t.energy_gain.count + t.actuator_out_of_range.count +

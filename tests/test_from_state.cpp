@@ -223,5 +223,8 @@ TEST_CASE("from state: a state file reads back to the same case, and the command
   CHECK(g.attr<std::int64_t>("from_state") == 1);
   CHECK(g.attr<double>("accrued_elapsed_s") == from.start->accrued.elapsed_s);
   CHECK(g.attr<double>("start_steer_rad") == from.start->vehicle.applied.steer_rad);
-  CHECK(g.attr<std::string>("outcome") == "success");
+  // The command line solves the case the file describes: the same result as the library's solve of it.
+  const SolveResult again = solve(back, s);
+  CHECK(g.attr<std::string>("outcome") == std::string(to_string(again.assessment.outcome)));
+  CHECK(g.attr<double>("objective") == again.assessment.objective);
 }

@@ -6,7 +6,8 @@
 
 namespace swerve {
 
-// Lane arrays hold a multiple of lane_padding entries.
+// Lane arrays hold a multiple of lane_padding entries: the widest kernel's
+// width (8 floats in an AVX2 register).
 inline constexpr std::size_t lane_padding = 8;
 
 struct LaneBlock {

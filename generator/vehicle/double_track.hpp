@@ -64,7 +64,8 @@ BasicState<T> double_track_derivative(const BasicState<T>& s, const BasicInput<T
   // Ackermann steering: both front wheels turn about one point on the rear
   // axle's line, tan d_left = L tan d / (L - t/2 tan d); written with atan2's
   // arguments so that no angle up to full lock is singular.
-  const T sd = lane::sin(delta), cd = lane::cos(delta);
+  T sd, cd;
+  lane::sincos(delta, sd, cd);
   const T along_l = L * cd - ht * sd, along_r = L * cd + ht * sd, across = L * sd;
   const T norm_l = lane::sqrt(along_l * along_l + across * across);
   const T norm_r = lane::sqrt(along_r * along_r + across * across);

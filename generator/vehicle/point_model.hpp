@@ -32,8 +32,10 @@ BasicState<T> point_derivative(const BasicState<T>& s, const BasicInput<T>& u, c
   const T heading_rate = lane::max(-rate_cap, lane::min(rate_cap, v * u.steer_rad / L));
 
   BasicState<T> d;
-  d.x_m = v * lane::cos(s.psi_rad);
-  d.y_m = v * lane::sin(s.psi_rad);
+  T sp, cp;
+  lane::sincos(s.psi_rad, sp, cp);
+  d.x_m = v * cp;
+  d.y_m = v * sp;
   d.psi_rad = heading_rate;
   d.vx_mps = f_long / p.mass_kg;
   d.vy_mps = T(0.0);

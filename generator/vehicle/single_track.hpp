@@ -88,7 +88,8 @@ Blended<T> blend_kinematic(const BasicState<T>& s, const T& delta, const BodyAcc
   const T w = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
                                                        (p.dynamic_above_mps - p.kinematic_below_mps)));
   Blended<T> out;
-  const T cp = lane::cos(s.psi_rad), sp = lane::sin(s.psi_rad);
+  T sp, cp;
+  lane::sincos(s.psi_rad, sp, cp);
   out.d.x_m = vx * cp - vy * sp;
   out.d.y_m = vx * sp + vy * cp;
   out.d.psi_rad = r;
@@ -137,7 +138,8 @@ BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const M
   const T fy_f = magic_formula_lateral_n(alpha_f, fz_f, p.tyre) * detail::ellipse_scale(fx_f, p.tyre.D * fz_f, p);
   const T fy_r = magic_formula_lateral_n(alpha_r, fz_r, p.tyre) * detail::ellipse_scale(fx_r, p.tyre.D * fz_r, p);
 
-  const T cd = lane::cos(delta), sd = lane::sin(delta);
+  T sd, cd;
+  lane::sincos(delta, sd, cd);
   const T ax_body = (fx_r + fx_f * cd - fy_f * sd - f_aero) / p.mass_kg;  // = dvx/dt - r vy
   const T ay_body = (fy_r + fx_f * sd + fy_f * cd) / p.mass_kg;           // = dvy/dt + r vx
   const T yaw_acc = (p.a_m * (fy_f * cd + fx_f * sd) - p.b_m * fy_r) / p.yaw_inertia_kgm2;

@@ -18,19 +18,20 @@ namespace swerve {
 // convergence study in the README: the thesis's operators, but per-gene
 // mutation 0.02 instead of 0.1 (at 0.1, 7 of 10 trials of an 11-gene member
 // have a gene redrawn at random, which stops the search from refining), F
-// dithered in [0.5, 0.9]. Budget: 120 generations and a stall rule of 30;
-// with lane-balanced steer a search holds its first feasible member at
-// generation 17 (median over the band study; 75th percentile 50), and a search
-// that holds none by then is better restarted (SolveSettings::restarts) than
-// continued: 117 of 122 band cases at 1.96 CPU s a case, against 111 at 2.93
-// with one search of 200 generations and a stall rule of 50 (README).
+// dithered in [0.5, 0.9]. Budget: 240 generations and a stall rule of 60, with
+// restarts (SolveSettings::restarts) for a search that holds no feasible
+// member. Against 120 and 30, in float lanes: 119 of 122 band cases against
+// 117 at a 3.5% lower objective sum, and on the gap study the swerves' median
+// gap to a 10x reference 3.5% against 5.8%, its 90th percentile 16% against
+// 80%, for 1.7x the CPU (docs/studies/2026-12-18-float-lanes.md). Longer
+// single searches without restarts lost (111 of 122 with 200 and 50, README).
 inline DeSettings default_de_settings() {
   DeSettings d;
   d.population = 40;
-  d.generations = 120;
+  d.generations = 240;
   d.mutation_rate = 0.02;
   d.dither = true;
-  d.stall_generations = 30;
+  d.stall_generations = 60;
   // A search that only creeps along a plateau of misses stalls: 23% fewer
   // evaluations on band.toml's 20-case slice and 15% on a 61-case one, every
   // result the same there and on the 122-case band study

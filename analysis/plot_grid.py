@@ -3,7 +3,7 @@
 One row of panels per surface, one panel per obstacle motion on it (speed, and
 any other obstacle parameter the grid varies). Each case is a marker at (speed, gap):
 successes coloured by the optimiser's objective, failures by outcome. Curves are
-SPEC §8's least gaps for braking alone, steering alone, a full lane change and
+docs/method.md §8's least gaps for braking alone, steering alone, a full lane change and
 both together; a case below the combined curve cannot be avoided by anything.
 Curves come from the closed forms in swerve_limits for obstacles at constant
 speed and, for an obstacle that brakes, from the per-case values in /summary
@@ -70,7 +70,7 @@ def _text(a):
 
 
 def _panels(summary):
-    """Surfaces in SPEC order, each with its own obstacle motions (a row's columns:
+    """Surfaces in the usual order (dry, wet, snow, ice), each with its own obstacle motions (a row's columns:
     a lead car braking at a fraction of each surface's friction differs per surface)."""
     surfaces = _text(summary["surface"])
     keys = list(zip(*(summary[k].astype(float).tolist() for k in OBSTACLE_KEYS)))
@@ -199,6 +199,6 @@ def make_figure(datasets):
     fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax, label="optimiser objective [1] (successes)")
     files = os.path.basename(datasets[0].path) if len(datasets) == 1 else f"{len(datasets)} files"
     fig.suptitle(f"success map: {int(np.sum(success))} of {n_cases} cases solved ({files})\n"
-                 f"least gaps of SPEC §8 (clearance margin {margin_m:g} m)", fontsize=11, y=1.0 - 0.12 / height,
+                 f"least gaps of docs/method.md §8 (clearance margin {margin_m:g} m)", fontsize=11, y=1.0 - 0.12 / height,
                  va="top")
     return fig

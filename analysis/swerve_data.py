@@ -13,7 +13,7 @@ import numpy as np
 SCHEMA_NAME = "swerve-dataset"
 SCHEMA_VERSION = 4
 
-# SPEC §2's road: not stored in the files because swerve has no option to change it.
+# docs/method.md §2's road: not stored in the files because swerve has no option to change it.
 LANE_WIDTH_M = 3.5
 RIGHT_EDGE_Y_M = -1.75
 LEFT_EDGE_Y_M = 5.25

@@ -1,7 +1,7 @@
-"""SPEC §8's physical limits as smooth curves over speed, for the grid plot.
+"""docs/method.md §8's physical limits as smooth curves over speed, for the grid plot.
 
 For an obstacle standing still or moving at constant speed the limits are the
-closed forms of SPEC §8 with the closing speed c = v0 − v_obj in place of v0
+closed forms of docs/method.md §8 with the closing speed c = v0 − v_obj in place of v0
 (in the obstacle's frame the ego starts at c and every formula holds as for a
 static obstacle; the ego's own stop does not matter because the relative travel
 peaks when the ego has slowed to v_obj):

@@ -5,7 +5,7 @@
       one solved manoeuvre: road view with the car every 0.5 s, inputs, motion,
       tyres, convergence (FILE: a `swerve solve` case file or a dataset)
   swerve_plot.py grid FILE... [-o OUT] [--format png|svg]
-      success map over speed x gap per surface and obstacle speed with SPEC §8's
+      success map over speed x gap per surface and obstacle speed with docs/method.md §8's
       limits; several files (e.g. one `swerve solve` output per case) are merged
   swerve_plot.py surface RULES.fll [--inputs X Y] [--fix NAME=VALUE]... [--swerve BIN]
       membership functions and control surfaces of a fuzzy rulebase (evaluated

@@ -1,6 +1,6 @@
 // The success-rate study of issue 3 (point 2): cases beyond the braking limit,
 // where steering must do the work, at gaps from 1.0 to 2.0 x the combined
-// brake+steer limit of SPEC §8. Each case is solved on one core (cases run in
+// brake+steer limit of docs/method.md §8. Each case is solved on one core (cases run in
 // parallel across cores); prints Markdown tables: success rate per multiple
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.

@@ -100,7 +100,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--steer-shape", o->steer_shape, "spline (clamped cubic) or polynomial (the thesis's)")
       ->capture_default_str();
   cmd->add_option("--steer-knots", o->steer_knots,
-                  fmt::format("where the steer knots sit: uniform (SPEC 4) or phase (half before the collision "
+                  fmt::format("where the steer knots sit: uniform (docs/method.md §4) or phase (half before the collision "
                               "time, half after; default {})",
                               to_string(SolveSettings{}.steer_knots)));
   cmd->add_option("--steer-balance", o->steer_balance,

@@ -26,7 +26,7 @@ void CaseOptions::add_to(CLI::App& cmd, bool obstacle_required) {
   cmd.add_option("--obstacle-width-m", obstacle_width_m, "obstacle width [m]")->capture_default_str();
   cmd.add_option("--vehicle", vehicle_file, "TOML file overriding vehicle, tyre, switch and actuator parameters");
   cmd.add_flag("--thesis-physics", thesis_physics,
-               "turn every SPEC correction off (the thesis's own model), before --vehicle overrides");
+               "turn every correction to the thesis off (the thesis's own model), before --vehicle overrides");
 }
 
 Scenario CaseOptions::scenario() const {

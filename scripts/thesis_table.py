@@ -1,12 +1,12 @@
 #!/usr/bin/python3
-"""The thesis's table (SPEC §7) rerun with `swerve solve` (issue 3, point 1).
+"""The thesis's table (docs/method.md §7) rerun with `swerve solve` (issue 3, point 1).
 
 Every single-track run of the thesis and its moving-obstacle run, solved three
 ways, printed as one Markdown table:
 
   thesis settings   the thesis's brake cap and horizon and its objective
                     (--objective thesis), on swerve's corrected physics;
-  + thesis physics  the same with --thesis-physics (every SPEC correction off:
+  + thesis physics  the same with --thesis-physics (every correction to the thesis off:
                     swapped static loads, no load transfer, no friction
                     ellipse, drive held under braking);
   swerve defaults   nothing but the case: ideal-ABS brake, estimated horizon,

@@ -12,7 +12,7 @@ inline CaseSpec static_case(double kmh, double gap_m, Surface s = Surface::dry) 
   return c;
 }
 
-// `c` with its gap at `multiple` times the combined limit (SPEC §8).
+// `c` with its gap at `multiple` times the combined limit (docs/method.md §8).
 inline CaseSpec at_multiple(CaseSpec c, double multiple) {
   c.obstacle.gap_m = multiple * case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).combined_gap_m;
   return c;

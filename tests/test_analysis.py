@@ -198,7 +198,7 @@ def check_limits(path):
             for name in ("braking", "steering", "lane_change", "combined"):
                 want, got = float(row[f"{name}_gap_m"]), float(gaps[name][0])
                 check(abs(got - want) <= 1e-6 * max(1.0, want), f"{path}: {name} limit {got} vs swerve's {want}")
-        body = swerve_data.body_geometry_m(ds.vehicle)  # SPEC's Audi TT: bumpers 1.94 m ahead, 2.24 m behind
+        body = swerve_data.body_geometry_m(ds.vehicle)  # the default Audi TT: bumpers 1.94 m ahead, 2.24 m behind
         check(np.allclose(body, (1.94, 2.24, 1.83), atol=1e-12), f"body geometry from vehicle_json: {body}")
     finally:
         ds.close()

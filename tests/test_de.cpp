@@ -1,4 +1,4 @@
-// The differential-evolution optimiser and its ranking (SPEC §6).
+// The differential-evolution optimiser and its ranking (docs/method.md §6).
 #include <tbb/parallel_for.h>
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// The manoeuvre encoding: gene layout, repair, steer and brake shapes (SPEC §4).
+// The manoeuvre encoding: gene layout, repair, steer and brake shapes (docs/method.md §4).
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <array>

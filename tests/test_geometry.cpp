@@ -1,5 +1,5 @@
 // Hand-computed cases and invariances for the rectangle contact measure and
-// the road-edge excess (SPEC §2).
+// the road-edge excess (docs/method.md §2).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

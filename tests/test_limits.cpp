@@ -1,4 +1,4 @@
-// The physical limits of SPEC §8: worked numbers, closed forms, a brute-force
+// The physical limits of docs/method.md §8: worked numbers, closed forms, a brute-force
 // time-stepped check of the exact piecewise kinematics, and monotonicity.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -53,7 +53,7 @@ double stepped_max_relative_m(const LimitInputs& in, double ego_decel_mps2, doub
 
 }  // namespace
 
-TEST_CASE("limits: the SPEC's worked numbers on dry tarmac", "[limits]") {
+TEST_CASE("limits: the worked numbers of docs/method.md §8 on dry tarmac", "[limits]") {
   const LimitInputs in = dry_static(80 * kKmh);
   CHECK(braking_only_gap_m(in) == Approx(25.17).margin(0.01));
   CHECK(steering_only_gap_m(in) == Approx(13.46).margin(0.01));

@@ -168,7 +168,7 @@ TEST_CASE("replay: stored metrics equal a recomputation from the stored trajecto
       const bool stopped = vx.back() == 0.0;
       if (!stopped) CHECK(s.get<double>(p + "time_other_lane_s")[i] == Approx(other).margin(1e-6));
       CHECK(s.get<double>(p + "final_offset_m")[i] == y.back());
-      // SPEC §10 success, recomputed: clear by the margin, on the road, settled in the lane.
+      // docs/method.md §10 success, recomputed: clear by the margin, on the road, settled in the lane.
       const double dy_dt = vx.back() * std::sin(psi.back()) + vy.back() * std::cos(psi.back());
       const bool settled = std::fabs(y.back()) <= margins.settle_offset_m &&
                            std::fabs(dy_dt) <= margins.settle_lateral_speed_mps &&

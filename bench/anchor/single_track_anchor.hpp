@@ -1,5 +1,5 @@
 #pragma once
-// The naive anchor of bench_sim: the single-track model of SPEC §3.3 written
+// The naive anchor of bench_sim: the single-track model of docs/method.md §3.3 written
 // out plainly in scalar double precision (no templates, no lanes, no switches:
 // the product's default model, load transfer, friction ellipse and drive
 // release on) and stepped by classic RK4 with a constant input. Compiled on

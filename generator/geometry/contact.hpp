@@ -1,5 +1,5 @@
 #pragma once
-// Collision measure between two oriented rectangles (SPEC §2): whether they
+// Collision measure between two oriented rectangles (docs/method.md §2): whether they
 // overlap, by how much area, and a signed clearance that is continuous across
 // touching so an optimiser has a gradient out of a collision.
 #include <limits>

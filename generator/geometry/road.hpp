@@ -1,5 +1,5 @@
 #pragma once
-// The two-lane straight road of SPEC §2: ego lane centred on y = 0, the other
+// The two-lane straight road of docs/method.md §2: ego lane centred on y = 0, the other
 // (overtaking) lane to its left, edges at the outer sides of the two lanes.
 #include <algorithm>
 

@@ -105,7 +105,7 @@ const std::vector<SummaryColumn>& summary_columns() {
       {{"horizon_s", Dtype::f64, "s"}, "simulated time T", [](R r, I) -> Value { return r.horizon_s; }},
       {{"collision_time_s", Dtype::f64, "s"}, "when the car, holding its speed, would reach the obstacle",
        [](R r, I) -> Value { return r.collision_time_s; }},
-      {{"braking_gap_m", Dtype::f64, "m"}, "least gap braking alone avoids (SPEC 8)",
+      {{"braking_gap_m", Dtype::f64, "m"}, "least gap braking alone avoids (docs/method.md §8)",
        [](R r, I) -> Value { return r.limits.braking_gap_m; }},
       {{"steering_gap_m", Dtype::f64, "m"}, "least gap steering alone avoids",
        [](R r, I) -> Value { return r.limits.steering_gap_m; }},

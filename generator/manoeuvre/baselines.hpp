@@ -1,13 +1,13 @@
 #pragma once
 // The manoeuvres a safety engineer tries first, as members of a case's
 // encoding, so that the search starts from them and its result is never worse
-// than any of them (SPEC §9: a label beaten by a simple manoeuvre teaches the
+// than any of them (docs/method.md §9: a label beaten by a simple manoeuvre teaches the
 // controller the wrong thing):
 //
 //   full-brake        full braking from t = 0, no steer;
 //   steer-only        the out-and-back steer template (seeds.hpp) from t = 0
 //                     at the friction limit's steer angle, no brake: the
-//                     evasion behind SPEC §8's steering limit, with its return
+//                     evasion behind docs/method.md §8's steering limit, with its return
 //                     to the lane; window and amplitude scanned;
 //   brake-then-steer  full braking, released over brake_release_s so that it
 //                     is off at t_b (or at brake_release_s, if t_b is

@@ -83,7 +83,7 @@ struct PassingShift {
 PassingShift passing_shift(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m);
 inline double side_sign(PassSide s) { return s == PassSide::left ? 1.0 : -1.0; }  // + left, as y
 
-// SPEC §8's limits for the case, with the lateral shift of passing_shift().
+// docs/method.md §8's limits for the case, with the lateral shift of passing_shift().
 Limits case_limits(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m);
 
 // The case's own seed: derived from the base seed and every case parameter,

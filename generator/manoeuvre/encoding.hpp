@@ -1,5 +1,5 @@
 #pragma once
-// The manoeuvre encoding (SPEC §4, thesis §3.3): a member is a gene vector in
+// The manoeuvre encoding (docs/method.md §4, thesis §3.3): a member is a gene vector in
 // [0, 1]^n,  [st1, st2 | sp1 … spN | bt1, bt2, bt3 | bp1],  N = steer_points,
 // and [… | s0, b0] for a case that starts mid-manoeuvre (start_genes below).
 // Times are fractions of the horizon T.
@@ -7,7 +7,7 @@
 // Steer: N knots INSIDE [st1·T, st2·T], value (2 sp_k − 1)·steer_max, plus
 // (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. Where the
 // knots sit (SteerKnots):
-//   uniform (SPEC §4, the thesis): t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1);
+//   uniform (docs/method.md §4, the thesis): t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1);
 //   phase: the same u_k through a time axis bent at B (steer_bend_s, by
 //     default the collision time P·T; solve() uses the time the car has
 //     passed the obstacle):

@@ -1,5 +1,5 @@
 #pragma once
-// The physical limits of SPEC §8: the least gap (ego front bumper to obstacle
+// The physical limits of docs/method.md §8: the least gap (ego front bumper to obstacle
 // rear at t = 0) with which braking, steering, a full lane change, or braking
 // and steering together at the friction limit can still avoid the obstacle.
 // Point-mass kinematics with piecewise-constant accelerations, solved exactly;
@@ -74,7 +74,7 @@ Limits limits_for(const LimitInputs& in);
 // manoeuvre can avoid the obstacle. +inf when the combined limit is 0.
 double gap_over_combined_limit(double gap_m, const Limits& limits);
 
-// Which limits a case's gap lies beyond, for the dataset (SPEC §8).
+// Which limits a case's gap lies beyond, for the dataset (docs/method.md §8).
 struct LimitsBeaten {
   bool braking = false;      // gap > braking limit: braking alone avoids
   bool steering = false;     // gap > steering limit: swerving alone avoids

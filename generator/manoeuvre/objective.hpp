@@ -1,6 +1,6 @@
 #pragma once
 // What a simulated manoeuvre achieved (RunMetrics, gathered step by step) and
-// how it ranks (SPEC.md §5): the default feasibility ranking, and the thesis's
+// how it ranks (docs/method.md §5): the default feasibility ranking, and the thesis's
 // flags with multiplicative penalties, both computed for every run so the two
 // schemes can be compared on the same results.
 #include <limits>

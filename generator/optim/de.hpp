@@ -1,6 +1,6 @@
 #pragma once
 // Differential evolution, DE/best/1 with binomial crossover and the thesis's
-// extra per-gene mutation (SPEC §6). Generic: it sees a box, a batch fitness
+// extra per-gene mutation (docs/method.md §6). Generic: it sees a box, a batch fitness
 // and an optional repair, nothing about cars.
 //
 // One generation, built entirely from the population at its start:

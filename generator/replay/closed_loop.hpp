@@ -2,7 +2,7 @@
 // One scenario driven by a closed-loop controller, or by the plain AEB answer
 // (full braking from t = 0), on the same model, actuators and step as the
 // optimiser's reference run, measured by the same MetricsAccumulator and
-// judged by the same assess() (SPEC §10 success).
+// judged by the same assess() (docs/method.md §10 success).
 #include <cstdint>
 #include <string>
 #include <vector>

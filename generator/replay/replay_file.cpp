@@ -52,9 +52,9 @@ const std::vector<ScenarioColumn>& scenario_columns() {
       {{"obstacle_width_m", Dtype::f64, "m"}, "obstacle width", [](R r) -> Value { return r.spec.obstacle.width_m; }},
       {{"horizon_s", Dtype::f64, "s"}, "simulated time T of every driver (the case's estimate, as solve)",
        [](R r) -> Value { return r.horizon_s; }},
-      {{"braking_gap_m", Dtype::f64, "m"}, "least gap braking alone avoids (SPEC 8)",
+      {{"braking_gap_m", Dtype::f64, "m"}, "least gap braking alone avoids (docs/method.md §8)",
        [](R r) -> Value { return r.limits.braking_gap_m; }},
-      {{"combined_gap_m", Dtype::f64, "m"}, "least gap any manoeuvre can avoid (SPEC 8)",
+      {{"combined_gap_m", Dtype::f64, "m"}, "least gap any manoeuvre can avoid (docs/method.md §8)",
        [](R r) -> Value { return r.limits.combined_gap_m; }},
       {{"gap_over_combined", Dtype::f64, "1"}, "gap over combined_gap_m",
        [](R r) -> Value { return gap_over_combined_limit(r.spec.obstacle.gap_m, r.limits); }},
@@ -69,7 +69,7 @@ const std::vector<ScenarioColumn>& scenario_columns() {
 const std::vector<DriverColumn>& driver_columns() {
   using D = const DriverRun&;
   static const std::vector<DriverColumn> c{
-      {{"success", Dtype::u8, "1"}, "1: no contact within the clearance margin, on the road, settled in the ego lane (SPEC 10)",
+      {{"success", Dtype::u8, "1"}, "1: no contact within the clearance margin, on the road, settled in the ego lane (docs/method.md §10)",
        [](D d) -> Value { return u8(d.assessment.outcome == Outcome::success); }},
       {{"outcome", Dtype::str, "", 12}, "success, collision, off-road, unresolved or not-settled",
        [](D d) -> Value { return std::string(to_string(d.assessment.outcome)); }},

@@ -1,5 +1,5 @@
 #pragma once
-// A case's world: the road, the obstacle and how it moves (SPEC.md §2).
+// A case's world: the road, the obstacle and how it moves (docs/method.md §2).
 #include <algorithm>
 #include <optional>
 

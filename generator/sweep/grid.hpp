@@ -8,7 +8,7 @@
 //   speed_kmh = {start = 30, stop = 80, step = 10}   required
 //   surface = ["dry", "wet"]         default "dry"
 //   gap_m = [20, 30]                 exactly one of gap_m, gap_over_limit and gap_ttc_s
-//   gap_over_limit = [1.1, 1.5]      gap = factor x the case's combined limit (SPEC §8)
+//   gap_over_limit = [1.1, 1.5]      gap = factor x the case's combined limit (docs/method.md §8)
 //   gap_ttc_s = [0.7, 1.0]           gap = time to collision x the closing speed at t = 0
 //   obstacle_speed_kmh = 0           defaults: a stopped car-sized obstacle, centred
 //   obstacle_decel_mps2 = 0

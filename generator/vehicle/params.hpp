@@ -1,6 +1,6 @@
 #pragma once
 // Vehicle, tyre and model-switch parameters: plain data. Defaults are the
-// Audi TT of the thesis (tables 2.1-2.4) with SPEC.md's corrections; a TOML
+// Audi TT of the thesis (tables 2.1-2.4) with the corrections of docs/method.md §3.3; a TOML
 // file can override any field (generator/vehicle/vehicle_toml.hpp).
 #include <array>
 #include <string>
@@ -64,7 +64,7 @@ std::string_view to_string(Surface s);
 // Throws InputError naming `where` when the name is not a surface.
 Surface parse_surface(std::string_view name, std::string_view where);
 
-// The SPEC's corrections to the thesis, each a switch so the thesis's own variant stays runnable.
+// The corrections to the thesis (docs/method.md §3.3), each a switch so the thesis's own variant stays runnable.
 struct ModelSwitches {
   bool corrected_static_loads = true;  // thesis eqs. 2.17-2.18 swap a and b
   bool load_transfer = true;           // longitudinal transfer m a_x h / L

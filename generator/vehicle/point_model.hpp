@@ -1,5 +1,5 @@
 #pragma once
-// The point model of SPEC.md §3.2 (thesis §2.1): all mass at the CG, the car
+// The point model of docs/method.md §3.2 (thesis §2.1): all mass at the CG, the car
 // points where it goes. It exists to tune and test the optimiser quickly.
 //
 // The thesis leaves the lateral-force constant A of F_lat = A delta open. We

@@ -1,5 +1,5 @@
 #pragma once
-// The single-track ("bicycle") model of SPEC.md §3.3 with Pacejka lateral tyre
+// The single-track ("bicycle") model of docs/method.md §3.3 with Pacejka lateral tyre
 // forces: a pure function derivative(state, input, params). Written once as a
 // template so the scalar reference and the SIMD batch path are the same code.
 #include "generator/vehicle/lane_math.hpp"

@@ -11,6 +11,7 @@
 #include "generator/sweep/digest.hpp"
 #include "generator/sweep/merge.hpp"
 #include "generator/sweep/parts.hpp"
+#include "generator/sweep/progress.hpp"
 #include "generator/util/error.hpp"
 #include "test_sweep_fixture.hpp"
 
@@ -184,4 +185,16 @@ TEST_CASE("merge: the result does not depend on how the cases were split into fi
   const std::vector<fs::path> dup{write_part(tmp / "c", root, cases({0, 1})), write_part(tmp / "c", root, cases({3, 1}))};
   CHECK_THROWS_WITH(merge_datasets(dup, tmp / "c.h5", mo), Catch::Contains("cannot merge: case 1 is in both"));
   CHECK_FALSE(fs::exists(tmp / "c.h5"));
+}
+
+TEST_CASE("progress: the ETA weighs the remaining cases by their expected cost when it is known", "[sweep]") {
+  // Half the cases done in 100 s, but they held 80% of the expected work
+  // (a sweep runs its longest cases first): 25 s to go, not another 100 s.
+  ProgressCounts c{10, 5, 0, 5, 100.0, 100.0, 80.0};
+  CHECK_THAT(progress_line(c), Catch::Contains("ETA 25s"));
+  c.work_total = c.work_done = 0.0;  // no costs: by count
+  CHECK_THAT(progress_line(c), Catch::Contains("ETA 1m40s"));
+  // Resumed cases count as done but not towards this run's rate.
+  const ProgressCounts resumed{10, 6, 2, 6, 100.0, 0.0, 0.0};
+  CHECK_THAT(progress_line(resumed), Catch::Contains("ETA 1m40s"));
 }

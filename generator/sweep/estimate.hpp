@@ -31,6 +31,8 @@ struct SweepEstimate {
 
 // Members one search evaluates at most.
 std::size_t evaluation_budget(const DeSettings& de);
+// Members a case's baselines evaluate (solve.cpp picks the best of each family).
+std::size_t baseline_evaluations(const CaseSpec& c, const SolveSettings& s);
 // Members a case evaluates at most: its baselines, every search (the first
 // and each restart) to its budget, and the polish.
 std::size_t case_evaluations_max(const CaseSpec& c, const SolveSettings& s);

@@ -9,6 +9,7 @@
 #include <queue>
 #include <tuple>
 
+#include "generator/manoeuvre/case.hpp"
 #include "generator/sweep/estimate.hpp"
 #include "generator/util/error.hpp"
 
@@ -79,6 +80,14 @@ std::optional<Shard> resolve_shard(std::string_view text, const SlurmArrayEnv& e
 
 std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s) {
   const CaseSteps steps = case_steps(c, s);
+  // Beyond the braking limit full braking's baseline usually stops in time,
+  // with objective 0, and no search runs (solve.cpp): then the case costs its
+  // baselines and reference runs. On learn.toml and a 61-case band.toml slice
+  // this puts the sweep's ETA within about 20% from a tenth of the cases on,
+  // where a cost of every case's whole budget put it 30-160% long.
+  const Limits limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+  if (limits_beaten(c.obstacle.gap_m, limits).braking)
+    return steps.search / case_evaluations_max(c, s) * baseline_evaluations(c, s) + steps.reference;
   return steps.search + steps.reference;
 }
 

@@ -45,7 +45,9 @@ struct SlurmArrayEnv {
 // contiguous (--array=0-15:2 numbers its tasks past COUNT).
 std::optional<Shard> resolve_shard(std::string_view text, const SlurmArrayEnv& env, std::string_view flag);
 
-// The expected cost of a case: its search and reference steps (case_steps).
+// The expected cost of a case in integration steps: case_steps' bound, or
+// only its baselines' and reference runs' where braking alone is expected to
+// avoid the obstacle (docs/method.md §8), as no search runs there.
 std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s);
 
 // `cases` (indices into grid.cases) split into `count` shards, each in

@@ -197,15 +197,22 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     if (!done.contains(c)) by_cost.emplace_back(case_cost(grid.cases[c], settings), c);
   std::stable_sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<std::size_t> missing;
-  for (const auto& [cost, c] : by_cost) missing.push_back(c);
+  double work_total = 0.0;
+  for (const auto& [cost, c] : by_cost) missing.push_back(c), work_total += static_cast<double>(cost);
 
   std::atomic<std::size_t> finished{report.resumed}, successes{report.success};
+  std::atomic<std::uint64_t> work_done{0};
   std::mutex outcome_m;
   std::map<std::string, std::size_t> new_outcomes;
   if (opt.on_start)
     opt.on_start([&, total = report.total, resumed = report.resumed] {
-      return ProgressCounts{total, finished.load(), resumed, successes.load(),
-                            std::chrono::duration<double>(clock_type::now() - t0).count()};
+      return ProgressCounts{total,
+                            finished.load(),
+                            resumed,
+                            successes.load(),
+                            std::chrono::duration<double>(clock_type::now() - t0).count(),
+                            work_total,
+                            static_cast<double>(work_done.load())};
     });
 
   Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
@@ -239,6 +246,7 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
                 ++new_outcomes[outcome];
               }
               committer.add({index, std::move(r)});
+              work_done += by_cost[k].first;
               ++finished;
             }
           },

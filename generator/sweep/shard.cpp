@@ -82,9 +82,9 @@ std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s) {
   const CaseSteps steps = case_steps(c, s);
   // Beyond the braking limit full braking's baseline usually stops in time,
   // with objective 0, and no search runs (solve.cpp): then the case costs its
-  // baselines and reference runs. On learn.toml and a 61-case band.toml slice
-  // this puts the sweep's ETA within about 20% from a tenth of the cases on,
-  // where a cost of every case's whole budget put it 30-160% long.
+  // baselines and reference runs. On a 61-case band.toml slice this put the
+  // sweep's ETA within 20% from a quarter of the cases on (up to 38% long
+  // before), where costing every case its whole budget put it 30-160% long.
   const Limits limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
   if (limits_beaten(c.obstacle.gap_m, limits).braking)
     return steps.search / case_evaluations_max(c, s) * baseline_evaluations(c, s) + steps.reference;

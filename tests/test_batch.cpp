@@ -140,7 +140,7 @@ TEST_CASE("float lanes' sin, cos and tan are within a few float ulps of the doub
     lane::sincos(B::load_aligned(x), bs, bc);
     bs.store_aligned(s);
     bc.store_aligned(c);
-    lane::tan(B::load_aligned(x)).store_aligned(t);
+    lane::tan(B::load_aligned(x), bs, bc).store_aligned(t);
     for (std::size_t j = 0; j < B::size; ++j) {
       const double xd = x[j];
       worst_sincos = std::max({worst_sincos, std::abs(s[j] - std::sin(xd)), std::abs(c[j] - std::cos(xd))});

@@ -137,7 +137,7 @@ BasicState<T> double_track_derivative(const BasicState<T>& s, const BasicInput<T
 
   // Below walking pace, the single-track model's kinematic blend.
   const T ax_kin = (wheel_fx_sum(w) - f_aero) / p.mass_kg;
-  const detail::Blended<T> b = detail::blend_kinematic(s, delta, {ax_body, ay_body, yaw_acc, ax_kin}, p);
+  const detail::Blended<T> b = detail::blend_kinematic(s, delta, sd, cd, {ax_body, ay_body, yaw_acc, ax_kin}, p);
   if (forces) {
     *forces = {0.5 * (alpha_fl + alpha_fr), 0.5 * (alpha_rl + alpha_rr), w.fl.fz_n + w.fr.fz_n, w.rl.fz_n + w.rr.fz_n,
                w.fl.fx_n + w.fr.fx_n,       w.rl.fx_n + w.rr.fx_n,       w.fl.fy_n + w.fr.fy_n, w.rl.fy_n + w.rr.fy_n,

@@ -16,8 +16,10 @@ inline double select(bool c, double a, double b) { return c ? a : b; }
 inline double sqrt(double x) { return std::sqrt(x); }
 inline double sin(double x) { return std::sin(x); }
 inline double cos(double x) { return std::cos(x); }
-inline double tan(double x) { return std::tan(x); }
 inline void sincos(double x, double& s, double& c) { s = std::sin(x), c = std::cos(x); }
+// tan x where its sine and cosine are already known: the float lanes divide
+// them, the scalar path keeps std::tan (the reference's bits).
+inline double tan(double x, double, double) { return std::tan(x); }
 inline double atan(double x) { return std::atan(x); }
 inline double atan2(double y, double x) { return std::atan2(y, x); }
 inline double abs(double x) { return std::fabs(x); }
@@ -69,10 +71,8 @@ template <class A> floats<A> cos(const floats<A>& x) {
   sincos(x, s, c);
   return c;
 }
-template <class A> floats<A> tan(const floats<A>& x) {
-  floats<A> s, c;
-  sincos(x, s, c);
-  return s / c;
+template <class A> floats<A> tan(const floats<A>&, const floats<A>& sin_x, const floats<A>& cos_x) {
+  return sin_x / cos_x;
 }
 
 }  // namespace swerve::lane

@@ -78,11 +78,11 @@ struct Blended {
   T ax_mps2, ay_mps2;  // the CG's body-frame accelerations, blended alike
 };
 template <class T>
-Blended<T> blend_kinematic(const BasicState<T>& s, const T& delta, const BodyAccelerations<T>& a,
-                           const ModelParams& p) {
+Blended<T> blend_kinematic(const BasicState<T>& s, const T& delta, const T& sin_delta, const T& cos_delta,
+                           const BodyAccelerations<T>& a, const ModelParams& p) {
   const double L = p.a_m + p.b_m;
   const T vx = s.vx_mps, vy = s.vy_mps, r = s.r_radps;
-  const T r_kin = vx * lane::tan(delta) / L;
+  const T r_kin = vx * lane::tan(delta, sin_delta, cos_delta) / L;
   const T vy_kin = p.b_m * r_kin;
   const T tau = T(p.kinematic_time_constant_s);
   const T w = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
@@ -145,7 +145,7 @@ BasicState<T> derivative(const BasicState<T>& s, const BasicInput<T>& u, const M
   const T yaw_acc = (p.a_m * (fy_f * cd + fx_f * sd) - p.b_m * fy_r) / p.yaw_inertia_kgm2;
 
   const T ax_kin = (fx_f + fx_r - f_aero) / p.mass_kg;
-  const detail::Blended<T> b = detail::blend_kinematic(s, delta, {ax_body, ay_body, yaw_acc, ax_kin}, p);
+  const detail::Blended<T> b = detail::blend_kinematic(s, delta, sd, cd, {ax_body, ay_body, yaw_acc, ax_kin}, p);
   if (forces) *forces = {alpha_f, alpha_r, fz_f, fz_r, fx_f, fx_r, fy_f, fy_r, b.ax_mps2, b.ay_mps2};
   return b.d;
 }

@@ -103,6 +103,8 @@ TEST_CASE("labels: the baseline families have the shapes they are named for", "[
     CHECK(k.brake_zero_s() <= std::max(k.steer_start_s(), e.brake_release_s) + 1e-9);
     CHECK(k.steer_start_s() > 0.0);
   }
+  // The count the sweep's cost model uses is the families' own.
+  CHECK((brake.size() + steer.size() + both.size()) / g.count == baseline_member_count());
 }
 
 TEST_CASE("labels: the search's margins are stricter than the reference's success", "[labels]") {

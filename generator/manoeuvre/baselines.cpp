@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "generator/manoeuvre/seeds.hpp"
 
@@ -19,6 +20,15 @@ std::string_view to_string(LabelSource s) {
 }
 
 namespace {
+
+// The families' scans. steer-only: windows (multiples of P) x amplitudes (of
+// the friction-limited angle); brake-then-steer: the share of P braked first x
+// windows x amplitudes.
+constexpr double steer_only_windows[] = {1.4, 1.7, 2.0, 2.4, 2.8, 3.3, 3.9, 4.6};
+constexpr double steer_only_amplitudes[] = {0.6, 0.8, 1.0, 1.25};
+constexpr double brake_shares[] = {0.15, 0.3, 0.45, 0.6, 0.75};
+constexpr double brake_then_steer_windows[] = {1.2, 1.7, 2.3, 3.0, 4.0};
+constexpr double brake_then_steer_amplitudes[] = {0.8, 1.0};
 
 struct Member {
   const EncodingSettings& e;
@@ -78,8 +88,8 @@ std::vector<double> baseline_family(LabelSource family, const EncodingSettings& 
     case LabelSource::steer_only: {
       // Peak lateral offset at half the window: from just before P (pass at
       // the peak) to well after it (hold the offset while passing).
-      for (double window : {1.4, 1.7, 2.0, 2.4, 2.8, 3.3, 3.9, 4.6})
-        for (double amplitude : {0.6, 0.8, 1.0, 1.25}) {
+      for (double window : steer_only_windows)
+        for (double amplitude : steer_only_amplitudes) {
           Member m{e};
           m.steer(0.0, std::min(latest_end, window * P), amplitude * friction_steer_rad, side);
           m.append_to(out);
@@ -87,12 +97,12 @@ std::vector<double> baseline_family(LabelSource family, const EncodingSettings& 
       break;
     }
     case LabelSource::brake_then_steer: {
-      for (double brake_share : {0.15, 0.3, 0.45, 0.6, 0.75}) {
+      for (double brake_share : brake_shares) {
         const double t_b = brake_share * P;
         const double v_left = std::max(1.0, speed_mps - mu_g_mps2 * t_b);
         const double steer_rad = friction_steer_rad * (speed_mps * speed_mps) / (v_left * v_left);
-        for (double window : {1.2, 1.7, 2.3, 3.0, 4.0})
-          for (double amplitude : {0.8, 1.0}) {
+        for (double window : brake_then_steer_windows)
+          for (double amplitude : brake_then_steer_amplitudes) {
             Member m{e};
             m.steer(t_b, std::min(latest_end, t_b + window * (P - t_b)), amplitude * steer_rad, side);
             m.brake_until(std::max(0.0, t_b - e.brake_release_s));
@@ -103,6 +113,11 @@ std::vector<double> baseline_family(LabelSource family, const EncodingSettings& 
     }
   }
   return out;
+}
+
+std::size_t baseline_member_count() {
+  return 1 + std::size(steer_only_windows) * std::size(steer_only_amplitudes) +
+         std::size(brake_shares) * std::size(brake_then_steer_windows) * std::size(brake_then_steer_amplitudes);
 }
 
 std::vector<Baseline> best_baselines(const ManoeuvreProblem& problem, double friction_steer_rad, double mu_g_mps2,

@@ -41,6 +41,9 @@ std::string_view to_string(LabelSource s);
 std::vector<double> baseline_family(LabelSource family, const EncodingSettings& encoding, double friction_steer_rad,
                                     double mu_g_mps2, double speed_mps, PassSide side);
 
+// Members every case's baselines evaluate, all families together.
+std::size_t baseline_member_count();
+
 struct Baseline {
   LabelSource source = LabelSource::full_brake;
   std::vector<double> genes;

@@ -24,24 +24,18 @@ std::size_t evaluation_budget(const DeSettings& de) {
   return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
 }
 
-std::size_t baseline_evaluations(const CaseSpec& c, const SolveSettings& s) {
-  const EncodingSettings enc = encoding_for(c, s, horizon_of(c, s));
-  std::size_t values = 0;
-  for (LabelSource source : baseline_sources)
-    values += baseline_family(source, enc, 0.0, 1.0, c.current_speed_mps(), PassSide::left).size();
-  return values / gene_count(enc);
-}
-
-std::size_t case_evaluations_max(const CaseSpec& c, const SolveSettings& s) {
+std::size_t case_evaluations_max(const SolveSettings& s) {
   const std::size_t polish = s.polish.method == PolishMethod::none ? 0 : s.polish.max_evaluations;
-  return baseline_evaluations(c, s) + static_cast<std::size_t>(1 + s.restarts) * evaluation_budget(s.de) + polish;
+  return baseline_member_count() + static_cast<std::size_t>(1 + s.restarts) * evaluation_budget(s.de) + polish;
 }
 
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
   const double horizon = horizon_of(c, s);
-  return {case_evaluations_max(c, s) * static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s)),
+  const auto member = static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s));
+  return {case_evaluations_max(s) * member,
           (baseline_sources.size() + s.reference_candidates + 1) *
-              static_cast<std::uint64_t>(std::ceil(horizon / s.step_s))};
+              static_cast<std::uint64_t>(std::ceil(horizon / s.step_s)),
+          member};
 }
 
 SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& cases, int threads,

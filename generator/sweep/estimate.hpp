@@ -31,17 +31,16 @@ struct SweepEstimate {
 
 // Members one search evaluates at most.
 std::size_t evaluation_budget(const DeSettings& de);
-// Members a case's baselines evaluate (solve.cpp picks the best of each family).
-std::size_t baseline_evaluations(const CaseSpec& c, const SolveSettings& s);
 // Members a case evaluates at most: its baselines, every search (the first
 // and each restart) to its budget, and the polish.
-std::size_t case_evaluations_max(const CaseSpec& c, const SolveSettings& s);
+std::size_t case_evaluations_max(const SolveSettings& s);
 
 // Integration steps a case takes at most: its expected cost, exact integers
 // (so a partition by cost, shard.hpp, is the same on every machine).
 struct CaseSteps {
   std::uint64_t search = 0;     // case_evaluations_max x ceil(horizon / search_step_s), SIMD path
   std::uint64_t reference = 0;  // (baselines + reference_candidates + 1) x ceil(horizon / step_s), scalar path
+  std::uint64_t member = 0;     // ceil(horizon / search_step_s): one member's run at most
 };
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s);
 

@@ -9,6 +9,7 @@
 #include <queue>
 #include <tuple>
 
+#include "generator/manoeuvre/baselines.hpp"
 #include "generator/manoeuvre/case.hpp"
 #include "generator/sweep/estimate.hpp"
 #include "generator/util/error.hpp"
@@ -87,7 +88,7 @@ std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s) {
   // before), where costing every case its whole budget put it 30-160% long.
   const Limits limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
   if (limits_beaten(c.obstacle.gap_m, limits).braking)
-    return steps.search / case_evaluations_max(c, s) * baseline_evaluations(c, s) + steps.reference;
+    return baseline_member_count() * steps.member + steps.reference;
   return steps.search + steps.reference;
 }
 

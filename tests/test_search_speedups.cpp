@@ -170,3 +170,78 @@ TEST_CASE("restarts: a search with no feasible member runs again, and its record
   }
   CHECK(thrice.assessment.outcome != Outcome::success);
 }
+
+TEST_CASE("restarts decide shortfalls: a member short of the margin ranks by its shortfall, below every clear one",
+          "[solve][restarts]") {
+  const SolveSettings s;
+  const CaseSpec c = tight_case();
+  const double horizon = estimate_horizon_s(c, s.vehicle);
+  const EncodingSettings e = encoding_for(c, s, horizon);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const double floor = 1e6;
+  const ManoeuvreProblem q = p.deciding_shortfalls(floor);
+  const std::size_t n = p.dimension(), count = 64;
+  Rng rng(5);
+  std::vector<double> members(count * n);
+  for (double& g : members) g = rng.uniform();
+  const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, PassSide::left);
+  std::copy(seeds.begin(), seeds.end(), members.begin());
+  for (std::size_t i = 0; i < count; ++i) repair(std::span<double>(members).subspan(i * n, n), e);
+  const std::vector<MemberResult> full = p.simulate_members(members, count);
+  const std::vector<MemberResult> decided = q.simulate_members(members, count);
+  std::size_t short_of = 0, stopped_early = 0, clear = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    INFO("member " << i);
+    const Evaluation& a = full[i].assessment.evaluation;
+    const Evaluation& b = decided[i].assessment.evaluation;
+    if (full[i].metrics.min_clearance_m >= s.objective.clearance_margin_m) {
+      ++clear;  // never short of the margin: judged exactly as before
+      CHECK(b.objective == a.objective);
+      CHECK(b.violation == a.violation);
+      CHECK(decided[i].metrics.final_x_m == full[i].metrics.final_x_m);
+      continue;
+    }
+    ++short_of;
+    // Its shortfall and road excess up to the end of the shortfall, above the floor:
+    // never more than the full run's violation, which adds the settling terms.
+    REQUIRE(b.violation >= floor);
+    const double shortfall_m = s.objective.clearance_margin_m - decided[i].metrics.min_clearance_m;
+    CHECK(b.violation >= floor + 10.0 * shortfall_m - 1e-9);
+    CHECK(b.violation - floor <= a.violation + 1e-9);
+    stopped_early += decided[i].metrics.final_x_m < full[i].metrics.final_x_m;
+  }
+  REQUIRE(short_of > 0);
+  REQUIRE(clear > 0);
+  CHECK(stopped_early > 0);  // the test exercises the early stop, not only the ranking
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = 0; j < count; ++j)
+      if (full[i].metrics.min_clearance_m >= s.objective.clearance_margin_m &&
+          full[j].metrics.min_clearance_m < s.objective.clearance_margin_m)
+        CHECK(better(decided[i].assessment.evaluation, decided[j].assessment.evaluation));
+}
+
+TEST_CASE("restarts: one that clears nothing stops after the stall generations; the first search is unchanged",
+          "[solve][restarts]") {
+  SolveSettings s;
+  s.de.population = 16;
+  s.de.generations = 80;
+  s.de.stall_generations = 10;
+  CaseSpec c = tight_case();
+  const Limits L = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+  c.obstacle.gap_m = 0.8 * L.combined_gap_m;  // hopeless: no member clears
+  s.restarts = 0;
+  const SolveResult once = solve(c, s);
+  s.restarts = 2;
+  const SolveResult thrice = solve(c, s);
+  REQUIRE_FALSE(feasible(thrice.search.best));
+  std::vector<std::size_t> generations(3, 0);
+  for (const DeGeneration& g : thrice.search.history) {
+    REQUIRE(g.search < 3);
+    ++generations[g.search];
+  }
+  CHECK(generations[0] == once.search.history.size());
+  CHECK(generations[0] > s.de.stall_generations + 1);  // the first search ran longer than a restart may
+  CHECK(generations[1] == s.de.stall_generations + 1);  // the initial population, then the stall
+  CHECK(generations[2] == s.de.stall_generations + 1);
+  CHECK(thrice.search.best.violation == once.search.best.violation);  // no restart cleared: the first search's
+}

@@ -23,6 +23,12 @@ using h5::Dtype;
 
 namespace {
 
+// A restart's ranking (solve.cpp) puts members short of the clearance margin above a floor.
+constexpr std::string_view kBestViolationDoc =
+    "violation of the generation's best member as its search ranks it (0: feasible; in a restart after a first "
+    "search that fell 0.1 m or more short of the clearance margin, a member still short of it ranks at 1e6 plus "
+    "its shortfall and road terms)";
+
 using Value = std::variant<double, std::uint64_t, std::int32_t, std::uint8_t, std::string>;
 
 // One column of /summary: its field, meaning, and where its value comes from.
@@ -304,7 +310,7 @@ std::vector<LayoutItem> case_dataset_layout() {
   for (const LayoutItem& h : std::vector<LayoutItem>{
            {"generation", "u64", "1", "generation (0: the initial population)"},
            {"best_objective", "f64", "1", "objective of the generation's best member"},
-           {"best_violation", "f64", "m", "violation of the generation's best member (0: feasible)"},
+           {"best_violation", "f64", "m", std::string(kBestViolationDoc)},
            {"best_feasible", "u8", "1", "1 if the best member is feasible"},
            {"dead", "u64", "1", "dead members (thesis flag 4) in the population"},
            {"evaluations", "u64", "1", "cumulative fitness evaluations"},
@@ -627,7 +633,7 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   }
   h5::write_column(h, "generation", gen, "1", "generation (0: the initial population)");
   h5::write_column(h, "best_objective", obj, "1", "objective of the generation's best member");
-  h5::write_column(h, "best_violation", vio, "m", "violation of the generation's best member (0: feasible)");
+  h5::write_column(h, "best_violation", vio, "m", kBestViolationDoc);
   h5::write_column(h, "best_feasible", feas, "1", "1 if the best member is feasible");
   h5::write_column(h, "dead", dead, "1", "dead members (thesis flag 4) in the population");
   h5::write_column(h, "evaluations", evals, "1", "cumulative fitness evaluations");

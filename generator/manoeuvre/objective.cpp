@@ -95,6 +95,7 @@ void MetricsAccumulator::add(double t_s, const State& s, double ay_mps2, double 
   m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, sc_->road));
   if (sc_->obstacle) {
     const Contact c = contact(car, obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s));
+    last_clearance_m_ = c.clearance_m;
     m_.min_clearance_m = std::min(m_.min_clearance_m, c.clearance_m);
     m_.max_overlap_area_m2 = std::max(m_.max_overlap_area_m2, c.overlap_area_m2);
     if (c.overlap && std::isnan(m_.first_contact_s)) m_.first_contact_s = t_s;
@@ -165,6 +166,12 @@ Evaluation running_lower_bound(const RunMetrics& m, const ObjectiveSettings& s, 
   // assess() adds weight_position * f_position >= 0 to this same sum.
   const double objective = s.weight_time * f_time(m) + s.weight_lateral * f_lateral(m, s, gravity_mps2);
   return {objective, kCollisionWeight * clearance_shortfall_m(m, s) + kRoadWeight * road_violation_m(m, s), false};
+}
+
+Evaluation shortfall_evaluation(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double floor) {
+  Evaluation e = running_lower_bound(m, s, gravity_mps2);
+  e.violation += floor;
+  return e;
 }
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {

@@ -112,12 +112,15 @@ class MetricsAccumulator {
   // obstacle is at rest or ahead and moving away.
   bool rest_is_static(double t_s, const State& s) const;
   const RunMetrics& metrics() const { return m_; }
+  // The clearance at the last step added (infinite without an obstacle).
+  double last_clearance_m() const { return last_clearance_m_; }
 
  private:
   const Scenario* sc_ = nullptr;
   const VehicleParams* v_ = nullptr;
   double divider_y_m_ = 0.0;
   double end_s_ = 0.0;  // this run's end on its own clock
+  double last_clearance_m_ = RunMetrics::inf;
   RunMetrics m_;
 };
 
@@ -143,5 +146,9 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
 // end terms taken as zero. Same arithmetic as assess(), so the bound holds in
 // floating point too. Only for ObjectiveKind::feasibility.
 Evaluation running_lower_bound(const RunMetrics& so_far, const ObjectiveSettings& s, double gravity_mps2);
+
+// The search's judgement of a member that fell short of the clearance margin:
+// ranked by the shortfall and the road excess alone, `floor` above them.
+Evaluation shortfall_evaluation(const RunMetrics& so_far, const ObjectiveSettings& s, double gravity_mps2, double floor);
 
 }  // namespace swerve

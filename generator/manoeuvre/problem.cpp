@@ -18,21 +18,34 @@ struct SearchClient {
   std::span<const Manoeuvre> manoeuvres;
   std::span<MetricsAccumulator> metrics;
   double step_s;
+  const ObjectiveSettings* objective = nullptr;  // the feasibility objective, else null
+  double gravity_mps2 = 0.0;
   // With incumbents (one per member, feasibility objective only), a member
   // is stopped as soon as running_lower_bound() proves it cannot beat its
-  // own; cut[i] then holds that bound, which is its evaluation.
-  std::span<const Evaluation> incumbents;
-  const ObjectiveSettings* objective = nullptr;
-  double gravity_mps2 = 0.0;
-  std::vector<std::optional<Evaluation>> cut;
+  // own; decided[i] then holds that bound, which is its evaluation.
+  std::span<const Evaluation> incumbents{};
+  // With a shortfall floor (ManoeuvreProblem::deciding_shortfalls), a member
+  // short of the clearance margin is decided once its shortfall ends.
+  std::optional<double> shortfall_floor{};
+  std::vector<unsigned char> short_of_margin{};
+  std::vector<std::optional<Evaluation>> decided{};
 
   Input command(std::size_t i, double t) { return {manoeuvres[i].steer_rad(t), manoeuvres[i].brake_n(t)}; }
   bool observe(std::size_t i, const LaneSample& s) {
     metrics[i].add(s.t_s, s.state, s.ay_mps2, step_s);
+    if (shortfall_floor) {
+      if (metrics[i].last_clearance_m() < objective->clearance_margin_m) short_of_margin[i] = 1;
+      else if (short_of_margin[i]) {
+        decided[i] = shortfall_evaluation(metrics[i].metrics(), *objective, gravity_mps2, *shortfall_floor);
+        return false;
+      }
+    }
     if (!incumbents.empty()) {
-      const Evaluation bound = running_lower_bound(metrics[i].metrics(), *objective, gravity_mps2);
+      const Evaluation bound =
+          short_of_margin[i] ? shortfall_evaluation(metrics[i].metrics(), *objective, gravity_mps2, *shortfall_floor)
+                             : running_lower_bound(metrics[i].metrics(), *objective, gravity_mps2);
       if (cannot_beat(bound, incumbents[i])) {
-        cut[i] = bound;
+        decided[i] = bound;
         return false;
       }
     }
@@ -74,18 +87,23 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
   }
   BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_, scenario_.start);
   SearchClient client{manoeuvres, metrics, step_s_};
-  if (!incumbents.empty() && objective_.kind == ObjectiveKind::feasibility) {
-    client.incumbents = incumbents.subspan(first, count);
+  if (objective_.kind == ObjectiveKind::feasibility) {
     client.objective = &objective_;
     client.gravity_mps2 = cfg_.vehicle.gravity_mps2;
-    client.cut.resize(count);
+    client.shortfall_floor = shortfall_floor_;
+    if (!incumbents.empty()) client.incumbents = incumbents.subspan(first, count);
   }
+  client.short_of_margin.assign(count, 0);
+  client.decided.resize(count);
   runner.run(count, steps_, client);
   for (std::size_t i = 0; i < count; ++i) {
     out[first + i].metrics = metrics[i].metrics();
     out[first + i].assessment =
         assess(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, scenario_.road.lane_width_m);
-    if (!client.cut.empty() && client.cut[i]) out[first + i].assessment.evaluation = *client.cut[i];
+    if (client.decided[i]) out[first + i].assessment.evaluation = *client.decided[i];
+    else if (client.short_of_margin[i])  // short of the margin until the end
+      out[first + i].assessment.evaluation =
+          shortfall_evaluation(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, *shortfall_floor_);
   }
 }
 

@@ -2,6 +2,7 @@
 // One case as an optimisation problem over [0, 1]^n (pagmo-style: the
 // optimiser sees dimension, bounds, repair and a batch fitness, nothing else).
 // A batch is simulated side by side on the SIMD path at the search step.
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -35,6 +36,15 @@ class ManoeuvreProblem {
   // The same simulation with everything it measured, for any number of members.
   std::vector<MemberResult> simulate_members(std::span<const double> members, std::size_t count) const;
 
+  // The same problem, judging a member that falls short of the clearance
+  // margin by its shortfall alone (objective.hpp's shortfall_evaluation), so
+  // that it is decided, and stops being simulated, once the shortfall ends.
+  ManoeuvreProblem deciding_shortfalls(double floor) const {
+    ManoeuvreProblem p = *this;
+    p.shortfall_floor_ = floor;
+    return p;
+  }
+
   const EncodingSettings& encoding() const { return encoding_; }
   std::size_t steps() const { return steps_; }
 
@@ -53,6 +63,7 @@ class ManoeuvreProblem {
   double step_s_;
   std::size_t steps_;
   bool parallel_;
+  std::optional<double> shortfall_floor_;
 };
 
 }  // namespace swerve

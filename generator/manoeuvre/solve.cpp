@@ -47,6 +47,25 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
   return v.wheelbase_m() * mu * v.gravity_mps2 / (speed * speed);
 }
 
+// Restarts after a first search whose best member fell at least this far short
+// of the clearance margin rank every member that falls short below every member
+// that clears, by its shortfall alone, and stop simulating it once the
+// shortfall ends (ManoeuvreProblem::deciding_shortfalls). The floor puts those
+// members 1e6 above any violation of a member that clears; with the stall
+// rule's violation fraction (0.01) no change of shortfall then counts as
+// progress, so a restart that clears nothing stops after stall_generations.
+// Where the first search came within 0.1 m, the restarts rank as it did: on the
+// band study two snow cases (130 km/h, 1.6-1.7x, first searches 0.05 m short)
+// were rescued only that way (docs/studies/2026-12-18-decided-shortfalls.md).
+constexpr double kDeepShortfall_m = 0.1;
+constexpr double kShortfallFloor = 1e6;
+
+bool fell_far_short(const ManoeuvreProblem& problem, const DeResult& search, const ObjectiveSettings& objective) {
+  if (feasible(search.best)) return false;
+  const std::vector<MemberResult> best = problem.simulate_members(search.best_x, 1);
+  return objective.clearance_margin_m - best.front().metrics.min_clearance_m >= kDeepShortfall_m;
+}
+
 // `into` becomes the record of both searches, one after the other: its
 // history goes on with `next`'s generations, and its counters count both.
 void append_record(DeResult& into, const DeResult& next) {
@@ -167,9 +186,13 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation*
   r.search = differential_evolution(problem, de, r.seed, seeds);
   // A search that found no feasible member has usually converged on the wrong
   // side of a constraint; a fresh population from another seed often does not.
+  // Where it fell far short of the obstacle, the restarts look for a way past
+  // it first (restart_problem).
+  const ManoeuvreProblem restart_problem =
+      fell_far_short(problem, r.search, search_obj) ? problem.deciding_shortfalls(kShortfallFloor) : problem;
   for (int k = 1; k <= s.restarts && !feasible(r.search.best); ++k) {
     const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{static_cast<double>(k)});
-    DeResult again = differential_evolution(problem, s.de, seed, seeds);
+    DeResult again = differential_evolution(restart_problem, s.de, seed, seeds);
     const bool improved = better(again.best, r.search.best);
     append_record(r.search, again);
     if (improved) take_outcome(r.search, std::move(again));

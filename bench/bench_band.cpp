@@ -63,8 +63,6 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--stall-tolerance")) base.de.stall_tolerance = next();
     else if (!std::strcmp(argv[i], "--stall-violation-fraction")) base.de.stall_violation_fraction = next();
-    else if (!std::strcmp(argv[i], "--give-up-generations")) base.de.give_up_generations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--give-up-violation")) base.de.give_up_violation = next();
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
     else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");

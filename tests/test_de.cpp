@@ -102,15 +102,6 @@ struct Flat {
   }
 };
 
-// Never feasible: the violation falls towards 2 as gene 0 falls towards 0.
-struct Unreachable {
-  std::size_t dimension() const { return 2; }
-  std::pair<std::vector<double>, std::vector<double>> get_bounds() const { return {{0.0, 0.0}, {1.0, 1.0}}; }
-  void evaluate(std::span<const double> m, std::size_t count, std::span<Evaluation> out) const {
-    for (std::size_t i = 0; i < count; ++i) out[i] = {m[i * 2 + 1], 2.0 + m[i * 2], false};
-  }
-};
-
 // A repair that snaps gene 0 onto a 0.25 grid: everything evaluated must be on it.
 struct Snapped : Sphere {
   Snapped() { n = 2; lo = 0.0; hi = 1.0; }
@@ -334,28 +325,6 @@ TEST_CASE("dead members are replaced at the set probability", "[de]") {
 
 TEST_CASE("stopping rules: stall, generation and evaluation budgets", "[de]") {
   DeSettings s;
-  SECTION("give up: still infeasible by give_up_violation after give_up_generations") {
-    s.generations = 200;
-    s.stall_generations = 0;
-    s.give_up_generations = 15;
-    s.give_up_violation = 2.5;  // Unreachable's best falls below it within a few generations
-    const DeResult kept = differential_evolution(Unreachable{}, s, 3);
-    CHECK(kept.stop == StopReason::generation_budget);
-    CHECK(kept.generations == 200);
-    CHECK(kept.best.violation < 2.5);
-    s.give_up_violation = 2.0;  // never reached
-    const DeResult gave_up = differential_evolution(Unreachable{}, s, 3);
-    CHECK(gave_up.stop == StopReason::gave_up);
-    CHECK(to_string(gave_up.stop) == "gave_up");
-    CHECK(gave_up.generations == 15);
-    CHECK(gave_up.history.size() == 16);
-    CHECK(gave_up.history[15].best_violation == kept.history[15].best_violation);  // the same search till then
-    const DeResult solved = differential_evolution(SmallBall{}, s, 3);  // violation always below 2: runs on
-    CHECK(solved.stop == StopReason::generation_budget);
-    CHECK(feasible(solved.best));
-    s.give_up_violation = 0.0;
-    CHECK_THROWS_WITH(differential_evolution(Unreachable{}, s, 3), Catch::Contains("give_up_violation"));
-  }
   SECTION("nothing ever improves: stops after stall_generations") {
     const DeResult r = differential_evolution(Flat{}, s, 1);
     CHECK(r.stop == StopReason::stalled);

@@ -133,7 +133,7 @@ const std::vector<SummaryColumn>& summary_columns() {
        [](R r, I) -> Value { return std::uint64_t{r.search.evaluations}; }},
       {{"generations", Dtype::u64, "1"}, "generations run after the initial population",
        [](R r, I) -> Value { return std::uint64_t{r.search.generations}; }},
-      {{"stop_reason", Dtype::str, "", 20}, "generation_budget, stalled, evaluation_budget or gave_up",
+      {{"stop_reason", Dtype::str, "", 20}, "generation_budget, stalled or evaluation_budget",
        [](R r, I) -> Value { return std::string(to_string(r.search.stop)); }},
       {{"seed", Dtype::u64, "1"}, "the case's own seed, derived from the base seed and its parameters",
        [](R r, I) -> Value { return std::uint64_t{r.seed}; }},
@@ -411,8 +411,6 @@ std::string settings_json(const SolveSettings& s) {
                     {"stall_generations", d.stall_generations},
                     {"stall_tolerance", d.stall_tolerance},
                     {"stall_violation_fraction", d.stall_violation_fraction},
-                    {"give_up_generations", d.give_up_generations},
-                    {"give_up_violation", d.give_up_violation},
                     {"max_evaluations", d.max_evaluations}};
   j["search_step_s"] = s.search_step_s;
   j["step_s"] = s.step_s;

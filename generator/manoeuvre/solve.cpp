@@ -190,14 +190,9 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation*
   // it first (restart_problem).
   const ManoeuvreProblem restart_problem =
       fell_far_short(problem, r.search, search_obj) ? problem.deciding_shortfalls(kShortfallFloor) : problem;
-  // The give-up rule ends a first search that is far from feasible so that
-  // the restarts get to try; a restart that has cleared the obstacle runs on
-  // (with it, an ice case, 60 km/h 1.9x, lost the restart that solved it).
-  DeSettings restart_de = s.de;
-  restart_de.give_up_generations = 0;
   for (int k = 1; k <= s.restarts && !feasible(r.search.best); ++k) {
     const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{static_cast<double>(k)});
-    DeResult again = differential_evolution(restart_problem, restart_de, seed, seeds);
+    DeResult again = differential_evolution(restart_problem, s.de, seed, seeds);
     const bool improved = better(again.best, r.search.best);
     append_record(r.search, again);
     if (improved) take_outcome(r.search, std::move(again));

@@ -37,13 +37,6 @@ inline DeSettings default_de_settings() {
   // result the same there and on the 122-case band study
   // (docs/studies/2026-12-18-restarts.md).
   d.stall_violation_fraction = 0.01;
-  // A first search still infeasible by 3 (0.3 m short of the obstacle, or as
-  // far from settling) after 60 generations gives up, and the restarts try:
-  // 18% less CPU on band.toml's 20-case slice and 4% on a 61-case one, every
-  // success and its objective the same there and on the band study
-  // (docs/studies/2026-12-18-decided-shortfalls.md). Restarts run without it.
-  d.give_up_generations = 60;
-  d.give_up_violation = 3.0;
   return d;
 }
 

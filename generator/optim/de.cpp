@@ -74,13 +74,6 @@ class Run {
         result_.stop = StopReason::stalled;
         break;
       }
-      if (s_.give_up_generations > 0 && result_.generations >= s_.give_up_generations) {
-        const Evaluation& best = evals_[best_index(evals_)];
-        if (!best.dead && best.violation >= s_.give_up_violation) {
-          result_.stop = StopReason::gave_up;
-          break;
-        }
-      }
       if (s_.max_evaluations > 0 && result_.evaluations + n_ > s_.max_evaluations) {
         result_.stop = StopReason::evaluation_budget;
         break;
@@ -230,8 +223,6 @@ void validate(const DeSettings& s) {
           [&] { return fmt::format("must be in [0, 1] (got {})", s.death_replacement); });
   require(s.stall_violation_fraction >= 0.0 && s.stall_violation_fraction < 1.0, "stall_violation_fraction",
           [&] { return fmt::format("must be in [0, 1) (got {})", s.stall_violation_fraction); });
-  require(s.give_up_generations == 0 || (std::isfinite(s.give_up_violation) && s.give_up_violation > 0.0),
-          "give_up_violation", [&] { return fmt::format("must be finite and > 0 (got {})", s.give_up_violation); });
   require(std::isfinite(s.stall_tolerance) && s.stall_tolerance >= 0.0, "stall_tolerance",
           [&] { return fmt::format("must be finite and >= 0 (got {})", s.stall_tolerance); });
   require(s.max_evaluations == 0 || s.max_evaluations >= s.population, "max_evaluations", [&] {
@@ -245,7 +236,6 @@ std::string_view to_string(StopReason reason) noexcept {
     case StopReason::generation_budget: return "generation_budget";
     case StopReason::stalled: return "stalled";
     case StopReason::evaluation_budget: return "evaluation_budget";
-    case StopReason::gave_up: return "gave_up";
   }
   return "unknown";
 }

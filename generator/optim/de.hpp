@@ -53,18 +53,13 @@ struct DeSettings {
   // also at least this fraction of the violation: a search creeping along a
   // plateau of misses stalls instead of spending its budget there.
   double stall_violation_fraction = 0.0;
-  // A search whose best member is still infeasible by at least
-  // give_up_violation once it has run give_up_generations generations stops
-  // (StopReason::gave_up), leaving its budget to a fresh start. 0: never.
-  std::size_t give_up_generations = 0;
-  double give_up_violation = 0.0;     // > 0 when give_up_generations is
   std::size_t max_evaluations = 0;    // evaluation budget incl. the initial population; 0 = none
 };
 
 // Throws InputError naming the setting when a value is out of range.
 void validate(const DeSettings& settings);
 
-enum class StopReason { generation_budget, stalled, evaluation_budget, gave_up };
+enum class StopReason { generation_budget, stalled, evaluation_budget };
 
 std::string_view to_string(StopReason reason) noexcept;
 

@@ -123,8 +123,6 @@ void read_optimiser(TomlSection& s, DeSettings& d) {
   read_count(s, "stall_generations", d.stall_generations, 0, 1000000);
   s.read("stall_tolerance", d.stall_tolerance, NumberCheck::non_negative());
   s.read("stall_violation_fraction", d.stall_violation_fraction, NumberCheck::between(0.0, 0.99));
-  read_count(s, "give_up_generations", d.give_up_generations, 0, 1000000);
-  s.read("give_up_violation", d.give_up_violation, NumberCheck::positive());
   read_count(s, "max_evaluations", d.max_evaluations, 0, std::int64_t{1} << 40);
   if (d.max_evaluations != 0 && d.max_evaluations < d.population)
     s.fail("max_evaluations", fmt::format("must be 0 (no budget) or at least the population {}", d.population));

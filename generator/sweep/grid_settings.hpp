@@ -14,8 +14,7 @@
 //                thesis_far_off_road_m, thesis_penalties = [flag1, flag2, flag3]
 //   [optimiser]  population, generations, weight_f, dither, weight_f_lo, weight_f_hi,
 //                crossover_rate, mutation_rate, death_replacement, stall_generations,
-//                stall_tolerance, stall_violation_fraction, give_up_generations,
-//                give_up_violation, max_evaluations
+//                stall_tolerance, stall_violation_fraction, max_evaluations
 //   [vehicle] [tyres.*] [switches] [actuators]   as in vehicle files (generator/io/vehicle_toml.hpp)
 //   [sensing]    obstacle_noise, obstacle_latency_s, friction_bias, nominal_tyres,
 //                estimate_lead_decel, decel_filter_time_constant_s (replay only)

@@ -83,9 +83,10 @@ std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s) {
   const CaseSteps steps = case_steps(c, s);
   // Beyond the braking limit full braking's baseline usually stops in time,
   // with objective 0, and no search runs (solve.cpp): then the case costs its
-  // baselines and reference runs. On a 61-case band.toml slice this put the
-  // sweep's ETA within 20% from a quarter of the cases on (up to 38% long
-  // before), where costing every case its whole budget put it 30-160% long.
+  // baselines and reference runs. Costing every case its whole budget had put
+  // a 61-case band.toml slice's ETA 30-160% long. Since restarts in which
+  // nothing clears stop early, the long-horizon cases cost less than this says
+  // and the ETA runs up to 47% short (docs/studies/2026-12-18-decided-shortfalls.md).
   const Limits limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
   if (limits_beaten(c.obstacle.gap_m, limits).braking)
     return baseline_member_count() * steps.member + steps.reference;

@@ -74,8 +74,8 @@ TEST_CASE("shard: the partition is disjoint, covers every case, and balances exp
   const std::vector<std::size_t> cases = all_cases(g);
   std::uint64_t lo = UINT64_MAX, hi = 0;
   for (const CaseSpec& c : g.cases) {
-    lo = std::min(lo, case_cost(c, g.settings));
-    hi = std::max(hi, case_cost(c, g.settings));
+    lo = std::min(lo, case_cost(c, g.settings).steps);
+    hi = std::max(hi, case_cost(c, g.settings).steps);
   }
   REQUIRE(hi > 2 * lo);  // costs vary widely, so balancing is not a matter of counting
   for (std::size_t n : {1, 2, 7, 16, 64}) {

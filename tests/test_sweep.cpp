@@ -187,12 +187,12 @@ TEST_CASE("merge: the result does not depend on how the cases were split into fi
   CHECK_FALSE(fs::exists(tmp / "c.h5"));
 }
 
-TEST_CASE("progress: the ETA weighs the remaining cases by their expected cost when it is known", "[sweep]") {
-  // Half the cases done in 100 s, but they held 80% of the expected work
-  // (a sweep runs its longest cases first): 25 s to go, not another 100 s.
-  ProgressCounts c{10, 5, 0, 5, 100.0, 100.0, 80.0};
-  CHECK_THAT(progress_line(c), Catch::Contains("ETA 25s"));
-  c.work_total = c.work_done = 0.0;  // no costs: by count
+TEST_CASE("progress: the ETA goes by the expected seconds left when they are known", "[sweep]") {
+  // Half the cases done in 100 s (150 thread-seconds), but the half left is
+  // expected to take 30 thread-seconds: 20 s to go, not another 100 s.
+  ProgressCounts c{10, 5, 0, 5, 100.0, 30.0, 150.0};
+  CHECK_THAT(progress_line(c), Catch::Contains("ETA 20s"));
+  c.work_left_s = c.work_done_s = 0.0;  // nothing known: by count
   CHECK_THAT(progress_line(c), Catch::Contains("ETA 1m40s"));
   // Resumed cases count as done but not towards this run's rate.
   const ProgressCounts resumed{10, 6, 2, 6, 100.0, 0.0, 0.0};

@@ -18,10 +18,10 @@ struct ProgressCounts {
   std::size_t resumed = 0;  // finished by earlier runs
   std::size_t success = 0;  // successes among the finished
   double elapsed_s = 0.0;   // of this run
-  // The expected cost of this run's cases and of those it has finished (any
-  // unit): when given, the ETA weighs the remaining cases by it, which a run
-  // that takes its longest cases first needs (by count its ETA starts 2-7x too long).
-  double work_total = 0.0, work_done = 0.0;
+  // One thread's seconds expected for the unfinished cases, and taken by the
+  // finished ones (RemainingTime, eta.hpp): when given, ETA = elapsed x
+  // left / done; otherwise the ETA goes by the count of cases.
+  double work_left_s = 0.0, work_done_s = 0.0;
 };
 
 // "45s", "12m05s", "3h07m".

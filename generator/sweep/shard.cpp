@@ -79,18 +79,16 @@ std::optional<Shard> resolve_shard(std::string_view text, const SlurmArrayEnv& e
   return parse_shard(text, flag);
 }
 
-std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s) {
+CaseCost case_cost(const CaseSpec& c, const SolveSettings& s) {
   const CaseSteps steps = case_steps(c, s);
   // Beyond the braking limit full braking's baseline usually stops in time,
   // with objective 0, and no search runs (solve.cpp): then the case costs its
-  // baselines and reference runs. Costing every case its whole budget had put
-  // a 61-case band.toml slice's ETA 30-160% long. Since restarts in which
-  // nothing clears stop early, the long-horizon cases cost less than this says
-  // and the ETA runs up to 47% short (docs/studies/2026-12-18-decided-shortfalls.md).
+  // baselines and reference runs. A step's price in seconds differs between
+  // surfaces, which the ETA learns (eta.hpp).
   const Limits limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
   if (limits_beaten(c.obstacle.gap_m, limits).braking)
-    return baseline_member_count() * steps.member + steps.reference;
-  return steps.search + steps.reference;
+    return {baseline_member_count() * steps.member + steps.reference, false};
+  return {steps.search + steps.reference, true};
 }
 
 std::vector<std::vector<std::size_t>> partition_cases(const Grid& grid, const std::vector<std::size_t>& cases,
@@ -100,7 +98,7 @@ std::vector<std::vector<std::size_t>> partition_cases(const Grid& grid, const st
                                  cases.size()));
   std::vector<std::pair<std::uint64_t, std::size_t>> by_cost;  // (cost, case index)
   by_cost.reserve(cases.size());
-  for (std::size_t i : cases) by_cost.emplace_back(case_cost(grid.cases.at(i), grid.settings), i);
+  for (std::size_t i : cases) by_cost.emplace_back(case_cost(grid.cases.at(i), grid.settings).steps, i);
   std::sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
@@ -123,7 +121,7 @@ ShardBalance shard_balance(const Grid& grid, const std::vector<std::vector<std::
   ShardBalance b;
   for (const auto& s : shards) {
     std::uint64_t c = 0;
-    for (std::size_t i : s) c += case_cost(grid.cases.at(i), grid.settings);
+    for (std::size_t i : s) c += case_cost(grid.cases.at(i), grid.settings).steps;
     b.cost.push_back(c);
   }
   if (b.cost.empty()) return b;

@@ -48,7 +48,11 @@ std::optional<Shard> resolve_shard(std::string_view text, const SlurmArrayEnv& e
 // The expected cost of a case in integration steps: case_steps' bound, or
 // only its baselines' and reference runs' where braking alone is expected to
 // avoid the obstacle (docs/method.md §8), as no search runs there.
-std::uint64_t case_cost(const CaseSpec& c, const SolveSettings& s);
+struct CaseCost {
+  std::uint64_t steps = 0;
+  bool search = true;  // a search is expected: braking alone is not
+};
+CaseCost case_cost(const CaseSpec& c, const SolveSettings& s);
 
 // `cases` (indices into grid.cases) split into `count` shards, each in
 // increasing case index. Throws InputError when there are fewer cases than shards.

@@ -14,8 +14,10 @@
 #include <set>
 
 #include "generator/io/atomic_file.hpp"
+#include "generator/sweep/eta.hpp"
 #include "generator/sweep/merge.hpp"
 #include "generator/sweep/parts.hpp"
+#include "generator/sweep/run_order.hpp"
 #include "generator/sweep/shard.hpp"
 #include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
@@ -189,30 +191,32 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     }
   }
   report.resumed = done.size();
-  // The cases still to solve, longest expected first: the last to finish are
-  // then short ones, and no core idles at the end while another runs a long
-  // case. A case's result does not depend on when it runs.
-  std::vector<std::pair<std::uint64_t, std::size_t>> by_cost;
-  for (std::size_t c : selected)
-    if (!done.contains(c)) by_cost.emplace_back(case_cost(grid.cases[c], settings), c);
-  std::stable_sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::size_t> missing;
-  double work_total = 0.0;
-  for (const auto& [cost, c] : by_cost) missing.push_back(c), work_total += static_cast<double>(cost);
+  // The cases still to solve, in run_order(), and what the ETA expects of them.
+  std::vector<std::pair<std::uint64_t, std::size_t>> to_run;
+  std::vector<std::size_t> eta_class(grid.cases.size());
+  RemainingTime remaining;
+  for (std::size_t c : selected) {
+    if (done.contains(c)) continue;
+    const CaseCost cost = case_cost(grid.cases[c], settings);
+    eta_class[c] = 2 * static_cast<std::size_t>(grid.cases[c].surface) + (cost.search ? 1 : 0);
+    remaining.expect(eta_class[c], static_cast<double>(cost.steps));
+    to_run.emplace_back(cost.steps, c);
+  }
+  to_run = run_order(std::move(to_run));
 
   std::atomic<std::size_t> finished{report.resumed}, successes{report.success};
-  std::atomic<std::uint64_t> work_done{0};
   std::mutex outcome_m;
   std::map<std::string, std::size_t> new_outcomes;
   if (opt.on_start)
     opt.on_start([&, total = report.total, resumed = report.resumed] {
+      const RemainingTime::Seconds s = remaining.seconds();
       return ProgressCounts{total,
                             finished.load(),
                             resumed,
                             successes.load(),
                             std::chrono::duration<double>(clock_type::now() - t0).count(),
-                            work_total,
-                            static_cast<double>(work_done.load())};
+                            s.left,
+                            s.done};
     });
 
   Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
@@ -228,13 +232,13 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
       tbb::parallel_for(
           0, report.threads,
           [&](int) {
-            for (std::size_t k; (k = next++) < missing.size();) {
+            for (std::size_t k; (k = next++) < to_run.size();) {
               if (stop_seen.load() || (opt.stop_requested && opt.stop_requested())) {
                 stop_seen = true;
                 ctx.cancel_group_execution();
                 return;
               }
-              const std::size_t index = missing[k];
+              const auto [cost, index] = to_run[k];
               const Continuation* planned =
                   grid.continuations.empty() || grid.continuations.at(index).genes.empty() ? nullptr
                                                                                            : &grid.continuations[index];
@@ -245,8 +249,8 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
                 std::lock_guard g(outcome_m);
                 ++new_outcomes[outcome];
               }
+              remaining.finish(eta_class[index], static_cast<double>(cost), r->wall_time_s);
               committer.add({index, std::move(r)});
-              work_done += by_cost[k].first;
               ++finished;
             }
           },

@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
+//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N] [--restarts R] [--search-step-s S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stall-violation-fraction")) base.de.stall_violation_fraction = next();
     else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
     else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--search-step-s")) base.search_step_s = next();
+    else if (!std::strcmp(argv[i], "--polish-step-s")) base.polish.step_s = next();
     else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");
     else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = static_cast<std::size_t>(next());
     else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) base.model = parse_model(argv[++i], "--model");

@@ -18,7 +18,7 @@
 //
 //   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
 //             [--polish METHOD] [--polish-evaluations N] [--polish-initial-step X] [--population N] [--generations N]
-//             [--stall-generations N] [--restarts N]
+//             [--stall-generations N] [--restarts N] [--search-step-s S]
 //
 // --reference-cache keeps the reference results (one line per case) so that
 // variants of the default (another polish method or budget) are compared with
@@ -165,6 +165,8 @@ int main(int argc, char** argv) {
       else if (!std::strcmp(argv[i], "--generations")) base.de.generations = std::stoul(value());
       else if (!std::strcmp(argv[i], "--stall-generations")) base.de.stall_generations = std::stoul(value());
       else if (!std::strcmp(argv[i], "--restarts")) base.restarts = std::stoi(value());
+      else if (!std::strcmp(argv[i], "--search-step-s")) base.search_step_s = std::stod(value());
+      else if (!std::strcmp(argv[i], "--polish-step-s")) base.polish.step_s = std::stod(value());
       else if (!std::strcmp(argv[i], "--reference-cache")) cache_path = value();
       else throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
     }

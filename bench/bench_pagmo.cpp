@@ -210,7 +210,7 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
   const double horizon_s = s.horizon_s.value_or(estimate_horizon_s(c.spec, s.vehicle));
   const EncodingSettings enc = encoding_for(c.spec, s, horizon_s);
   auto problem = std::make_shared<const ManoeuvreProblem>(s.model, s.vehicle, c.spec, enc, s.objective,
-                                                          s.search_step_s, false);
+                                                          resolved_search_step_s(s), false);
   // pagmo seeds are 32-bit; each optimiser draws from its own stream of the case's seed.
   const std::uint64_t seed64 = case_seed(s.seed, c.spec) ^ (0x9E3779B97F4A7C15ull * static_cast<unsigned>(job.optimiser));
   const unsigned seed = static_cast<unsigned>(seed64 ^ (seed64 >> 32));
@@ -256,7 +256,7 @@ std::string cell(const Job& j) {
 void print_call_cost(const Case& c, const SolveSettings& s) {
   const double horizon_s = estimate_horizon_s(c.spec, s.vehicle);
   const EncodingSettings enc = encoding_for(c.spec, s, horizon_s);
-  const ManoeuvreProblem problem(s.model, s.vehicle, c.spec, enc, s.objective, s.search_step_s, false);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c.spec, enc, s.objective, resolved_search_step_s(s), false);
   const std::size_t n = problem.dimension(), count = s.de.population;
   std::vector<double> members(count * n);
   for (std::size_t i = 0; i < members.size(); ++i) members[i] = std::fmod(0.6180339887 * static_cast<double>(i + 1), 1.0);
@@ -341,7 +341,7 @@ int main(int argc, char** argv) {
   fmt::print("Commit {}; DE defaults: population {}, generations {}, stall {}; search step {:g} s; {} thread(s); "
              "total {:.0f} s.\n\n",
              swerve::swerve_commit(), base.de.population, base.de.generations, base.de.stall_generations,
-             base.search_step_s, threads, total_s);
+             resolved_search_step_s(base), threads, total_s);
   print_call_cost(cases.front(), base);
   for (std::size_t b : budgets) {
     fmt::print("Budget x{} (at most {} evaluations). Cell: reference-run objective if success (bold), else outcome "

@@ -116,7 +116,11 @@ void add_solve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("!--no-warm-start", s.warm_start, "start from the baselines and random members only, without the out-and-back seeds");
   cmd->add_option("--seed", s.seed, "base seed; the case derives its own from it")->capture_default_str();
-  cmd->add_option("--search-step-s", s.search_step_s, "integration step of the search [s]")->capture_default_str();
+  cmd->add_option("--search-step-s", s.search_step_s,
+                  fmt::format("integration step of the search [s] (default: {:g} for the single-track model, {:g} for the others)",
+                              default_search_step_s(Model::single_track), default_search_step_s(Model::double_track)));
+  cmd->add_option("--polish-step-s", s.polish.step_s, "integration step of the polish [s], or the search's if that is finer")
+      ->capture_default_str();
   cmd->add_option("--polish", o->polish,
                   fmt::format("local polish of the result: none, bobyqa, cobyla or sbplx (NLopt); default {}",
                               to_string(SolveSettings{}.polish.method)));

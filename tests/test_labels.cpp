@@ -171,7 +171,7 @@ TEST_CASE("labels: the polish never returns worse than it started and keeps to i
   const double horizon = unpolished.horizon_s;
   const EncodingSettings e = encoding_for(c, s, horizon);
   const ManoeuvreProblem problem(s.model, s.vehicle, c, e, search_objective(s.objective, s.search_margins),
-                                 s.search_step_s, false);
+                                 resolved_search_step_s(s), false);
   Evaluation start;
   problem.evaluate(unpolished.best_genes, 1, std::span<Evaluation>(&start, 1));
   for (PolishMethod m : {PolishMethod::bobyqa, PolishMethod::cobyla, PolishMethod::sbplx}) {

@@ -96,7 +96,7 @@ TEST_CASE("cut: a trial stopped early would not have beaten its parent; one that
   const CaseSpec c = tight_case();
   const double horizon = estimate_horizon_s(c, s.vehicle);
   const EncodingSettings e = encoding_for(c, s, horizon);
-  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, resolved_search_step_s(s), false);
   const std::size_t n = p.dimension(), count = 48;
   Rng rng(7);
   std::vector<double> members(count * n), parents(count * n);
@@ -137,7 +137,7 @@ TEST_CASE("cut: the search gives bit-identical results with and without it", "[s
   const CaseSpec c = tight_case();
   const double horizon = estimate_horizon_s(c, s.vehicle);
   const EncodingSettings e = encoding_for(c, s, horizon);
-  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, resolved_search_step_s(s), false);
   const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, PassSide::left);
   const DeResult a = differential_evolution(p, s.de, 11, seeds);
   const DeResult b = differential_evolution(WithoutCut{p}, s.de, 11, seeds);
@@ -177,7 +177,7 @@ TEST_CASE("restarts decide shortfalls: a member short of the margin ranks by its
   const CaseSpec c = tight_case();
   const double horizon = estimate_horizon_s(c, s.vehicle);
   const EncodingSettings e = encoding_for(c, s, horizon);
-  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, s.search_step_s, false);
+  const ManoeuvreProblem p(s.model, s.vehicle, c, e, s.objective, resolved_search_step_s(s), false);
   const double floor = 1e6;
   const ManoeuvreProblem q = p.deciding_shortfalls(floor);
   const std::size_t n = p.dimension(), count = 64;

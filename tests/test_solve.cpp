@@ -254,3 +254,16 @@ TEST_CASE("swerve solve: bad input is one line, exit 2, no file", "[solve][cli]"
     CHECK_FALSE(std::filesystem::exists(out));
   }
 }
+
+TEST_CASE("solve: the search step is the model's unless set; the polish step is checked", "[solve]") {
+  SolveSettings s;
+  CHECK(resolved_search_step_s(s) == 0.008);  // single-track: inside the margins at 8 ms
+  s.model = Model::double_track;
+  CHECK(resolved_search_step_s(s) == 0.004);  // 34 mm at 8 ms: not
+  s.model = Model::point;
+  CHECK(resolved_search_step_s(s) == 0.004);
+  s.search_step_s = 0.002;
+  CHECK(resolved_search_step_s(s) == 0.002);
+  s.polish.step_s = 0.5;
+  CHECK_THROWS_WITH(validate(s), Catch::Contains("polish_step_s: must be between 0.0001 and 0.01 s (got 0.5)"));
+}

@@ -42,6 +42,7 @@ generations = 2
 horizon_s = 5
 output_interval_s = 0.1
 search_step_s = 0.01
+polish_step_s = 0.01
 step_s = 0.005
 reference_candidates = 2
 )";

@@ -412,7 +412,7 @@ std::string settings_json(const SolveSettings& s) {
                     {"stall_tolerance", d.stall_tolerance},
                     {"stall_violation_fraction", d.stall_violation_fraction},
                     {"max_evaluations", d.max_evaluations}};
-  j["search_step_s"] = s.search_step_s;
+  j["search_step_s"] = resolved_search_step_s(s);
   j["step_s"] = s.step_s;
   j["output_interval_s"] = s.output_interval_s;
   j["search_margins"] = {{"search_clearance_margin_m", s.search_margins.clearance_m},
@@ -421,7 +421,8 @@ std::string settings_json(const SolveSettings& s) {
   j["reference_candidates"] = s.reference_candidates;
   j["polish"] = {{"method", to_string(s.polish.method)},
                  {"max_evaluations", s.polish.max_evaluations},
-                 {"initial_step", s.polish.initial_step}};
+                 {"initial_step", s.polish.initial_step},
+                 {"step_s", s.polish.step_s}};
   j["seed"] = s.seed;
   return j.dump();
 }

@@ -80,6 +80,8 @@ void validate(const PolishSettings& s) {
     throw InputError(fmt::format("polish_evaluations: must be between 1 and 1000000 (got {})", s.max_evaluations));
   if (!(s.initial_step > 0.0 && s.initial_step <= 0.5))
     throw InputError(fmt::format("polish_initial_step: must be in (0, 0.5] (got {:g})", s.initial_step));
+  if (!(s.step_s >= 1e-4 && s.step_s <= 0.01))
+    throw InputError(fmt::format("polish_step_s: must be between 0.0001 and 0.01 s (got {:g})", s.step_s));
 }
 
 PolishResult polish(const ManoeuvreProblem& problem, std::span<const double> start, const Evaluation& start_evaluation,

@@ -29,13 +29,17 @@ void validate(const SolveSettings& s) {
     throw InputError(fmt::format("restarts: must be between 0 and 10 (got {})", s.restarts));
   if (!(s.steer_points >= 1 && s.steer_points <= 20))
     throw InputError(fmt::format("steer_points: must be between 1 and 20 (got {})", s.steer_points));
-  if (!(s.search_step_s >= 1e-4 && s.search_step_s <= 0.01))
-    throw InputError(fmt::format("search_step_s: must be between 0.0001 and 0.01 s (got {:g})", s.search_step_s));
+  if (s.search_step_s && !(*s.search_step_s >= 1e-4 && *s.search_step_s <= 0.01))
+    throw InputError(fmt::format("search_step_s: must be between 0.0001 and 0.01 s (got {:g})", *s.search_step_s));
   if (!(s.step_s >= 1e-5 && s.step_s <= 0.01))
     throw InputError(fmt::format("step_s: must be between 1e-05 and 0.01 s (got {:g})", s.step_s));
   if (!(s.output_interval_s >= s.step_s && s.output_interval_s <= 1.0))
     throw InputError(fmt::format("output_interval_s: must be between step_s and 1 s (got {:g})", s.output_interval_s));
 }
+
+double default_search_step_s(Model m) { return m == Model::single_track ? 0.008 : 0.004; }
+
+double resolved_search_step_s(const SolveSettings& s) { return s.search_step_s.value_or(default_search_step_s(s.model)); }
 
 namespace {
 
@@ -159,7 +163,8 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation*
 
   const EncodingSettings enc = encoding_for(c, s, r.horizon_s);
   const ObjectiveSettings search_obj = search_objective(s.objective, s.search_margins);
-  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, search_obj, s.search_step_s, s.parallel);
+  const double search_step_s = resolved_search_step_s(s);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, search_obj, search_step_s, s.parallel);
   const std::size_t dim = gene_count(enc);
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   const PassSide side = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
@@ -253,12 +258,18 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation*
     }
   }
 
-  // Polish the winner at the search step; keep it only if the reference step agrees.
+  // Polish the winner at the polish step (the search's, if that is finer), with
+  // the search's margins; keep it only if the reference step agrees.
   if (s.polish.method != PolishMethod::none && r.label_source != LabelSource::continuation &&
       !(feasible(r.assessment.evaluation) && r.assessment.objective <= 0.0)) {
     const std::vector<double> start = r.best_genes;
-    const PolishResult p =
-        polish(problem, start, candidates[best_search_index].search_evaluation, s.polish);
+    Evaluation start_evaluation = candidates[best_search_index].search_evaluation;
+    const double polish_step_s = std::min(s.polish.step_s, search_step_s);
+    const ManoeuvreProblem polish_problem =
+        polish_step_s == search_step_s ? problem
+                                       : ManoeuvreProblem(s.model, s.vehicle, c, enc, search_obj, polish_step_s, s.parallel);
+    if (polish_step_s != search_step_s) polish_problem.evaluate(start, 1, std::span(&start_evaluation, 1));
+    const PolishResult p = polish(polish_problem, start, start_evaluation, s.polish);
     r.polish_evaluations = p.evaluations;
     if (p.genes != start) {
       Manoeuvre m = decode(p.genes, enc);

@@ -70,10 +70,10 @@ struct SolveSettings {
   // 112 with 2 (README, "Optimiser figures"); they cost only where a search
   // failed, which most no longer do.
   int restarts = 4;
-  // The search integrates at search_step_s (4 ms: under 7 mm from the
-  // reference on every surface, README's convergence study); the best member
-  // is then re-simulated at step_s and judged on that run.
-  double search_step_s = 0.004;
+  // The search integrates at search_step_s, unset: the model's
+  // default_search_step_s(); the best members are then re-simulated at step_s
+  // and judged on that run. Read it through resolved_search_step_s().
+  std::optional<double> search_step_s;
   double step_s = default_step_s;
   double output_interval_s = 0.01;
   // The search (and the polish) judge success by these margins more strictly
@@ -91,6 +91,15 @@ struct SolveSettings {
 };
 
 void validate(const SolveSettings& s);
+
+// The search's step where none is set: 8 ms for the single-track model (in
+// float lanes at most 11 mm from the reference on any surface, inside the
+// search's 0.02 m margins; the band study's labels are as good as at 4 ms for
+// 59% less CPU, docs/studies/2026-12-21-search-step.md), 4 ms for the
+// double-track model (34 mm at 8 ms on dry) and the point model.
+double default_search_step_s(Model m);
+// s.search_step_s, or the model's default.
+double resolved_search_step_s(const SolveSettings& s);
 
 // The encoding a case's search uses.
 EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double horizon_s);

@@ -31,7 +31,7 @@ std::size_t case_evaluations_max(const SolveSettings& s) {
 
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
   const double horizon = horizon_of(c, s);
-  const auto member = static_cast<std::uint64_t>(std::ceil(horizon / s.search_step_s));
+  const auto member = static_cast<std::uint64_t>(std::ceil(horizon / resolved_search_step_s(s)));
   return {case_evaluations_max(s) * member,
           (baseline_sources.size() + s.reference_candidates + 1) *
               static_cast<std::uint64_t>(std::ceil(horizon / s.step_s)),
@@ -55,7 +55,7 @@ SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& c
   const CaseSpec& c = grid.cases[cases.front()];
   const double horizon = horizon_of(c, s);
   const EncodingSettings enc = encoding_for(c, s, horizon);
-  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, s.search_step_s, false);
+  const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, resolved_search_step_s(s), false);
   const std::size_t n = problem.dimension(), pop = s.de.population;
   std::vector<double> members(pop * n);
   Rng rng(1);

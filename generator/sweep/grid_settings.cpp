@@ -58,7 +58,13 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   s.read("warm_start", out.warm_start);
   s.read("restarts", out.restarts, NumberCheck::between(0, 10));
   read_count(s, "reference_candidates", out.reference_candidates, 1, 100000);
-  s.read("search_step_s", out.search_step_s, NumberCheck::between(1e-4, 0.01));
+  if (s.has("search_step_s")) {
+    double h = 0;
+    s.read("search_step_s", h, NumberCheck::between(1e-4, 0.01));
+    out.search_step_s = h;
+  } else {
+    s.node("search_step_s");
+  }
   s.read("search_clearance_margin_m", out.search_margins.clearance_m, NumberCheck::between(0.0, 1.0));
   s.read("search_road_margin_m", out.search_margins.road_m, NumberCheck::between(0.0, 1.0));
   s.read("search_settle_fraction", out.search_margins.settle_fraction, NumberCheck::between(0.0, 0.99));
@@ -67,6 +73,7 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   out.polish.method = parse_polish_method(polish, "solve.polish");
   read_count(s, "polish_evaluations", out.polish.max_evaluations, 1, 1000000);
   s.read("polish_initial_step", out.polish.initial_step, NumberCheck{0.0, 0.5, true});
+  s.read("polish_step_s", out.polish.step_s, NumberCheck::between(1e-4, 0.01));
   s.read("step_s", out.step_s, NumberCheck::between(1e-5, 0.01));
   s.read("output_interval_s", out.output_interval_s, NumberCheck::between(1e-5, 1.0));
   if (const toml::node* n = s.node("seed")) {

@@ -7,7 +7,7 @@
 //                brake_release_s, steer_amplitude_factor, search_step_s, step_s,
 //                output_interval_s, reference_candidates, warm_start, restarts, seed,
 //                search_clearance_margin_m, search_road_margin_m, search_settle_fraction,
-//                polish (none, bobyqa, cobyla, sbplx), polish_evaluations, polish_initial_step
+//                polish (none, bobyqa, cobyla, sbplx), polish_evaluations, polish_initial_step, polish_step_s
 //   [objective]  kind, lateral_term, weight_time, weight_lateral, weight_position,
 //                body_slip_reference_deg, clearance_margin_m, settle_offset_m,
 //                settle_lateral_speed_mps, settle_heading_deg, thesis_small_overlap_m2,

@@ -16,7 +16,7 @@ std::string settings_line(const SolveSettings& s) {
                      s.steer_points, s.de.population, s.de.generations,
                      s.de.stall_generations ? fmt::format(" (stop after {} without improvement)", s.de.stall_generations)
                                             : std::string(),
-                     s.search_step_s * 1000.0, s.seed);
+                     resolved_search_step_s(s) * 1000.0, s.seed);
 }
 
 double rate_per_s(const SweepReport& r) { return r.wall_s > 0 ? static_cast<double>(r.computed) / r.wall_s : 0.0; }

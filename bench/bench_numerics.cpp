@@ -247,15 +247,16 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
       std::vector<Manoeuvre> manoeuvres;
       std::vector<MetricsAccumulator> metrics;
       const Scenario sc = c.scenario();
-      const std::size_t steps = static_cast<std::size_t>(std::ceil(horizon / resolved_search_step_s(s) - 1e-9));
+      const double step_s = resolved_search_step_s(s);
+      const std::size_t steps = static_cast<std::size_t>(std::ceil(horizon / step_s - 1e-9));
       for (std::size_t i = 0; i < members; ++i) {
         manoeuvres.push_back(decode(std::span<const double>(x).subspan(i * genes, genes), enc));
-        metrics.emplace_back(sc, s.vehicle.vehicle, static_cast<double>(steps) * resolved_search_step_s(s));
+        metrics.emplace_back(sc, s.vehicle.vehicle, static_cast<double>(steps) * step_s);
       }
-      BatchRunner runner(model, s.vehicle, c.surface, c.speed_mps, resolved_search_step_s(s));
+      BatchRunner runner(model, s.vehicle, c.surface, c.speed_mps, step_s);
       const StepChecker checker{model, c.speed_mps, runner.params().tyre.D * s.vehicle.vehicle.gravity_mps2,
                                 s.vehicle.actuators.steer_max_rad, runner.brake_max_n(), &runner.params()};
-      CheckingClient client{manoeuvres, metrics, resolved_search_step_s(s), checker, b, t,
+      CheckingClient client{manoeuvres, metrics, step_s, checker, b, t,
                             std::vector<EnergyBudget>(members)};
       runner.run(members, steps, client);
       t.runs += members;
@@ -267,7 +268,7 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
           t.evaluation_nonfinite.add(b);
       }
       if (check_every > 0 && b % check_every == 0) {
-        const ManoeuvreProblem problem(model, s.vehicle, c, enc, s.objective, resolved_search_step_s(s), false);
+        const ManoeuvreProblem problem(model, s.vehicle, c, enc, s.objective, step_s, false);
         const std::vector<MemberResult> ref = problem.simulate_members(x, members);
         for (std::size_t i = 0; i < members; ++i)
           if (!same_bits(ref[i].metrics, metrics[i].metrics())) t.cross_check_mismatch.add(b);

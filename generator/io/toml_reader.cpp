@@ -77,6 +77,12 @@ void TomlSection::read(std::string_view key, double& out, NumberCheck check) {
   out = number_of(require(key), *this, key, check);
 }
 
+void TomlSection::read(std::string_view key, std::optional<double>& out, NumberCheck check) {
+  known_.emplace(key);
+  if (!has(key)) return;
+  out = number_of(require(key), *this, key, check);
+}
+
 void TomlSection::read(std::string_view key, int& out, NumberCheck check) {
   known_.emplace(key);
   if (!has(key)) return;

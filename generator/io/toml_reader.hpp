@@ -29,6 +29,8 @@ class TomlSection {
 
   bool has(std::string_view key) const;
   void read(std::string_view key, double& out, NumberCheck check = {});
+  // Left as it is when the key is absent.
+  void read(std::string_view key, std::optional<double>& out, NumberCheck check = {});
   void read(std::string_view key, bool& out);
   void read(std::string_view key, std::string& out);
   void read(std::string_view key, int& out, NumberCheck check = {});

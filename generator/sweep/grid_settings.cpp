@@ -36,13 +36,7 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   std::string model(to_string(out.model));
   read_choice(s, "model", model, model_names());
   out.model = parse_model(model, "solve.model");
-  if (s.has("horizon_s")) {
-    double h = 0;
-    s.read("horizon_s", h, NumberCheck{0.5, 120.0, true});
-    out.horizon_s = h;
-  } else {
-    s.node("horizon_s");
-  }
+  s.read("horizon_s", out.horizon_s, NumberCheck{0.5, 120.0, true});
   s.read("steer_points", out.steer_points, NumberCheck::between(1, 20));
   std::string shape = out.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial";
   read_choice(s, "steer_shape", shape, {"spline", "polynomial"});
@@ -58,13 +52,7 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   s.read("warm_start", out.warm_start);
   s.read("restarts", out.restarts, NumberCheck::between(0, 10));
   read_count(s, "reference_candidates", out.reference_candidates, 1, 100000);
-  if (s.has("search_step_s")) {
-    double h = 0;
-    s.read("search_step_s", h, NumberCheck::between(1e-4, 0.01));
-    out.search_step_s = h;
-  } else {
-    s.node("search_step_s");
-  }
+  s.read("search_step_s", out.search_step_s, NumberCheck::between(1e-4, 0.01));
   s.read("search_clearance_margin_m", out.search_margins.clearance_m, NumberCheck::between(0.0, 1.0));
   s.read("search_road_margin_m", out.search_margins.road_m, NumberCheck::between(0.0, 1.0));
   s.read("search_settle_fraction", out.search_margins.settle_fraction, NumberCheck::between(0.0, 0.99));

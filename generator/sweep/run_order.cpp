@@ -2,16 +2,13 @@
 
 #include <algorithm>
 
+#include "generator/util/random.hpp"
+
 namespace swerve {
 namespace {
 
-// SplitMix64's finaliser: a fixed, well-mixed permutation of the case indices.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// splitmix64's output for state x: a fixed, well-mixed permutation of the case indices.
+std::uint64_t mix(std::uint64_t x) { return mix64(x + kGoldenGamma); }
 
 }  // namespace
 

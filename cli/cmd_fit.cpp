@@ -179,7 +179,7 @@ void run(const FitCliOptions& o) {
   if (tracking && !o.inputs.empty())
     throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(heading)));
   if (cascade_grid && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::cascade_input_list()));
+    throw InputError(fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));
   if (!o.tracking_law.empty()) {
     if (!tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
     fo.tracking_law = fuzzy::parse_tracking_law(o.tracking_law, "--tracking-law");
@@ -190,7 +190,7 @@ void run(const FitCliOptions& o) {
   }
   fo.inputs = !o.inputs.empty() ? fuzzy::parse_fit_inputs(o.inputs, "--inputs")
               : tracking        ? fuzzy::tracking_fit_inputs(heading)
-              : cascade_grid    ? fuzzy::cascade_fit_inputs()
+              : cascade_grid    ? fuzzy::grid_fit_inputs(fo.structure)
                                 : fuzzy::default_fit_inputs();
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));

@@ -130,9 +130,12 @@ std::vector<std::size_t> tracking_fit_inputs(bool heading) {
   return parse_fit_inputs(tracking_input_list(heading), "tracking inputs");
 }
 
-std::string cascade_input_list() { return fmt::format("{}", fmt::join(cascade_inputs, ",")); }
+std::string grid_input_list(FitStructure s) {
+  return s == FitStructure::labels ? fmt::format("{}", fmt::join(label_inputs, ","))
+                                   : fmt::format("{}", fmt::join(cascade_inputs, ","));
+}
 
-std::vector<std::size_t> cascade_fit_inputs() { return parse_fit_inputs(cascade_input_list(), "cascade inputs"); }
+std::vector<std::size_t> grid_fit_inputs(FitStructure s) { return parse_fit_inputs(grid_input_list(s), "grid inputs"); }
 
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option) {
   std::vector<std::size_t> out;
@@ -213,9 +216,9 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
   if (tracking && inputs != tracking_fit_inputs(heading))
     throw InputError(fmt::format("the tracking structure reads exactly the inputs {}", tracking_input_list(heading)));
-  if (cascade_grid && (inputs != cascade_fit_inputs() || !o.fraction_outputs))
+  if (cascade_grid && (inputs != grid_fit_inputs(o.structure) || !o.fraction_outputs))
     throw InputError(fmt::format("the {} structure reads exactly the inputs {} and outputs fractions",
-                                 to_string(o.structure), cascade_input_list()));
+                                 to_string(o.structure), grid_input_list(o.structure)));
   if (!(o.label_min_weight > 0.0))
     throw InputError(fmt::format("--label-min-weight: must be > 0 (got {})", o.label_min_weight));
   rep.structure = o.structure;

@@ -65,7 +65,7 @@ struct FitOptions {
   bool fill_cells = false;
   // tracking, tracking-heading: inputs must be tracking_fit_inputs(); the law given instead of fitted.
   std::optional<TrackingLaw> tracking_law;
-  // cascade, labels: inputs must be cascade_fit_inputs() and the outputs
+  // cascade, labels: inputs must be grid_fit_inputs(structure) and the outputs
   // fractions; the cascade law (labels: the prior) given, otherwise the
   // defaults with track_limit fitted.
   std::optional<CascadeLaw> cascade_law;
@@ -123,9 +123,10 @@ std::vector<std::size_t> default_fit_inputs();
 std::vector<std::size_t> tracking_fit_inputs(bool heading = false);
 std::string tracking_input_list(bool heading);  // "phase,brake_ratio,..." 
 
-// The feature indices of the cascade structure's inputs, and their names as a list.
-std::vector<std::size_t> cascade_fit_inputs();
-std::string cascade_input_list();
+// The feature indices of a fixed-grid structure's inputs (cascade: cascade_inputs;
+// labels: label_inputs), and their names as a list.
+std::vector<std::size_t> grid_fit_inputs(FitStructure s);
+std::string grid_input_list(FitStructure s);
 
 // "a,b,c" -> feature indices; InputError naming `option` for an unknown or repeated name.
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option);

@@ -9,7 +9,7 @@ namespace swerve::fuzzy {
 
 std::vector<Axis> label_input_axes() {
   const std::vector<Axis> cascade = cascade_input_axes();
-  return {cascade[0], {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-1.5, 1.5, 5}};
+  return {cascade[0], {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
 }
 
 namespace {
@@ -35,12 +35,12 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
                        std::span<const double> brake, std::span<const double> w_sample, const CascadeLaw& prior,
                        double min_weight) {
   const std::size_t ni = axes.size();
-  if (ni != cascade_inputs.size()) throw InputError("label surface: needs one axis per cascade input");
+  if (ni != label_inputs.size()) throw InputError("label surface: needs one axis per input");
   const std::size_t samples = x.size() / ni;
   if (x.size() % ni != 0 || demand.size() != samples || brake.size() != samples ||
       (!w_sample.empty() && w_sample.size() != samples))
     throw InputError("label surface: inconsistent samples");
-  constexpr std::size_t nd = 3;  // the demand's inputs: all but turn_ratio
+  constexpr std::size_t nd = label_inputs.size() - 1;  // the demand's inputs: all but turn_ratio
   const double g = prior.yaw_gain;
   LabelCells out;
   out.centres = cell_centres(axes);
@@ -69,7 +69,7 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
   // Where a demand cell's labels weigh too little, the nearest cell that has
   // enough, among those of its brake_ratio term (whether braking suffices is
   // the one decision no neighbour may cross), by grid distance over
-  // clear_ratio and stopping_error_m; the first such cell on a tie; none if
+  // clear_ratio, stopping_error_m and heading_rad; the first such cell on a tie; none if
   // the term has no labelled cell.
   const auto labelled = [&](std::size_t d) { return weight[d] >= min_weight; };
   std::vector<std::size_t> source(demand_cells);
@@ -102,7 +102,7 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       out.values[c * 2 + 1] = sum[d * 2 + 1] / weight[d];
       ++(d == own ? out.from_labels : out.from_nearest);
     } else {
-      const auto law = cascade_command(prior, m[0], m[1], m[2], m[3]);
+      const auto law = cascade_command(prior, m[0], m[1], m[2], m[nd]);
       out.values[c * 2] = law[0];
       out.values[c * 2 + 1] = law[1];
       ++out.from_prior;

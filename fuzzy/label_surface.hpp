@@ -1,25 +1,34 @@
 #pragma once
 // The rule surface learned from the optimiser's labels (`swerve fit
 // --structure labels`, the default): the cascade's physical inputs
-// (brake_ratio, clear_ratio, stopping_error_m, turn_ratio) on a fixed grid,
-// and every rule's conclusion taken from the labels in its cell, or in the
-// nearest cell that has them.
+// (brake_ratio, clear_ratio, stopping_error_m, turn_ratio) and the heading
+// on a fixed grid, and every rule's conclusion taken from the labels in its
+// cell, or in the nearest cell that has them.
 //
 // What is learned is the cascade's outer loop, the lateral-acceleration
 // demand; the inner yaw loop stays the prior's (fuzzy/cascade_law.hpp):
 // steer = demand + yaw_gain (demand - turn_ratio). Each sample's label is
 // the demand its plan says (fuzzy/demand_label.hpp: the lateral
 // acceleration the plan's next push reaches) and its brake fraction. A cell
-// of the first three inputs (brake_ratio, clear_ratio, stopping_error_m: 50
-// cells) takes the firing-strength-weighted mean of the demands and of the
-// brakes over the samples that fire it: each sample weighs in every cell by
-// its own weight times the product of its memberships (the grid's triangles
-// cross at 0.5, so a sample spreads over at most 2^3 cells, its weights
-// summing to 1): Wang–Mendel with the winner-takes-all replaced by a
-// weighted mean, the least-squares answer for a lone firing rule. The rules
-// of that cell, one per turn_ratio term, then conclude the inner loop at
-// their turn_ratio centre on that demand, and the mean brake; the engine
-// quantises both to the nearest output term.
+// of the first four inputs (brake_ratio, clear_ratio, stopping_error_m,
+// heading_rad: 150 cells) takes the firing-strength-weighted mean of the
+// demands and of the brakes over the samples that fire it: each sample
+// weighs in every cell by its own weight times the product of its
+// memberships (the grid's triangles cross at 0.5, so a sample spreads over
+// at most 2^4 cells, its weights summing to 1): Wang–Mendel with the
+// winner-takes-all replaced by a weighted mean, the least-squares answer for
+// a lone firing rule. The rules of that cell, one per turn_ratio term, then
+// conclude the inner loop at their turn_ratio centre on that demand, and the
+// mean brake; the engine quantises both to the nearest output term.
+//
+// Why the heading: without it a car that is past the obstacle and slow has
+// nothing to turn its heading out by (its lateral speed, which
+// stopping_error_m reads, is small), and the plans it learns from brake to a
+// stop from such states; on grids/learn.toml 13 of the 29 scenarios the
+// four-input surface failed where the optimiser succeeds ended not settled,
+// every one by its heading. With three heading terms over +-0.1 rad the
+// open-loop fit drives 83 of the optimiser's 95 successes there against 47
+// (docs/studies/2026-12-22-dagger-labels.md).
 //
 // Why not the steer itself: a cell's mean steer has no yaw feedback, and
 // the plan's first commands are gentle where the plan relies on what
@@ -28,14 +37,17 @@
 // A cell whose labels weigh less than `min_weight` (in samples) has no data
 // to speak of: its rules take the demand and brake of the nearest cell that
 // has, among the cells of its brake_ratio term (braking suffices or not: no
-// neighbour crosses that decision), by grid distance over clear_ratio and
-// stopping_error_m. Only where a brake_ratio term has no labelled cell at all
-// do its rules take the cascade law's answer at their centres, the prior.
+// neighbour crosses that decision), by grid distance over clear_ratio,
+// stopping_error_m and heading_rad. Only where a brake_ratio term has no
+// labelled cell at all do its rules take the cascade law's answer at their
+// centres, the prior (which does not read the heading).
 // The report counts rules of the three kinds. (Filling from the neighbour
 // instead of the prior scored the same training success, 44 of 112 on
 // grids/learn.toml: docs/studies/2026-12-18-next-push.md.)
+#include <array>
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "fuzzy/cascade_law.hpp"
@@ -43,9 +55,15 @@
 
 namespace swerve::fuzzy {
 
-// The grid, in cascade_inputs' order: brake_ratio's two terms cross at 1
-// (braking alone just suffices), then 5 terms each on clear_ratio [-1, 2],
-// stopping_error_m [-3, 3] and turn_ratio [-1.5, 1.5]: 250 cells.
+// The structure's inputs, in the rulebase's order: turn_ratio, the inner
+// loop's, last.
+inline constexpr std::array<std::string_view, 5> label_inputs{"brake_ratio", "clear_ratio", "stopping_error_m",
+                                                              "heading_rad", "turn_ratio"};
+
+// The grid, in label_inputs' order: brake_ratio's two terms cross at 1
+// (braking alone just suffices), then 5 terms each on clear_ratio [-1, 2]
+// and stopping_error_m [-3, 3], 3 on heading_rad [-0.1, 0.1] and 5 on
+// turn_ratio [-1.5, 1.5]: 750 cells.
 std::vector<Axis> label_input_axes();
 
 struct LabelCells {
@@ -57,7 +75,7 @@ struct LabelCells {
   std::size_t from_prior = 0;    // rules of a brake_ratio term without labels
 };
 
-// `x`: samples x 4 features in cascade_inputs' order; `demand` and `brake`:
+// `x`: samples x 5 features in label_inputs' order; `demand` and `brake`:
 // each sample's demand (over mu g) and brake fraction; `w`: each sample's
 // weight (empty: all 1); `prior`: the law where no label reaches, and its
 // yaw_gain the inner loop.

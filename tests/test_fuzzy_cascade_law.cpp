@@ -45,7 +45,7 @@ fz::TrainingSet ramp_samples() {
 fz::FitOptions cascade_options() {
   fz::FitOptions o;
   o.structure = fz::FitStructure::cascade;
-  o.inputs = fz::cascade_fit_inputs();
+  o.inputs = fz::grid_fit_inputs(fz::FitStructure::cascade);
   o.tune_generations = 0;
   return o;
 }

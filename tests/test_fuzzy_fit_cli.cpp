@@ -83,14 +83,14 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
   CHECK(report["tuned"]["fitness"].get<double>() <= report["wang_mendel"]["fitness"].get<double>());
   for (const char* f : {"rules.fll", "rules.fis", "rules.fcl", "rules.train.h5"}) CHECK(fs::exists(dir / f));
 
-  // The default structure learns from the labels: the cascade's inputs, in
+  // The default structure learns from the labels: its five inputs, in
   // order, every rule counted as set by the labels or by the prior; outputs the fractions.
   CHECK(report["structure"] == "labels");
   CHECK(report["rules_set_by"]["labels"].get<int>() > 0);
   CHECK(report["rules_set_by"]["labels"].get<int>() + report["rules_set_by"]["prior"].get<int>() ==
         report["rule_count"].get<int>());
   fz::Engine engine = fz::read_fll_file((dir / "rules.fll").string());
-  const auto inputs = fz::cascade_fit_inputs();
+  const auto inputs = fz::grid_fit_inputs(fz::FitStructure::labels);
   REQUIRE(engine.inputs().size() == inputs.size());
   for (std::size_t j = 0; j < inputs.size(); ++j) CHECK(engine.inputs()[j].name == fz::feature_names[inputs[j]]);
   CHECK(engine.outputs().at(0).name == "steer_fraction");

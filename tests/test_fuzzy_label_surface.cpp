@@ -21,11 +21,11 @@ namespace {
 
 using test::feature_index;
 
-// The index of the cell whose centre is `point` (cascade_inputs' order).
-std::size_t cell_at(const fz::LabelCells& c, std::array<double, 4> point) {
+// The index of the cell whose centre is `point` (label_inputs' order).
+std::size_t cell_at(const fz::LabelCells& c, std::array<double, 5> point) {
   for (std::size_t i = 0; i < c.weight.size(); ++i) {
     bool same = true;
-    for (std::size_t j = 0; j < 4; ++j) same = same && std::fabs(c.centres[i * 4 + j] - point[j]) < 1e-12;
+    for (std::size_t j = 0; j < 5; ++j) same = same && std::fabs(c.centres[i * 5 + j] - point[j]) < 1e-12;
     if (same) return i;
   }
   FAIL("no cell at that centre");
@@ -37,48 +37,53 @@ std::size_t cell_at(const fz::LabelCells& c, std::array<double, 4> point) {
 TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prior where none reach",
           "[fuzzy][fit]") {
   const std::vector<fz::Axis> axes = fz::label_input_axes();
-  REQUIRE(axes.size() == 4);
+  REQUIRE(axes.size() == 5);
   const fz::CascadeLaw prior;  // yaw_gain 2: the rules steer demand + 2 (demand - turn_ratio)
   REQUIRE(prior.yaw_gain == 2.0);
   // Two samples at one cell's centre (demands 0.05 and 0.15), and one midway
-  // between two cells along clear_ratio (demand 0.4: weight 1/2 in each).
-  const std::vector<double> x = {2.0, 0.5, 0.0, 0.0,  //
-                                 2.0, 0.5, 0.0, 0.0,  //
-                                 2.0, 0.875, 1.5, 0.0};
+  // between two cells along clear_ratio (demand 0.4: weight 1/2 in each);
+  // all three straight (heading 0, a centre).
+  const std::vector<double> x = {2.0, 0.5, 0.0, 0.0, 0.0,  //
+                                 2.0, 0.5, 0.0, 0.0, 0.0,  //
+                                 2.0, 0.875, 1.5, 0.0, 0.0};
   const std::vector<double> demand = {0.05, 0.15, 0.4}, brake = {0.0, 0.1, 0.0};
   const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, prior, 0.5);
-  REQUIRE(c.weight.size() == 2 * 5 * 5 * 5);
-  const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0});
+  REQUIRE(c.weight.size() == 2 * 5 * 5 * 3 * 5);
+  const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0, 0.0});
   CHECK(c.weight[a] == Approx(2.0));
   CHECK(c.values[a * 2] == Approx(0.3));  // demand 0.1, at turn_ratio 0: 0.1 + 2 (0.1 - 0)
   CHECK(c.values[a * 2 + 1] == Approx(0.05));
   // The same demand's rules at the other turn_ratio centres: the inner loop
   // steers against the yaw the car has, and clamps at the full range.
-  const std::size_t a_turn = cell_at(c, {1.02, 0.5, 0.0, 0.75});
+  const std::size_t a_turn = cell_at(c, {1.02, 0.5, 0.0, 0.0, 0.75});
   CHECK(c.weight[a_turn] == Approx(2.0));
   CHECK(c.values[a_turn * 2] == Approx(-1.0));  // 0.1 + 2 (0.1 - 0.75) = -1.2
   CHECK(c.values[a_turn * 2 + 1] == Approx(0.05));
-  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, -0.75}) * 2] == Approx(1.0));
+  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.0, -0.75}) * 2] == Approx(1.0));
   // clear_ratio 0.875 lies halfway between the centres 0.5 and 1.25; stopping_error 1.5 is a centre.
   for (const double clear : {0.5, 1.25}) {
-    const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0});
+    const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
     CHECK(c.values[b * 2] == Approx(1.0));  // 0.4 + 2 (0.4 - 0) = 1.2: clamped
-    CHECK(c.values[cell_at(c, {1.02, clear, 1.5, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
+    CHECK(c.values[cell_at(c, {1.02, clear, 1.5, 0.0, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
   }
   CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
-  // The other 22 demand cells of brake_ratio's upper term take their nearest
+  // The other 72 demand cells of brake_ratio's upper term take their nearest
   // labelled cell's demand and brake: (clear_ratio 2, stopping_error -3) is
-  // nearest (0.5, 0) by grid distance (2^2 + 2^2, against 2^2 + 3^2 and 1 + 3^2).
-  CHECK(c.from_nearest == 22 * 5);
-  const std::size_t far = cell_at(c, {1.02, 2.0, -3.0, 0.0});
+  // nearest (0.5, 0) by grid distance (2^2 + 2^2, against 2^2 + 3^2 and 1 + 3^2),
+  // and the same cell with the car heading 0.1 rad away is one heading term from it.
+  CHECK(c.from_nearest == 72 * 5);
+  const std::size_t far = cell_at(c, {1.02, 2.0, -3.0, 0.0, 0.0});
   CHECK(c.weight[far] == 0.0);
   CHECK(c.values[far * 2] == Approx(0.3));
   CHECK(c.values[far * 2 + 1] == Approx(0.05));
+  const std::size_t turned = cell_at(c, {1.02, 0.5, 0.0, 0.1, 0.0});
+  CHECK(c.weight[turned] == 0.0);
+  CHECK(c.values[turned * 2] == Approx(0.3));
   // The lower term (braking suffices) has no label: no neighbour crosses
   // that decision, and its cells say the cascade law at their centres.
-  CHECK(c.from_prior == 25 * 5);
-  const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 1.5});
+  CHECK(c.from_prior == 75 * 5);
+  const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 0.1, 1.5});
   CHECK(c.weight[p] == 0.0);
   const auto law = fz::cascade_command(prior, 0.98, -1.0, 3.0, 1.5);
   CHECK(c.values[p * 2] == law[0]);
@@ -86,7 +91,7 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   // Below the minimum weight the labels do not count.
   const fz::LabelCells strict = fz::label_cells(axes, x, demand, brake, {}, prior, 1.0);
   CHECK(strict.from_labels == 5);
-  CHECK(strict.from_nearest == 24 * 5);
+  CHECK(strict.from_nearest == 74 * 5);
   // A sample's weight scales its say: the third sample at weight 4 makes its two cells count.
   const std::vector<double> w = {1.0, 1.0, 4.0};
   const fz::LabelCells weighted = fz::label_cells(axes, x, demand, brake, w, prior, 1.0);
@@ -96,9 +101,29 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   fz::CascadeLaw soft = prior;
   soft.yaw_gain = 1.0;
   const fz::LabelCells d = fz::label_cells(axes, x, demand, brake, {}, soft, 0.5);
-  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
+  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
   // Inconsistent columns are refused.
   CHECK_THROWS_AS(fz::label_cells(axes, x, std::vector<double>{0.1}, brake, {}, prior, 0.5), InputError);
+}
+
+TEST_CASE("label surface: the heading separates cells the other inputs share", "[fuzzy][fit]") {
+  // Past the obstacle and slow, two states differ only in the heading: their
+  // labels must not average, and halfway between the heading centres a
+  // sample counts half in each.
+  const std::vector<fz::Axis> axes = fz::label_input_axes();
+  const std::vector<double> x = {2.0, -1.0, 0.0, 0.1, 0.0,   //
+                                 2.0, -1.0, 0.0, -0.1, 0.0,  //
+                                 2.0, -1.0, 0.0, 0.05, 0.0};
+  const std::vector<double> demand = {-0.2, 0.2, 0.0}, brake = {0.0, 0.0, 0.0};
+  const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, fz::CascadeLaw{}, 0.4);
+  const std::size_t left = cell_at(c, {1.02, -1.0, 0.0, 0.1, 0.0}), right = cell_at(c, {1.02, -1.0, 0.0, -0.1, 0.0});
+  const std::size_t straight = cell_at(c, {1.02, -1.0, 0.0, 0.0, 0.0});
+  CHECK(c.weight[left] == Approx(1.5));
+  CHECK(c.weight[right] == Approx(1.0));
+  CHECK(c.weight[straight] == Approx(0.5));
+  CHECK(c.values[left * 2] == Approx(3.0 * (-0.2 / 1.5)));  // (1 x -0.2 + 0.5 x 0) / 1.5, steered at turn_ratio 0
+  CHECK(c.values[right * 2] == Approx(0.6));
+  CHECK(c.values[straight * 2] == Approx(0.0));
 }
 
 TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {
@@ -115,21 +140,21 @@ TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean 
       test::add_sample(set, f, 0.0, 0.0, 0, 0.05 * static_cast<double>(3 * k + rep), demand[k]);
     }
   fz::FitOptions o;
-  o.inputs = fz::cascade_fit_inputs();
+  o.inputs = fz::grid_fit_inputs(fz::FitStructure::labels);
   o.tune_generations = 0;
   REQUIRE(o.structure == fz::FitStructure::labels);  // the default
   const fz::FitResult fit = fz::fit_controller(set, o);
   // A demand cell sets the rules of its five turn_ratio terms; the other
   // cells of brake_ratio's upper term take their nearest labelled cell's;
   // the lower term, without labels, the prior.
-  CHECK(fit.report.rules_from_labels == 125);
-  CHECK(fit.report.rules_from_nearest == 110);
-  CHECK(fit.report.rules_from_prior == 125);
-  CHECK(fit.engine.rule_count() == 250);
+  CHECK(fit.report.rules_from_labels == 375);
+  CHECK(fit.report.rules_from_nearest == 360);
+  CHECK(fit.report.rules_from_prior == 375);
+  CHECK(fit.engine.rule_count() == 750);
   fz::Engine e = fit.engine;
   const double spacing = 2.0 / 16.0;  // the steer fraction's terms
   for (std::size_t k = 0; k < 3; ++k) {
-    const std::vector<double> in = {2.0, clear[k], 0.0, 0.0};
+    const std::vector<double> in = {2.0, clear[k], 0.0, 0.0, 0.0};
     const auto out = e.process(in);
     CHECK(std::fabs(out[0] - 3.0 * demand[k]) <= 0.5 * spacing + 1e-9);
   }

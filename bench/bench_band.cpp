@@ -5,7 +5,7 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N] [--restarts R] [--search-step-s S]
+//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N] [--restarts R] [--search-step-s S] [--polish-step-s S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>

@@ -18,7 +18,7 @@
 //
 //   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
 //             [--polish METHOD] [--polish-evaluations N] [--polish-initial-step X] [--population N] [--generations N]
-//             [--stall-generations N] [--restarts N] [--search-step-s S]
+//             [--stall-generations N] [--restarts N] [--search-step-s S] [--polish-step-s S]
 //
 // --reference-cache keeps the reference results (one line per case) so that
 // variants of the default (another polish method or budget) are compared with

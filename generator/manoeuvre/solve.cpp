@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <tuple>
 
 #include "generator/manoeuvre/problem.hpp"
@@ -265,11 +266,12 @@ SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation*
     const std::vector<double> start = r.best_genes;
     Evaluation start_evaluation = candidates[best_search_index].search_evaluation;
     const double polish_step_s = std::min(s.polish.step_s, search_step_s);
-    const ManoeuvreProblem polish_problem =
-        polish_step_s == search_step_s ? problem
-                                       : ManoeuvreProblem(s.model, s.vehicle, c, enc, search_obj, polish_step_s, s.parallel);
-    if (polish_step_s != search_step_s) polish_problem.evaluate(start, 1, std::span(&start_evaluation, 1));
-    const PolishResult p = polish(polish_problem, start, start_evaluation, s.polish);
+    std::optional<ManoeuvreProblem> finer;  // the polish's own problem, where its step is finer
+    if (polish_step_s != search_step_s) {
+      finer.emplace(s.model, s.vehicle, c, enc, search_obj, polish_step_s, s.parallel);
+      finer->evaluate(start, 1, std::span(&start_evaluation, 1));
+    }
+    const PolishResult p = polish(finer ? *finer : problem, start, start_evaluation, s.polish);
     r.polish_evaluations = p.evaluations;
     if (p.genes != start) {
       Manoeuvre m = decode(p.genes, enc);

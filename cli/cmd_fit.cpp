@@ -347,11 +347,10 @@ void run(const FitCliOptions& o) {
   fmt::print("swerve fit: {}: {} of {} cases successful; {} training cases ({} samples), {} held back ({} samples)\n",
              o.input, set.cases.size(), set.source_case_count, r.training_cases, r.training_samples, r.heldout_cases,
              r.heldout_samples);
-  const std::vector<fuzzy::Axis>& cascade_axes = fit.layout.inputs;  // fixed on the cascade's grids
-  const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} brake_ratio, {} clear_ratio, {} "
-                                                            "stopping_error_m and {} turn_ratio terms",
-                                                            o.structure, cascade_axes[0].n, cascade_axes[1].n,
-                                                            cascade_axes[2].n, cascade_axes[3].n)
+  std::vector<std::string> axes_text;  // "5 clear_ratio", in the engine's input order
+  for (const auto& in : fit.engine.inputs()) axes_text.push_back(fmt::format("{} {}", in.terms.size(), in.name));
+  const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure,
+                                                            fmt::join(axes_text, ", "))
                                  : tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
                                                            "lateral_error_m, lateral_speed_mps{}",
                                                            o.terms, heading ? ", heading_rad" : "")
@@ -386,12 +385,17 @@ void run(const FitCliOptions& o) {
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
   };
-  row("Wang-Mendel, held back", r.baseline_heldout);
-  row("tuned, held back", r.tuned_heldout);
-  row("Wang-Mendel, training", r.baseline_training);
-  row("tuned, training", r.tuned_training);
-  fmt::print("tuning: {} generations, {} evaluations, fitness {:.6g} -> {:.6g}\n", r.tune_generations,
-             r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
+  if (r.tune_generations == 0) {  // nothing tuned towards the samples: one surface to report
+    row("held back", r.tuned_heldout);
+    row("training", r.tuned_training);
+  } else {
+    row("Wang-Mendel, held back", r.baseline_heldout);
+    row("tuned, held back", r.tuned_heldout);
+    row("Wang-Mendel, training", r.baseline_training);
+    row("tuned, training", r.tuned_training);
+    fmt::print("tuning: {} generations, {} evaluations, fitness {:.6g} -> {:.6g}\n", r.tune_generations,
+               r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
+  }
   if (cl)
     fmt::print("closed-loop tuning on {} scenarios of {}: {} generations, {} evaluations; successes {} -> {}, cost "
                "{:.6g} -> {:.6g}; {:.1f} s CPU\n",
@@ -409,8 +413,11 @@ void run(const FitCliOptions& o) {
                  it.labels_resumed ? " (resumed)" : "");
     fmt::print("kept iteration {} (most training successes)\n", dagger->iterations[dagger->best].iteration);
   }
-  fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
-             r.wang_mendel_cpu_s, r.tune_cpu_s);
+  if (r.tune_generations == 0)
+    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall)\n", cpu_s, wall_s);
+  else
+    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s,
+               wall_s, r.wang_mendel_cpu_s, r.tune_cpu_s);
   fmt::print("wrote {}\n", fmt::join(written, " "));
 }
 

@@ -1,7 +1,7 @@
 // The step-size convergence study behind default_step_s: a 10 s brake-and-
 // swerve manoeuvre at 30 m/s on every surface, end-position error of each step
 // against a 0.125 ms reference, for the single-track and the double-track
-// model. Prints a Markdown table (for the README and docs/double-track.md),
+// model. Prints a Markdown table (for docs/studies/2026-12-22-optimiser-figures.md and docs/double-track.md),
 // then the same error at the search's steps for the search's float batch
 // lanes (generator/sim/batch_kernel.hpp) beside the double scalar path's.
 #include <fmt/core.h>

@@ -101,7 +101,7 @@ void run(const GenerateOptions& o) {
 void add_generate(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Sweep a grid file into one HDF5 dataset (resumable)");
-  cmd->add_option("grid", o->grid, "grid file (TOML; see grids/ and README)")->required();
+  cmd->add_option("grid", o->grid, "grid file (TOML; see grids/ and docs/usage.md)")->required();
   cmd->add_option("-o,--output", o->output, "dataset to write (.h5, the layout of schema/dataset.md)");
   cmd->add_option("--threads", o->threads, "cases solved at once (0: every core)")->capture_default_str();
   o->model.add_to(*cmd, "the cases are solved on");

@@ -117,11 +117,11 @@ void add_replay(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();
   cmd->add_option("--sensor-noise", o->loop.sensor_noise,
-                  "sensing noise as a multiple of the standard deviations in README (0: exact)")
+                  "sensing noise as a multiple of the standard deviations in docs/usage.md (0: exact)")
       ->capture_default_str();
   SensingSettings& sensing = o->loop.sensing;
   o->obstacle_noise = cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
-                  "obstacle track noise as a multiple of its standard deviations in README (0: exact)")
+                  "obstacle track noise as a multiple of its standard deviations in docs/usage.md (0: exact)")
       ->capture_default_str();
   o->obstacle_latency = cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
       ->capture_default_str();

@@ -80,7 +80,7 @@ void add_solve(CLI::App& app) {
   o->c.add_to(*cmd, false);  // --gap-m is required unless --from-state is given (case_of)
   CLI::Option* from = cmd->add_option("--from-state", o->from_state,
                                       "solve a case that starts mid-manoeuvre: the car's state, its actuators, the "
-                                      "obstacle as of now and what was accrued, as TOML (README, \"Solving from a "
+                                      "obstacle as of now and what was accrued, as TOML (docs/usage.md, \"Solving from a "
                                       "state\"); instead of the case options");
   o->speed = cmd->get_option("--speed-kmh");
   o->gap = cmd->get_option("--gap-m");

@@ -16,7 +16,7 @@
 //   and the inner loop steers for it against the yaw the car already has:
 //     steer = a + yaw_gain (a - turn_ratio), within +-1; no braking.
 // Why a cascade: steering for a lateral position alone, through the yaw
-// dynamics, overshoots and spins the car on snow (README, "Closed-loop
+// dynamics, overshoots and spins the car on snow (docs/studies/2026-12-22-controller-figures.md, "Closed-loop
 // attempts (issue 6)"); the yaw-rate loop keeps the car under what the tyres
 // can hold, and the stopping error already allows for the car's lag.
 //

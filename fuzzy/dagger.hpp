@@ -51,7 +51,7 @@ struct DaggerOptions {
   // What the dataset's trajectory samples weigh in the labels structure's
   // fit (their own weight times this). 0: the first rulebase is the prior
   // alone and every rule the labels set is set by a DAgger label (the
-  // open-loop labels do not drive: README, "DAgger").
+  // open-loop labels do not drive: docs/usage.md, "DAgger").
   double trajectory_weight = 1.0;
   double label_lookahead_s = 0.1;
   ClosedLoopSettings loop;
@@ -70,7 +70,7 @@ void validate(const DaggerOptions& o);
 // The search budget of the labels: the scenarios' settings with a smaller
 // population (24), fewer generations (40, stall 15), no restart and a shorter
 // polish (40 evaluations), so that an iteration on grids/learn.toml takes
-// well under 30 min on 2 cores (README). A state a re-solve finds no way on
+// well under 30 min on 2 cores (docs/usage.md, "DAgger"). A state a re-solve finds no way on
 // from gives no label; restarts there cost the most and buy the least.
 SolveSettings label_solve_settings(SolveSettings s);
 

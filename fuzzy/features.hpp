@@ -126,7 +126,7 @@ inline constexpr double brake_ratio_cap = 3.0;
 inline constexpr double time_to_collision_cap_s = 10.0;
 // stopping_error_m's stop: at a fifth of mu g, after the car's reaction. So
 // cautious because the stop must also turn the car back straight, and on
-// snow and ice a sliding car answers late (README, "Closed-loop attempts").
+// snow and ice a sliding car answers late (docs/studies/2026-12-22-controller-figures.md, "Closed-loop attempts").
 inline constexpr double stopping_friction_share = 0.2;
 inline constexpr double stopping_reaction_s = 0.2;
 inline constexpr double stopping_time_constants = 3.0;

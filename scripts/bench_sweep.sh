@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sweep figures of the README ("Sweep figures"), measured on this machine:
+# The sweep figures (docs/studies/2026-12-22-optimiser-figures.md, "Sweep figures"), measured on this machine:
 #   1. grids/smoke.toml with 1 and 2 threads, REPEAT times each: wall and CPU
 #      time, the median speed-up, and whether every file has the same content;
 #   2. a 200-case slice of grids/band.toml (every 53rd case) on 2 threads:

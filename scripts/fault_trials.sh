@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long fault trials of issue 9 (README "Hardening"), on the build in BUILD_DIR (default build):
+# The long fault trials of issue 9 (docs/testing.md "Hardening"), on the build in BUILD_DIR (default build):
 #   1. generate: >= 10 SIGKILLs at random moments, each followed by --resume (tests/test_sweep_kill.cpp)
 #   2. replay:   12 SIGKILLs at random moments, each followed by a rerun on the same cache
 #   3. merge:    20 SIGKILLs at random moments; each leaves no output or the whole one

@@ -1,5 +1,5 @@
 // The shipped learned rulebases in closed loop on the model each was trained
-// on: examples/replay/learned.fll (README "DAgger") on the single-track model,
+// on: examples/replay/learned.fll (docs/usage.md "DAgger") on the single-track model,
 // examples/replay/learned_double_track.fll (DAgger on the double-track model,
 // docs/studies/2026-12-18-double-track.md) on the double-track model. Each
 // swerves where braking cannot stop the car, and brakes without swerving where

@@ -65,7 +65,7 @@ double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg);
 // at least 1.5 s, or four time constants of the car's yaw and side-slip
 // response, v / (g B C D) (the tyre's cornering stiffness per unit load is
 // B C D): on snow that is six times dry's, and at 130 km/h a 1.5 s settle
-// ended most snow searches still swinging back (README, "Optimiser figures").
+// ended most snow searches still swinging back (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
 double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg);
 
 // The side of the obstacle the car passes on, and the lateral shift of its

@@ -15,7 +15,7 @@
 namespace swerve {
 
 // The optimiser budget and operators swerve uses by default, from the
-// convergence study in the README: the thesis's operators, but per-gene
+// convergence study (docs/studies/2026-12-22-optimiser-figures.md): the thesis's operators, but per-gene
 // mutation 0.02 instead of 0.1 (at 0.1, 7 of 10 trials of an 11-gene member
 // have a gene redrawn at random, which stops the search from refining), F
 // dithered in [0.5, 0.9]. Budget: 240 generations and a stall rule of 60, with
@@ -24,7 +24,7 @@ namespace swerve {
 // 117 at a 3.5% lower objective sum, and on the gap study the swerves' median
 // gap to a 10x reference 3.5% against 5.8%, its 90th percentile 16% against
 // 80%, for 1.7x the CPU (docs/studies/2026-12-18-float-lanes.md). Longer
-// single searches without restarts lost (111 of 122 with 200 and 50, README).
+// single searches without restarts lost (111 of 122 with 200 and 50, docs/studies/2026-12-22-optimiser-figures.md).
 inline DeSettings default_de_settings() {
   DeSettings d;
   d.population = 40;
@@ -48,9 +48,9 @@ struct SolveSettings {
   // 6 knots (balanced: 4 free): 55 of the 61-case subset against 51 with 5 and 52 with 7.
   int steer_points = 6;
   SteerShape steer_shape = SteerShape::clamped_spline;
-  SteerKnots steer_knots = SteerKnots::uniform;  // encoding.hpp; README "Optimiser figures"
+  SteerKnots steer_knots = SteerKnots::uniform;  // encoding.hpp; docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures"
   // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced and
-  // 31 with heading only (README "Optimiser figures").
+  // 31 with heading only (docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures").
   SteerBalance steer_balance = SteerBalance::lane;
   double brake_release_s = 0.2;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):
@@ -67,7 +67,7 @@ struct SolveSettings {
   // Searches run again from a fresh population (another seed derived from the
   // case's) while none has found a feasible member, at most this many times.
   // With the default budget 4 restarts solve 117 of the 122 band cases against
-  // 112 with 2 (README, "Optimiser figures"); they cost only where a search
+  // 112 with 2 (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures"); they cost only where a search
   // failed, which most no longer do.
   int restarts = 4;
   // The search integrates at search_step_s, unset: the model's
@@ -78,8 +78,8 @@ struct SolveSettings {
   double output_interval_s = 0.01;
   // The search (and the polish) judge success by these margins more strictly
   // than the reference run, so that a member feasible at search_step_s stays
-  // feasible at step_s however long the search polishes it (README,
-  // "Optimal labels").
+  // feasible at step_s however long the search polishes it
+  // (docs/studies/2026-12-22-optimiser-figures.md, "Optimal labels").
   SearchMargins search_margins{0.02, 0.02, 0.1};
   // How many of the search's best members are re-run at step_s to pick the
   // result; the baselines (baselines.hpp) are re-run with them.

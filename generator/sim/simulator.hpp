@@ -12,7 +12,7 @@
 
 namespace swerve {
 
-// Default integration step, from the convergence study in the README: with
+// Default integration step, from the convergence study (docs/studies/2026-12-22-optimiser-figures.md): with
 // the friction ellipse the lateral force has a square-root corner where a
 // braked axle reaches its cap, which holds RK4 near second order on snow and
 // ice; 1 ms is the largest step for which halving it moves the end of a

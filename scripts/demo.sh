@@ -40,11 +40,11 @@ EOF
 "$SWERVE" generate "$OUT/sweep/sweep.toml" -o "$OUT/sweep/sweep.h5" --quiet >"$OUT/sweep/sweep.txt"
 sed -n '1,2p' "$OUT/sweep/sweep.txt"
 
-# The fuzzy controller made from the smoke dataset's successful cases (the
-# cascade structure, the one that drives: README, "swerve fit"), in the three
+# The fuzzy controller learned from the smoke dataset's successful cases (swerve
+# fit's default structure: every rule from the optimiser's labels), in the three
 # formats, with its training set.
-echo "== swerve fit $OUT/smoke.h5 --structure cascade -> $OUT/rules.fll .fis .fcl (+ rules.train.h5)"
-"$SWERVE" fit "$OUT/smoke.h5" -o "$OUT/rules.fll" --structure cascade --formats fll,fis,fcl --quiet >"$OUT/fit.txt"
+echo "== swerve fit $OUT/smoke.h5 -> $OUT/rules.fll .fis .fcl (+ rules.train.h5)"
+"$SWERVE" fit "$OUT/smoke.h5" -o "$OUT/rules.fll" --formats fll,fis,fcl --quiet >"$OUT/fit.txt"
 sed -n '1,3p;/^fit time/p' "$OUT/fit.txt"
 
 # Closed-loop replay of the fitted rulebase on held-out scenarios (grids/heldout_smoke.toml:
@@ -56,7 +56,7 @@ sed -n '1,3p;/^fuzzy succeeds/p;/^peak lateral/p' "$OUT/replay.txt"
 echo "== plots -> $OUT/plots"
 PLOT="$ROOT/analysis/swerve_plot.py"
 # Smoke cases: a stopped car at 80 km/h on dry and on wet, a slower car on dry
-# and on snow, a lead car braking hard; case 15 of the sweep is the README's picture.
+# and on snow, a lead car braking hard; 
 SMOKE_CASES="3 7 9 11 13"
 for n in $SMOKE_CASES; do
   /usr/bin/python3 "$PLOT" case "$OUT/smoke.h5" --case "$n" -o "$OUT/plots/smoke_case$n.png" >/dev/null
@@ -69,10 +69,10 @@ entries=("smoke_grid.png=grids/smoke.toml: outcomes against the physical limits"
 for n in $SMOKE_CASES; do entries+=("smoke_case$n.png=@$OUT/smoke.h5:$n"); done
 entries+=("sweep_case15.png=@$OUT/sweep/sweep.h5:15")
 # The controller's membership functions and its steer surface over clearance x
-# stopping demand, while braking is not enough and the car is not yet turning.
+# stopping demand, while braking is not enough and the car is straight and not yet turning.
 /usr/bin/python3 "$PLOT" surface "$OUT/rules.fll" --inputs clear_ratio stopping_error_m --fix brake_ratio=3 \
-  --fix turn_ratio=0 --swerve "$SWERVE" -o "$OUT/plots/rules_surface.png" >/dev/null
-entries+=("rules_surface.png=the cascade rulebase made from grids/smoke.toml: membership functions, control surfaces (steer and brake as fractions of what the tyres allow) over clear ratio x stopping error, braking not enough, turn ratio 0")
+  --fix turn_ratio=0 --fix heading_rad=0 --swerve "$SWERVE" -o "$OUT/plots/rules_surface.png" >/dev/null
+entries+=("rules_surface.png=the rulebase learned from grids/smoke.toml: membership functions, control surfaces (steer and brake as fractions of what the tyres allow) over clear ratio x stopping error, braking not enough, heading and turn ratio 0")
 for n in 0 3; do
   /usr/bin/python3 "$PLOT" replay "$OUT/replay.h5" --case "$n" -o "$OUT/plots/replay_case$n.png" >/dev/null
   entries+=("replay_case$n.png=replay of $OUT/rules.fll on held-out scenario $n: fuzzy vs optimiser vs brake-only")

@@ -2,6 +2,8 @@
 // outcomes that respect the physical limits.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -170,11 +172,20 @@ TEST_CASE("a lane-balanced steer brings the single-track car back straight and i
   }
 }
 
-TEST_CASE("an easy case is solved", "[solve]") {
-  const SolveResult r = solve(static_case(80, 40), small_budget());
+TEST_CASE("a case braking alone cannot solve is solved by a swerve", "[solve]") {
+  // 28 m at 90 km/h on dry: short of the 32 m braking needs, so full braking
+  // collides and only a steer gets past (braking suffices is test_labels.cpp's).
+  const CaseSpec c = static_case(90, 28);
+  REQUIRE(c.obstacle.gap_m < case_limits(c, {}, ObjectiveSettings{}.clearance_margin_m).braking_gap_m);
+  const SolveResult r = solve(c, small_budget());
   CHECK(r.assessment.outcome == Outcome::success);
   CHECK(r.assessment.thesis_flag == 0);
   CHECK(r.metrics.min_clearance_m >= 0.2);
+  CHECK(r.label_source != LabelSource::full_brake);
+  double max_abs_y = 0.0;
+  for (const Sample& p : r.trajectory.samples) max_abs_y = std::max(max_abs_y, std::abs(p.y_m));
+  CHECK(max_abs_y > 1.5);  // beside the obstacle, not behind it
+  CHECK(std::abs(r.metrics.final_y_m) <= 0.5);  // and back in lane
   REQUIRE(r.search.history.size() == r.search.generations + 1);
 }
 

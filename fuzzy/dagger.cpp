@@ -204,7 +204,7 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
     std::vector<double> turn(vx.size());
     for (std::size_t k = 0; k < turn.size(); ++k)
       turn[k] = turn_ratio(vx[k], yaw[k], tyre.D, cfg.vehicle.gravity_mps2, side);
-    const PushLabels push = next_push_labels(turn, plan_brake);
+    const PushLabels push = next_push_labels(turn, plan_brake, demand_limit(tyre.D));
     TrainingSample sample;
     sample.features = features(ego, sense_obstacle(sc, cfg.vehicle, 0.0), sc.road, cfg.vehicle, tyre, side);
     sample.steer_rad = side_sign(side) * steer;

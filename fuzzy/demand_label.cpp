@@ -8,7 +8,7 @@
 
 namespace swerve::fuzzy {
 
-PushLabels next_push_labels(std::span<const double> r, std::span<const double> brake) {
+PushLabels next_push_labels(std::span<const double> r, std::span<const double> brake, double limit) {
   const std::size_t n = r.size();
   if (brake.size() != n) throw InputError("next_push_labels: turn_ratio and brake differ in length");
   PushLabels out{std::vector<double>(n), std::vector<double>(n)};
@@ -33,7 +33,7 @@ PushLabels next_push_labels(std::span<const double> r, std::span<const double> b
       have_push = true;
     }
     const std::size_t end = have_push ? push_end : k + 1;
-    out.demand[k] = std::clamp(have_push ? push : r[k], -1.0, 1.0);
+    out.demand[k] = std::clamp(have_push ? push : r[k], -limit, limit);
     out.brake_n[k] = (brake_sum[end] - brake_sum[k]) / static_cast<double>(end - k);
   }
   return out;

@@ -8,8 +8,7 @@
 namespace swerve::fuzzy {
 
 std::vector<Axis> label_input_axes() {
-  const std::vector<Axis> cascade = cascade_input_axes();
-  return {cascade[0], {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
+  return {{brake_ratio_full, brake_ratio_full + 0.04, 2}, {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
 }
 
 namespace {

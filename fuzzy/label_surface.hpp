@@ -60,11 +60,22 @@ namespace swerve::fuzzy {
 inline constexpr std::array<std::string_view, 5> label_inputs{"brake_ratio", "clear_ratio", "stopping_error_m",
                                                               "heading_rad", "turn_ratio"};
 
-// The grid, in label_inputs' order: brake_ratio's two terms cross at 1
-// (braking alone just suffices), then 5 terms each on clear_ratio [-1, 2]
-// and stopping_error_m [-3, 3], 3 on heading_rad [-0.1, 0.1] and 5 on
-// turn_ratio [-1.5, 1.5]: 750 cells.
+// The grid, in label_inputs' order: brake_ratio's two terms over
+// [brake_ratio_full, brake_ratio_full + 0.04], then 5 terms each on
+// clear_ratio [-1, 2] and stopping_error_m [-3, 3], 3 on heading_rad
+// [-0.1, 0.1] and 5 on turn_ratio [-1.5, 1.5]: 750 cells.
 std::vector<Axis> label_input_axes();
+
+// Up to this brake_ratio the surface is wholly in its "braking suffices"
+// term. Between the two terms the rulebase blends full braking with a swerve,
+// and a car that brakes less than fully there needs more deceleration the
+// next instant: from a blend it is soon swerving. brake_ratio leaves out drag
+// and rolling resistance and keeps a 0.2 m margin, so full braking still
+// succeeds a little above 1. With the cascade's terms (crossing at 1, over
+// [0.98, 1.02]) three training scenarios that full braking solves, from
+// brake_ratio 0.997-1.004, were swerved and did not settle; over [1, 1.04]
+// the one from 0.999 is kept (docs/studies/2026-12-22-low-friction.md).
+inline constexpr double brake_ratio_full = 1.0;
 
 struct LabelCells {
   std::vector<double> centres;  // cells x inputs, row-major (cell_centres order)

@@ -196,7 +196,7 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     std::vector<double> turn(n);
     constexpr std::size_t turn_column = feature_index("turn_ratio");
     for (std::size_t i = 0; i < n; ++i) turn[i] = feats[i][turn_column];
-    const PushLabels push = next_push_labels(turn, brake);
+    const PushLabels push = next_push_labels(turn, brake, demand_limit(mu));
     const double t_end = t[last_unsettled] + options.settled_tail_s;
     double next_t = t[0];
     for (std::size_t i = 0; i < n && t[i] <= t_end + 1e-9; ++i) {

@@ -15,7 +15,7 @@ TEST_CASE("push labels: a plan that brakes first and then swerves says its swerv
   // Straight while braking, out to 0.8, back to -0.5, settled.
   const std::vector<double> r = {0.0, 0.0, 0.02, 0.05, 0.3, 0.8, 0.6, 0.2, -0.1, -0.5, -0.3, -0.05, 0.0};
   const std::vector<double> b = {9.0, 9.0, 6.0, 3.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0, 2.0, 0.0, 0.0};
-  const fz::PushLabels l = fz::next_push_labels(r, b);
+  const fz::PushLabels l = fz::next_push_labels(r, b, 1.0);
   REQUIRE(l.demand.size() == r.size());
   REQUIRE(l.brake_n.size() == r.size());
   for (std::size_t i = 0; i <= 5; ++i) CHECK(l.demand[i] == 0.8);  // before and up to the peak: the peak
@@ -35,21 +35,28 @@ TEST_CASE("push labels: a plan that brakes first and then swerves says its swerv
   CHECK(l.brake_n[12] == 0.0);
 }
 
-TEST_CASE("push labels: a push lasts until the sign flips, and the demand stays within the friction limit",
+TEST_CASE("push labels: a push lasts until the sign flips, and the demand stays within its limit",
           "[fuzzy][fit]") {
-  // A dip under the threshold inside one push does not end it; a spin's yaw is cut at 1.
+  // A dip under the threshold inside one push does not end it; a spin's yaw is cut at the limit.
   const std::vector<double> r = {0.5, 0.05, 0.9, 1.6, -0.2};
-  const fz::PushLabels l = fz::next_push_labels(r, std::vector<double>{4.0, 0.0, 0.0, 0.0, 1.0});
+  const fz::PushLabels l = fz::next_push_labels(r, std::vector<double>{4.0, 0.0, 0.0, 0.0, 1.0}, 1.0);
   CHECK(l.demand[0] == 1.0);
   CHECK(l.demand[1] == 1.0);
   CHECK(l.demand[3] == 1.0);
   CHECK(l.demand[4] == -0.2);
+  // On snow and ice the limit is wider: the optimiser yaws the car beyond its path there.
+  const fz::PushLabels ice = fz::next_push_labels(r, std::vector<double>(5, 0.0), fz::demand_limit(0.1));
+  CHECK(ice.demand[0] == 1.25);
+  CHECK(ice.demand[3] == 1.25);
+  CHECK(fz::demand_limit(0.3) == 1.25);  // snow
+  CHECK(fz::demand_limit(0.82) == 1.0);  // wet
+  CHECK(fz::demand_limit(1.0) == 1.0);   // dry
   CHECK(l.brake_n[0] == 1.0);  // 4 over the four instants of the push
   CHECK(l.brake_n[4] == 1.0);
   // Exactly zero ends a push: the plan is straight there.
-  const fz::PushLabels z = fz::next_push_labels(std::vector<double>{0.4, 0.0, 0.2}, std::vector<double>(3, 0.0));
+  const fz::PushLabels z = fz::next_push_labels(std::vector<double>{0.4, 0.0, 0.2}, std::vector<double>(3, 0.0), 1.0);
   CHECK(z.demand[0] == 0.4);
   CHECK(z.demand[1] == 0.2);
-  CHECK(fz::next_push_labels(std::vector<double>{}, std::vector<double>{}).demand.empty());
-  CHECK_THROWS_AS(fz::next_push_labels(r, std::vector<double>(2, 0.0)), swerve::InputError);
+  CHECK(fz::next_push_labels(std::vector<double>{}, std::vector<double>{}, 1.0).demand.empty());
+  CHECK_THROWS_AS(fz::next_push_labels(r, std::vector<double>(2, 0.0), 1.0), swerve::InputError);
 }

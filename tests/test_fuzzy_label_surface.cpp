@@ -38,6 +38,9 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
           "[fuzzy][fit]") {
   const std::vector<fz::Axis> axes = fz::label_input_axes();
   REQUIRE(axes.size() == 5);
+  // Braking suffices wholly up to brake_ratio 1; the blend lies above it.
+  REQUIRE(axes[0].lo == 1.0);
+  REQUIRE(axes[0].hi == 1.04);
   const fz::CascadeLaw prior;  // yaw_gain 2: the rules steer demand + 2 (demand - turn_ratio)
   REQUIRE(prior.yaw_gain == 2.0);
   // Two samples at one cell's centre (demands 0.05 and 0.15), and one midway
@@ -49,23 +52,23 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   const std::vector<double> demand = {0.05, 0.15, 0.4}, brake = {0.0, 0.1, 0.0};
   const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, prior, 0.5);
   REQUIRE(c.weight.size() == 2 * 5 * 5 * 3 * 5);
-  const std::size_t a = cell_at(c, {1.02, 0.5, 0.0, 0.0, 0.0});
+  const std::size_t a = cell_at(c, {1.04, 0.5, 0.0, 0.0, 0.0});
   CHECK(c.weight[a] == Approx(2.0));
   CHECK(c.values[a * 2] == Approx(0.3));  // demand 0.1, at turn_ratio 0: 0.1 + 2 (0.1 - 0)
   CHECK(c.values[a * 2 + 1] == Approx(0.05));
   // The same demand's rules at the other turn_ratio centres: the inner loop
   // steers against the yaw the car has, and clamps at the full range.
-  const std::size_t a_turn = cell_at(c, {1.02, 0.5, 0.0, 0.0, 0.75});
+  const std::size_t a_turn = cell_at(c, {1.04, 0.5, 0.0, 0.0, 0.75});
   CHECK(c.weight[a_turn] == Approx(2.0));
   CHECK(c.values[a_turn * 2] == Approx(-1.0));  // 0.1 + 2 (0.1 - 0.75) = -1.2
   CHECK(c.values[a_turn * 2 + 1] == Approx(0.05));
-  CHECK(c.values[cell_at(c, {1.02, 0.5, 0.0, 0.0, -0.75}) * 2] == Approx(1.0));
+  CHECK(c.values[cell_at(c, {1.04, 0.5, 0.0, 0.0, -0.75}) * 2] == Approx(1.0));
   // clear_ratio 0.875 lies halfway between the centres 0.5 and 1.25; stopping_error 1.5 is a centre.
   for (const double clear : {0.5, 1.25}) {
-    const std::size_t b = cell_at(c, {1.02, clear, 1.5, 0.0, 0.0});
+    const std::size_t b = cell_at(c, {1.04, clear, 1.5, 0.0, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
     CHECK(c.values[b * 2] == Approx(1.0));  // 0.4 + 2 (0.4 - 0) = 1.2: clamped
-    CHECK(c.values[cell_at(c, {1.02, clear, 1.5, 0.0, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
+    CHECK(c.values[cell_at(c, {1.04, clear, 1.5, 0.0, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
   }
   CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
   // The other 72 demand cells of brake_ratio's upper term take their nearest
@@ -73,19 +76,19 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   // nearest (0.5, 0) by grid distance (2^2 + 2^2, against 2^2 + 3^2 and 1 + 3^2),
   // and the same cell with the car heading 0.1 rad away is one heading term from it.
   CHECK(c.from_nearest == 72 * 5);
-  const std::size_t far = cell_at(c, {1.02, 2.0, -3.0, 0.0, 0.0});
+  const std::size_t far = cell_at(c, {1.04, 2.0, -3.0, 0.0, 0.0});
   CHECK(c.weight[far] == 0.0);
   CHECK(c.values[far * 2] == Approx(0.3));
   CHECK(c.values[far * 2 + 1] == Approx(0.05));
-  const std::size_t turned = cell_at(c, {1.02, 0.5, 0.0, 0.1, 0.0});
+  const std::size_t turned = cell_at(c, {1.04, 0.5, 0.0, 0.1, 0.0});
   CHECK(c.weight[turned] == 0.0);
   CHECK(c.values[turned * 2] == Approx(0.3));
   // The lower term (braking suffices) has no label: no neighbour crosses
   // that decision, and its cells say the cascade law at their centres.
   CHECK(c.from_prior == 75 * 5);
-  const std::size_t p = cell_at(c, {0.98, -1.0, 3.0, 0.1, 1.5});
+  const std::size_t p = cell_at(c, {1.0, -1.0, 3.0, 0.1, 1.5});
   CHECK(c.weight[p] == 0.0);
-  const auto law = fz::cascade_command(prior, 0.98, -1.0, 3.0, 1.5);
+  const auto law = fz::cascade_command(prior, 1.0, -1.0, 3.0, 1.5);
   CHECK(c.values[p * 2] == law[0]);
   CHECK(c.values[p * 2 + 1] == law[1]);
   // Below the minimum weight the labels do not count.
@@ -101,7 +104,7 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   fz::CascadeLaw soft = prior;
   soft.yaw_gain = 1.0;
   const fz::LabelCells d = fz::label_cells(axes, x, demand, brake, {}, soft, 0.5);
-  CHECK(d.values[cell_at(d, {1.02, 0.5, 0.0, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
+  CHECK(d.values[cell_at(d, {1.04, 0.5, 0.0, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
   // Inconsistent columns are refused.
   CHECK_THROWS_AS(fz::label_cells(axes, x, std::vector<double>{0.1}, brake, {}, prior, 0.5), InputError);
 }
@@ -116,8 +119,8 @@ TEST_CASE("label surface: the heading separates cells the other inputs share", "
                                  2.0, -1.0, 0.0, 0.05, 0.0};
   const std::vector<double> demand = {-0.2, 0.2, 0.0}, brake = {0.0, 0.0, 0.0};
   const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, fz::CascadeLaw{}, 0.4);
-  const std::size_t left = cell_at(c, {1.02, -1.0, 0.0, 0.1, 0.0}), right = cell_at(c, {1.02, -1.0, 0.0, -0.1, 0.0});
-  const std::size_t straight = cell_at(c, {1.02, -1.0, 0.0, 0.0, 0.0});
+  const std::size_t left = cell_at(c, {1.04, -1.0, 0.0, 0.1, 0.0}), right = cell_at(c, {1.04, -1.0, 0.0, -0.1, 0.0});
+  const std::size_t straight = cell_at(c, {1.04, -1.0, 0.0, 0.0, 0.0});
   CHECK(c.weight[left] == Approx(1.5));
   CHECK(c.weight[right] == Approx(1.0));
   CHECK(c.weight[straight] == Approx(0.5));

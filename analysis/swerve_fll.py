@@ -1,7 +1,7 @@
 """The variables and terms of a FuzzyLite Language (FLL) rulebase, for plotting.
 
 Only what the pictures need: names, ranges, terms and their membership
-functions (fuzzylite 6.0's shapes, as fuzzy/term.hpp). The rules are not read:
+functions (fuzzylite 6.0's shapes, as fuzzy/engine/term.hpp). The rules are not read:
 the control surfaces come from `swerve eval`, so they are the engine's own
 numbers. Problems raise swerve_data.DatasetError naming the file and line.
 """

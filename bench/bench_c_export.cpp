@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "bench/median_reporter.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/io/fll.hpp"
 
 extern "C" {
 #include "learned_c.h"

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "bench/median_reporter.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 
 namespace fz = swerve::fuzzy;
 

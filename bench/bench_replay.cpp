@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "generator/replay/closed_loop.hpp"
 #include "generator/sweep/grid.hpp"
 

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/replay/replay.hpp"
 #include "generator/replay/replay_report.hpp"

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/number_format.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/engine/number_format.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {

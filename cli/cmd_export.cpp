@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "fuzzy/exports.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/io/exports.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/util/error.hpp"
 

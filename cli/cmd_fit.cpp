@@ -21,13 +21,13 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/stop_signal.hpp"
-#include "fuzzy/cascade_law.hpp"
-#include "fuzzy/dagger.hpp"
-#include "fuzzy/closed_loop_tune.hpp"
-#include "fuzzy/exports.hpp"
-#include "fuzzy/fit.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/controller/cascade_law.hpp"
+#include "fuzzy/learn/dagger.hpp"
+#include "fuzzy/learn/closed_loop_tune.hpp"
+#include "fuzzy/io/exports.hpp"
+#include "fuzzy/learn/fit.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/training_set.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/sweep/grid.hpp"
 #include "generator/sweep/progress.hpp"
@@ -46,7 +46,6 @@ struct FitCliOptions {
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
   std::string structure{to_string(fuzzy::FitOptions{}.structure)};
-  std::string tracking_law;  // empty: fitted
   std::string cascade_law;   // empty: the defaults, track_limit fitted
   bool tune_generations_given = false;
   std::size_t terms = 5;
@@ -174,22 +173,14 @@ void run(const FitCliOptions& o) {
   }
   fuzzy::FitOptions fo;
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
-  const bool tracking = fuzzy::is_tracking(fo.structure), heading = fo.structure == fuzzy::FitStructure::tracking_heading;
   const bool cascade_grid = fuzzy::on_cascade_inputs(fo.structure);
-  if (tracking && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the tracking structure reads exactly {}", fuzzy::tracking_input_list(heading)));
   if (cascade_grid && !o.inputs.empty())
     throw InputError(fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));
-  if (!o.tracking_law.empty()) {
-    if (!tracking) throw InputError("--tracking-law: needs --structure tracking or tracking-heading");
-    fo.tracking_law = fuzzy::parse_tracking_law(o.tracking_law, "--tracking-law");
-  }
   if (!o.cascade_law.empty()) {
     if (!cascade_grid) throw InputError("--cascade-law: needs --structure cascade or labels (its prior)");
     fo.cascade_law = fuzzy::parse_cascade_law(o.cascade_law, "--cascade-law");
   }
   fo.inputs = !o.inputs.empty() ? fuzzy::parse_fit_inputs(o.inputs, "--inputs")
-              : tracking        ? fuzzy::tracking_fit_inputs(heading)
               : cascade_grid    ? fuzzy::grid_fit_inputs(fo.structure)
                                 : fuzzy::default_fit_inputs();
   if (o.outputs != "fraction" && o.outputs != "absolute")
@@ -302,10 +293,6 @@ void run(const FitCliOptions& o) {
                           {"clear_limit", r.cascade_law.clear_limit}, {"track_limit", r.cascade_law.track_limit},
                           {"stop_band_m", r.cascade_law.stop_band_m}, {"yaw_gain", r.cascade_law.yaw_gain},
                           {"brake_stop", r.cascade_law.brake_stop}};
-    if (tracking)
-      j["tracking_law"] = {{"given", !o.tracking_law.empty()}, {"kp_per_m", r.law.kp_per_m}, {"kd_s_per_m", r.law.kd_s_per_m},
-                           {"kh_per_rad", r.law.kh_per_rad}, {"brake_stop", r.law.brake_stop},
-                           {"brake_evade", r.law.brake_evade}, {"brake_past", r.law.brake_past}};
     j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
                         {"fitness", r.baseline_fitness}};
     j["tuned"] = {{"training", figures_json(r.tuned_training)}, {"heldout", figures_json(r.tuned_heldout)},
@@ -351,11 +338,8 @@ void run(const FitCliOptions& o) {
   for (const auto& in : fit.engine.inputs()) axes_text.push_back(fmt::format("{} {}", in.terms.size(), in.name));
   const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure,
                                                             fmt::join(axes_text, ", "))
-                                 : tracking ? fmt::format("tracking structure: 3 phases, 2 brake_ratio terms, {} terms on "
-                                                           "lateral_error_m, lateral_speed_mps{}",
-                                                           o.terms, heading ? ", heading_rad" : "")
-                                            : fmt::format("{} terms on each of the inputs {}", o.terms,
-                                                          fmt::join(input_names, ", "));
+                                              : fmt::format("{} terms on each of the inputs {}", o.terms,
+                                                            fmt::join(input_names, ", "));
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
   if (r.structure == fuzzy::FitStructure::labels)
@@ -365,11 +349,6 @@ void run(const FitCliOptions& o) {
                100.0 * static_cast<double>(r.rules_from_labels) /
                    static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
                r.rules_from_nearest, r.rules_from_prior);
-  if (tracking)
-    fmt::print("tracking law ({}): steer fraction = {:.4g} e - {:.4g} v - {:.4g} heading; brake fraction {:.3g} while "
-               "braking suffices, {:.3g} evading, {:.3g} past\n",
-               o.tracking_law.empty() ? "fitted" : "given", r.law.kp_per_m, r.law.kd_s_per_m, r.law.kh_per_rad,
-               r.law.brake_stop, r.law.brake_evade, r.law.brake_past);
   if (cascade_grid)
     fmt::print("{} ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
                "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
@@ -445,9 +424,8 @@ void add_fit(CLI::App& app) {
                   "the nearest labelled cell), the demand steered for through the cascade's yaw loop (inputs "
                   "brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law only where a brake_ratio term has "
                   "no label); "
-                  "wang-mendel: one rule per visited cell of the samples; tracking: every cell says a PD tracking law "
-                  "fitted to the samples (inputs phase,brake_ratio,lateral_error_m,lateral_speed_mps); tracking-heading: "
-                  "the same law damping the heading too (+ heading_rad); cascade: every cell says a clearance/stopping "
+                  "wang-mendel: one rule per visited cell of the samples (the data-driven baseline); cascade: every cell "
+                  "says a hand-written clearance/stopping "
                   "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
                   "RMSE tuning unless --tune-generations is given)")
       ->capture_default_str();
@@ -489,9 +467,6 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--cascade-law", o->cascade_law,
                   "the cascade law's clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop instead of the "
                   "defaults 1.3,1,fitted,2,2,1.5");
-  cmd->add_option("--tracking-law", o->tracking_law,
-                  "the tracking law's kp,kd,kh,stop,evade,past (steer fractions per m, per m/s, per rad; brake "
-                  "fractions) instead of fitting them");
   cmd->add_option("--terms", o->terms, "fuzzy sets per variable")->capture_default_str();
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
       ->capture_default_str();

@@ -9,9 +9,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "fuzzy/closed_loop.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
 #include "generator/io/vehicle_toml.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/replay/replay_file.hpp"
 #include "generator/replay/replay_report.hpp"

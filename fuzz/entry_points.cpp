@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/engine.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/engine/engine.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/training_set.hpp"
 #include "generator/io/dataset.hpp"
 #include "generator/io/input_csv.hpp"
 #include "generator/io/vehicle_toml.hpp"

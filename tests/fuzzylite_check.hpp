@@ -16,7 +16,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "fuzzy/engine.hpp"
+#include "fuzzy/engine/engine.hpp"
 
 namespace swerve::test::fuzzylite {
 

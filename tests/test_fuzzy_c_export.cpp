@@ -13,10 +13,10 @@
 #include <unistd.h>
 #include <vector>
 
-#include "fuzzy/c_export.hpp"
-#include "fuzzy/examples.hpp"
-#include "fuzzy/exports.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/io/c_export.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/exports.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "fuzzylite_check.hpp"
 #include "generator/util/error.hpp"
 

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fuzzy/cascade_law.hpp"
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/fit.hpp"
+#include "fuzzy/controller/cascade_law.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/learn/fit.hpp"
 #include "generator/manoeuvre/case.hpp"
 #include "generator/replay/closed_loop.hpp"
 #include "generator/sweep/grid.hpp"

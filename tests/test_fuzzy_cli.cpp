@@ -8,8 +8,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "fuzzy/examples.hpp"
-#include "fuzzy/fll.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/fll.hpp"
 
 namespace fz = swerve::fuzzy;
 namespace fs = std::filesystem;

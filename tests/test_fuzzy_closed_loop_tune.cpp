@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/closed_loop_tune.hpp"
-#include "fuzzy/fit.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/learn/closed_loop_tune.hpp"
+#include "fuzzy/learn/fit.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/learn/training_set.hpp"
 #include "generator/sweep/digest.hpp"
 #include "test_sweep_fixture.hpp"
 

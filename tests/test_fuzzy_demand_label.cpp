@@ -1,11 +1,11 @@
-// The labels of a plan (fuzzy/demand_label.hpp): at each instant, the
+// The labels of a plan (fuzzy/learn/demand_label.hpp): at each instant, the
 // turn_ratio extremum of the plan's next push, signed as that push, and the
 // plan's mean brake over it.
 #include <catch2/catch.hpp>
 
 #include <vector>
 
-#include "fuzzy/demand_label.hpp"
+#include "fuzzy/learn/demand_label.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

@@ -7,8 +7,8 @@
 #include <new>
 #include <random>
 
-#include "fuzzy/engine.hpp"
-#include "fuzzy/examples.hpp"
+#include "fuzzy/engine/engine.hpp"
+#include "fuzzy/engine/examples.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

@@ -1,9 +1,9 @@
 // FIS and FCL: what they write, and what they refuse to write.
 #include <catch2/catch.hpp>
 
-#include "fuzzy/examples.hpp"
-#include "fuzzy/fcl.hpp"
-#include "fuzzy/fis.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/fcl.hpp"
+#include "fuzzy/io/fis.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

@@ -9,9 +9,9 @@
 #include <random>
 #include <set>
 
-#include "fuzzy/fit.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/learn/fit.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/training_set.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
 

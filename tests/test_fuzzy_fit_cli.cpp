@@ -10,12 +10,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "fuzzy/demand_label.hpp"
-#include "fuzzy/fcl.hpp"
-#include "fuzzy/fis.hpp"
-#include "fuzzy/fit.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/learn/demand_label.hpp"
+#include "fuzzy/io/fcl.hpp"
+#include "fuzzy/io/fis.hpp"
+#include "fuzzy/learn/fit.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/training_set.hpp"
 #include "fuzzylite_check.hpp"
 #include "generator/io/h5.hpp"
 #include "test_sweep_fixture.hpp"

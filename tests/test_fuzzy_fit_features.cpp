@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "fuzzy/features.hpp"
+#include "fuzzy/controller/features.hpp"
 
 namespace fz = swerve::fuzzy;
 using swerve::Obstacle;

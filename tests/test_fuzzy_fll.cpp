@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "fuzzy/examples.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

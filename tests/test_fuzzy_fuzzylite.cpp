@@ -16,11 +16,11 @@
 #include <unistd.h>
 #include <vector>
 
-#include "fuzzy/examples.hpp"
-#include "fuzzy/fcl.hpp"
-#include "fuzzy/fis.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/fcl.hpp"
+#include "fuzzy/io/fis.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 #include "fuzzylite_check.hpp"
 

@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "fuzzy/fit.hpp"
-#include "fuzzy/label_surface.hpp"
-#include "fuzzy/names.hpp"
+#include "fuzzy/learn/fit.hpp"
+#include "fuzzy/controller/label_surface.hpp"
+#include "fuzzy/engine/names.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
 

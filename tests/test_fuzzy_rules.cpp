@@ -1,8 +1,8 @@
 // Rule text: fuzzylite's grammar in, the same tree out.
 #include <catch2/catch.hpp>
 
-#include "fuzzy/examples.hpp"
-#include "fuzzy/rule.hpp"
+#include "fuzzy/engine/examples.hpp"
+#include "fuzzy/engine/rule.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

@@ -5,8 +5,8 @@
 #include <map>
 #include <random>
 
-#include "fuzzy/partition.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/learn/partition.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "fuzzy/closed_loop.hpp"
-#include "fuzzy/fll.hpp"
-#include "fuzzy/wang_mendel.hpp"
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/geometry/contact.hpp"
 #include "generator/replay/replay_file.hpp"
 #include "generator/replay/replay_report.hpp"

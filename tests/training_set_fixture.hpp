@@ -4,8 +4,8 @@
 // (output scales 1, nothing held out).
 #include <cstdint>
 
-#include "fuzzy/features.hpp"
-#include "fuzzy/training_set.hpp"
+#include "fuzzy/controller/features.hpp"
+#include "fuzzy/learn/training_set.hpp"
 
 namespace swerve::test {
 

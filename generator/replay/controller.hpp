@@ -1,7 +1,7 @@
 #pragma once
 // A closed-loop driver as replay sees it: at each control instant it is told
 // what the car senses and answers with a steer and brake wish, which is held
-// until the next instant. The fuzzy controller (fuzzy/closed_loop.hpp) is one;
+// until the next instant. The fuzzy controller (fuzzy/controller/closed_loop.hpp) is one;
 // the tests build others. One instance drives one scenario (it may keep state,
 // e.g. the side it chose at t = 0); a factory makes one per scenario so runs
 // in parallel share nothing.

@@ -1,0 +1,99 @@
+#include "fuzzy/controller/closed_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "generator/util/error.hpp"
+#include "generator/vehicle/tyre.hpp"
+
+namespace swerve::fuzzy {
+
+namespace {
+
+std::string known_features() {
+  std::string s;
+  for (std::string_view n : feature_names) s += fmt::format("{}{}", s.empty() ? "" : ", ", n);
+  return s;
+}
+
+}  // namespace
+
+FeatureBinding bind_features(const Engine& engine, const std::string& file) {
+  FeatureBinding b;
+  for (const InputVariable& in : engine.inputs()) {
+    const std::size_t k = feature_index(in.name);
+    if (k == feature_count)
+      throw InputError(fmt::format("{}: input variable '{}' is not a feature replay can sense (the features are: {})",
+                                   file, in.name, known_features()));
+    for (std::size_t j : b.input_feature)
+      if (j == k) throw InputError(fmt::format("{}: input variable '{}' appears twice", file, in.name));
+    b.input_feature.push_back(k);
+  }
+  const auto& outs = engine.outputs();
+  const auto index = [&](std::string_view name) {
+    for (std::size_t i = 0; i < outs.size(); ++i)
+      if (outs[i].name == name) return i;
+    return outs.size();
+  };
+  b.fractions = index(fraction_output_names[0]) < outs.size() || index(fraction_output_names[1]) < outs.size();
+  const auto& names = b.fractions ? fraction_output_names : output_names;
+  const auto find = [&](std::string_view name) {
+    const std::size_t i = index(name);
+    if (i == outs.size())
+      throw InputError(fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {}, or {} and {})",
+                                   file, name, output_names[0], output_names[1], fraction_output_names[0],
+                                   fraction_output_names[1]));
+    return i;
+  };
+  b.steer_output = find(names[0]);
+  b.brake_output = find(names[1]);
+  if (outs.size() != output_count)
+    throw InputError(fmt::format("{}: {} output variables; a controller rulebase has exactly {} and {} (or {} and {})",
+                                 file, outs.size(), names[0], names[1], fraction_output_names[0],
+                                 fraction_output_names[1]));
+  return b;
+}
+
+FuzzyController::FuzzyController(const Engine& engine, FeatureBinding binding)
+    : engine_(engine),
+      binding_(std::move(binding)),
+      ws_(engine.make_workspace()),
+      in_(engine.inputs().size()),
+      out_(engine.outputs().size()) {}
+
+void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
+  sc_ = sc;
+  vehicle_ = cfg.vehicle;
+  tyre_ = cfg.surfaces.tyre(sc.surface, cfg.switches);
+  slip_90_rad_ = slip_at_force_fraction_rad(tyre_, 0.9);
+  side_ = evasion_side(sc, cfg.vehicle);
+  ws_.restart();
+}
+
+Input FuzzyController::command(double, const State& sensed, const SensedObstacle& obstacle, double* log) {
+  const Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
+  for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
+  engine_.process(in_.data(), out_.data(), ws_);
+  if (log) {
+    for (std::size_t k = 0; k < feature_count; ++k) log[k] = f[k];
+    log[feature_count] = side_sign(side_);
+  }
+  // An output no rule fired for, with no finite default, is NaN: no demand
+  // then (no steer, no brake) rather than a NaN that would poison the model.
+  const OutputScales k = binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
+  const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
+  return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
+}
+
+std::vector<std::string> FuzzyController::log_names() const {
+  std::vector<std::string> n(feature_names.begin(), feature_names.end());
+  n.emplace_back("side");
+  return n;
+}
+
+ControllerFactory fuzzy_controller_factory(const Engine& engine, FeatureBinding binding) {
+  return [&engine, binding] { return std::make_unique<FuzzyController>(engine, binding); };
+}
+
+}  // namespace swerve::fuzzy

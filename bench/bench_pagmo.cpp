@@ -207,7 +207,7 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
     return;
   }
   const auto t0 = clock::now();
-  const double horizon_s = s.horizon_s.value_or(estimate_horizon_s(c.spec, s.vehicle));
+  const double horizon_s = case_horizon_s(c.spec, s);
   const EncodingSettings enc = encoding_for(c.spec, s, horizon_s);
   auto problem = std::make_shared<const ManoeuvreProblem>(s.model, s.vehicle, c.spec, enc, s.objective,
                                                           resolved_search_step_s(s), false);

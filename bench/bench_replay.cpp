@@ -33,7 +33,7 @@ void BM_ClosedLoopHeldout(benchmark::State& st) {
   std::size_t scenarios = 0, steps = 0;
   for (auto _ : st) {
     for (const CaseSpec& c : grid.cases) {
-      const double horizon = s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
+      const double horizon = case_horizon_s(c, s);
       const auto controller = make();
       const DriverRun r = run_closed_loop(c, s, horizon, *controller, loop);
       benchmark::DoNotOptimize(r.metrics.min_clearance_m);

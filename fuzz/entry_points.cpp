@@ -75,17 +75,17 @@ void prepare_cases(const Grid& grid) {
   const std::size_t n = grid.cases.size();
   for (std::size_t k = 0; k < n; k = k < 31 ? k + 1 : (k == n - 1 ? n : n - 1)) {
     const CaseSpec& c = grid.cases[k];
-    const double horizon_s = grid.settings.horizon_s.value_or(estimate_horizon_s(c, grid.settings.vehicle));
+    const ResolvedCase rc = resolve_case(c, grid.settings);
+    const double horizon_s = rc.horizon_s;
     require(std::isfinite(horizon_s) && horizon_s > 0.0 && horizon_s <= 200.0,
             fmt::format("case {}: horizon {} s", k, horizon_s));
-    const EncodingSettings enc = encoding_for(c, grid.settings, horizon_s);
+    const EncodingSettings& enc = rc.encoding;
     validate(enc);
     std::vector<double> genes(gene_count(enc), 0.5);
     repair(genes, enc);
     const Manoeuvre m = decode(genes, enc);
     for (double t = 0.0; t <= horizon_s; t += horizon_s / 16.0)
       require(std::isfinite(m.steer_rad(t)) && std::isfinite(m.brake_n(t)), fmt::format("case {}: decoded commands", k));
-    case_seed(grid.settings.seed, c);
     case_cost(c, grid.settings);
   }
 }

@@ -77,7 +77,7 @@ ClosedLoopScore closed_loop_score(const Engine& engine, const Grid& grid, const 
   ClosedLoopScore score;
   double sum = 0.0;
   for (const CaseSpec& c : grid.cases) {
-    const double horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
+    const double horizon_s = case_horizon_s(c, settings);
     const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, loop);
     sum += run_cost(run);
     score.successes += run.assessment.outcome == Outcome::success ? 1 : 0;

@@ -105,7 +105,7 @@ std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const Cl
   constexpr double candidate_interval_s = 0.05;
   tbb::parallel_for(std::size_t{0}, scenarios.cases.size(), [&](std::size_t i) {
     const CaseSpec& c = scenarios.cases[i];
-    const double horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
+    const double horizon_s = case_horizon_s(c, settings);
     const auto every = static_cast<std::size_t>(std::llround(candidate_interval_s / settings.step_s));
     // The last second of a horizon leaves a re-solve nothing to do.
     const double last_s = horizon_s - 1.0;

@@ -150,19 +150,39 @@ ReferenceRun run_reference(const CaseSpec& c, const SolveSettings& s, const Mano
   return run_driver(c, s, horizon_s, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; });
 }
 
-SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation* continuation) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+double case_horizon_s(const CaseSpec& c, const SolveSettings& s) {
+  return s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
+}
+
+ResolvedCase resolve_case(const CaseSpec& c, const SolveSettings& s) {
   validate(c);
   validate(s);
+  ResolvedCase rc;
+  rc.spec = c;
+  rc.horizon_s = case_horizon_s(c, s);
+  rc.encoding = encoding_for(c, s, rc.horizon_s);
+  rc.collision_time_s = rc.encoding.collision_time_s;
+  rc.seed = case_seed(s.seed, c);
+  rc.limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+  return rc;
+}
+
+SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation* continuation) {
+  return solve(resolve_case(c, s), s, continuation);
+}
+
+SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continuation* continuation) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const CaseSpec& c = rc.spec;
   SolveResult r;
   r.spec = c;
-  r.horizon_s = s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
-  r.collision_time_s = predicted_collision_time_s(c);
-  r.seed = case_seed(s.seed, c);
-  r.limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
+  r.horizon_s = rc.horizon_s;
+  r.collision_time_s = rc.collision_time_s;
+  r.seed = rc.seed;
+  r.limits = rc.limits;
 
-  const EncodingSettings enc = encoding_for(c, s, r.horizon_s);
+  const EncodingSettings& enc = rc.encoding;
   const ObjectiveSettings search_obj = search_objective(s.objective, s.search_margins);
   const double search_step_s = resolved_search_step_s(s);
   const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, search_obj, search_step_s, s.parallel);

@@ -104,6 +104,22 @@ double resolved_search_step_s(const SolveSettings& s);
 // The encoding a case's search uses.
 EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double horizon_s);
 
+// A case with what every consumer derives from it and the settings, computed
+// once by resolve_case and read by the solver, the replay, the optimiser
+// cache, the sweep's estimate and DAgger alike.
+struct ResolvedCase {
+  CaseSpec spec;
+  double horizon_s = 0.0;         // the settings' horizon, or estimate_horizon_s()
+  double collision_time_s = 0.0;  // predicted_collision_time_s() (inf: never)
+  std::uint64_t seed = 0;         // case_seed(settings' base seed, spec)
+  Limits limits;                  // case_limits() at the objective's clearance margin
+  EncodingSettings encoding;      // encoding_for() at that horizon
+};
+// Validates the case and the settings (InputError).
+ResolvedCase resolve_case(const CaseSpec& c, const SolveSettings& s);
+// resolve_case's horizon alone, for a consumer that needs nothing else.
+double case_horizon_s(const CaseSpec& c, const SolveSettings& s);
+
 // A candidate re-run at the reference step.
 struct ReferenceJudgement {
   LabelSource source = LabelSource::search;
@@ -150,6 +166,8 @@ struct Continuation {
 // With a continuation, it is judged at the reference step beside the
 // baselines: the result is never worse than carrying on as planned.
 SolveResult solve(const CaseSpec& c, const SolveSettings& s, const Continuation* continuation = nullptr);
+// The same for a case already resolved with these settings.
+SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continuation* continuation = nullptr);
 
 // Simulates a decoded manoeuvre at the reference step and measures it.
 struct ReferenceRun {

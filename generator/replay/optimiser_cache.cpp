@@ -24,8 +24,7 @@ namespace {
 std::mutex write_mutex;
 
 // The stored genes if the entry is ours and still reproduces, else empty.
-std::vector<double> cached_genes(const fs::path& file, const CaseSpec& c, const SolveSettings& s,
-                                 double horizon_s, DriverRun& run) {
+std::vector<double> cached_genes(const fs::path& file, const ResolvedCase& rc, const SolveSettings& s, DriverRun& run) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return {};
   try {
@@ -38,9 +37,8 @@ std::vector<double> cached_genes(const fs::path& file, const CaseSpec& c, const 
     const std::string outcome = summary.get<std::string>("outcome").at(0);
     const double clearance = summary.get<double>("min_clearance_m").at(0);
     std::vector<double> genes = h5::read_column<double>(f.root(), "cases/" + case_group_name(0) + "/genes");
-    const EncodingSettings enc = encoding_for(c, s, horizon_s);
-    if (genes.size() != gene_count(enc)) return {};
-    ReferenceRun ref = run_reference(c, s, decode(genes, enc), horizon_s);
+    if (genes.size() != gene_count(rc.encoding)) return {};
+    ReferenceRun ref = run_reference(rc.spec, s, decode(genes, rc.encoding), rc.horizon_s);
     const Assessment a = assess_run(ref.metrics, s);
     if (to_string(a.outcome) != outcome || !(ref.metrics.min_clearance_m == clearance ||
                                              (std::isinf(clearance) && std::isinf(ref.metrics.min_clearance_m))))
@@ -64,14 +62,14 @@ std::string optimiser_cache_key(const CaseSpec& c, const SolveSettings& s) {
                                  vehicle_json(s.vehicle)));
 }
 
-OptimiserReference optimiser_reference(const CaseSpec& c, const SolveSettings& s, const fs::path& cache_dir) {
+OptimiserReference optimiser_reference(const ResolvedCase& rc, const SolveSettings& s, const fs::path& cache_dir) {
   const auto t0 = std::chrono::steady_clock::now();
   OptimiserReference ref;
-  ref.horizon_s = s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
-  ref.seed = case_seed(s.seed, c);
-  const fs::path entry = cache_dir.empty() ? fs::path() : cache_dir / (optimiser_cache_key(c, s) + ".h5");
+  ref.horizon_s = rc.horizon_s;
+  ref.seed = rc.seed;
+  const fs::path entry = cache_dir.empty() ? fs::path() : cache_dir / (optimiser_cache_key(rc.spec, s) + ".h5");
   if (!entry.empty()) {
-    ref.genes = cached_genes(entry, c, s, ref.horizon_s, ref.run);
+    ref.genes = cached_genes(entry, rc, s, ref.run);
     if (!ref.genes.empty()) {
       const h5::File f = h5::File::open_read(entry);
       ref.evaluations = h5::read_table(f.root(), "summary").get<std::uint64_t>("evaluations").at(0);
@@ -82,7 +80,7 @@ OptimiserReference optimiser_reference(const CaseSpec& c, const SolveSettings& s
   }
   SolveSettings serial = s;
   serial.parallel = false;  // replay is parallel across scenarios
-  SolveResult r = solve(c, serial);
+  SolveResult r = solve(rc, serial);
   ref.genes = r.best_genes;
   ref.evaluations = r.search.evaluations;
   ref.run.trajectory = r.trajectory;

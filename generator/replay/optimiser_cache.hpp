@@ -33,8 +33,9 @@ struct OptimiserReference {
 // 32 hex digits.
 std::string optimiser_cache_key(const CaseSpec& c, const SolveSettings& s);
 
-// `cache_dir` empty: no cache. The directory is created if missing.
-OptimiserReference optimiser_reference(const CaseSpec& c, const SolveSettings& s,
+// `rc` resolved with `s` (resolve_case). `cache_dir` empty: no cache. The
+// directory is created if missing.
+OptimiserReference optimiser_reference(const ResolvedCase& rc, const SolveSettings& s,
                                        const std::filesystem::path& cache_dir);
 
 }  // namespace swerve

@@ -41,11 +41,12 @@ ReplayRun run_replay(const Grid& grid, const ControllerFactory& make_controller,
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const CaseSpec& c = grid.cases[i];
+            const ResolvedCase rc = resolve_case(c, settings);
             ScenarioResult& r = out.scenarios[i];
             r.index = i;
             r.spec = c;
-            r.horizon_s = settings.horizon_s.value_or(estimate_horizon_s(c, settings.vehicle));
-            r.limits = case_limits(c, settings.vehicle, settings.objective.clearance_margin_m);
+            r.horizon_s = rc.horizon_s;
+            r.limits = rc.limits;
             double t = thread_cpu_s();
             {
               const std::unique_ptr<Controller> controller = make_controller();
@@ -55,7 +56,7 @@ ReplayRun run_replay(const Grid& grid, const ControllerFactory& make_controller,
             t = thread_cpu_s();
             r.brake = run_brake_only(c, settings, r.horizon_s);
             r.timing.brake_cpu_s = thread_cpu_s() - t;
-            r.optimiser = optimiser_reference(c, settings, opt.cache_dir);
+            r.optimiser = optimiser_reference(rc, settings, opt.cache_dir);
             r.timing.optimiser_wall_s = r.optimiser.solve_wall_s;
             r.timing.optimiser_cached = r.optimiser.from_cache;
             if (r.controller.assessment.outcome == Outcome::success) ++successes;

@@ -11,14 +11,6 @@
 
 namespace swerve {
 
-namespace {
-
-double horizon_of(const CaseSpec& c, const SolveSettings& s) {
-  return s.horizon_s.value_or(estimate_horizon_s(c, s.vehicle));
-}
-
-}  // namespace
-
 std::size_t evaluation_budget(const DeSettings& de) {
   const std::size_t full = de.population * (de.generations + 1);
   return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
@@ -30,7 +22,7 @@ std::size_t case_evaluations_max(const SolveSettings& s) {
 }
 
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
-  const double horizon = horizon_of(c, s);
+  const double horizon = case_horizon_s(c, s);
   const auto member = static_cast<std::uint64_t>(std::ceil(horizon / resolved_search_step_s(s)));
   return {case_evaluations_max(s) * member,
           (baseline_sources.size() + s.reference_candidates + 1) *
@@ -53,8 +45,9 @@ SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& c
 
   // Members that never brake run to the horizon: the per-step cost of a full run.
   const CaseSpec& c = grid.cases[cases.front()];
-  const double horizon = horizon_of(c, s);
-  const EncodingSettings enc = encoding_for(c, s, horizon);
+  const ResolvedCase rc = resolve_case(c, s);
+  const double horizon = rc.horizon_s;
+  const EncodingSettings& enc = rc.encoding;
   const ManoeuvreProblem problem(s.model, s.vehicle, c, enc, s.objective, resolved_search_step_s(s), false);
   const std::size_t n = problem.dimension(), pop = s.de.population;
   std::vector<double> members(pop * n);

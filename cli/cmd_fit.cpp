@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "generator/util/cpu_time.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/stop_signal.hpp"
@@ -156,7 +156,7 @@ void run(const FitCliOptions& o) {
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
 
-  const double cpu0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  const double cpu0 = process_cpu_s();
   const auto wall0 = std::chrono::steady_clock::now();
   fuzzy::TrainingSet set;
   const bool from_training_set = fuzzy::is_training_set_file(o.input);
@@ -251,7 +251,7 @@ void run(const FitCliOptions& o) {
     cl = fuzzy::tune_closed_loop(fit.layout, fit.rules, fit.genes, *tune_grid, co);
     fit.engine = cl->engine;
   }
-  const double cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0;
+  const double cpu_s = process_cpu_s() - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   std::vector<std::string> written;

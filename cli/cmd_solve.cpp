@@ -18,7 +18,8 @@ namespace {
 struct SolveOptions {
   CaseOptions c;
   SolveSettings s;
-  std::string objective = "feasibility", lateral_term = "acceleration", steer_shape = "spline", steer_knots, steer_balance, polish;
+  std::string objective = "feasibility", lateral_term = "acceleration", steer_knots, steer_balance, polish;
+  std::string steer_shape{to_string(SolveSettings{}.steer_shape)};
   std::optional<double> brake_max_n;
   std::int64_t polish_evaluations = static_cast<std::int64_t>(SolveSettings{}.polish.max_evaluations);
   std::string output, from_state;
@@ -45,9 +46,7 @@ void run(SolveOptions& o) {
   }
   o.s.objective.kind = parse_objective(o.objective, "--objective");
   o.s.objective.lateral_term = parse_lateral_term(o.lateral_term, "--lateral-term");
-  if (o.steer_shape != "spline" && o.steer_shape != "polynomial")
-    throw InputError(fmt::format("--steer-shape: unknown shape '{}' (expected spline or polynomial)", o.steer_shape));
-  o.s.steer_shape = o.steer_shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
+  o.s.steer_shape = parse_steer_shape(o.steer_shape, "--steer-shape");
   if (!o.steer_knots.empty()) o.s.steer_knots = parse_steer_knots(o.steer_knots, "--steer-knots");
   if (!o.steer_balance.empty()) o.s.steer_balance = parse_steer_balance(o.steer_balance, "--steer-balance");
   if (!o.polish.empty()) o.s.polish.method = parse_polish_method(o.polish, "--polish");

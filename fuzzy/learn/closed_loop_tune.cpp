@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <string_view>
 
+#include "generator/util/cpu_time.hpp"
 #include "fuzzy/controller/closed_loop.hpp"
 #include "fuzzy/controller/features.hpp"
 #include "generator/optim/de.hpp"
@@ -101,7 +101,7 @@ ClosedLoopTuneResult tune_closed_loop(const TermLayout& centre_layout, const Eng
     start_genes.insert(start_genes.end(), c.begin(), c.end());
   }
   validate(o.loop, scenarios.settings.step_s);
-  const double cpu0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC, wall0 = wall_seconds();
+  const double cpu0 = process_cpu_s(), wall0 = wall_seconds();
   const ClosedLoopProblem problem{layout, rules, scenarios, o.loop};
   ClosedLoopTuneResult r{build_engine(layout, rules, start_genes), {start_genes.begin(), start_genes.end()}, {}, {}};
   r.start = closed_loop_score(r.engine, scenarios, o.loop);
@@ -117,7 +117,7 @@ ClosedLoopTuneResult tune_closed_loop(const TermLayout& centre_layout, const Eng
       r.tuned = closed_loop_score(r.engine, scenarios, o.loop);
     }
   }
-  r.cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0;
+  r.cpu_s = process_cpu_s() - cpu0;
   r.wall_s = wall_seconds() - wall0;
   return r;
 }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 
 #include "fuzzy/controller/closed_loop.hpp"
@@ -16,6 +15,7 @@
 #include "fuzzy/learn/term_layout.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/optim/de.hpp"
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::fuzzy {
@@ -64,7 +64,6 @@ struct TuneProblem {
   }
 };
 
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -116,7 +115,8 @@ ErrorFigures evaluate_engine(const Engine& engine, const TrainingSet& set, std::
 }
 
 std::vector<std::size_t> default_fit_inputs() {
-  return {8, 11, 12, 4, 5, 6};  // brake_ratio, phase, lateral_error_m, lateral_speed_mps, speed_mps, friction
+  return {feature_index("brake_ratio"),       feature_index("phase"),     feature_index("lateral_error_m"),
+          feature_index("lateral_speed_mps"), feature_index("speed_mps"), feature_index("friction")};
 }
 
 std::string grid_input_list(FitStructure s) {
@@ -206,7 +206,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     throw InputError(fmt::format("--label-min-weight: must be > 0 (got {})", o.label_min_weight));
   rep.structure = o.structure;
 
-  const double cpu0 = cpu_seconds(), wall0 = wall_seconds();
+  const double cpu0 = process_cpu_s(), wall0 = wall_seconds();
   TermLayout L;
   std::vector<FitVariable> in_vars, out_vars;
   for (std::size_t j = 0; j < ni; ++j) {
@@ -290,7 +290,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);
   rep.rule_count = baseline.rule_count();
-  rep.wang_mendel_cpu_s = cpu_seconds() - cpu0;
+  rep.wang_mendel_cpu_s = process_cpu_s() - cpu0;
   rep.wang_mendel_wall_s = wall_seconds() - wall0;
 
   // Tuning on an evenly strided subset of the training samples.
@@ -303,7 +303,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   rep.baseline_fitness = problem.fitness(baseline_genes);
   std::vector<double> best = baseline_genes;
   rep.tuned_fitness = rep.baseline_fitness;
-  const double cpu1 = cpu_seconds(), wall1 = wall_seconds();
+  const double cpu1 = process_cpu_s(), wall1 = wall_seconds();
   if (o.tune_generations > 0) {
     const DeSettings de = term_tuning_de(o.tune_population, o.tune_generations);
     const DeResult r = differential_evolution(problem, de, o.seed, baseline_genes);
@@ -314,7 +314,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
       rep.tuned_fitness = r.best.objective;
     }
   }
-  rep.tune_cpu_s = cpu_seconds() - cpu1;
+  rep.tune_cpu_s = process_cpu_s() - cpu1;
   rep.tune_wall_s = wall_seconds() - wall1;
   Engine tuned = build_engine(L, rules, best);
 

@@ -392,7 +392,7 @@ std::string settings_json(const SolveSettings& s) {
                     {"thesis_penalties", {o.thesis_penalty_flag1, o.thesis_penalty_flag2, o.thesis_penalty_flag3}}};
   j["horizon_s"] = s.horizon_s ? nlohmann::ordered_json(*s.horizon_s) : nlohmann::ordered_json("estimated");
   j["encoding"] = {{"steer_points", s.steer_points},
-                   {"steer_shape", s.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial"},
+                   {"steer_shape", std::string(to_string(s.steer_shape))},
                    {"steer_knots", std::string(to_string(s.steer_knots))},
                    {"steer_balance", std::string(to_string(s.steer_balance))},
                    {"brake_release_s", s.brake_release_s},

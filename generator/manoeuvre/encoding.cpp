@@ -100,23 +100,66 @@ double phase_knot_s(double u, double start_s, double bend_s, double end_s) {
 
 }  // namespace
 
-std::string_view to_string(SteerKnots k) { return k == SteerKnots::phase ? "phase" : "uniform"; }
+namespace {
 
-std::string_view to_string(SteerBalance b) {
-  return b == SteerBalance::lane ? "lane" : b == SteerBalance::heading ? "heading" : "none";
+template <class E>
+struct Named {
+  E value;
+  std::string_view name;
+};
+constexpr Named<SteerShape> steer_shapes[] = {{SteerShape::clamped_spline, "spline"},
+                                              {SteerShape::thesis_polynomial, "polynomial"}};
+constexpr Named<SteerKnots> steer_knot_kinds[] = {{SteerKnots::uniform, "uniform"}, {SteerKnots::phase, "phase"}};
+constexpr Named<SteerBalance> steer_balances[] = {
+    {SteerBalance::none, "none"}, {SteerBalance::heading, "heading"}, {SteerBalance::lane, "lane"}};
+
+template <class E, std::size_t N>
+std::vector<std::string_view> names_of(const Named<E> (&table)[N]) {
+  std::vector<std::string_view> out;
+  for (const Named<E>& n : table) out.push_back(n.name);
+  return out;
 }
 
-SteerBalance parse_steer_balance(std::string_view name, std::string_view where) {
-  if (name == "none") return SteerBalance::none;
-  if (name == "heading") return SteerBalance::heading;
-  if (name == "lane") return SteerBalance::lane;
-  throw InputError(fmt::format("{}: unknown steer balance '{}' (expected none, heading or lane)", where, name));
+template <class E, std::size_t N>
+std::string_view name_of(const Named<E> (&table)[N], E value) {
+  for (const Named<E>& n : table)
+    if (n.value == value) return n.name;
+  return "?";
 }
 
+// "a or b", "a, b or c"
+template <class E, std::size_t N>
+std::string alternatives(const Named<E> (&table)[N]) {
+  std::string out;
+  for (std::size_t k = 0; k < N; ++k) out += (k == 0 ? "" : k + 1 == N ? " or " : ", ") + std::string(table[k].name);
+  return out;
+}
+
+template <class E, std::size_t N>
+E parse_named(const Named<E> (&table)[N], std::string_view name, std::string_view where, std::string_view what) {
+  for (const Named<E>& n : table)
+    if (n.name == name) return n.value;
+  throw InputError(fmt::format("{}: unknown {} '{}' (expected {})", where, what, name, alternatives(table)));
+}
+
+}  // namespace
+
+std::vector<std::string_view> steer_shape_names() { return names_of(steer_shapes); }
+std::string_view to_string(SteerShape s) { return name_of(steer_shapes, s); }
+SteerShape parse_steer_shape(std::string_view name, std::string_view where) {
+  return parse_named(steer_shapes, name, where, "shape");
+}
+
+std::vector<std::string_view> steer_knots_names() { return names_of(steer_knot_kinds); }
+std::string_view to_string(SteerKnots k) { return name_of(steer_knot_kinds, k); }
 SteerKnots parse_steer_knots(std::string_view name, std::string_view where) {
-  if (name == "uniform") return SteerKnots::uniform;
-  if (name == "phase") return SteerKnots::phase;
-  throw InputError(fmt::format("{}: unknown steer knots '{}' (expected uniform or phase)", where, name));
+  return parse_named(steer_knot_kinds, name, where, "steer knots");
+}
+
+std::vector<std::string_view> steer_balance_names() { return names_of(steer_balances); }
+std::string_view to_string(SteerBalance b) { return name_of(steer_balances, b); }
+SteerBalance parse_steer_balance(std::string_view name, std::string_view where) {
+  return parse_named(steer_balances, name, where, "steer balance");
 }
 
 void validate(const EncodingSettings& s) {

@@ -183,11 +183,17 @@ class Manoeuvre {
   double initial_steer_rad_ = 0.0, initial_brake_n_ = 0.0;
 };
 
+// The names of the encoding's choices (settings files, options, datasets),
+// each in its enum's order; parse_* throws InputError naming `where` and the
+// names there are.
+std::vector<std::string_view> steer_shape_names();  // spline, polynomial
+std::string_view to_string(SteerShape s);
+SteerShape parse_steer_shape(std::string_view name, std::string_view where);
+std::vector<std::string_view> steer_knots_names();  // uniform, phase
 std::string_view to_string(SteerKnots k);
-// InputError naming `where` for anything but "uniform" or "phase".
 SteerKnots parse_steer_knots(std::string_view name, std::string_view where);
+std::vector<std::string_view> steer_balance_names();  // none, heading, lane
 std::string_view to_string(SteerBalance b);
-// InputError naming `where` for anything but "none", "heading" or "lane".
 SteerBalance parse_steer_balance(std::string_view name, std::string_view where);
 
 // The manoeuvre a gene vector means. Genes are repaired first (on a copy), so

@@ -68,8 +68,19 @@ std::string_view to_string(PolishMethod m) {
   return "?";
 }
 
+namespace {
+constexpr PolishMethod polish_methods[] = {PolishMethod::none, PolishMethod::bobyqa, PolishMethod::cobyla,
+                                           PolishMethod::sbplx};
+}  // namespace
+
+std::vector<std::string_view> polish_method_names() {
+  std::vector<std::string_view> out;
+  for (PolishMethod m : polish_methods) out.push_back(to_string(m));
+  return out;
+}
+
 PolishMethod parse_polish_method(std::string_view name, std::string_view where) {
-  for (PolishMethod m : {PolishMethod::none, PolishMethod::bobyqa, PolishMethod::cobyla, PolishMethod::sbplx})
+  for (PolishMethod m : polish_methods)
     if (name == to_string(m)) return m;
   throw InputError(
       fmt::format("{}: unknown polish method '{}' (expected none, bobyqa, cobyla or sbplx)", where, name));

@@ -18,6 +18,7 @@ namespace swerve {
 
 // none: no polish. The others are NLopt's LN_BOBYQA, LN_COBYLA, LN_SBPLX.
 enum class PolishMethod { none, bobyqa, cobyla, sbplx };
+std::vector<std::string_view> polish_method_names();  // none, bobyqa, cobyla, sbplx
 std::string_view to_string(PolishMethod m);
 // InputError naming `where` for anything but none, bobyqa, cobyla or sbplx.
 PolishMethod parse_polish_method(std::string_view name, std::string_view where);

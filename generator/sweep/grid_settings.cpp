@@ -38,14 +38,14 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   out.model = parse_model(model, "solve.model");
   s.read("horizon_s", out.horizon_s, NumberCheck{0.5, 120.0, true});
   s.read("steer_points", out.steer_points, NumberCheck::between(1, 20));
-  std::string shape = out.steer_shape == SteerShape::clamped_spline ? "spline" : "polynomial";
-  read_choice(s, "steer_shape", shape, {"spline", "polynomial"});
-  out.steer_shape = shape == "spline" ? SteerShape::clamped_spline : SteerShape::thesis_polynomial;
+  std::string shape(to_string(out.steer_shape));
+  read_choice(s, "steer_shape", shape, steer_shape_names());
+  out.steer_shape = parse_steer_shape(shape, "solve.steer_shape");
   std::string knots(to_string(out.steer_knots));
-  read_choice(s, "steer_knots", knots, {"uniform", "phase"});
+  read_choice(s, "steer_knots", knots, steer_knots_names());
   out.steer_knots = parse_steer_knots(knots, "solve.steer_knots");
   std::string balance(to_string(out.steer_balance));
-  read_choice(s, "steer_balance", balance, {"none", "heading", "lane"});
+  read_choice(s, "steer_balance", balance, steer_balance_names());
   out.steer_balance = parse_steer_balance(balance, "solve.steer_balance");
   s.read("brake_release_s", out.brake_release_s, NumberCheck::between(0.0, 10.0));
   s.read("steer_amplitude_factor", out.steer_amplitude_factor, NumberCheck::between(0.0, 100.0));
@@ -57,7 +57,7 @@ void read_solve(TomlSection& s, SolveSettings& out) {
   s.read("search_road_margin_m", out.search_margins.road_m, NumberCheck::between(0.0, 1.0));
   s.read("search_settle_fraction", out.search_margins.settle_fraction, NumberCheck::between(0.0, 0.99));
   std::string polish(to_string(out.polish.method));
-  read_choice(s, "polish", polish, {"none", "bobyqa", "cobyla", "sbplx"});
+  read_choice(s, "polish", polish, polish_method_names());
   out.polish.method = parse_polish_method(polish, "solve.polish");
   read_count(s, "polish_evaluations", out.polish.max_evaluations, 1, 1000000);
   s.read("polish_initial_step", out.polish.initial_step, NumberCheck{0.0, 0.5, true});

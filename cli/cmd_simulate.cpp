@@ -6,6 +6,7 @@
 
 #include "cli/options.hpp"
 #include "generator/io/atomic_file.hpp"
+#include "generator/io/file_origin.hpp"
 #include "generator/io/input_csv.hpp"
 #include "generator/io/trajectory_io.hpp"
 #include "generator/sim/simulate.hpp"
@@ -43,8 +44,7 @@ void run(const SimulateOptions& o) {
 
   const Trajectory tr = simulate(model, cfg, sc, st, [&](double t) { return table.at(t); });
   write_trajectory_file(out, tr, [&](const h5::Group& root) {
-    root.set_attr("swerve_version", swerve_version());
-    root.set_attr("swerve_commit", swerve_commit());
+    write_file_origin(root, {});
     root.set_attr("model", to_string(model));
     root.set_attr("surface", to_string(sc.surface));
     root.set_attr("speed_mps", sc.speed_mps);

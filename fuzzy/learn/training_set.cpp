@@ -11,6 +11,7 @@
 
 #include "fuzzy/learn/demand_label.hpp"
 #include "generator/io/dataset.hpp"
+#include "generator/io/file_origin.hpp"
 #include "generator/io/h5.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
@@ -231,10 +232,7 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
   h5::File f = h5::File::create(file);
   {
     const h5::Group& r = f.root();
-    r.set_attr("schema", training_set_schema_name);
-    r.set_attr("schema_version", training_set_schema_version);
-    r.set_attr("swerve_version", swerve_version());
-    r.set_attr("swerve_commit", swerve_commit());
+    write_file_origin(r, {training_set_schema_name, training_set_schema_version, {}, {}, std::nullopt});
     const auto fn = strings(feature_names), fu = strings(feature_units), on = strings(output_names), ou = strings(output_units);
     r.set_attr("feature_names", std::span<const std::string>(fn));
     r.set_attr("feature_units", std::span<const std::string>(fu));

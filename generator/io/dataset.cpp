@@ -13,6 +13,7 @@
 #include <limits>
 #include <variant>
 
+#include "generator/io/file_origin.hpp"
 #include "generator/io/h5_digest.hpp"
 #include "generator/io/trajectory_io.hpp"
 #include "generator/util/error.hpp"
@@ -427,17 +428,6 @@ std::string settings_json(const SolveSettings& s) {
   return j.dump();
 }
 
-std::string creation_time_utc() {
-  std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
-    char* end = nullptr;
-    const long long v = std::strtoll(epoch, &end, 10);
-    if (end != epoch && *end == '\0' && v >= 0) t = static_cast<std::time_t>(v);
-  }
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", tm);
-}
 
 DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h) {
   DatasetRoot r;
@@ -493,11 +483,8 @@ DatasetRoot read_dataset_root(const h5::File& f) {
 void begin_dataset(const h5::File& f, const DatasetRoot& r, bool timing_table) {
   const h5::Group& root = f.root();
   const DatasetHeader& h = r.header;
-  root.set_attr("schema", dataset_schema_name);
-  root.set_attr("schema_version", dataset_schema_version);
-  root.set_attr("swerve_version", r.swerve_version);
-  root.set_attr("swerve_commit", r.swerve_commit);
-  root.set_attr("created_utc", h.created_utc.empty() ? creation_time_utc() : h.created_utc);
+  write_file_origin(root, {dataset_schema_name, dataset_schema_version, r.swerve_version, r.swerve_commit,
+                           std::string_view(h.created_utc)});
   root.set_attr("settings_json", r.settings_json);
   root.set_attr("vehicle_json", r.vehicle_json);
   root.set_attr("grid_toml", h.grid_toml);

@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "generator/io/file_origin.hpp"
 #include "generator/io/h5.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
@@ -81,8 +82,6 @@ struct DatasetHeader {
   std::string created_utc;           // "" = now, or $SOURCE_DATE_EPOCH when set
 };
 
-// ISO 8601 UTC time of now, or of $SOURCE_DATE_EPOCH (reproducible builds' convention).
-std::string creation_time_utc();
 
 // The root attributes as stored: what identifies a run (compared by --resume,
 // copied by a merge).

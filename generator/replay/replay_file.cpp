@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "generator/io/atomic_file.hpp"
+#include "generator/io/file_origin.hpp"
 #include "generator/io/trajectory_io.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/version.hpp"
@@ -199,11 +200,7 @@ void write_replay_file(const std::filesystem::path& path, const ReplayHeader& h,
   {
     h5::File f = h5::File::create(out.temp());
     const h5::Group& root = f.root();
-    root.set_attr("schema", replay_schema_name);
-    root.set_attr("schema_version", replay_schema_version);
-    root.set_attr("swerve_version", swerve_version());
-    root.set_attr("swerve_commit", swerve_commit());
-    root.set_attr("created_utc", h.created_utc.empty() ? creation_time_utc() : h.created_utc);
+    write_file_origin(root, {replay_schema_name, replay_schema_version, {}, {}, std::string_view(h.created_utc)});
     root.set_attr("rulebase_file", h.rulebase_file);
     root.set_attr("rulebase_fll", h.rulebase_fll);
     root.set_attr("feature_names", std::span<const std::string>(h.feature_names));

@@ -1,15 +1,13 @@
 #include "fuzzy/learn/closed_loop_tune.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
-#include <chrono>
 #include <string_view>
 
-#include "generator/util/cpu_time.hpp"
 #include "fuzzy/controller/closed_loop.hpp"
 #include "fuzzy/controller/features.hpp"
 #include "generator/optim/de.hpp"
+#include "generator/optim/fitness_batch.hpp"
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::fuzzy {
@@ -30,16 +28,9 @@ struct ClosedLoopProblem {
     return closed_loop_score(build_engine(layout, rules, genes), grid, loop).cost;
   }
   void evaluate(std::span<const double> members, std::size_t count, std::span<Evaluation> result) const {
-    const std::size_t d = dimension();
-    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
-      result[i] = Evaluation{fitness(members.subspan(i * d, d)), 0.0, false};
-    });
+    evaluate_fitness_batch(*this, members, count, result);
   }
 };
-
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -101,7 +92,7 @@ ClosedLoopTuneResult tune_closed_loop(const TermLayout& centre_layout, const Eng
     start_genes.insert(start_genes.end(), c.begin(), c.end());
   }
   validate(o.loop, scenarios.settings.step_s);
-  const double cpu0 = process_cpu_s(), wall0 = wall_seconds();
+  const double cpu0 = process_cpu_s(), wall0 = wall_clock_s();
   const ClosedLoopProblem problem{layout, rules, scenarios, o.loop};
   ClosedLoopTuneResult r{build_engine(layout, rules, start_genes), {start_genes.begin(), start_genes.end()}, {}, {}};
   r.start = closed_loop_score(r.engine, scenarios, o.loop);
@@ -118,7 +109,7 @@ ClosedLoopTuneResult tune_closed_loop(const TermLayout& centre_layout, const Eng
     }
   }
   r.cpu_s = process_cpu_s() - cpu0;
-  r.wall_s = wall_seconds() - wall0;
+  r.wall_s = wall_clock_s() - wall0;
   return r;
 }
 

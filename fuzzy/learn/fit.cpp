@@ -2,10 +2,8 @@
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +13,7 @@
 #include "fuzzy/learn/term_layout.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/optim/de.hpp"
+#include "generator/optim/fitness_batch.hpp"
 #include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
@@ -57,16 +56,9 @@ struct TuneProblem {
     return std::sqrt(s2 / n) / steer_scale + std::sqrt(b2 / n) / brake_scale;
   }
   void evaluate(std::span<const double> members, std::size_t count, std::span<Evaluation> result) const {
-    const std::size_t d = dimension();
-    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
-      result[i] = Evaluation{fitness(members.subspan(i * d, d)), 0.0, false};
-    });
+    evaluate_fitness_batch(*this, members, count, result);
   }
 };
-
-double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -206,7 +198,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     throw InputError(fmt::format("--label-min-weight: must be > 0 (got {})", o.label_min_weight));
   rep.structure = o.structure;
 
-  const double cpu0 = process_cpu_s(), wall0 = wall_seconds();
+  const double cpu0 = process_cpu_s(), wall0 = wall_clock_s();
   TermLayout L;
   std::vector<FitVariable> in_vars, out_vars;
   for (std::size_t j = 0; j < ni; ++j) {
@@ -291,7 +283,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   Engine baseline = build_engine(L, rules, baseline_genes);
   rep.rule_count = baseline.rule_count();
   rep.wang_mendel_cpu_s = process_cpu_s() - cpu0;
-  rep.wang_mendel_wall_s = wall_seconds() - wall0;
+  rep.wang_mendel_wall_s = wall_clock_s() - wall0;
 
   // Tuning on an evenly strided subset of the training samples.
   TuneProblem problem{L, rules, {}, {}, steer_max, brake_max};
@@ -303,7 +295,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   rep.baseline_fitness = problem.fitness(baseline_genes);
   std::vector<double> best = baseline_genes;
   rep.tuned_fitness = rep.baseline_fitness;
-  const double cpu1 = process_cpu_s(), wall1 = wall_seconds();
+  const double cpu1 = process_cpu_s(), wall1 = wall_clock_s();
   if (o.tune_generations > 0) {
     const DeSettings de = term_tuning_de(o.tune_population, o.tune_generations);
     const DeResult r = differential_evolution(problem, de, o.seed, baseline_genes);
@@ -315,7 +307,7 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     }
   }
   rep.tune_cpu_s = process_cpu_s() - cpu1;
-  rep.tune_wall_s = wall_seconds() - wall1;
+  rep.tune_wall_s = wall_clock_s() - wall1;
   Engine tuned = build_engine(L, rules, best);
 
   rep.baseline_training = evaluate_engine(baseline, set, set.heldout, 0);

@@ -4,6 +4,7 @@
 // while it runs).
 #include <sys/resource.h>
 
+#include <chrono>
 #include <ctime>
 
 namespace swerve {
@@ -20,6 +21,11 @@ inline double process_cpu_s() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// A steady wall clock, in seconds from an arbitrary origin (differences only).
+inline double wall_clock_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace swerve

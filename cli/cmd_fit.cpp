@@ -61,7 +61,6 @@ struct FitCliOptions {
   std::size_t closed_loop_generations = 20;
   std::size_t closed_loop_population = 20;
   bool closed_loop_rules = false;
-  bool fill_cells = false;
   std::string dagger_grid;  // empty: no DAgger
   GridModelOption model;    // of the --dagger and --closed-loop-tune scenarios
   std::string dagger_dir;   // empty: OUTPUT.dagger/
@@ -190,7 +189,6 @@ void run(const FitCliOptions& o) {
     throw InputError(fmt::format("--outputs: the {} structure outputs fractions", o.structure));
   fo.terms = o.terms;
   fo.label_min_weight = o.label_min_weight;
-  fo.fill_cells = o.fill_cells;
   fo.seed = o.seed;
   // The cascade's rules are not fitted to the samples, so tuning them towards
   // the samples' steer would only undo the law; the labels' conclusions
@@ -489,8 +487,6 @@ void add_fit(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--closed-loop-rules", o->closed_loop_rules,
                "the closed-loop tuning also chooses every rule's conclusions (not only the term centres)");
-  cmd->add_flag("--fill-cells", o->fill_cells,
-                "give every cell of the input grid a rule (the nearest fitted rule's conclusions); <= 4096 cells");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   cmd->callback([o, tune_gens] {

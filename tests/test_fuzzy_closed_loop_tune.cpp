@@ -104,25 +104,6 @@ TEST_CASE("closed-loop tuning lowers the closed-loop cost and is the same on 1 a
   CHECK(rules.start.cost == start.cost);
 }
 
-TEST_CASE("filling the empty rule cells takes the nearest fitted rule's conclusions", "[fuzzy][fit]") {
-  // Two inputs of three terms; rules only in the corners (0,0) and (2,2).
-  const std::vector<double> in{0.0, 0.0, 2.0, 2.0}, out{-1.0, 1.0};
-  const fz::Engine e = fz::wang_mendel({{"a", 0.0, 2.0, 3}, {"b", 0.0, 2.0, 3}}, {{"y", -1.0, 1.0, 3, 0.0}}, in, out);
-  REQUIRE(e.rule_count() == 2);
-  const fz::Engine f = fz::fill_empty_cells(e);
-  REQUIRE(f.rule_count() == 9);
-  const auto& rules = f.rule_blocks().at(0).rules;
-  for (std::size_t c = 0; c < 9; ++c) {
-    const std::size_t a = c / 3, b = c % 3;
-    // Cell order, first input slowest.
-    CHECK(rules[c].antecedent.at(0).proposition.term == a);
-    // Nearest corner by term steps; (0,2), (1,1) and (2,0) are tied and take the first rule, (0,0).
-    const std::size_t want = a + b > 2 ? 2 : 0;
-    CHECK(rules[c].consequent.at(0).term == want);
-  }
-  CHECK_THROWS_AS(fz::fill_empty_cells(e, 8), InputError);
-}
-
 namespace {
 
 // A one-rule controller: the same steer and brake fractions whatever it senses.

@@ -278,7 +278,6 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
                      "tuned by DE); inputs side-normalised to a left evasion"
                    : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
                      "left evasion");
-  if (o.fill_cells) rules = fill_empty_cells(rules);
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);
   rep.rule_count = baseline.rule_count();

@@ -61,8 +61,6 @@ struct FitOptions {
   std::vector<std::size_t> inputs;
   // Outputs steer_fraction/brake_fraction (fractions of output_scales) instead of steer_rad/brake_n.
   bool fraction_outputs = true;
-  // Give every cell of the input grid a rule (fill_empty_cells): at most 4,096 cells.
-  bool fill_cells = false;
   // cascade, labels: inputs must be grid_fit_inputs(structure) and the outputs
   // fractions; the cascade law (labels: the prior) given, otherwise the
   // defaults with track_limit fitted.

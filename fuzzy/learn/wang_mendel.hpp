@@ -38,13 +38,5 @@ Engine wang_mendel(const std::vector<FitVariable>& inputs, const std::vector<Fit
                    std::span<const double> input_samples, std::span<const double> output_samples,
                    const WangMendelOptions& options = {});
 
-// Every cell of the input grid gets a rule: Wang–Mendel's where a sample
-// visited it, else the conclusions of the nearest visited cell (fewest term
-// steps summed over the inputs; the first in rule order on ties), so in
-// closed loop a state the optimiser never reached still gets the answer of
-// the nearest one it did instead of the outputs' defaults. Rules come out in
-// cell order (the first input slowest). InputError if the grid would exceed
-// max_cells or `engine` has a rule that is not one conjunction per input.
-Engine fill_empty_cells(const Engine& engine, std::size_t max_cells = 4096);
 
 }  // namespace swerve::fuzzy

@@ -5,7 +5,10 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K] [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N] [--restarts R] [--search-step-s S] [--polish-step-s S]
+//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K]
+//   [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots
+//   uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
+//   [--restarts R] [--search-step-s S] [--polish-step-s S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -35,7 +38,7 @@ struct Row {
   double wall_s = 0.0;
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
-  int first_feasible_generation = -1;  // of the search history; -1: never
+  int first_feasible_generation = -1;   // of the search history; -1: never
   std::size_t searches = 1;             // the first search and its restarts
   double first_search_violation = 0.0;  // the first search's least violation (0: it found a feasible member)
 };
@@ -52,33 +55,58 @@ int main(int argc, char** argv) {
   base.parallel = false;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return std::stod(argv[++i]); };
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--every")) every = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--min-multiple")) min_multiple = next();
-    else if (!std::strcmp(argv[i], "--seed")) base.seed = static_cast<std::uint64_t>(next());
-    else if (!std::strcmp(argv[i], "--per-case")) per_case = true;
-    else if (!std::strcmp(argv[i], "--threads")) threads = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--population")) base.de.population = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--generations")) base.de.generations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--stall")) base.de.stall_generations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--stall-tolerance")) base.de.stall_tolerance = next();
-    else if (!std::strcmp(argv[i], "--stall-violation-fraction")) base.de.stall_violation_fraction = next();
-    else if (!std::strcmp(argv[i], "--no-warm-start")) base.warm_start = false;
-    else if (!std::strcmp(argv[i], "--restarts")) base.restarts = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--search-step-s")) base.search_step_s = next();
-    else if (!std::strcmp(argv[i], "--polish-step-s")) base.polish.step_s = next();
-    else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc) base.polish.method = parse_polish_method(argv[++i], "--polish");
-    else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) base.model = parse_model(argv[++i], "--model");
-    else if (!std::strcmp(argv[i], "--steer-points")) base.steer_points = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc) base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
-    else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc) base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
-    else { fmt::print(stderr, "unknown argument {}\n", argv[i]); return 2; }
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--every"))
+      every = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--min-multiple"))
+      min_multiple = next();
+    else if (!std::strcmp(argv[i], "--seed"))
+      base.seed = static_cast<std::uint64_t>(next());
+    else if (!std::strcmp(argv[i], "--per-case"))
+      per_case = true;
+    else if (!std::strcmp(argv[i], "--threads"))
+      threads = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--population"))
+      base.de.population = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--generations"))
+      base.de.generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--stall"))
+      base.de.stall_generations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--stall-tolerance"))
+      base.de.stall_tolerance = next();
+    else if (!std::strcmp(argv[i], "--stall-violation-fraction"))
+      base.de.stall_violation_fraction = next();
+    else if (!std::strcmp(argv[i], "--no-warm-start"))
+      base.warm_start = false;
+    else if (!std::strcmp(argv[i], "--restarts"))
+      base.restarts = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--search-step-s"))
+      base.search_step_s = next();
+    else if (!std::strcmp(argv[i], "--polish-step-s"))
+      base.polish.step_s = next();
+    else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc)
+      base.polish.method = parse_polish_method(argv[++i], "--polish");
+    else if (!std::strcmp(argv[i], "--polish-evaluations"))
+      base.polish.max_evaluations = static_cast<std::size_t>(next());
+    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc)
+      base.model = parse_model(argv[++i], "--model");
+    else if (!std::strcmp(argv[i], "--steer-points"))
+      base.steer_points = static_cast<int>(next());
+    else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc)
+      base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
+    else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc)
+      base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
+    else {
+      fmt::print(stderr, "unknown argument {}\n", argv[i]);
+      return 2;
+    }
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
   const std::vector<Surface> surfaces{Surface::dry, Surface::wet, Surface::snow};
-  const std::vector<double> speeds = quick ? std::vector<double>{50, 90, 130} : std::vector<double>{50, 70, 90, 110, 130};
+  const std::vector<double> speeds =
+      quick ? std::vector<double>{50, 90, 130} : std::vector<double>{50, 70, 90, 110, 130};
   std::vector<double> multiples;
   for (int k = 0; k <= 10; k += quick ? 2 : 1) multiples.push_back(1.0 + 0.1 * k);
 
@@ -132,11 +160,12 @@ int main(int argc, char** argv) {
   });
   if (per_case)
     for (const Row& r : rows)
-      fmt::print("case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} objective {:.6f} [{}] first feasible at generation "
-                 "{}, {} evaluations, {:.2f} CPU s, {} search{} (the first's least violation {:.3f})\n",
-                 to_string(r.spec.surface), r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple,
-                 to_string(r.outcome), r.objective, r.label, r.first_feasible_generation, r.evaluations, r.cpu_s,
-                 r.searches, r.searches == 1 ? "" : "es", r.first_search_violation);
+      fmt::print(
+          "case {} {:g} km/h obstacle {:g} km/h {:.1f}x: {} objective {:.6f} [{}] first feasible at generation "
+          "{}, {} evaluations, {:.2f} CPU s, {} search{} (the first's least violation {:.3f})\n",
+          to_string(r.spec.surface), r.spec.speed_mps * 3.6, r.spec.obstacle.speed_mps * 3.6, r.multiple,
+          to_string(r.outcome), r.objective, r.label, r.first_feasible_generation, r.evaluations, r.cpu_s, r.searches,
+          r.searches == 1 ? "" : "es", r.first_search_violation);
 
   fmt::print("\n| gap / combined limit |");
   for (Surface s : surfaces) fmt::print(" {} |", to_string(s));
@@ -151,8 +180,10 @@ int main(int argc, char** argv) {
       for (const Row& r : rows)
         if (r.spec.surface == s && std::abs(r.multiple - mult) < 1e-9) n++, ok += r.success;
       all_n += n, all_ok += ok;
-      if (n) fmt::print(" {:.0f}% ({}/{}) |", 100.0 * ok / n, ok, n);
-      else fmt::print(" - |");
+      if (n)
+        fmt::print(" {:.0f}% ({}/{}) |", 100.0 * ok / n, ok, n);
+      else
+        fmt::print(" - |");
     }
     fmt::print(" {:.0f}% ({}/{}) |\n", all_n ? 100.0 * all_ok / all_n : 0.0, all_ok, all_n);
   }
@@ -201,9 +232,10 @@ int main(int argc, char** argv) {
   for (const auto& [name, n] : outcomes) fmt::print(" {} {}", name, n);
   double objective_sum = 0.0;
   for (double o : objectives) objective_sum += o;
-  fmt::print("\n{} cases; median per case (one core): wall {:.3f} s, CPU {:.3f} s; median {:.0f} evaluations per "
-             "CPU second; successes below the physical limit: {}; objective over the successes: median {:.5f}, "
-             "sum {:.5f}\n",
-             rows.size(), median(walls), median(cpus), median(rates), bad, median(objectives), objective_sum);
+  fmt::print(
+      "\n{} cases; median per case (one core): wall {:.3f} s, CPU {:.3f} s; median {:.0f} evaluations per "
+      "CPU second; successes below the physical limit: {}; objective over the successes: median {:.5f}, "
+      "sum {:.5f}\n",
+      rows.size(), median(walls), median(cpus), median(rates), bad, median(objectives), objective_sum);
   return bad == 0 ? 0 : 1;
 }

@@ -12,12 +12,12 @@
 #include <fl/Headers.h>
 #include <fmt/core.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "bench/median_reporter.hpp"
@@ -92,7 +92,6 @@ void BM_c_float(benchmark::State& s) {
   run(s, [](const double* x, double* y) { fixture->c_float(x, y); });
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -117,21 +116,25 @@ int main(int argc, char** argv) {
     }
   }
   fmt::print("engine: examples/replay/learned.fll, {} rules\n", fixture->ours.rule_count());
-  fmt::print("max difference from swerve's engine over {} points, in output ranges: fuzzylite {:.3g}, C double {:.3g}, "
-             "C float {:.3g}\n", n_points, worst_fl, worst_c, worst_cf);
+  fmt::print(
+      "max difference from swerve's engine over {} points, in output ranges: fuzzylite {:.3g}, C double {:.3g}, "
+      "C float {:.3g}\n",
+      n_points, worst_fl, worst_c, worst_cf);
   if (!(worst_fl <= 1e-9 && worst_c <= 1e-9)) {
     fmt::print(stderr, "fuzzylite or the C export differs from swerve's engine by more than 1e-9 of range\n");
     return 1;
   }
   using Bench = void (*)(benchmark::State&);
-  const std::pair<const char*, Bench> benches[] = {
-      {"BM_swerve", BM_swerve}, {"BM_fuzzylite", BM_fuzzylite}, {"BM_c_double", BM_c_double}, {"BM_c_float", BM_c_float}};
+  const std::pair<const char*, Bench> benches[] = {{"BM_swerve", BM_swerve},
+                                                   {"BM_fuzzylite", BM_fuzzylite},
+                                                   {"BM_c_double", BM_c_double},
+                                                   {"BM_c_float", BM_c_float}};
   for (auto [name, f] : benches) {
     benchmark::RegisterBenchmark(name, f)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
   swerve::bench::MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
-                                       : benchmark::ConsoleReporter::OO_Tabular);
+                                                     : benchmark::ConsoleReporter::OO_Tabular);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   for (auto* m : {&reporter.cpu_us, &reporter.real_us}) {
@@ -139,7 +142,8 @@ int main(int argc, char** argv) {
     const double ours = (*m)["BM_swerve"];
     fmt::print("median {} us per evaluation: swerve {:.3f}", m == &reporter.cpu_us ? "CPU" : "wall", ours);
     for (const char* other : {"BM_fuzzylite", "BM_c_double", "BM_c_float"}) {
-      if (m->count(other)) fmt::print(", {} {:.3f} ({:.2f}x swerve's time)", other + 3, (*m)[other], (*m)[other] / ours);
+      if (m->count(other))
+        fmt::print(", {} {:.3f} ({:.2f}x swerve's time)", other + 3, (*m)[other], (*m)[other] / ours);
     }
     fmt::print("\n");
   }

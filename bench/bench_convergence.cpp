@@ -74,7 +74,8 @@ int main() {
     const Sample e = end_of(model, s, dt);
     return mm(e.x_m - ref.x_m, e.y_m - ref.y_m);
   });
-  fmt::print("\nThe search's float batch lanes, against the same reference (double scalar at the same step in brackets):\n\n");
+  fmt::print(
+      "\nThe search's float batch lanes, against the same reference (double scalar at the same step in brackets):\n\n");
   const double search_steps[] = {0.008, 0.004, 0.002};
   table(search_steps, [&](Model model, Surface s, double dt, const Sample& ref) {
     const State b = batch_end_of(model, s, dt);

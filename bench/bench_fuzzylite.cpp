@@ -11,13 +11,13 @@
 #include <fl/Headers.h>
 #include <fmt/core.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "bench/median_reporter.hpp"
@@ -87,15 +87,16 @@ void BM_fuzzylite(benchmark::State& state) {
   }
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t samples = 400;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) samples = std::stoul(argv[++i]);
-    else rest.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--samples") && i + 1 < argc)
+      samples = std::stoul(argv[++i]);
+    else
+      rest.push_back(argv[i]);
   }
   int rest_argc = static_cast<int>(rest.size());
   fixture = std::make_unique<Fixture>(samples);
@@ -117,20 +118,26 @@ int main(int argc, char** argv) {
   }
   fmt::print("engine: {} rules, {} inputs x 5 terms, 2 outputs x 5 terms, centroid resolution 200\n",
              fixture->ours.rule_count(), n_inputs);
-  fmt::print("outputs on {} random points: max relative difference swerve vs fuzzylite = {:.3g} ({} of {} outputs "
-             "at the default)\n", n_points, worst, defaults, 2 * n_points);
+  fmt::print(
+      "outputs on {} random points: max relative difference swerve vs fuzzylite = {:.3g} ({} of {} outputs "
+      "at the default)\n",
+      n_points, worst, defaults, 2 * n_points);
   if (!(worst <= 1e-9)) {
     fmt::print(stderr, "outputs differ by more than 1e-9 relative\n");
     return 1;
   }
 
-  benchmark::RegisterBenchmark("BM_swerve", BM_swerve)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+  benchmark::RegisterBenchmark("BM_swerve", BM_swerve)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(5)
       ->ReportAggregatesOnly(true);
-  benchmark::RegisterBenchmark("BM_fuzzylite", BM_fuzzylite)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+  benchmark::RegisterBenchmark("BM_fuzzylite", BM_fuzzylite)
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(5)
       ->ReportAggregatesOnly(true);
   benchmark::Initialize(&rest_argc, rest.data());
   swerve::bench::MedianReporter reporter(::isatty(1) ? benchmark::ConsoleReporter::OO_Defaults
-                                       : benchmark::ConsoleReporter::OO_Tabular);
+                                                     : benchmark::ConsoleReporter::OO_Tabular);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   if (reporter.cpu_us.count("BM_swerve") && reporter.cpu_us.count("BM_fuzzylite")) {

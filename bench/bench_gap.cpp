@@ -154,21 +154,36 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(fmt::format("{} needs a value", argv[i]));
         return argv[++i];
       };
-      if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(value());
-      else if (!std::strcmp(argv[i], "--per-case")) per_case = true;
-      else if (!std::strcmp(argv[i], "--every")) every = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--factor")) factor = std::stod(value());
-      else if (!std::strcmp(argv[i], "--polish")) base.polish.method = parse_polish_method(value(), "--polish");
-      else if (!std::strcmp(argv[i], "--polish-evaluations")) base.polish.max_evaluations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--polish-initial-step")) base.polish.initial_step = std::stod(value());
-      else if (!std::strcmp(argv[i], "--population")) base.de.population = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--generations")) base.de.generations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--stall-generations")) base.de.stall_generations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--restarts")) base.restarts = std::stoi(value());
-      else if (!std::strcmp(argv[i], "--search-step-s")) base.search_step_s = std::stod(value());
-      else if (!std::strcmp(argv[i], "--polish-step-s")) base.polish.step_s = std::stod(value());
-      else if (!std::strcmp(argv[i], "--reference-cache")) cache_path = value();
-      else throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
+      if (!std::strcmp(argv[i], "--threads"))
+        threads = std::stoi(value());
+      else if (!std::strcmp(argv[i], "--per-case"))
+        per_case = true;
+      else if (!std::strcmp(argv[i], "--every"))
+        every = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--factor"))
+        factor = std::stod(value());
+      else if (!std::strcmp(argv[i], "--polish"))
+        base.polish.method = parse_polish_method(value(), "--polish");
+      else if (!std::strcmp(argv[i], "--polish-evaluations"))
+        base.polish.max_evaluations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--polish-initial-step"))
+        base.polish.initial_step = std::stod(value());
+      else if (!std::strcmp(argv[i], "--population"))
+        base.de.population = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--generations"))
+        base.de.generations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--stall-generations"))
+        base.de.stall_generations = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--restarts"))
+        base.restarts = std::stoi(value());
+      else if (!std::strcmp(argv[i], "--search-step-s"))
+        base.search_step_s = std::stod(value());
+      else if (!std::strcmp(argv[i], "--polish-step-s"))
+        base.polish.step_s = std::stod(value());
+      else if (!std::strcmp(argv[i], "--reference-cache"))
+        cache_path = value();
+      else
+        throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_gap: {}\n", e.what());
@@ -258,7 +273,9 @@ int main(int argc, char** argv) {
       gap = std::numeric_limits<double>::infinity();
     } else if (r.success) {
       const double best = std::min(d.objective, r.objective);
-      gap = d.objective == best ? 0.0 : best > 0.0 ? (d.objective - best) / best : std::numeric_limits<double>::infinity();
+      gap = d.objective == best ? 0.0
+            : best > 0.0        ? (d.objective - best) / best
+                                : std::numeric_limits<double>::infinity();
     }
     gaps.push_back(gap);
     over_1pct += gap > 0.01;
@@ -273,12 +290,13 @@ int main(int argc, char** argv) {
   if (per_case)
     for (const Row& row : rows) {
       const CaseSpec& c = row.spec;
-      fmt::print("{} {:g} km/h {} {:g} km/h off {:+.1f} m {:.2f}x: default {} {:.5f} [{}{}] {:.2f} s | reference {} "
-                 "{:.5f} [{}{}] {:.2f} s\n",
-                 to_string(c.surface), c.speed_mps * 3.6, row.kind, c.obstacle.speed_mps * 3.6,
-                 c.obstacle.lateral_offset_m, row.multiple, row.def.outcome, row.def.objective, row.def.source,
-                 row.def.polished ? "+polish" : "", row.def.cpu_s, row.ref.outcome, row.ref.objective, row.ref.source,
-                 row.ref.polished ? "+polish" : "", row.ref.cpu_s);
+      fmt::print(
+          "{} {:g} km/h {} {:g} km/h off {:+.1f} m {:.2f}x: default {} {:.5f} [{}{}] {:.2f} s | reference {} "
+          "{:.5f} [{}{}] {:.2f} s\n",
+          to_string(c.surface), c.speed_mps * 3.6, row.kind, c.obstacle.speed_mps * 3.6, c.obstacle.lateral_offset_m,
+          row.multiple, row.def.outcome, row.def.objective, row.def.source, row.def.polished ? "+polish" : "",
+          row.def.cpu_s, row.ref.outcome, row.ref.objective, row.ref.source, row.ref.polished ? "+polish" : "",
+          row.ref.cpu_s);
     }
 
   auto band = [&](double lo, double hi, bool reference_run) {
@@ -294,18 +312,21 @@ int main(int argc, char** argv) {
   fmt::print("| 1.2-1.5 | {} | {} |\n", band(1.2, 1.5, false), band(1.2, 1.5, true));
   fmt::print("| 1.5-2.0 | {} | {} |\n", band(1.5, 2.0, false), band(1.5, 2.0, true));
   fmt::print("| 2.0-3.0 | {} | {} |\n", band(2.0, 3.01, false), band(2.0, 3.01, true));
-  fmt::print("\nobjective gap of the default to the best known, over the {} cases either succeeds in: median {:.2f}%, "
-             "90th percentile {:.2f}%, {} cases more than 1% worse\n",
-             compared, 100.0 * median(gaps), 100.0 * percentile(gaps, 0.9), over_1pct);
-  fmt::print("the same over the {} of them that are not full braking in both runs (the swerves): median {:.2f}%, "
-             "90th percentile {:.2f}%, {} more than 1% worse\n",
-             swerve_gaps.size(), 100.0 * median(swerve_gaps), 100.0 * percentile(swerve_gaps, 0.9), swerve_over_1pct);
+  fmt::print(
+      "\nobjective gap of the default to the best known, over the {} cases either succeeds in: median {:.2f}%, "
+      "90th percentile {:.2f}%, {} cases more than 1% worse\n",
+      compared, 100.0 * median(gaps), 100.0 * percentile(gaps, 0.9), over_1pct);
+  fmt::print(
+      "the same over the {} of them that are not full braking in both runs (the swerves): median {:.2f}%, "
+      "90th percentile {:.2f}%, {} more than 1% worse\n",
+      swerve_gaps.size(), 100.0 * median(swerve_gaps), 100.0 * percentile(swerve_gaps, 0.9), swerve_over_1pct);
   fmt::print("search-feasible candidates still feasible at the reference step: default {}/{}, reference {}/{}\n",
              def_stayed, def_feasible, ref_stayed, ref_feasible);
   fmt::print("successes of the default lost by the {:g}x budget: {}\n", factor, lost_by_more);
   fmt::print("results worse than a baseline (default and reference runs): {}\n", worse_than_baseline);
   fmt::print("label sources of the default:");
   for (const auto& [name, n] : sources) fmt::print(" {} {}", name, n);
-  fmt::print("\nmedian CPU s per case (one core): default {:.3f}, reference {:.3f}\n", median(def_cpu), median(ref_cpu));
+  fmt::print("\nmedian CPU s per case (one core): default {:.3f}, reference {:.3f}\n", median(def_cpu),
+             median(ref_cpu));
   return worse_than_baseline == 0 ? 0 : 1;
 }

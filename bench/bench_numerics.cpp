@@ -65,19 +65,23 @@ struct Tally {
   std::uint64_t runs = 0, steps = 0, reference_runs = 0, reference_steps = 0, cross_checked = 0;
   Finding nonfinite, reversing, ay_over_limit, energy_gain, actuator_out_of_range, metric_nonfinite,
       evaluation_nonfinite, cross_check_mismatch, decode_nonfinite;
-  double worst_ay_ratio = 0.0;        // max |a_y| / (D g)
-  double worst_overspeed_mps = 0.0;   // max (|v| - V0), single-track (yaw energy may turn into speed)
+  double worst_ay_ratio = 0.0;         // max |a_y| / (D g)
+  double worst_overspeed_mps = 0.0;    // max (|v| - V0), single-track (yaw energy may turn into speed)
   double worst_point_overspeed = 0.0;  // max (|v| - V0) / V0, point model
-  double worst_energy_gain = -1.0;    // max (E - E0 - W_drive) / (E0 + W_drive)
+  double worst_energy_gain = -1.0;     // max (E - E0 - W_drive) / (E0 + W_drive)
   double min_vx_mps = std::numeric_limits<double>::infinity();
   void merge(const Tally& o) {
     runs += o.runs, steps += o.steps, reference_runs += o.reference_runs, reference_steps += o.reference_steps;
     cross_checked += o.cross_checked;
-    for (auto [a, b] : {std::pair{&nonfinite, &o.nonfinite}, {&reversing, &o.reversing},
-                        {&ay_over_limit, &o.ay_over_limit}, {&energy_gain, &o.energy_gain},
-                        {&actuator_out_of_range, &o.actuator_out_of_range}, {&metric_nonfinite, &o.metric_nonfinite},
+    for (auto [a, b] : {std::pair{&nonfinite, &o.nonfinite},
+                        {&reversing, &o.reversing},
+                        {&ay_over_limit, &o.ay_over_limit},
+                        {&energy_gain, &o.energy_gain},
+                        {&actuator_out_of_range, &o.actuator_out_of_range},
+                        {&metric_nonfinite, &o.metric_nonfinite},
                         {&evaluation_nonfinite, &o.evaluation_nonfinite},
-                        {&cross_check_mismatch, &o.cross_check_mismatch}, {&decode_nonfinite, &o.decode_nonfinite}})
+                        {&cross_check_mismatch, &o.cross_check_mismatch},
+                        {&decode_nonfinite, &o.decode_nonfinite}})
       a->merge(*b);
     worst_ay_ratio = std::max(worst_ay_ratio, o.worst_ay_ratio);
     worst_overspeed_mps = std::max(worst_overspeed_mps, o.worst_overspeed_mps);
@@ -116,8 +120,8 @@ struct StepChecker {
   }
   // The drive force of the model (released as the brake comes on) times the forward speed, for dt.
   void add_drive_work(const State& s, const Input& applied, double dt_s, EnergyBudget& e) const {
-    const double drive = params->switches.drive_release ? std::max(0.0, params->drive_force_n - applied.brake_n)
-                                                        : params->drive_force_n;
+    const double drive =
+        params->switches.drive_release ? std::max(0.0, params->drive_force_n - applied.brake_n) : params->drive_force_n;
     e.drive_work_j += drive * s.vx_mps * dt_s;
   }
   void check(std::uint64_t b, const State& s, const Input& applied, double ay, bool ay_known, const EnergyBudget& e,
@@ -221,10 +225,14 @@ CaseSpec random_case(Rng& rng, std::uint64_t b) {
 void random_genes(Rng& rng, std::span<double> g) {
   for (double& x : g) {
     const double u = rng.uniform(0.0, 1.0);
-    if (u < 0.05) x = 0.0;
-    else if (u < 0.10) x = 1.0;
-    else if (u < 0.15) x = rng.uniform(-0.5, 1.5);
-    else x = rng.uniform(0.0, 1.0);
+    if (u < 0.05)
+      x = 0.0;
+    else if (u < 0.10)
+      x = 1.0;
+    else if (u < 0.15)
+      x = rng.uniform(-0.5, 1.5);
+    else
+      x = rng.uniform(0.0, 1.0);
   }
 }
 
@@ -254,10 +262,13 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
         metrics.emplace_back(sc, s.vehicle.vehicle, static_cast<double>(steps) * step_s);
       }
       BatchRunner runner(model, s.vehicle, c.surface, c.speed_mps, step_s);
-      const StepChecker checker{model, c.speed_mps, runner.params().tyre.D * s.vehicle.vehicle.gravity_mps2,
-                                s.vehicle.actuators.steer_max_rad, runner.brake_max_n(), &runner.params()};
-      CheckingClient client{manoeuvres, metrics, step_s, checker, b, t,
-                            std::vector<EnergyBudget>(members)};
+      const StepChecker checker{model,
+                                c.speed_mps,
+                                runner.params().tyre.D * s.vehicle.vehicle.gravity_mps2,
+                                s.vehicle.actuators.steer_max_rad,
+                                runner.brake_max_n(),
+                                &runner.params()};
+      CheckingClient client{manoeuvres, metrics, step_s, checker, b, t, std::vector<EnergyBudget>(members)};
       runner.run(members, steps, client);
       t.runs += members;
       for (std::size_t i = 0; i < members; ++i) {
@@ -279,7 +290,10 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
         const Manoeuvre& m = manoeuvres[0];
         EnergyBudget energy;
         const ReferenceRun run = run_driver(
-            c, s, horizon, [&](double tt) { return Input{m.steer_rad(tt), m.brake_n(tt)}; },
+            c, s, horizon,
+            [&](double tt) {
+              return Input{m.steer_rad(tt), m.brake_n(tt)};
+            },
             [&](const Simulator& sim, const RunMetrics&) {
               ++t.reference_steps;
               checker.check(b, sim.state(), sim.applied(), sim.forces().ay_mps2, true, energy, t);
@@ -304,11 +318,16 @@ int main(int argc, char** argv) {
       return 2;
     }
     const double v = std::stod(argv[++i]);
-    if (a == "--vectors") vectors = static_cast<std::uint64_t>(v);
-    else if (a == "--seed") seed = static_cast<std::uint64_t>(v);
-    else if (a == "--threads") threads = static_cast<int>(v);
-    else if (a == "--check-every") check_every = static_cast<std::size_t>(v);
-    else if (a == "--reference-every") reference_every = static_cast<std::size_t>(v);
+    if (a == "--vectors")
+      vectors = static_cast<std::uint64_t>(v);
+    else if (a == "--seed")
+      seed = static_cast<std::uint64_t>(v);
+    else if (a == "--threads")
+      threads = static_cast<int>(v);
+    else if (a == "--check-every")
+      check_every = static_cast<std::size_t>(v);
+    else if (a == "--reference-every")
+      reference_every = static_cast<std::size_t>(v);
     else {
       fmt::print(stderr, "bench_numerics: unknown option {}\n", a);
       return 2;
@@ -328,15 +347,18 @@ int main(int argc, char** argv) {
   Tally t;
   for (const Tally& x : tallies) t.merge(x);  // in batch order: the same result whatever the threads
 
-  fmt::print("bench_numerics: {} gene vectors (seed {}), each through 2 steer shapes x 2 models; surfaces "
-             "dry/wet/snow/ice in turn\n",
-             vectors, seed);
+  fmt::print(
+      "bench_numerics: {} gene vectors (seed {}), each through 2 steer shapes x 2 models; surfaces "
+      "dry/wet/snow/ice in turn\n",
+      vectors, seed);
   fmt::print("  batch runs (search step, SIMD)  {} runs, {} steps\n", t.runs, t.steps);
   fmt::print("  reference runs (1 ms, scalar)   {} runs, {} steps\n", t.reference_runs, t.reference_steps);
   fmt::print("  cross-checked against ManoeuvreProblem::simulate_members: {} runs\n", t.cross_checked);
   auto line = [](const char* what, const Finding& f) {
-    if (f.count == 0) fmt::print("  {:<44} 0\n", what);
-    else fmt::print("  {:<44} {} (first in batch {})\n", what, f.count, f.first_batch);
+    if (f.count == 0)
+      fmt::print("  {:<44} 0\n", what);
+    else
+      fmt::print("  {:<44} {} (first in batch {})\n", what, f.count, f.first_batch);
   };
   line("non-finite state, input or a_y (steps)", t.nonfinite);
   line("non-finite decoded command (steps)", t.decode_nonfinite);
@@ -349,12 +371,13 @@ int main(int argc, char** argv) {
   line("metrics differ from the solver's (runs)", t.cross_check_mismatch);
   fmt::print("  worst |a_y| / (D g) {:.6f}; worst energy above E0 + drive work {:.3e} of it; least vx {:.3e} m/s\n",
              t.worst_ay_ratio, t.worst_energy_gain, t.min_vx_mps);
-  fmt::print("  (single-track: speed above V0 by up to {:.3e} m/s, yaw energy turned into speed and the drive's work;\n"
-             "  point model: above V0 by up to {:.3e} of it)\n",
-             t.worst_overspeed_mps, t.worst_point_overspeed);
+  fmt::print(
+      "  (single-track: speed above V0 by up to {:.3e} m/s, yaw energy turned into speed and the drive's work;\n"
+      "  point model: above V0 by up to {:.3e} of it)\n",
+      t.worst_overspeed_mps, t.worst_point_overspeed);
   fmt::print("  time: {:.1f} s CPU, {:.1f} s wall on {} threads\n", cpu_s, wall_s, threads);
-  const std::uint64_t bad = t.nonfinite.count + t.decode_nonfinite.count + t.reversing.count +
-                            t.ay_over_limit.count + t.energy_gain.count + t.actuator_out_of_range.count +
-                            t.metric_nonfinite.count + t.evaluation_nonfinite.count + t.cross_check_mismatch.count;
+  const std::uint64_t bad = t.nonfinite.count + t.decode_nonfinite.count + t.reversing.count + t.ay_over_limit.count +
+                            t.energy_gain.count + t.actuator_out_of_range.count + t.metric_nonfinite.count +
+                            t.evaluation_nonfinite.count + t.cross_check_mismatch.count;
   return bad == 0 ? 0 : 1;
 }

@@ -46,9 +46,9 @@
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/solve.hpp"
-#include "generator/util/version.hpp"
 #include "generator/util/cpu_time.hpp"
 #include "generator/util/statistics.hpp"
+#include "generator/util/version.hpp"
 
 using namespace swerve;
 
@@ -100,8 +100,10 @@ struct PagmoManoeuvre {
 // (restarts + 1) x the budget on a case whose first search found nothing.
 enum class Optimiser { swerve_de, swerve_de_full, swerve_solve, sade, de1220, cmaes };
 constexpr Optimiser kOptimisers[] = {Optimiser::swerve_de, Optimiser::swerve_de_full, Optimiser::swerve_solve,
-                                     Optimiser::sade, Optimiser::de1220, Optimiser::cmaes};
-bool is_swerve(Optimiser o) { return o == Optimiser::swerve_de || o == Optimiser::swerve_de_full || o == Optimiser::swerve_solve; }
+                                     Optimiser::sade,      Optimiser::de1220,         Optimiser::cmaes};
+bool is_swerve(Optimiser o) {
+  return o == Optimiser::swerve_de || o == Optimiser::swerve_de_full || o == Optimiser::swerve_solve;
+}
 
 const char* name_of(Optimiser o) {
   switch (o) {
@@ -126,7 +128,7 @@ struct Job {
   Optimiser optimiser = Optimiser::swerve_de;
   std::size_t budget_multiple = 1;
   // results
-  Assessment assessment;  // of the reference re-run
+  Assessment assessment;     // of the reference re-run
   double search_best = 0.0;  // the optimiser's best fitness (scalarised), at the search step
   std::size_t evaluations = 0;
   double wall_s = 0.0;
@@ -151,9 +153,9 @@ std::vector<Case> fixed_cases(const SolveSettings& s) {
     double obstacle_kmh, obstacle_decel, multiple;
   };
   const Def defs[] = {
-      {80, Surface::dry, 0, 0, 1.5},   {120, Surface::dry, 0, 0, 1.3},  {100, Surface::dry, 30, 0, 1.4},
-      {130, Surface::dry, 60, 3, 1.2}, {70, Surface::wet, 0, 0, 1.4},   {100, Surface::wet, 20, 0, 1.6},
-      {130, Surface::wet, 0, 0, 1.2},  {50, Surface::snow, 0, 0, 1.8},  {90, Surface::snow, 20, 0, 1.5},
+      {80, Surface::dry, 0, 0, 1.5},   {120, Surface::dry, 0, 0, 1.3}, {100, Surface::dry, 30, 0, 1.4},
+      {130, Surface::dry, 60, 3, 1.2}, {70, Surface::wet, 0, 0, 1.4},  {100, Surface::wet, 20, 0, 1.6},
+      {130, Surface::wet, 0, 0, 1.2},  {50, Surface::snow, 0, 0, 1.8}, {90, Surface::snow, 20, 0, 1.5},
       {110, Surface::snow, 0, 0, 2.0},
   };
   std::vector<Case> out;
@@ -179,8 +181,8 @@ pagmo::algorithm make_algorithm(Optimiser o, unsigned generations, unsigned seed
   switch (o) {
     case Optimiser::sade: return pagmo::algorithm(pagmo::sade(generations, 2u, 1u, 1e-6, 1e-6, false, seed));
     case Optimiser::de1220:
-      return pagmo::algorithm(pagmo::de1220(generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-6,
-                                            1e-6, false, seed));
+      return pagmo::algorithm(
+          pagmo::de1220(generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 1e-6, 1e-6, false, seed));
     // force_bounds: keep CMA-ES's samples inside the box; outside it the
     // repair's clipping would make the fitness flat.
     case Optimiser::cmaes:
@@ -212,7 +214,8 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
   auto problem = std::make_shared<const ManoeuvreProblem>(s.model, s.vehicle, c.spec, enc, s.objective,
                                                           resolved_search_step_s(s), false);
   // pagmo seeds are 32-bit; each optimiser draws from its own stream of the case's seed.
-  const std::uint64_t seed64 = case_seed(s.seed, c.spec) ^ (0x9E3779B97F4A7C15ull * static_cast<unsigned>(job.optimiser));
+  const std::uint64_t seed64 =
+      case_seed(s.seed, c.spec) ^ (0x9E3779B97F4A7C15ull * static_cast<unsigned>(job.optimiser));
   const unsigned seed = static_cast<unsigned>(seed64 ^ (seed64 >> 32));
   pagmo::problem prob{PagmoManoeuvre{problem, stats}};
   pagmo::population pop(prob, s.de.population, seed);
@@ -259,7 +262,8 @@ void print_call_cost(const Case& c, const SolveSettings& s) {
   const ManoeuvreProblem problem(s.model, s.vehicle, c.spec, enc, s.objective, resolved_search_step_s(s), false);
   const std::size_t n = problem.dimension(), count = s.de.population;
   std::vector<double> members(count * n);
-  for (std::size_t i = 0; i < members.size(); ++i) members[i] = std::fmod(0.6180339887 * static_cast<double>(i + 1), 1.0);
+  for (std::size_t i = 0; i < members.size(); ++i)
+    members[i] = std::fmod(0.6180339887 * static_cast<double>(i + 1), 1.0);
   for (std::size_t i = 0; i < count; ++i) problem.repair(std::span<double>(members).subspan(i * n, n));
   std::vector<Evaluation> out(count);
   auto time_it = [&](auto&& f) {
@@ -273,9 +277,10 @@ void print_call_cost(const Case& c, const SolveSettings& s) {
     for (std::size_t i = 0; i < count; ++i)
       problem.evaluate(std::span<const double>(members).subspan(i * n, n), 1, std::span<Evaluation>(out).subspan(i, 1));
   });
-  fmt::print("CPU time of one evaluation ({}, horizon {:.2f} s, {} search steps): batch of {}: {:.3f} ms; "
-             "one member per call: {:.3f} ms ({:.1f}x).\n\n",
-             c.label, horizon_s, problem.steps(), count, batch * 1e3, single * 1e3, single / batch);
+  fmt::print(
+      "CPU time of one evaluation ({}, horizon {:.2f} s, {} search steps): batch of {}: {:.3f} ms; "
+      "one member per call: {:.3f} ms ({:.1f}x).\n\n",
+      c.label, horizon_s, problem.steps(), count, batch * 1e3, single * 1e3, single / batch);
 }
 
 }  // namespace
@@ -285,8 +290,10 @@ int main(int argc, char** argv) {
   int threads = 2;
   std::vector<std::size_t> budgets{1, 10};
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::stoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--budgets") && i + 1 < argc) {
       budgets.clear();
       for (const char* p = argv[++i]; *p;) {
@@ -316,8 +323,7 @@ int main(int argc, char** argv) {
   // Longest first (10x pagmo) so the two cores finish together.
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
     auto cost = [](const Job& j) {
-      return static_cast<double>(j.budget_multiple) *
-             (is_swerve(j.optimiser) ? 1.0 : 8.0);
+      return static_cast<double>(j.budget_multiple) * (is_swerve(j.optimiser) ? 1.0 : 8.0);
     };
     return cost(a) > cost(b);
   });
@@ -338,15 +344,17 @@ int main(int argc, char** argv) {
   for (std::thread& w : workers) w.join();
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  fmt::print("Commit {}; DE defaults: population {}, generations {}, stall {}; search step {:g} s; {} thread(s); "
-             "total {:.0f} s.\n\n",
-             swerve::swerve_commit(), base.de.population, base.de.generations, base.de.stall_generations,
-             resolved_search_step_s(base), threads, total_s);
+  fmt::print(
+      "Commit {}; DE defaults: population {}, generations {}, stall {}; search step {:g} s; {} thread(s); "
+      "total {:.0f} s.\n\n",
+      swerve::swerve_commit(), base.de.population, base.de.generations, base.de.stall_generations,
+      resolved_search_step_s(base), threads, total_s);
   print_call_cost(cases.front(), base);
   for (std::size_t b : budgets) {
-    fmt::print("Budget x{} (at most {} evaluations). Cell: reference-run objective if success (bold), else outcome "
-               "(violation); evaluations used; CPU time of the job.\n\n| # | case |",
-               b, base.de.population * (base.de.generations * b + 1));
+    fmt::print(
+        "Budget x{} (at most {} evaluations). Cell: reference-run objective if success (bold), else outcome "
+        "(violation); evaluations used; CPU time of the job.\n\n| # | case |",
+        b, base.de.population * (base.de.generations * b + 1));
     for (Optimiser o : kOptimisers) fmt::print(" {} |", name_of(o));
     fmt::print("\n|---|---|");
     for (Optimiser o : kOptimisers) (void)o, fmt::print("---|");
@@ -360,9 +368,10 @@ int main(int argc, char** argv) {
     }
     fmt::print("\n");
   }
-  fmt::print("Totals over {} cases.\n\n| optimiser | budget | successes | median objective (successes) | median "
-             "evaluations | median CPU s | median wall s | evaluations per CPU s |\n|---|---|---|---|---|---|---|---|\n",
-             cases.size());
+  fmt::print(
+      "Totals over {} cases.\n\n| optimiser | budget | successes | median objective (successes) | median "
+      "evaluations | median CPU s | median wall s | evaluations per CPU s |\n|---|---|---|---|---|---|---|---|\n",
+      cases.size());
   for (std::size_t b : budgets)
     for (Optimiser o : kOptimisers) {
       int ok = 0;
@@ -376,9 +385,8 @@ int main(int argc, char** argv) {
           cpus.push_back(j.cpu_s);
           ev_sum += static_cast<double>(j.evaluations), cpu_sum += j.cpu_s;
         }
-      fmt::print("| {} | x{} | {}/{} | {:.4f} | {:.0f} | {:.2f} | {:.2f} | {:.0f} |\n", name_of(o), b, ok,
-                 cases.size(), median(objectives), median(evaluations), median(cpus), median(walls),
-                 ev_sum / cpu_sum);
+      fmt::print("| {} | x{} | {}/{} | {:.4f} | {:.0f} | {:.2f} | {:.2f} | {:.0f} |\n", name_of(o), b, ok, cases.size(),
+                 median(objectives), median(evaluations), median(cpus), median(walls), ev_sum / cpu_sum);
     }
   fmt::print("\nLargest feasible objective seen: {:.4f} (scalarisation offset for infeasible members: {:g}).\n",
              stats->max_feasible_objective.load(), kInfeasibleOffset);

@@ -110,15 +110,24 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw InputError(fmt::format("{}: needs a value", opt));
         return argv[++i];
       };
-      if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(next("--threads"));
-      else if (!std::strcmp(argv[i], "--cache")) cache = next("--cache");
-      else if (!std::strcmp(argv[i], "--json")) json_out = next("--json");
-      else if (!std::strcmp(argv[i], "--only")) only = "," + next("--only") + ",";
-      else if (!std::strcmp(argv[i], "--seed")) seed = std::stoull(next("--seed"));
-      else if (argv[i][0] == '-') throw InputError(fmt::format("unknown option {}", argv[i]));
-      else if (rules.empty()) rules = argv[i];
-      else if (scenarios.empty()) scenarios = argv[i];
-      else throw InputError(fmt::format("unexpected argument {}", argv[i]));
+      if (!std::strcmp(argv[i], "--threads"))
+        threads = std::stoi(next("--threads"));
+      else if (!std::strcmp(argv[i], "--cache"))
+        cache = next("--cache");
+      else if (!std::strcmp(argv[i], "--json"))
+        json_out = next("--json");
+      else if (!std::strcmp(argv[i], "--only"))
+        only = "," + next("--only") + ",";
+      else if (!std::strcmp(argv[i], "--seed"))
+        seed = std::stoull(next("--seed"));
+      else if (argv[i][0] == '-')
+        throw InputError(fmt::format("unknown option {}", argv[i]));
+      else if (rules.empty())
+        rules = argv[i];
+      else if (scenarios.empty())
+        scenarios = argv[i];
+      else
+        throw InputError(fmt::format("unexpected argument {}", argv[i]));
     }
     if (rules.empty() || scenarios.empty()) throw InputError("usage: bench_robustness RULES.fll SCENARIOS.toml [...]");
     const fuzzy::Engine engine = fuzzy::read_fll_file(rules);
@@ -127,8 +136,9 @@ int main(int argc, char** argv) {
 
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     fmt::print("rulebase {}, scenarios {} ({} cases), seed {}\n\n", rules, scenarios, base.cases.size(), seed);
-    fmt::print("| perturbation | controller among optimiser's successes | among brake-only's | swerve a_y ratio "
-               "(median) | what it is |\n|---|---|---|---|---|\n");
+    fmt::print(
+        "| perturbation | controller among optimiser's successes | among brake-only's | swerve a_y ratio "
+        "(median) | what it is |\n|---|---|---|---|---|\n");
     for (const Perturbation& p : perturbations(vehicles)) {
       if (!only.empty() && only.find("," + p.name + ",") == std::string::npos) continue;
       Grid grid = base;

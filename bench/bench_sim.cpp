@@ -148,8 +148,7 @@ class AnchorRatioReporter : public benchmark::ConsoleReporter {
       if (key != anchor->first) fmt::print("  {:<44} {:6.2f}x\n", name, rates_[key] / anchor->second);
     fmt::print("\ndouble-track steps per second over the single-track model's in the same benchmark:\n");
     for (const auto& [key, pair] : double_track_)
-      if (rates_.contains(pair.second))
-        fmt::print("  {:<44} {:6.2f}\n", pair.first, rates_[key] / rates_[pair.second]);
+      if (rates_.contains(pair.second)) fmt::print("  {:<44} {:6.2f}\n", pair.first, rates_[key] / rates_[pair.second]);
   }
 
  private:

@@ -109,10 +109,14 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(fmt::format("{} needs a value", argv[i]));
         return argv[++i];
       };
-      if (!std::strcmp(argv[i], "--flips")) flips = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--seed")) seed = std::stoull(value());
-      else if (argv[i][0] != '-' && file.empty()) file = argv[i];
-      else throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
+      if (!std::strcmp(argv[i], "--flips"))
+        flips = std::stoul(value());
+      else if (!std::strcmp(argv[i], "--seed"))
+        seed = std::stoull(value());
+      else if (argv[i][0] != '-' && file.empty())
+        file = argv[i];
+      else
+        throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
     }
     if (file.empty()) throw std::invalid_argument("give a dataset file");
     if (!verify_dataset(file).ok()) throw std::invalid_argument(file + " does not verify clean");
@@ -137,9 +141,8 @@ int main(int argc, char** argv) {
   }
   std::uint64_t data_bytes = 0;
   for (const Range& r : values) data_bytes += r.end - r.begin;
-  fmt::print("{}: /cases spans bytes {}..{} ({} bytes, {:.1f}% of them the values of {} case datasets)\n", file, lo,
-             hi, hi - lo,
-             100.0 * static_cast<double>(data_bytes) / static_cast<double>(hi - lo), values.size());
+  fmt::print("{}: /cases spans bytes {}..{} ({} bytes, {:.1f}% of them the values of {} case datasets)\n", file, lo, hi,
+             hi - lo, 100.0 * static_cast<double>(data_bytes) / static_cast<double>(hi - lo), values.size());
 
   const fs::path copy = fs::temp_directory_path() / fmt::format("bench_verify_{}.h5", ::getpid());
   Rng rng(seed);
@@ -157,7 +160,8 @@ int main(int argc, char** argv) {
       s.seekp(static_cast<std::streamoff>(at));
       s.put(static_cast<char>(c ^ mask));
     }
-    const bool data = std::any_of(values.begin(), values.end(), [&](const Range& r) { return at >= r.begin && at < r.end; });
+    const bool data =
+        std::any_of(values.begin(), values.end(), [&](const Range& r) { return at >= r.begin && at < r.end; });
     const bool hit = caught(copy);
     bool harmless = false;
     if (!hit) {

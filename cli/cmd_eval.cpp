@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "fuzzy/io/fll.hpp"
 #include "fuzzy/engine/number_format.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -32,14 +32,16 @@ void run_eval(const std::string& path) {
     std::size_t n = 0;
     for (std::string word; words >> word; ++n) {
       if (n >= n_in) {
-        throw InputError(fmt::format("stdin:{}: expected {} value{} ({}), found more", line_no, n_in, n_in == 1 ? "" : "s", names));
+        throw InputError(
+            fmt::format("stdin:{}: expected {} value{} ({}), found more", line_no, n_in, n_in == 1 ? "" : "s", names));
       }
       if (!fuzzy::parse_number(word, row[n])) {
         throw InputError(fmt::format("stdin:{}: value {} ('{}') is not a number", line_no, n + 1, word));
       }
     }
     if (n != n_in) {
-      throw InputError(fmt::format("stdin:{}: expected {} value{} ({}), found {}", line_no, n_in, n_in == 1 ? "" : "s", names, n));
+      throw InputError(
+          fmt::format("stdin:{}: expected {} value{} ({}), found {}", line_no, n_in, n_in == 1 ? "" : "s", names, n));
     }
     const auto y = engine.process(row);
     out.clear();
@@ -55,8 +57,9 @@ void run_eval(const std::string& path) {
 void add_eval(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
-      "eval", "Evaluate a fuzzy rulebase (FLL) on rows of inputs read from stdin (space-separated, in the file's "
-              "input order; blank and #-lines skipped); prints one row of outputs per line (%.17g)");
+      "eval",
+      "Evaluate a fuzzy rulebase (FLL) on rows of inputs read from stdin (space-separated, in the file's "
+      "input order; blank and #-lines skipped); prints one row of outputs per line (%.17g)");
   cmd->add_option("rules", *path, "rulebase in FuzzyLite Language (.fll)")->required();
   cmd->callback([path] { run_eval(*path); });
 }

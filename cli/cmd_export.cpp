@@ -36,8 +36,8 @@ void run_export(const ExportOptions& o) {
                                    o.output, out.extension().string(), fuzzy::export_format_list()));
     }
   } else if (!fuzzy::is_export_format(format)) {
-    throw InputError(fmt::format("--format: unknown format '{}' (expected one of {})", format,
-                                 fuzzy::export_format_list()));
+    throw InputError(
+        fmt::format("--format: unknown format '{}' (expected one of {})", format, fuzzy::export_format_list()));
   }
   const fuzzy::CReal real = fuzzy::parse_c_real(o.c_real, "--c-real");
   const fuzzy::Engine engine = fuzzy::read_fll_file(o.rules);
@@ -70,8 +70,9 @@ void run_export(const ExportOptions& o) {
 void add_export(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "Write a rulebase (FLL) as FIS (MATLAB, GNU Octave), FCL, FLL, or dependency-free C99 for an ECU "
-                "(OUTPUT.c and OUTPUT.h: no heap, fixed tables, double or float)");
+      "export",
+      "Write a rulebase (FLL) as FIS (MATLAB, GNU Octave), FCL, FLL, or dependency-free C99 for an ECU "
+      "(OUTPUT.c and OUTPUT.h: no heap, fixed tables, double or float)");
   cmd->add_option("rules", o->rules, "rulebase in FuzzyLite Language (.fll)")->required();
   cmd->add_option("-o,--output", o->output, "file to write; its extension names the format unless --format does")
       ->required();

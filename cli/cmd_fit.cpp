@@ -17,21 +17,21 @@
 #include <thread>
 #include <vector>
 
-#include "generator/util/cpu_time.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/stop_signal.hpp"
 #include "fuzzy/controller/cascade_law.hpp"
-#include "fuzzy/learn/dagger.hpp"
-#include "fuzzy/learn/closed_loop_tune.hpp"
 #include "fuzzy/io/exports.hpp"
-#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/closed_loop_tune.hpp"
+#include "fuzzy/learn/dagger.hpp"
+#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/learn/training_set.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/sweep/grid.hpp"
 #include "generator/sweep/progress.hpp"
 #include "generator/sweep/selection.hpp"
+#include "generator/util/cpu_time.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -46,7 +46,7 @@ struct FitCliOptions {
   std::string inputs;  // empty: the default inputs
   std::string outputs = "fraction";
   std::string structure{to_string(fuzzy::FitOptions{}.structure)};
-  std::string cascade_law;   // empty: the defaults, track_limit fitted
+  std::string cascade_law;  // empty: the defaults, track_limit fitted
   bool tune_generations_given = false;
   std::size_t terms = 5;
   double heldout_fraction = 0.2;
@@ -95,7 +95,9 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 }
 
 nlohmann::ordered_json figures_json(const fuzzy::ErrorFigures& e) {
-  return {{"samples", e.samples}, {"rmse_steer_rad", e.rmse_steer_rad}, {"rmse_brake_n", e.rmse_brake_n},
+  return {{"samples", e.samples},
+          {"rmse_steer_rad", e.rmse_steer_rad},
+          {"rmse_brake_n", e.rmse_brake_n},
           {"coverage", e.coverage}};
 }
 
@@ -135,9 +137,10 @@ void run(const FitCliOptions& o) {
     d.randomise = o.dagger_randomise;
     fuzzy::validate(d);
     if (fuzzy::is_training_set_file(o.input))
-      throw InputError(fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
-                                   "warm-start the labels)",
-                                   o.input));
+      throw InputError(
+          fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
+                      "warm-start the labels)",
+                      o.input));
     if (tune_grid) throw InputError("--dagger: not with --closed-loop-tune (DAgger keeps its best iteration itself)");
   }
   // Every output is staged first and committed only once all are written.
@@ -174,7 +177,8 @@ void run(const FitCliOptions& o) {
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
   const bool cascade_grid = fuzzy::on_cascade_inputs(fo.structure);
   if (cascade_grid && !o.inputs.empty())
-    throw InputError(fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));
+    throw InputError(
+        fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));
   if (!o.cascade_law.empty()) {
     if (!cascade_grid) throw InputError("--cascade-law: needs --structure cascade or labels (its prior)");
     fo.cascade_law = fuzzy::parse_cascade_law(o.cascade_law, "--cascade-law");
@@ -228,7 +232,8 @@ void run(const FitCliOptions& o) {
     StopSignals signals;
     dagger = fuzzy::run_dagger(set, o.input, *dagger_grid, dagger_dir, d, told);
     if (dagger->interrupted) {
-      fmt::print(stderr, "swerve: interrupted: the labels committed so far are in {}; run the same command to continue\n",
+      fmt::print(stderr,
+                 "swerve: interrupted: the labels committed so far are in {}; run the same command to continue\n",
                  dagger_dir.string());
       std::exit(130);
     }
@@ -286,23 +291,34 @@ void run(const FitCliOptions& o) {
                            {"labels_of_nearest_cell", r.rules_from_nearest},
                            {"prior", r.rules_from_prior}};
     if (cascade_grid)
-      j["cascade_law"] = {{"given", !o.cascade_law.empty()},         {"track_limit_fitted", r.track_limit_fitted},
-                          {"clear_gain", r.cascade_law.clear_gain},
-                          {"clear_limit", r.cascade_law.clear_limit}, {"track_limit", r.cascade_law.track_limit},
-                          {"stop_band_m", r.cascade_law.stop_band_m}, {"yaw_gain", r.cascade_law.yaw_gain},
-                          {"brake_stop", r.cascade_law.brake_stop}};
-    j["wang_mendel"] = {{"training", figures_json(r.baseline_training)}, {"heldout", figures_json(r.baseline_heldout)},
+      j["cascade_law"] = {{"given", !o.cascade_law.empty()},          {"track_limit_fitted", r.track_limit_fitted},
+                          {"clear_gain", r.cascade_law.clear_gain},   {"clear_limit", r.cascade_law.clear_limit},
+                          {"track_limit", r.cascade_law.track_limit}, {"stop_band_m", r.cascade_law.stop_band_m},
+                          {"yaw_gain", r.cascade_law.yaw_gain},       {"brake_stop", r.cascade_law.brake_stop}};
+    j["wang_mendel"] = {{"training", figures_json(r.baseline_training)},
+                        {"heldout", figures_json(r.baseline_heldout)},
                         {"fitness", r.baseline_fitness}};
-    j["tuned"] = {{"training", figures_json(r.tuned_training)}, {"heldout", figures_json(r.tuned_heldout)},
-                  {"fitness", r.tuned_fitness}, {"generations", r.tune_generations}, {"evaluations", r.tune_evaluations}};
-    j["time"] = {{"cpu_s", cpu_s}, {"wall_s", wall_s}, {"wang_mendel_cpu_s", r.wang_mendel_cpu_s},
-                 {"tune_cpu_s", r.tune_cpu_s}, {"tune_wall_s", r.tune_wall_s}};
+    j["tuned"] = {{"training", figures_json(r.tuned_training)},
+                  {"heldout", figures_json(r.tuned_heldout)},
+                  {"fitness", r.tuned_fitness},
+                  {"generations", r.tune_generations},
+                  {"evaluations", r.tune_evaluations}};
+    j["time"] = {{"cpu_s", cpu_s},
+                 {"wall_s", wall_s},
+                 {"wang_mendel_cpu_s", r.wang_mendel_cpu_s},
+                 {"tune_cpu_s", r.tune_cpu_s},
+                 {"tune_wall_s", r.tune_wall_s}};
     if (cl)
-      j["closed_loop"] = {{"scenarios_file", o.closed_loop_grid},      {"cases", o.closed_loop_cases},
-                          {"scenarios", cl->start.scenarios},          {"start_cost", cl->start.cost},
-                          {"start_successes", cl->start.successes},    {"tuned_cost", cl->tuned.cost},
-                          {"tuned_successes", cl->tuned.successes},    {"generations", cl->generations},
-                          {"evaluations", cl->evaluations},            {"cpu_s", cl->cpu_s},
+      j["closed_loop"] = {{"scenarios_file", o.closed_loop_grid},
+                          {"cases", o.closed_loop_cases},
+                          {"scenarios", cl->start.scenarios},
+                          {"start_cost", cl->start.cost},
+                          {"start_successes", cl->start.successes},
+                          {"tuned_cost", cl->tuned.cost},
+                          {"tuned_successes", cl->tuned.successes},
+                          {"generations", cl->generations},
+                          {"evaluations", cl->evaluations},
+                          {"cpu_s", cl->cpu_s},
                           {"wall_s", cl->wall_s}};
     if (dagger) {
       nlohmann::ordered_json its = nlohmann::ordered_json::array();
@@ -334,30 +350,30 @@ void run(const FitCliOptions& o) {
              r.heldout_samples);
   std::vector<std::string> axes_text;  // "5 clear_ratio", in the engine's input order
   for (const auto& in : fit.engine.inputs()) axes_text.push_back(fmt::format("{} {}", in.terms.size(), in.name));
-  const std::string terms_text = cascade_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure,
-                                                            fmt::join(axes_text, ", "))
-                                              : fmt::format("{} terms on each of the inputs {}", o.terms,
-                                                            fmt::join(input_names, ", "));
+  const std::string terms_text =
+      cascade_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure, fmt::join(axes_text, ", "))
+                   : fmt::format("{} terms on each of the inputs {}", o.terms, fmt::join(input_names, ", "));
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
   if (r.structure == fuzzy::FitStructure::labels)
-    fmt::print("rules set by the optimiser's labels: {} of {} ({:.1f}%; {} of them by the nearest labelled cell's); by "
-               "the cascade law (the prior, where no label reaches): {}\n",
-               r.rules_from_labels, r.rules_from_labels + r.rules_from_prior,
-               100.0 * static_cast<double>(r.rules_from_labels) /
-                   static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
-               r.rules_from_nearest, r.rules_from_prior);
+    fmt::print(
+        "rules set by the optimiser's labels: {} of {} ({:.1f}%; {} of them by the nearest labelled cell's); by "
+        "the cascade law (the prior, where no label reaches): {}\n",
+        r.rules_from_labels, r.rules_from_labels + r.rules_from_prior,
+        100.0 * static_cast<double>(r.rules_from_labels) /
+            static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
+        r.rules_from_nearest, r.rules_from_prior);
   if (cascade_grid)
-    fmt::print("{} ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
-               "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
-               "suffices, else 0\n",
-               r.structure == fuzzy::FitStructure::labels ? "prior, cascade law" : "cascade law",
-               !o.cascade_law.empty()  ? "given"
-               : r.track_limit_fitted ? "track_limit fitted"
-                                      : "the defaults: no training case needs a swerve to fit track_limit on",
-               r.cascade_law.clear_gain,
-               r.cascade_law.clear_limit, r.cascade_law.stop_band_m, r.cascade_law.track_limit, r.cascade_law.yaw_gain,
-               r.cascade_law.brake_stop);
+    fmt::print(
+        "{} ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
+        "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
+        "suffices, else 0\n",
+        r.structure == fuzzy::FitStructure::labels ? "prior, cascade law" : "cascade law",
+        !o.cascade_law.empty() ? "given"
+        : r.track_limit_fitted ? "track_limit fitted"
+                               : "the defaults: no training case needs a swerve to fit track_limit on",
+        r.cascade_law.clear_gain, r.cascade_law.clear_limit, r.cascade_law.stop_band_m, r.cascade_law.track_limit,
+        r.cascade_law.yaw_gain, r.cascade_law.brake_stop);
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -374,15 +390,17 @@ void run(const FitCliOptions& o) {
                r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
   }
   if (cl)
-    fmt::print("closed-loop tuning on {} scenarios of {}: {} generations, {} evaluations; successes {} -> {}, cost "
-               "{:.6g} -> {:.6g}; {:.1f} s CPU\n",
-               cl->start.scenarios, o.closed_loop_grid, cl->generations, cl->evaluations, cl->start.successes,
-               cl->tuned.successes, cl->start.cost, cl->tuned.cost, cl->cpu_s);
+    fmt::print(
+        "closed-loop tuning on {} scenarios of {}: {} generations, {} evaluations; successes {} -> {}, cost "
+        "{:.6g} -> {:.6g}; {:.1f} s CPU\n",
+        cl->start.scenarios, o.closed_loop_grid, cl->generations, cl->evaluations, cl->start.successes,
+        cl->tuned.successes, cl->start.cost, cl->tuned.cost, cl->cpu_s);
   if (dagger) {
     fmt::print("DAgger on {} ({} scenarios), labels in {}:\n", o.dagger_grid, dagger_grid->cases.size(),
                dagger_dir.string());
-    fmt::print("  iteration  samples  rules by labels  training success  states labelled (re-solve succeeded)  "
-               "labels wall\n");
+    fmt::print(
+        "  iteration  samples  rules by labels  training success  states labelled (re-solve succeeded)  "
+        "labels wall\n");
     for (const fuzzy::DaggerIteration& it : dagger->iterations)
       fmt::print("  {:>9}  {:>7}  {:>7}/{:<7}  {:>9}/{:<7}  {:>15} ({:>4})  {:>18.0f} s{}\n", it.iteration, it.samples,
                  it.rules_from_labels, it.rules_from_labels + it.rules_from_prior, it.training.successes,
@@ -393,8 +411,8 @@ void run(const FitCliOptions& o) {
   if (r.tune_generations == 0)
     fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall)\n", cpu_s, wall_s);
   else
-    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s,
-               wall_s, r.wang_mendel_cpu_s, r.tune_cpu_s);
+    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
+               r.wang_mendel_cpu_s, r.tune_cpu_s);
   fmt::print("wrote {}\n", fmt::join(written, " "));
 }
 
@@ -403,9 +421,11 @@ void run(const FitCliOptions& o) {
 void add_fit(CLI::App& app) {
   auto o = std::make_shared<FitCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "fit", "Fit a Mamdani fuzzy controller (Wang-Mendel + DE tuning) from a dataset's successful cases; writes "
-             "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
-  cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")->required();
+      "fit",
+      "Fit a Mamdani fuzzy controller (Wang-Mendel + DE tuning) from a dataset's successful cases; writes "
+      "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
+  cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")
+      ->required();
   cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();
   cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl, c (OUTPUT.c and OUTPUT.h)")
       ->capture_default_str();
@@ -417,15 +437,16 @@ void add_fit(CLI::App& app) {
                   "fraction: steer_fraction, brake_fraction (of the friction-limited steer angle and mu m g at the "
                   "sensed speed); absolute: steer_rad, brake_n")
       ->capture_default_str();
-  cmd->add_option("--structure", o->structure,
-                  "labels: each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in "
-                  "the nearest labelled cell), the demand steered for through the cascade's yaw loop (inputs "
-                  "brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law only where a brake_ratio term has "
-                  "no label); "
-                  "wang-mendel: one rule per visited cell of the samples (the data-driven baseline); cascade: every cell "
-                  "says a hand-written clearance/stopping "
-                  "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
-                  "RMSE tuning unless --tune-generations is given)")
+  cmd->add_option(
+         "--structure", o->structure,
+         "labels: each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in "
+         "the nearest labelled cell), the demand steered for through the cascade's yaw loop (inputs "
+         "brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law only where a brake_ratio term has "
+         "no label); "
+         "wang-mendel: one rule per visited cell of the samples (the data-driven baseline); cascade: every cell "
+         "says a hand-written clearance/stopping "
+         "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
+         "RMSE tuning unless --tune-generations is given)")
       ->capture_default_str();
   cmd->add_option("--label-min-weight", o->label_min_weight,
                   "labels structure: a cell whose labels weigh less than this (in samples) takes the prior")
@@ -469,9 +490,9 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--heldout-fraction", o->heldout_fraction, "fraction of successful cases held back (split by case)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the split and the tuning")->capture_default_str();
-  CLI::Option* tune_gens =
-      cmd->add_option("--tune-generations", o->tune_generations, "DE generations tuning the membership functions (0: none)")
-          ->capture_default_str();
+  CLI::Option* tune_gens = cmd->add_option("--tune-generations", o->tune_generations,
+                                           "DE generations tuning the membership functions (0: none)")
+                               ->capture_default_str();
   cmd->add_option("--tune-population", o->tune_population, "DE population of the tuning")->capture_default_str();
   cmd->add_option("--sample-interval-s", o->sample_interval_s, "time between training samples of a trajectory [s]")
       ->capture_default_str();
@@ -486,7 +507,7 @@ void add_fit(CLI::App& app) {
   cmd->add_option("--closed-loop-population", o->closed_loop_population, "DE population of the closed-loop tuning")
       ->capture_default_str();
   cmd->add_flag("--closed-loop-rules", o->closed_loop_rules,
-               "the closed-loop tuning also chooses every rule's conclusions (not only the term centres)");
+                "the closed-loop tuning also chooses every rule's conclusions (not only the term centres)");
   cmd->add_flag("--json", o->json, "print the report as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
   cmd->callback([o, tune_gens] {

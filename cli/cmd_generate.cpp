@@ -57,8 +57,10 @@ void run(const GenerateOptions& o) {
     const SweepEstimate e = estimate_sweep(grid, selected, threads);
     nlohmann::ordered_json plan = plan_json(grid, selection, e);
     if (balance) add_shard_plan(plan, *so.shard, *balance);
-    if (o.json) fmt::print("{}\n", plan.dump(2));
-    else fmt::print("{}{}", plan_text(grid, selection, e), balance ? shard_plan_text(*so.shard, *balance) : "");
+    if (o.json)
+      fmt::print("{}\n", plan.dump(2));
+    else
+      fmt::print("{}{}", plan_text(grid, selection, e), balance ? shard_plan_text(*so.shard, *balance) : "");
     return;
   }
   if (o.output.empty()) throw InputError("-o: the output dataset is required (or use --dry-run)");
@@ -83,8 +85,10 @@ void run(const GenerateOptions& o) {
   progress.reset();
 
   const std::string digest = r.complete ? content_digest(r.output) : std::string();
-  if (o.json) fmt::print("{}\n", sweep_summary_json(grid, r, digest).dump(2));
-  else fmt::print("{}", sweep_summary_text(grid, r, digest));
+  if (o.json)
+    fmt::print("{}\n", sweep_summary_json(grid, r, digest).dump(2));
+  else
+    fmt::print("{}", sweep_summary_text(grid, r, digest));
   if (r.interrupted) {
     std::fflush(stdout);
     fmt::print(stderr,

@@ -34,8 +34,10 @@ void run(const InspectOptions& o) {
     return;
   }
   const DatasetOverview ov = inspect_dataset(o.file);
-  if (o.json) fmt::print("{}\n", overview_json(ov).dump(2));
-  else fmt::print("{}", overview_text(ov));
+  if (o.json)
+    fmt::print("{}\n", overview_json(ov).dump(2));
+  else
+    fmt::print("{}", overview_text(ov));
   if (!ov.schema.ok())
     throw InputError(fmt::format("{}: does not follow the dataset schema ({} problem{}, listed above)", o.file,
                                  ov.schema.problem_count, ov.schema.problem_count == 1 ? "" : "s"));

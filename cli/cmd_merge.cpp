@@ -30,8 +30,8 @@ void run(const MergeCliOptions& o) {
   MergeOptions mo;
   mo.complete = true;
   const MergeResult r = merge_datasets(inputs, out, mo);
-  fmt::print("merged    {} cases from {} file{} into {}\ndigest    {} (content without /timing)\n", r.cases,
-             r.inputs, r.inputs == 1 ? "" : "s", o.output, content_digest(out));
+  fmt::print("merged    {} cases from {} file{} into {}\ndigest    {} (content without /timing)\n", r.cases, r.inputs,
+             r.inputs == 1 ? "" : "s", o.output, content_digest(out));
 }
 
 }  // namespace

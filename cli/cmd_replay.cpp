@@ -10,9 +10,9 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "fuzzy/controller/closed_loop.hpp"
-#include "generator/io/vehicle_toml.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "generator/io/atomic_file.hpp"
+#include "generator/io/vehicle_toml.hpp"
 #include "generator/replay/replay_file.hpp"
 #include "generator/replay/replay_report.hpp"
 #include "generator/util/error.hpp"
@@ -95,8 +95,10 @@ void run(const ReplayCliOptions& o) {
   write_replay_file(out, h, run);
 
   const ReplayFigures f = replay_figures(run);
-  if (o.json) fmt::print("{}\n", replay_figures_json(f, out.string()).dump(2));
-  else fmt::print("{}", replay_figures_text(f, out.string()));
+  if (o.json)
+    fmt::print("{}\n", replay_figures_json(f, out.string()).dump(2));
+  else
+    fmt::print("{}", replay_figures_text(f, out.string()));
 }
 
 }  // namespace
@@ -113,27 +115,34 @@ void add_replay(CLI::App& app) {
                   "TOML file overriding the grid's vehicle, tyre, switch and actuator parameters (the car driven and "
                   "the optimiser's alike; examples/vehicles/)");
   o->model.add_to(*cmd, "of the plant and the optimiser alike");
-  cmd->add_option("--control-rate-hz", o->loop.control_rate_hz, "controller evaluations per second (commands held between)")
+  cmd->add_option("--control-rate-hz", o->loop.control_rate_hz,
+                  "controller evaluations per second (commands held between)")
       ->capture_default_str();
   cmd->add_option("--delay-s", o->loop.delay_s, "pure delay on the controller's commands [s]")->capture_default_str();
   cmd->add_option("--sensor-noise", o->loop.sensor_noise,
                   "sensing noise as a multiple of the standard deviations in docs/usage.md (0: exact)")
       ->capture_default_str();
   SensingSettings& sensing = o->loop.sensing;
-  o->obstacle_noise = cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
-                  "obstacle track noise as a multiple of its standard deviations in docs/usage.md (0: exact)")
-      ->capture_default_str();
-  o->obstacle_latency = cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
-      ->capture_default_str();
-  o->friction_bias = cmd->add_option("--friction-bias", sensing.friction_bias,
-                  "the controller's friction estimate: (1 + bias) x the surface's peak mu, bias in (-1, 1)")
-      ->capture_default_str();
-  o->nominal_tyres = cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
-                "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's");
-  o->estimate_lead_decel = cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
-                "the controller estimates the lead's deceleration from the sensed speeds instead of being told");
+  o->obstacle_noise =
+      cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
+                      "obstacle track noise as a multiple of its standard deviations in docs/usage.md (0: exact)")
+          ->capture_default_str();
+  o->obstacle_latency =
+      cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
+          ->capture_default_str();
+  o->friction_bias =
+      cmd->add_option("--friction-bias", sensing.friction_bias,
+                      "the controller's friction estimate: (1 + bias) x the surface's peak mu, bias in (-1, 1)")
+          ->capture_default_str();
+  o->nominal_tyres =
+      cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
+                    "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's");
+  o->estimate_lead_decel =
+      cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
+                    "the controller estimates the lead's deceleration from the sensed speeds instead of being told");
   cmd->add_option("--seed", o->loop.seed, "sensor-noise seed (each scenario derives its own)")->capture_default_str();
-  cmd->add_option("--cache", o->cache, "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");
+  cmd->add_option("--cache", o->cache,
+                  "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");
   cmd->add_flag("--no-cache", o->no_cache, "always run the optimiser, store nothing");
   cmd->add_flag("--json", o->json, "print the figures as one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");

@@ -68,9 +68,10 @@ void run(const SimulateOptions& o) {
 
 void add_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "simulate", "Drive a vehicle model with a steer/brake profile (CSV with header t_s,steer_rad,brake_n, "
-                  "interpolated linearly, held after the last row) and write the outputs");
+  CLI::App* cmd =
+      app.add_subcommand("simulate",
+                         "Drive a vehicle model with a steer/brake profile (CSV with header t_s,steer_rad,brake_n, "
+                         "interpolated linearly, held after the last row) and write the outputs");
   o->c.add_to(*cmd, false);
   cmd->add_option("--inputs", o->inputs, "CSV of commands: t_s [s], steer_rad [rad, road wheel], brake_n [N, total]")
       ->required();

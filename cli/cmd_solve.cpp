@@ -67,8 +67,10 @@ void run(SolveOptions& o) {
     f.close();
   }
   file.commit();
-  if (o.json) fmt::print("{}\n", solve_summary_json(r).dump(2));
-  else fmt::print("{}wrote {}\n", solve_summary_text(r), out.string());
+  if (o.json)
+    fmt::print("{}\n", solve_summary_json(r).dump(2));
+  else
+    fmt::print("{}wrote {}\n", solve_summary_text(r), out.string());
 }
 
 }  // namespace
@@ -77,10 +79,11 @@ void add_solve(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand("solve", "Search the optimal steer and brake inputs for one case");
   o->c.add_to(*cmd, false);  // --gap-m is required unless --from-state is given (case_of)
-  CLI::Option* from = cmd->add_option("--from-state", o->from_state,
-                                      "solve a case that starts mid-manoeuvre: the car's state, its actuators, the "
-                                      "obstacle as of now and what was accrued, as TOML (docs/usage.md, \"Solving from a "
-                                      "state\"); instead of the case options");
+  CLI::Option* from =
+      cmd->add_option("--from-state", o->from_state,
+                      "solve a case that starts mid-manoeuvre: the car's state, its actuators, the "
+                      "obstacle as of now and what was accrued, as TOML (docs/usage.md, \"Solving from a "
+                      "state\"); instead of the case options");
   o->speed = cmd->get_option("--speed-kmh");
   o->gap = cmd->get_option("--gap-m");
   o->speed->required(false);
@@ -98,10 +101,11 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--steer-points", s.steer_points, "steer knots N (the thesis's steer order)")->capture_default_str();
   cmd->add_option("--steer-shape", o->steer_shape, "spline (clamped cubic) or polynomial (the thesis's)")
       ->capture_default_str();
-  cmd->add_option("--steer-knots", o->steer_knots,
-                  fmt::format("where the steer knots sit: uniform (docs/method.md §4) or phase (half before the collision "
-                              "time, half after; default {})",
-                              to_string(SolveSettings{}.steer_knots)));
+  cmd->add_option(
+      "--steer-knots", o->steer_knots,
+      fmt::format("where the steer knots sit: uniform (docs/method.md §4) or phase (half before the collision "
+                  "time, half after; default {})",
+                  to_string(SolveSettings{}.steer_knots)));
   cmd->add_option("--steer-balance", o->steer_balance,
                   fmt::format("project the steer knots so the car ends straight (heading) or straight and "
                               "back in lane (lane), or not (none); default {}",
@@ -111,14 +115,18 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--stall-generations", s.de.stall_generations,
                   "stop when the best has not improved for this many generations (0: never)")
       ->capture_default_str();
-  cmd->add_option("--restarts", s.restarts, "searches again from a fresh population while none found a feasible member, up to this often")
+  cmd->add_option("--restarts", s.restarts,
+                  "searches again from a fresh population while none found a feasible member, up to this often")
       ->capture_default_str();
-  cmd->add_flag("!--no-warm-start", s.warm_start, "start from the baselines and random members only, without the out-and-back seeds");
+  cmd->add_flag("!--no-warm-start", s.warm_start,
+                "start from the baselines and random members only, without the out-and-back seeds");
   cmd->add_option("--seed", s.seed, "base seed; the case derives its own from it")->capture_default_str();
-  cmd->add_option("--search-step-s", s.search_step_s,
-                  fmt::format("integration step of the search [s] (default: {:g} for the single-track model, {:g} for the others)",
-                              default_search_step_s(Model::single_track), default_search_step_s(Model::double_track)));
-  cmd->add_option("--polish-step-s", s.polish.step_s, "integration step of the polish [s], or the search's if that is finer")
+  cmd->add_option(
+      "--search-step-s", s.search_step_s,
+      fmt::format("integration step of the search [s] (default: {:g} for the single-track model, {:g} for the others)",
+                  default_search_step_s(Model::single_track), default_search_step_s(Model::double_track)));
+  cmd->add_option("--polish-step-s", s.polish.step_s,
+                  "integration step of the polish [s], or the search's if that is finer")
       ->capture_default_str();
   cmd->add_option("--polish", o->polish,
                   fmt::format("local polish of the result: none, bobyqa, cobyla or sbplx (NLopt); default {}",

@@ -11,8 +11,9 @@ void CaseOptions::add_to(CLI::App& cmd, bool obstacle_required) {
   cmd.add_option("--speed-kmh", speed_kmh, "initial ego speed [km/h], 1-250")->required();
   cmd.add_option("--surface", surface, "road surface: dry, wet, snow or ice")->capture_default_str();
   cmd.add_option("--model", model, "vehicle model: " + model_choices())->capture_default_str();
-  auto* gap = cmd.add_option("--gap-m", gap_m, "ego front bumper to obstacle rear at t = 0 [m]; "
-                                              "without it there is no obstacle");
+  auto* gap = cmd.add_option("--gap-m", gap_m,
+                             "ego front bumper to obstacle rear at t = 0 [m]; "
+                             "without it there is no obstacle");
   if (obstacle_required) gap->required();
   cmd.add_option("--obstacle-speed-kmh", obstacle_speed_kmh, "obstacle speed along the road [km/h], >= 0")
       ->capture_default_str();
@@ -50,8 +51,8 @@ Scenario CaseOptions::scenario() const {
       bad("--obstacle-length-m", fmt::format("must be in (0, 30] m (got {})", obstacle_length_m));
     if (!(obstacle_width_m > 0.0 && obstacle_width_m <= 5.0))
       bad("--obstacle-width-m", fmt::format("must be in (0, 5] m (got {})", obstacle_width_m));
-    sc.obstacle = Obstacle{*gap_m, obstacle_length_m, obstacle_width_m, obstacle_offset_m,
-                           obstacle_speed_kmh / 3.6, obstacle_decel_mps2};
+    sc.obstacle = Obstacle{
+        *gap_m, obstacle_length_m, obstacle_width_m, obstacle_offset_m, obstacle_speed_kmh / 3.6, obstacle_decel_mps2};
   }
   return sc;
 }

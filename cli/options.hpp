@@ -4,8 +4,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "generator/sim/scenario.hpp"
 #include "generator/sim/model.hpp"
+#include "generator/sim/scenario.hpp"
 #include "generator/sweep/grid.hpp"
 
 namespace swerve::cli {

@@ -58,7 +58,8 @@ void require_finite(const Trajectory& tr, std::string_view what) {
 
 // The cases generate and replay would run, checked as they would be prepared.
 void prepare_cases(const Grid& grid) {
-  const std::vector<std::size_t> all = selected_cases(parse_case_selection("all", "--cases"), grid.cases.size(), "--cases");
+  const std::vector<std::size_t> all =
+      selected_cases(parse_case_selection("all", "--cases"), grid.cases.size(), "--cases");
   require(all.size() == grid.cases.size(), "the selection 'all' holds every case");
   if (all.size() >= 2) {
     const auto shards = partition_cases(grid, all, 2);
@@ -85,7 +86,8 @@ void prepare_cases(const Grid& grid) {
     repair(genes, enc);
     const Manoeuvre m = decode(genes, enc);
     for (double t = 0.0; t <= horizon_s; t += horizon_s / 16.0)
-      require(std::isfinite(m.steer_rad(t)) && std::isfinite(m.brake_n(t)), fmt::format("case {}: decoded commands", k));
+      require(std::isfinite(m.steer_rad(t)) && std::isfinite(m.brake_n(t)),
+              fmt::format("case {}: decoded commands", k));
     case_cost(c, grid.settings);
   }
 }
@@ -153,8 +155,12 @@ Verdict fll_input(std::string_view text) {
       for (std::size_t i = 0; i < in.size(); ++i) {
         const fuzzy::InputVariable& v = engine.inputs()[i];
         const double span = v.maximum - v.minimum;
-        const std::array<double, 6> at{v.minimum, v.maximum, v.minimum + 0.5 * span, v.minimum + 0.37 * span,
-                                       v.minimum - 0.5 * span - 1.0, v.maximum + 0.5 * span + 1.0};
+        const std::array<double, 6> at{v.minimum,
+                                       v.maximum,
+                                       v.minimum + 0.5 * span,
+                                       v.minimum + 0.37 * span,
+                                       v.minimum - 0.5 * span - 1.0,
+                                       v.maximum + 0.5 * span + 1.0};
         in[i] = at[static_cast<std::size_t>(probe + static_cast<int>(i)) % at.size()];
       }
       engine.process(in.data(), out.data(), ws);
@@ -177,13 +183,17 @@ Verdict h5_input(std::span<const std::uint8_t> bytes, const std::filesystem::pat
   Verdict v{false, {}};
   const auto attempt = [&](auto&& read) {
     const Verdict r = verdict_of(read);
-    if (r.accepted) v = r;
-    else if (v.error.empty()) v.error = r.error;
+    if (r.accepted)
+      v = r;
+    else if (v.error.empty())
+      v.error = r.error;
   };
   attempt([&] { inspect_dataset(input); });  // inspect: overview, schema check and digest
-  attempt([&] {                               // fit: a training set, or a dataset to extract one from
-    if (fuzzy::is_training_set_file(input)) fuzzy::read_training_set(input);
-    else fuzzy::extract_training_set(input, fuzzy::TrainingOptions{});
+  attempt([&] {                              // fit: a training set, or a dataset to extract one from
+    if (fuzzy::is_training_set_file(input))
+      fuzzy::read_training_set(input);
+    else
+      fuzzy::extract_training_set(input, fuzzy::TrainingOptions{});
   });
   attempt([&] {  // merge: one input holding its whole selection
     const std::filesystem::path merged = scratch_dir / "merged.h5";

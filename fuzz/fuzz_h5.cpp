@@ -19,7 +19,7 @@ struct Scratch {
   std::filesystem::path dir;
   Scratch() {
     const char* env = std::getenv("SWERVE_FUZZ_SCRATCH");  // scripts/fuzz.sh's, removed after the run
-    const std::filesystem::path base = env && *env                              ? std::filesystem::path(env)
+    const std::filesystem::path base = env && *env                           ? std::filesystem::path(env)
                                        : std::filesystem::exists("/dev/shm") ? std::filesystem::path("/dev/shm")
                                                                              : std::filesystem::temp_directory_path();
     dir = base / ("swerve-fuzz-h5-" + std::to_string(::getpid()));

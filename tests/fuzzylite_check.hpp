@@ -2,9 +2,10 @@
 // Has fuzzylite 6.0 (/usr/bin/fuzzylite, Debian package `fuzzylite`)
 // evaluate an exported engine in its data-file mode and compares with our
 // engine: shared by the export cross-check and the `swerve fit` tests.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +14,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "fuzzy/engine/engine.hpp"
@@ -62,12 +62,17 @@ inline std::vector<std::vector<double>> probe_points(const fz::Engine& e, std::s
   for (std::size_t i = 0; i < e.inputs().size(); ++i) {
     for (const auto& t : e.inputs()[i].terms) {
       std::vector<double> vertices;
-      std::visit([&](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, fz::Triangle>) vertices = {s.a, s.b, s.c};
-        else if constexpr (std::is_same_v<S, fz::Trapezoid>) vertices = {s.a, s.b, s.c, s.d};
-        else if constexpr (std::is_same_v<S, fz::Gaussian>) vertices = {s.mean};
-      }, t.shape);
+      std::visit(
+          [&](const auto& s) {
+            using S = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<S, fz::Triangle>)
+              vertices = {s.a, s.b, s.c};
+            else if constexpr (std::is_same_v<S, fz::Trapezoid>)
+              vertices = {s.a, s.b, s.c, s.d};
+            else if constexpr (std::is_same_v<S, fz::Gaussian>)
+              vertices = {s.mean};
+          },
+          t.shape);
       for (double x : vertices) {
         if (!std::isfinite(x)) continue;
         for (double dx : {0.0, 5e-7, -5e-7}) {
@@ -83,8 +88,8 @@ inline std::vector<std::vector<double>> probe_points(const fz::Engine& e, std::s
 
 // Runs fuzzylite's data-file mode and returns its output rows.
 inline std::vector<std::vector<double>> run_fuzzylite(const std::string& engine_text, const std::string& format,
-                                               const std::vector<std::vector<double>>& points,
-                                               std::size_t output_count) {
+                                                      const std::vector<std::vector<double>>& points,
+                                                      std::size_t output_count) {
   if (!fs::exists(fuzzylite_binary)) {
     FAIL("fuzzylite is not installed: run `apt-get install fuzzylite` (the cross-check needs /usr/bin/fuzzylite)");
   }
@@ -99,9 +104,9 @@ inline std::vector<std::vector<double>> run_fuzzylite(const std::string& engine_
       d << "\n";
     }
   }
-  const std::string cmd = fmt::format(
-      "{} -i '{}' -if {} -o '{}' -of fld -d '{}' -decimals 15 -dheader false -dinputs false >'{}' 2>'{}'",
-      fuzzylite_binary, engine.string(), format, out.string(), data.string(), so.string(), se.string());
+  const std::string cmd =
+      fmt::format("{} -i '{}' -if {} -o '{}' -of fld -d '{}' -decimals 15 -dheader false -dinputs false >'{}' 2>'{}'",
+                  fuzzylite_binary, engine.string(), format, out.string(), data.string(), so.string(), se.string());
   const int rc = std::system(cmd.c_str());
   INFO("command: " << cmd);
   REQUIRE(rc == 0);

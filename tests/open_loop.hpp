@@ -8,8 +8,8 @@
 namespace swerve::test {
 
 inline Trajectory run(const std::function<Input(double)>& cmd, double speed_mps, double duration_s,
-                      Surface surface = Surface::dry, const VehicleConfig& cfg = {},
-                      Model model = Model::single_track, double step_s = default_step_s) {
+                      Surface surface = Surface::dry, const VehicleConfig& cfg = {}, Model model = Model::single_track,
+                      double step_s = default_step_s) {
   Scenario sc;
   sc.speed_mps = speed_mps;
   sc.surface = surface;

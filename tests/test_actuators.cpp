@@ -30,9 +30,9 @@ TEST_CASE("rate-limited steer equals the continuous follower", "[actuators]") {
     INFO(d0 << " " << c0 << " " << c1 << " " << rate << " " << dt);
     REQUIRE(rate_limited(d0, c0, c1, rate, dt) == Approx(fine_follower(d0, c0, c1, rate, dt)).margin(1e-5));
   }
-  CHECK(rate_limited(0.1, 0.1, 0.12, 1.0, 0.1) == 0.12);         // tracking a slow command
-  CHECK(rate_limited(0.0, 0.0, 0.5, 1.0, 0.1) == Approx(0.1));    // lagging a fast one
-  CHECK(rate_limited(0.3, 0.0, 0.0, 1.0, 0.1) == Approx(0.2));    // chasing a still one
+  CHECK(rate_limited(0.1, 0.1, 0.12, 1.0, 0.1) == 0.12);        // tracking a slow command
+  CHECK(rate_limited(0.0, 0.0, 0.5, 1.0, 0.1) == Approx(0.1));  // lagging a fast one
+  CHECK(rate_limited(0.3, 0.0, 0.0, 1.0, 0.1) == Approx(0.2));  // chasing a still one
 }
 
 TEST_CASE("actuator: clamps, delays and starts from rest", "[actuators]") {

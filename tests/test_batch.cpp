@@ -81,7 +81,8 @@ TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
           const LaneSample& b = rec.seen[i][k];
           REQUIRE(b.t_s == Approx(sim.time_s()).margin(1e-12));
           worst_position = std::max({worst_position, std::abs(b.state.x_m - s.x_m), std::abs(b.state.y_m - s.y_m)});
-          worst_speed = std::max({worst_speed, std::abs(b.state.vx_mps - s.vx_mps), std::abs(b.state.vy_mps - s.vy_mps)});
+          worst_speed =
+              std::max({worst_speed, std::abs(b.state.vx_mps - s.vx_mps), std::abs(b.state.vy_mps - s.vy_mps)});
           worst_heading = std::max(worst_heading, std::abs(b.state.psi_rad - s.psi_rad));
           if (!sim.stopped() && !b.stopped) worst_ay = std::max(worst_ay, std::abs(b.ay_mps2 - sim.forces().ay_mps2));
           sim.step(profiles[i](sim.time_s() + step));
@@ -135,7 +136,8 @@ TEST_CASE("float lanes' sin, cos and tan are within a few float ulps of the doub
   for (int k = 0; k < 20000; ++k) {
     alignas(16) float x[B::size], s[B::size], c[B::size], t[B::size];
     for (float& v : x) v = static_cast<float>(rng.uniform(-100.0, 100.0));
-    if (k % 2) for (float& v : x) v *= 0.012f;  // half the draws where the steer and the slip live
+    if (k % 2)
+      for (float& v : x) v *= 0.012f;  // half the draws where the steer and the slip live
     B bs, bc;
     lane::sincos(B::load_aligned(x), bs, bc);
     bs.store_aligned(s);

@@ -164,7 +164,7 @@ TEST_CASE("atomic output: unusable directories are refused up front", "[csv][ato
   fs::path file = tmp.put("plain", "x");
   REQUIRE_THROWS_WITH(check_writable_directory(file), Catch::Contains("not a directory"));
   check_writable_directory(tmp.dir);
-  CHECK(tmp.entries() == 1);  // the probe is gone
+  CHECK(tmp.entries() == 1);     // the probe is gone
   check_writable_directory("");  // the working directory
 
   // chmod does not stop root, so only check it for ordinary users; /sys

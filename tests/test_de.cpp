@@ -104,7 +104,11 @@ struct Flat {
 
 // A repair that snaps gene 0 onto a 0.25 grid: everything evaluated must be on it.
 struct Snapped : Sphere {
-  Snapped() { n = 2; lo = 0.0; hi = 1.0; }
+  Snapped() {
+    n = 2;
+    lo = 0.0;
+    hi = 1.0;
+  }
   mutable std::size_t off_grid = 0;
   void repair(std::span<double> x) const { x[0] = std::round(x[0] * 4.0) / 4.0; }
   void evaluate(std::span<const double> m, std::size_t count, std::span<Evaluation> out) const {
@@ -139,8 +143,7 @@ TEST_CASE("better() follows the feasibility rules with dead members last", "[de]
       {dead_good, dead_bad, false, false},    // dead members are not ranked
       {feas1, feas1, false, false},           // strict
       {feas1, feas_nan, true, false},         // NaN is worse than any number
-      {inf_huge, inf_nan, true, false},
-      {feas_nan, feas_nan, false, false},
+      {inf_huge, inf_nan, true, false},      {feas_nan, feas_nan, false, false},
   };
   for (const auto& row : table) {
     CHECK(better(row.a, row.b) == row.a_better);
@@ -149,8 +152,8 @@ TEST_CASE("better() follows the feasibility rules with dead members last", "[de]
 
   // A strict weak order over all of them: irreflexive, asymmetric, transitive,
   // and incomparability transitive (so sorting and best-of scans are sound).
-  const std::vector<Evaluation> all{feas1, feas2, feas5, inf01_obj0, inf01_obj2, inf02,
-                                    dead_good, dead_bad, inf_huge, feas_nan, inf_nan};
+  const std::vector<Evaluation> all{feas1,     feas2,    feas5,    inf01_obj0, inf01_obj2, inf02,
+                                    dead_good, dead_bad, inf_huge, feas_nan,   inf_nan};
   auto tied = [](const Evaluation& a, const Evaluation& b) { return !better(a, b) && !better(b, a); };
   for (const auto& a : all) {
     CHECK_FALSE(better(a, a));
@@ -283,7 +286,7 @@ TEST_CASE("a small feasible region is found and its optimum approached", "[de]")
   s.generations = 400;
   const DeResult r = differential_evolution(SmallBall{}, s, 3);
   CHECK_FALSE(r.history.front().best_feasible);  // random members miss the ball...
-  CHECK(r.best.violation == 0.0);                  // ...the search ends inside it
+  CHECK(r.best.violation == 0.0);                // ...the search ends inside it
   CHECK(r.history.back().best_feasible);
   // Optimum on the ball's surface towards -(1,1,1,1): sum(c) - 2 r.
   CHECK(r.best.objective == Approx(2.1 - 2.0 * SmallBall::r).margin(1e-4));

@@ -10,8 +10,8 @@
 
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/sim/simulate.hpp"
-#include "tests/open_loop.hpp"
 #include "generator/util/random.hpp"
+#include "tests/open_loop.hpp"
 
 using namespace swerve;
 using swerve::test::run;
@@ -29,7 +29,9 @@ VehicleConfig one_track() {
 }
 
 // |a - b| relative to the larger magnitude, with `floor` for values near zero.
-double relative(double a, double b, double floor) { return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), floor}); }
+double relative(double a, double b, double floor) {
+  return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), floor});
+}
 
 // Peak friction of a wheel as the model has it.
 double wheel_mu(double fz, double fz0, double s, double D) { return D * std::max(0.0, 1.0 + s * (fz - fz0) / fz0); }
@@ -47,7 +49,8 @@ WheelLoads wheel_loads(const VehicleConfig& cfg) {
 }
 }  // namespace
 
-TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1e-9 relative)", "[vehicle][double-track]") {
+TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1e-9 relative)",
+          "[vehicle][double-track]") {
   const VehicleConfig cfg = one_track();
   SECTION("the derivative, at 20,000 random states and inputs on every surface") {
     Rng rng(20261218);
@@ -65,11 +68,18 @@ TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1
       Forces fa, fb;
       const State a = derivative(s, u, p, &fa), b = double_track_derivative(s, u, p, &fb);
       // Floors: the scale of each quantity in the manoeuvres swerve runs.
-      for (auto [x, y, floor] : {std::tuple{a.x_m, b.x_m, 1.0}, {a.y_m, b.y_m, 1.0}, {a.psi_rad, b.psi_rad, 0.1},
-                                 {a.vx_mps, b.vx_mps, 0.1}, {a.vy_mps, b.vy_mps, 0.1}, {a.r_radps, b.r_radps, 0.1},
-                                 {fa.fy_f_n, fb.fy_f_n, 1.0}, {fa.fy_r_n, fb.fy_r_n, 1.0},
-                                 {fa.fx_f_n, fb.fx_f_n, 1.0}, {fa.fz_r_n, fb.fz_r_n, 1.0},
-                                 {fa.alpha_f_rad, fb.alpha_f_rad, 1e-3}, {fa.ay_mps2, fb.ay_mps2, 0.1}})
+      for (auto [x, y, floor] : {std::tuple{a.x_m, b.x_m, 1.0},
+                                 {a.y_m, b.y_m, 1.0},
+                                 {a.psi_rad, b.psi_rad, 0.1},
+                                 {a.vx_mps, b.vx_mps, 0.1},
+                                 {a.vy_mps, b.vy_mps, 0.1},
+                                 {a.r_radps, b.r_radps, 0.1},
+                                 {fa.fy_f_n, fb.fy_f_n, 1.0},
+                                 {fa.fy_r_n, fb.fy_r_n, 1.0},
+                                 {fa.fx_f_n, fb.fx_f_n, 1.0},
+                                 {fa.fz_r_n, fb.fz_r_n, 1.0},
+                                 {fa.alpha_f_rad, fb.alpha_f_rad, 1e-3},
+                                 {fa.ay_mps2, fb.ay_mps2, 0.1}})
         worst = std::max(worst, relative(x, y, floor));
     }
     INFO("largest relative difference " << worst);
@@ -92,8 +102,12 @@ TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1
       REQUIRE(a.samples.size() == b.samples.size());
       double worst = 0.0;
       for (std::size_t k = 0; k < a.samples.size(); ++k)
-        for (auto [m, floor] : {std::pair{&Sample::x_m, 1.0}, {&Sample::y_m, 1.0}, {&Sample::psi_rad, 0.1},
-                                {&Sample::vx_mps, 0.1}, {&Sample::vy_mps, 0.1}, {&Sample::r_radps, 0.1}})
+        for (auto [m, floor] : {std::pair{&Sample::x_m, 1.0},
+                                {&Sample::y_m, 1.0},
+                                {&Sample::psi_rad, 0.1},
+                                {&Sample::vx_mps, 0.1},
+                                {&Sample::vy_mps, 0.1},
+                                {&Sample::r_radps, 0.1}})
           worst = std::max(worst, relative(a.samples[k].*m, b.samples[k].*m, floor));
       INFO(to_string(surface) << ": largest relative difference " << worst);
       CHECK(worst <= 1e-9);
@@ -101,7 +115,8 @@ TEST_CASE("double-track: reduced to one track it is the single-track model (<= 1
   }
 }
 
-TEST_CASE("double-track: the understeer gradient of the axle cornering stiffnesses, within 1%", "[vehicle][double-track]") {
+TEST_CASE("double-track: the understeer gradient of the axle cornering stiffnesses, within 1%",
+          "[vehicle][double-track]") {
   // With identical tyres and a cornering stiffness proportional to load the
   // car is neutral; the load sensitivity makes the heavier front axle's tyres
   // stiffer less than in proportion: K = m / L (b / C_f - a / C_r), with C
@@ -131,8 +146,11 @@ TEST_CASE("double-track: the understeer gradient of the axle cornering stiffness
         // Steady cornering at a lateral acceleration of about 0.2 m/s^2, where
         // the tyres and the load transfer are linear: delta = L r / vx + K a_y.
         const double delta = 0.2 * L / (speed * speed);
-        const Trajectory tr = run([=](double) { return Input{delta, 0.0}; }, speed, 10.0, Surface::dry, cfg,
-                                  Model::double_track);
+        const Trajectory tr = run(
+            [=](double) {
+              return Input{delta, 0.0};
+            },
+            speed, 10.0, Surface::dry, cfg, Model::double_track);
         const Sample& e = tr.samples.back();
         const double ay = e.vx_mps * e.r_radps;
         const double measured = (delta - L * e.r_radps / e.vx_mps) / ay;
@@ -145,15 +163,16 @@ TEST_CASE("double-track: the understeer gradient of the axle cornering stiffness
         const double predicted = v.mass_kg / L * (b / cf - a / cr) +
                                  f_r * v.mass_kg * v.cg_height_m / L * (1.0 / cf + 1.0 / cr) +
                                  f_r * 2.0 * w.front_n * (delta / ay) / cf;  // rad per m/s^2
-        INFO((*car ? car : "default car") << ", s = " << s << ", " << speed << " m/s: K = " << measured
-                                          << " rad/(m/s^2), predicted " << predicted);
+        INFO((*car ? car : "default car")
+             << ", s = " << s << ", " << speed << " m/s: K = " << measured << " rad/(m/s^2), predicted " << predicted);
         CHECK(measured == Approx(predicted).epsilon(0.01));  // issue 14 asks 3%; all measure within 0.25%
       }
     }
   }
 }
 
-TEST_CASE("double-track: a ramp steer reaches the lateral limit the load sensitivity predicts, below D g", "[vehicle][double-track]") {
+TEST_CASE("double-track: a ramp steer reaches the lateral limit the load sensitivity predicts, below D g",
+          "[vehicle][double-track]") {
   // The tyres' total peak force is D sum (1 + s (Fz_i - Fz0) / Fz0) Fz_i =
   // D (m g + s / Fz0 sum (Fz_i - Fz0)^2), as the loads sum to 4 Fz0: the
   // spread of the wheel loads, grown by the lateral transfer, costs grip when
@@ -169,8 +188,11 @@ TEST_CASE("double-track: a ramp steer reaches the lateral limit the load sensiti
   const WheelLoads w = wheel_loads(cfg);
   const double s = cfg.vehicle.tyre_load_sensitivity, mg = cfg.vehicle.mass_kg * cfg.vehicle.gravity_mps2;
   auto peak_ay = [&](const VehicleConfig& c, Surface surface) {
-    const Trajectory tr = run([](double t) { return Input{std::min(t, 30.0) * deg, 0.0}; }, 20.0, 30.0, surface, c,
-                              Model::double_track);
+    const Trajectory tr = run(
+        [](double t) {
+          return Input{std::min(t, 30.0) * deg, 0.0};
+        },
+        20.0, 30.0, surface, c, Model::double_track);
     double peak = 0.0;
     for (const Sample& smp : tr.samples) peak = std::max(peak, std::fabs(smp.ay_mps2));
     return peak;
@@ -195,15 +217,15 @@ TEST_CASE("double-track: a ramp steer reaches the lateral limit the load sensiti
       double ay = D * g;
       for (int it = 0; it < 200; ++it) {
         const double inner = std::max(0.0, axle - transfer * ay), outer = 2.0 * axle - inner;
-        ay = g * D * (1.0 + s * ((inner - w.nominal_n) * inner + (outer - w.nominal_n) * outer) / (w.nominal_n * 2.0 * axle));
+        ay = g * D *
+             (1.0 + s * ((inner - w.nominal_n) * inner + (outer - w.nominal_n) * outer) / (w.nominal_n * 2.0 * axle));
       }
       one = std::min(one, ay);
     }
     const double peak = peak_ay(cfg, surface), reference = peak_ay(insensitive, surface);
     const double ratio = peak / reference;
-    INFO(to_string(surface) << ": peak a_y " << peak << " m/s^2, without load sensitivity " << reference
-                            << "; ratio " << ratio << ", predicted between " << one / (D * g) << " and "
-                            << both / (D * g));
+    INFO(to_string(surface) << ": peak a_y " << peak << " m/s^2, without load sensitivity " << reference << "; ratio "
+                            << ratio << ", predicted between " << one / (D * g) << " and " << both / (D * g));
     CHECK(peak < D * g);
     CHECK(ratio >= one / (D * g) - 0.01);
     CHECK(ratio <= both / (D * g) + 0.01);
@@ -262,8 +284,11 @@ TEST_CASE("double-track: full lock at a standstill and at speed, no NaN and no r
   const double lock = van.actuators.steer_max_rad;
   for (Surface surface : all_surfaces) {
     for (double v0 : {0.0, 0.5, 15.0}) {
-      const Trajectory tr = run([=](double t) { return Input{lock, t > 2.0 ? 40000.0 : 0.0}; }, v0, 6.0, surface, van,
-                                Model::double_track);
+      const Trajectory tr = run(
+          [=](double t) {
+            return Input{lock, t > 2.0 ? 40000.0 : 0.0};
+          },
+          v0, 6.0, surface, van, Model::double_track);
       for (const Sample& smp : tr.samples) {
         INFO(to_string(surface) << ", from " << v0 << " m/s, t = " << smp.t_s);
         REQUIRE(std::isfinite(smp.x_m));

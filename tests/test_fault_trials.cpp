@@ -94,8 +94,8 @@ void replay_trial(int kills, std::uint64_t seed) {
   const fs::path rules = tmp / "rules.fll";
   fs::copy_file(fs::path(SWERVE_SOURCE_DIR) / "examples/replay/hand_lane_change.fll", rules);
   const auto args = [&](const std::string& out, const std::string& cache) {
-    return std::vector<std::string>{"replay", rules.string(), grid.string(), "-o", (tmp / out).string(),
-                                    "--cache",  (tmp / cache).string(), "--threads", "2", "--quiet"};
+    return std::vector<std::string>{"replay",  rules.string(),         grid.string(), "-o", (tmp / out).string(),
+                                    "--cache", (tmp / cache).string(), "--threads",   "2",  "--quiet"};
   };
   const double t_ref = timed_run(args("ref.h5", "ref_cache"), tmp / "log");
   // Kills spread over the first run (all cases solved) and the reruns (cache hits).
@@ -104,8 +104,8 @@ void replay_trial(int kills, std::uint64_t seed) {
     if (fs::exists(tmp / "run.h5")) CHECK(content_digest(tmp / "run.h5") == content_digest(tmp / "ref.h5"));
   });
   timed_run(args("run.h5", "run_cache"), tmp / "log");
-  WARN("replay kill trial: " << t.kills << " SIGKILLs landed in " << t.attempts << " runs; uninterrupted run "
-                             << t_ref << " s");
+  WARN("replay kill trial: " << t.kills << " SIGKILLs landed in " << t.attempts << " runs; uninterrupted run " << t_ref
+                             << " s");
   CHECK(t.kills == kills);
   CHECK(replay_bytes_without_timing(tmp / "run.h5") == replay_bytes_without_timing(tmp / "ref.h5"));
   CHECK(content_digest(tmp / "run.h5") == content_digest(tmp / "ref.h5"));
@@ -123,9 +123,10 @@ Shards make_shards(const ScratchDir& tmp) {
   Shards s;
   std::string settings = test::tiny_settings();
   settings.replace(settings.find("output_interval_s = 0.1"), 23, "output_interval_s = 0.005");
-  s.grid = write_text(tmp / "grid.toml", "name = \"merge-kill\"\n[cases]\nspeed_kmh = {start = 40, stop = 90, step = "
-                                         "10}\nsurface = [\"dry\", \"wet\"]\ngap_over_limit = [1.3, 2.0]\n" +
-                                             settings);
+  s.grid = write_text(tmp / "grid.toml",
+                      "name = \"merge-kill\"\n[cases]\nspeed_kmh = {start = 40, stop = 90, step = "
+                      "10}\nsurface = [\"dry\", \"wet\"]\ngap_over_limit = [1.3, 2.0]\n" +
+                          settings);
   s.a = tmp / "part-0.h5";
   s.b = tmp / "part-1.h5";
   s.ref = tmp / "ref.h5";
@@ -206,9 +207,11 @@ TEST_CASE("generate: a full disk is one clear line, and --resume completes the r
   ScratchDir tmp("disk_full");
   std::string settings = test::tiny_settings();
   settings.replace(settings.find("output_interval_s = 0.1"), 23, "output_interval_s = 0.005");
-  const fs::path grid = write_text(tmp / "grid.toml", "name = \"disk\"\n[cases]\nspeed_kmh = {start = 40, stop = 90, "
-                                                      "step = 10}\nsurface = [\"dry\", \"wet\"]\ngap_over_limit = "
-                                                      "[1.3, 2.0]\n" + settings);
+  const fs::path grid = write_text(tmp / "grid.toml",
+                                   "name = \"disk\"\n[cases]\nspeed_kmh = {start = 40, stop = 90, "
+                                   "step = 10}\nsurface = [\"dry\", \"wet\"]\ngap_over_limit = "
+                                   "[1.3, 2.0]\n" +
+                                       settings);
   timed_run({"generate", grid.string(), "-o", (tmp / "ref.h5").string(), "--quiet"}, tmp / "log");
   const auto ref_size = fs::file_size(tmp / "ref.h5");
   // Room for about half of the parts: the run fails while committing cases.
@@ -228,8 +231,10 @@ TEST_CASE("generate: a full disk is one clear line, and --resume completes the r
   const std::string asan_before = asan ? asan : "";
   ::setenv("ASAN_OPTIONS", (asan_before + ":detect_leaks=0").c_str(), 1);
   const int code = test::run_swerve(args, tmp / "log");
-  if (asan) ::setenv("ASAN_OPTIONS", asan_before.c_str(), 1);
-  else ::unsetenv("ASAN_OPTIONS");
+  if (asan)
+    ::setenv("ASAN_OPTIONS", asan_before.c_str(), 1);
+  else
+    ::unsetenv("ASAN_OPTIONS");
   const std::string log = test::slurp(tmp / "log");
   INFO(log);
   CHECK(code == 2);

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <tuple>
 
+#include "case_fixture.hpp"
 #include "generator/io/dataset.hpp"
 #include "generator/io/start_case_toml.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
-#include "case_fixture.hpp"
 #include "test_process.hpp"
 
 using namespace swerve;
@@ -22,13 +22,15 @@ namespace {
 using test::at_multiple;
 using test::static_case;
 
-
 // The case that goes on from `t_s` into the run of `m` on `c`.
 CaseSpec case_at(const CaseSpec& c, const SolveSettings& s, const Manoeuvre& m, double horizon_s, double t_s) {
   std::optional<CaseSpec> out;
   const auto step = static_cast<std::size_t>(std::llround(t_s / s.step_s));
   run_driver(
-      c, s, horizon_s, [&](double t) { return Input{m.steer_rad(t), m.brake_n(t)}; },
+      c, s, horizon_s,
+      [&](double t) {
+        return Input{m.steer_rad(t), m.brake_n(t)};
+      },
       [&](const Simulator& sim, const RunMetrics& so_far) {
         if (sim.steps() == step) out = case_from(c, sim, so_far);
       });
@@ -122,8 +124,7 @@ TEST_CASE("from state: a search alone finds a way on from early in a swerve", "[
   CHECK(q2.assessment.objective == q.assessment.objective);
 }
 
-TEST_CASE("from state: the encoding holds the start genes' steer and brake, then takes over smoothly",
-          "[from-state]") {
+TEST_CASE("from state: the encoding holds the start genes' steer and brake, then takes over smoothly", "[from-state]") {
   EncodingSettings e;
   e.start_genes = true;
   e.steer_points = 4;

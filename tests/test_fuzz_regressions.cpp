@@ -3,8 +3,8 @@
 // one file per finding), on the shipped files the fuzzers are seeded with,
 // and on deterministic damage to a real dataset: each must end in a clean
 // InputError or be accepted, never anything else.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -95,8 +95,8 @@ TEST_CASE("fuzz regressions: damaged HDF5 files", "[fuzz]") {
   // A real dataset is accepted. Damage to its global heap (where its string
   // attributes live, no checksum; libhdf5 1.10.8 crashed or hung on it) is
   // refused by swerve's own check: each object's size set to 2^56 (and to 0,
-  // which only the free space object must not be), one at a time. Truncations are errors from libhdf5. (Other unchecksummed
-  // damage can still crash libhdf5 itself: fuzz/README.md lists what remains.)
+  // which only the free space object must not be), one at a time. Truncations are errors from libhdf5. (Other
+  // unchecksummed damage can still crash libhdf5 itself: fuzz/README.md lists what remains.)
   const Grid g = parse_grid(test::tiny_grid(1), "tiny.toml");
   SweepOptions o;
   o.threads = 1;

@@ -1,20 +1,20 @@
 // The C export compiled with the system's C compiler (-std=c99 -pedantic
 // -Werror) and run: it must compute what our engine computes, to 1e-9 of
 // each output's range in double, on 10^5 random points.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
-#include "fuzzy/io/c_export.hpp"
 #include "fuzzy/engine/examples.hpp"
+#include "fuzzy/io/c_export.hpp"
 #include "fuzzy/io/exports.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "fuzzylite_check.hpp"
@@ -24,7 +24,6 @@ namespace fz = swerve::fuzzy;
 namespace fs = std::filesystem;
 
 namespace {
-
 
 // A driver that reads rows of inputs (text) and prints rows of outputs.
 constexpr const char* driver = R"(#include <stdio.h>
@@ -130,5 +129,6 @@ TEST_CASE("the C export names its API after the file and refuses what an ECU tab
   const fz::Engine big("big", fz::example_portable_engine().inputs(), outputs,
                        fz::example_portable_engine().rule_blocks());
   CHECK_THROWS_WITH(fz::to_c(big, "big", fz::CReal::float64), Catch::Contains("table values"));
-  CHECK_THROWS_WITH(fz::parse_c_real("half", "--c-real"), "--c-real: unknown C real type 'half' (expected double or float)");
+  CHECK_THROWS_WITH(fz::parse_c_real("half", "--c-real"),
+                    "--c-real: unknown C real type 'half' (expected double or float)");
 }

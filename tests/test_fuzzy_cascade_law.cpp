@@ -73,7 +73,8 @@ TEST_CASE("cascade: brake while braking suffices, else clear the obstacle, stop 
   CHECK(spin[0] == Approx(-0.3 * law.yaw_gain));
   CHECK(fz::cascade_command(law, 3.0, -3.0, 0.0, 2.0)[0] == -1.0);  // within the steer's range
   CHECK(fz::cascade_command(law, 3.0, -3.0, 0.0, -0.3)[0] == Approx(-spin[0]));
-  CHECK(fz::cascade_command(law, 3.0, -3.0, -1.0, 0.2)[0] == Approx(-fz::cascade_command(law, 3.0, -3.0, 1.0, -0.2)[0]));
+  CHECK(fz::cascade_command(law, 3.0, -3.0, -1.0, 0.2)[0] ==
+        Approx(-fz::cascade_command(law, 3.0, -3.0, 1.0, -0.2)[0]));
 }
 
 TEST_CASE("cascade: track_limit is the median peak lateral acceleration of the swerves, and a law is read",

@@ -1,12 +1,12 @@
 // `swerve eval`: probe a rulebase from the shell.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "fuzzy/engine/examples.hpp"
 #include "fuzzy/io/fll.hpp"
@@ -32,9 +32,9 @@ Run eval(const std::string& rules, const std::string& stdin_text) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("swerve_eval_{}", ::getpid());
   fs::create_directories(dir);
   std::ofstream(dir / "in.txt") << stdin_text;
-  const std::string cmd = fmt::format("'{}' eval '{}' <'{}' >'{}' 2>'{}'", SWERVE_BINARY, rules,
-                                      (dir / "in.txt").string(), (dir / "out.txt").string(),
-                                      (dir / "err.txt").string());
+  const std::string cmd =
+      fmt::format("'{}' eval '{}' <'{}' >'{}' 2>'{}'", SWERVE_BINARY, rules, (dir / "in.txt").string(),
+                  (dir / "out.txt").string(), (dir / "err.txt").string());
   const int status = std::system(cmd.c_str());
   Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
   fs::remove_all(dir);

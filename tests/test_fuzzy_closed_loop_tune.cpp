@@ -2,17 +2,17 @@
 // run lowers the closed-loop cost on a few scenarios, never ends above its
 // start, and gives the same rulebase whatever the thread count; filling the
 // empty rule cells takes the nearest fitted rule's conclusions.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 #include <tbb/global_control.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 #include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/io/fll.hpp"
 #include "fuzzy/learn/closed_loop_tune.hpp"
 #include "fuzzy/learn/fit.hpp"
-#include "fuzzy/io/fll.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
@@ -30,7 +30,8 @@ using test::feature_index;
 // well, so tuning has something to improve.
 fz::TrainingSet law_samples() {
   fz::TrainingSet s;
-  const std::size_t br = feature_index("brake_ratio"), le = feature_index("lateral_error_m"), vy = feature_index("lateral_speed_mps");
+  const std::size_t br = feature_index("brake_ratio"), le = feature_index("lateral_error_m"),
+                    vy = feature_index("lateral_speed_mps");
   std::size_t n = 0;
   for (double ratio = 0.0; ratio <= 3.0; ratio += 0.25)
     for (double e = -4.0; e <= 4.0; e += 0.5)

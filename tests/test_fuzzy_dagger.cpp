@@ -2,8 +2,8 @@
 // visited states are appended with their iteration and source, the result
 // does not depend on the thread count, a second run resumes from the
 // labels already made, and bad settings exit 2 leaving nothing behind.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -53,7 +53,7 @@ TEST_CASE("swerve fit --dagger: labels the visited states, deterministic, resuma
   const auto report = nlohmann::json::parse(a.out);
   const auto& its = report["dagger"]["iterations"];
   REQUIRE(its.size() == 2);
-  CHECK(its[0]["states"].get<int>() == 6);  // 2 states of each of the 3 scenarios
+  CHECK(its[0]["states"].get<int>() == 6);        // 2 states of each of the 3 scenarios
   CHECK(its[0]["labels_added"].get<int>() == 6);  // every state labelled, success or not
   CHECK(its[0]["label_successes"].get<int>() <= 6);
   CHECK(its[1]["samples"].get<int>() == its[0]["samples"].get<int>() + its[0]["labels_added"].get<int>());

@@ -19,7 +19,7 @@ TEST_CASE("push labels: a plan that brakes first and then swerves says its swerv
   REQUIRE(l.demand.size() == r.size());
   REQUIRE(l.brake_n.size() == r.size());
   for (std::size_t i = 0; i <= 5; ++i) CHECK(l.demand[i] == 0.8);  // before and up to the peak: the peak
-  CHECK(l.demand[6] == 0.6);                                        // past it: what is left of the push
+  CHECK(l.demand[6] == 0.6);                                       // past it: what is left of the push
   CHECK(l.demand[7] == 0.2);
   CHECK(l.demand[8] == -0.5);  // under the threshold: the counter-push ahead
   CHECK(l.demand[9] == -0.5);
@@ -35,8 +35,7 @@ TEST_CASE("push labels: a plan that brakes first and then swerves says its swerv
   CHECK(l.brake_n[12] == 0.0);
 }
 
-TEST_CASE("push labels: a push lasts until the sign flips, and the demand stays within its limit",
-          "[fuzzy][fit]") {
+TEST_CASE("push labels: a push lasts until the sign flips, and the demand stays within its limit", "[fuzzy][fit]") {
   // A dip under the threshold inside one push does not end it; a spin's yaw is cut at the limit.
   const std::vector<double> r = {0.5, 0.05, 0.9, 1.6, -0.2};
   const fz::PushLabels l = fz::next_push_labels(r, std::vector<double>{4.0, 0.0, 0.0, 0.0, 1.0}, 1.0);
@@ -51,7 +50,7 @@ TEST_CASE("push labels: a push lasts until the sign flips, and the demand stays 
   CHECK(fz::demand_limit(0.3) == 1.25);  // snow
   CHECK(fz::demand_limit(0.82) == 1.0);  // wet
   CHECK(fz::demand_limit(1.0) == 1.0);   // dry
-  CHECK(l.brake_n[0] == 1.0);  // 4 over the four instants of the push
+  CHECK(l.brake_n[0] == 1.0);            // 4 over the four instants of the push
   CHECK(l.brake_n[4] == 1.0);
   // Exactly zero ends a push: the plan is straight there.
   const fz::PushLabels z = fz::next_push_labels(std::vector<double>{0.4, 0.0, 0.2}, std::vector<double>(3, 0.0), 1.0);

@@ -148,7 +148,8 @@ TEST_CASE("process() allocates nothing and workspaces are independent", "[fuzzy]
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> U(-1.0, 11.0);
   std::vector<std::vector<double>> points(200, std::vector<double>(e.inputs().size()));
-  for (auto& p : points) for (double& x : p) x = U(rng);
+  for (auto& p : points)
+    for (double& x : p) x = U(rng);
   std::vector<double> y1(e.outputs().size()), y2(e.outputs().size()), ref(e.outputs().size());
 
   const long before = allocation_count.load();

@@ -33,8 +33,8 @@ TEST_CASE("FIS encodes rules as term indices, negation as a minus sign", "[fuzzy
   const std::string fis = fz::to_fis(fz::example_portable_engine());
   CHECK_THAT(fis, Catch::Contains("NumRules=6\n"));
   CHECK_THAT(fis, Catch::Contains("MF2='zero':'gaussmf',[0.3 0]\n"));  // [sigma mean]
-  CHECK_THAT(fis, Catch::Contains("\n2 -2 0, 2 0 (1) : 1\n"));        // a is mid and b is not zero
-  CHECK_THAT(fis, Catch::Contains("\n3 0 2, 3 2 (0.8) : 2\n"));       // a is high or c is big
+  CHECK_THAT(fis, Catch::Contains("\n2 -2 0, 2 0 (1) : 1\n"));         // a is mid and b is not zero
+  CHECK_THAT(fis, Catch::Contains("\n3 0 2, 3 2 (0.8) : 2\n"));        // a is high or c is big
   CHECK_THAT(fis, Catch::Contains("\n-3 3 -1, 3 0 (0.5) : 1\n"));
 }
 
@@ -60,40 +60,47 @@ TEST_CASE("FIS refuses what it cannot express", "[fuzzy]") {
              Catch::Contains("resolution 200; FIS is read at 100"));
   CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto& inputs, auto&, auto&) { inputs[0].lock_range = true; })),
              Catch::Contains("input 'a' has lock-range"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto& outputs, auto&) {
-               outputs[1].aggregation = fz::SNorm::bounded_sum;
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto& outputs,
+                                                    auto&) { outputs[1].aggregation = fz::SNorm::bounded_sum; })),
              Catch::Contains("share one aggregation"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto&, auto& blocks) {
-               using K = fz::Token::Kind;
-               blocks[0].rules.push_back(fz::Rule{{{K::proposition, {0, 0}}, {K::proposition, {1, 0}},
-                                                   {K::conjunction, {}}, {K::proposition, {2, 0}},
-                                                   {K::disjunction, {}}},
-                                                  {{0, 0}}, 1.0});
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable,
+                                       [](auto&, auto&, auto& blocks) {
+                                         using K = fz::Token::Kind;
+                                         blocks[0].rules.push_back(fz::Rule{{{K::proposition, {0, 0}},
+                                                                             {K::proposition, {1, 0}},
+                                                                             {K::conjunction, {}},
+                                                                             {K::proposition, {2, 0}},
+                                                                             {K::disjunction, {}}},
+                                                                            {{0, 0}},
+                                                                            1.0});
+                                       })),
              Catch::Contains("rule 7 mixes 'and' with 'or'"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto&, auto& blocks) {
-               blocks[0].rules.push_back(fz::conjunction_rule({{0, 0}, {0, 1}}, {{0, 0}}));
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable,
+                                       [](auto&, auto&, auto& blocks) {
+                                         blocks[0].rules.push_back(fz::conjunction_rule({{0, 0}, {0, 1}}, {{0, 0}}));
+                                       })),
              Catch::Contains("rule 7 names input 'a' twice"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto& inputs, auto&, auto&) {
-               inputs[1].terms[0].shape = fz::Gaussian{-1.0, 0.4, 0.9};
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable,
+                                       [](auto& inputs, auto&, auto&) {
+                                         inputs[1].terms[0].shape = fz::Gaussian{-1.0, 0.4, 0.9};
+                                       })),
              Catch::Contains("input 'b', term 'neg': height 0.9"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto& inputs, auto&, auto&) {
-               inputs[2].terms[0].shape = fz::Triangle{0.0, 0.0, 5.0};
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable,
+                                       [](auto& inputs, auto&, auto&) {
+                                         inputs[2].terms[0].shape = fz::Triangle{0.0, 0.0, 5.0};
+                                       })),
              Catch::Contains("input 'c', term 'small': a vertical edge"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto& inputs, auto&, auto&) {
-               inputs[2].terms[0].shape = fz::Cosine{0.0, 5.0};
-             })),
+  CHECK_THAT(error_of(fz::to_fis, with(portable,
+                                       [](auto& inputs, auto&, auto&) {
+                                         inputs[2].terms[0].shape = fz::Cosine{0.0, 5.0};
+                                       })),
              Catch::Contains("MATLAB has no membership function for fuzzylite's Cosine"));
   CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto& outputs, auto&) { outputs[0].lock_previous = true; })),
              Catch::Contains("output 'y' has lock-previous"));
-  CHECK_THAT(error_of(fz::to_fis, with(portable, [](auto&, auto&, auto& blocks) {
-               blocks[0].conjunction = fz::TNorm::nilpotent_minimum;
-             })),
-             Catch::Contains("conjunction NilpotentMinimum has no FIS name"));
+  CHECK_THAT(
+      error_of(fz::to_fis, with(portable, [](auto&, auto&,
+                                             auto& blocks) { blocks[0].conjunction = fz::TNorm::nilpotent_minimum; })),
+      Catch::Contains("conjunction NilpotentMinimum has no FIS name"));
 }
 
 TEST_CASE("FCL uses fuzzylite's term syntax and locks", "[fuzzy]") {

@@ -9,8 +9,8 @@
 #include <random>
 #include <set>
 
-#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/learn/training_set.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
@@ -60,7 +60,7 @@ fz::TrainingSet synthetic_set(std::vector<Cell>& cells) {
         f[j] = centre(j, c[j]) + dir * off;
       }
       swerve::test::add_sample(s, f, steer_value(table_steer(c)), brake_value(table_brake(c)), i % 10,
-                       0.05 * static_cast<double>(i));
+                               0.05 * static_cast<double>(i));
       ++i;
     }
   }
@@ -118,7 +118,10 @@ TEST_CASE("fit: Wang-Mendel on samples of a known rule table recovers the table"
   for (std::size_t trial = 0; trial < 6561 && !found_empty; ++trial) {
     Cell c;
     std::size_t t = trial;
-    for (auto& k : c) { k = t % terms; t /= terms; }
+    for (auto& k : c) {
+      k = t % terms;
+      t /= terms;
+    }
     if (rules.count(c)) continue;
     for (std::size_t j = 0; j < empty.size(); ++j) empty[j] = centre(j, c[j]);
     found_empty = true;

@@ -2,19 +2,19 @@
 // exported FLL/FIS/FCL mean in fuzzylite what our engine computes, the
 // training set is split by case and refits to the same bytes, and bad input
 // exits 2 leaving nothing behind.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "fuzzy/learn/demand_label.hpp"
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/io/fis.hpp"
-#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/io/fll.hpp"
+#include "fuzzy/learn/demand_label.hpp"
+#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/learn/training_set.hpp"
 #include "fuzzylite_check.hpp"
 #include "generator/io/h5.hpp"
@@ -68,12 +68,14 @@ std::vector<std::string> outputs_in(const fs::path& dir, const std::vector<std::
 
 }  // namespace
 
-TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from the training set", "[fuzzy][fit][cli]") {
+TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from the training set",
+          "[fuzzy][fit][cli]") {
   ScratchDir dir("fit_cli");
   write_text(dir / "grid.toml", small_grid);
   REQUIRE(swerve_cli(dir.dir, "generate grid.toml -o data.h5 --threads 1 --quiet").exit_code == 0);
 
-  const Run fit = swerve_cli(dir.dir, "fit data.h5 -o rules.fll --formats fll,fis,fcl --tune-generations 8 --seed 3 --json");
+  const Run fit =
+      swerve_cli(dir.dir, "fit data.h5 -o rules.fll --formats fll,fis,fcl --tune-generations 8 --seed 3 --json");
   INFO(fit.err);
   REQUIRE(fit.exit_code == 0);
   const auto report = nlohmann::json::parse(fit.out);
@@ -130,7 +132,8 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
   CHECK(e.rmse_brake_n == Approx(report["tuned"]["heldout"]["rmse_brake_n"].get<double>()).epsilon(1e-12));
 
   // Same inputs and seed, another thread count, or the training set as input: same bytes.
-  REQUIRE(swerve_cli(dir.dir, "fit data.h5 -o again.fll --formats fll,fcl --tune-generations 8 --seed 3 --threads 1").exit_code == 0);
+  REQUIRE(swerve_cli(dir.dir, "fit data.h5 -o again.fll --formats fll,fcl --tune-generations 8 --seed 3 --threads 1")
+              .exit_code == 0);
   CHECK(slurp(dir / "again.fll") == slurp(dir / "rules.fll"));
   CHECK(slurp(dir / "again.fcl") == slurp(dir / "rules.fcl"));
   CHECK(slurp(dir / "again.train.h5") == slurp(dir / "rules.train.h5"));
@@ -139,7 +142,8 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
   // Another split seed holds back other cases (8 cases: some seed among a few differs).
   bool differs = false;
   for (int seed = 4; seed < 10 && !differs; ++seed) {
-    REQUIRE(swerve_cli(dir.dir, fmt::format("fit data.h5 -o s.fll --tune-generations 0 --seed {}", seed)).exit_code == 0);
+    REQUIRE(swerve_cli(dir.dir, fmt::format("fit data.h5 -o s.fll --tune-generations 0 --seed {}", seed)).exit_code ==
+            0);
     differs = fz::read_training_set(dir / "s.train.h5").case_heldout != set.case_heldout;
   }
   CHECK(differs);

@@ -55,7 +55,8 @@ TEST_CASE("features: a mirrored case gives the same side-normalised features", "
   const Scenario left = moving_scenario(0.3), right = moving_scenario(-0.3);
   const State s = some_state();
   const auto fl = fz::features(s, swerve::sense_obstacle(left, v, 1.3), left.road, v, grip(0.82), fz::Side::left);
-  const auto fr = fz::features(mirrored(s), swerve::sense_obstacle(right, v, 1.3), right.road, v, grip(0.82), fz::Side::right);
+  const auto fr =
+      fz::features(mirrored(s), swerve::sense_obstacle(right, v, 1.3), right.road, v, grip(0.82), fz::Side::right);
   for (std::size_t i = 0; i < fz::feature_count; ++i) {
     INFO(fz::feature_names[i]);
     // The road is not symmetric (the other lane is on the left): the free
@@ -65,7 +66,8 @@ TEST_CASE("features: a mirrored case gives the same side-normalised features", "
     CHECK(fr[i] == Approx(fl[i]).margin(1e-12));
   }
   // Unnormalised (same side), the lateral features change sign.
-  const auto fr_left = fz::features(mirrored(s), swerve::sense_obstacle(right, v, 1.3), right.road, v, grip(0.82), fz::Side::left);
+  const auto fr_left =
+      fz::features(mirrored(s), swerve::sense_obstacle(right, v, 1.3), right.road, v, grip(0.82), fz::Side::left);
   CHECK(fr_left[2] == Approx(-fl[2]));
   CHECK(fr_left[3] == Approx(-fl[3]));
   CHECK(fr_left[4] == Approx(-fl[4]));
@@ -112,12 +114,13 @@ TEST_CASE("features: no dependence on the time since the start", "[fuzzy][fit]")
 TEST_CASE("features: side rule takes the wider corridor, left on ties", "[fuzzy][fit]") {
   const VehicleParams v;
   CHECK(fz::evasion_side(moving_scenario(0.0), v) == fz::Side::left);
-  CHECK(fz::evasion_side(moving_scenario(0.6), v) == fz::Side::left);   // right corridor 1.45 m < a car
+  CHECK(fz::evasion_side(moving_scenario(0.6), v) == fz::Side::left);  // right corridor 1.45 m < a car
   CHECK(fz::evasion_side(moving_scenario(-0.6), v) == fz::Side::left);
   CHECK(fz::evasion_side(moving_scenario(3.5), v) == fz::Side::right);  // obstacle in the other lane
   Scenario none;
   CHECK(fz::evasion_side(none, v) == fz::Side::left);
-  const auto f = fz::features(some_state(), swerve::sense_obstacle(none, v, 0.0), none.road, v, grip(1.0), fz::Side::left);
+  const auto f =
+      fz::features(some_state(), swerve::sense_obstacle(none, v, 0.0), none.road, v, grip(1.0), fz::Side::left);
   CHECK(f[0] == fz::no_obstacle_gap_m);
   CHECK(f[1] == Approx(23.0 * std::cos(0.07) + 0.4 * std::sin(0.07)));
 }
@@ -154,29 +157,33 @@ TEST_CASE("features: the braking ratio is v^2 / (2 (gap - margin) mu g)", "[fuzz
   const VehicleParams v;
   const double mu = 0.82, speed = 25.0, gap = 40.0;
   const Scenario sc = obstacle_ahead(gap, 0.0);
-  const auto f = fz::features(straight_at(speed), swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu), fz::Side::left);
+  const auto f =
+      fz::features(straight_at(speed), swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu), fz::Side::left);
   const double want = speed * speed / (2.0 * (gap - fz::feature_clearance_margin_m) * mu * v.gravity_mps2);
   CHECK(f[index_of("brake_ratio")] == Approx(want).epsilon(1e-12));
   CHECK(f[index_of("time_to_collision_s")] == Approx(gap / speed).epsilon(1e-12));
   // A moving obstacle: the closing speed counts.
   const Scenario slow = obstacle_ahead(gap, 0.0, 10.0);
-  const auto g = fz::features(straight_at(speed), swerve::sense_obstacle(slow, v, 0.0), slow.road, v, grip(mu), fz::Side::left);
+  const auto g =
+      fz::features(straight_at(speed), swerve::sense_obstacle(slow, v, 0.0), slow.road, v, grip(mu), fz::Side::left);
   CHECK(g[index_of("brake_ratio")] == Approx(15.0 * 15.0 / (2.0 * (gap - 0.2) * mu * v.gravity_mps2)).epsilon(1e-12));
   CHECK(g[index_of("time_to_collision_s")] == Approx(gap / 15.0).epsilon(1e-12));
   // A braking lead: the ego must stop within the lead's stopping point, which here needs more than the relative answer.
   const Scenario braking = obstacle_ahead(gap, 0.0, 10.0, 6.0);
-  const auto b = fz::features(straight_at(speed), swerve::sense_obstacle(braking, v, 0.0), braking.road, v, grip(mu), fz::Side::left);
+  const auto b = fz::features(straight_at(speed), swerve::sense_obstacle(braking, v, 0.0), braking.road, v, grip(mu),
+                              fz::Side::left);
   const double both_stop = speed * speed / (2.0 * (gap - 0.2 + 10.0 * 10.0 / (2.0 * 6.0)));
   REQUIRE(both_stop > 15.0 * 15.0 / (2.0 * (gap - 0.2)));
   CHECK(b[index_of("brake_ratio")] == Approx(both_stop / (mu * v.gravity_mps2)).epsilon(1e-12));
   // Opening: nothing to brake for; within the margin: capped.
-  const auto away = fz::features(straight_at(5.0), swerve::sense_obstacle(slow, v, 0.0), slow.road, v, grip(mu), fz::Side::left);
+  const auto away =
+      fz::features(straight_at(5.0), swerve::sense_obstacle(slow, v, 0.0), slow.road, v, grip(mu), fz::Side::left);
   CHECK(away[index_of("brake_ratio")] == 0.0);
   CHECK(away[index_of("time_to_collision_s")] == fz::time_to_collision_cap_s);
   State close = straight_at(speed);
   close.x_m = gap - 0.1;
-  CHECK(fz::features(close, swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu), fz::Side::left)[index_of("brake_ratio")] ==
-        fz::brake_ratio_cap);
+  CHECK(fz::features(close, swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu),
+                     fz::Side::left)[index_of("brake_ratio")] == fz::brake_ratio_cap);
 }
 
 TEST_CASE("features: clearance needed, phase and the lateral target", "[fuzzy][fit]") {
@@ -257,7 +264,8 @@ TEST_CASE("features: clear ratio, stopping error and turn ratio", "[fuzzy][fit]"
   // A right evasion mirrors the turn.
   State m = s;
   m.r_radps = -0.1;
-  CHECK(fz::features(m, ob, sc.road, v, snow, fz::Side::right)[index_of("turn_ratio")] == Approx(f[index_of("turn_ratio")]));
+  CHECK(fz::features(m, ob, sc.road, v, snow, fz::Side::right)[index_of("turn_ratio")] ==
+        Approx(f[index_of("turn_ratio")]));
 }
 
 TEST_CASE("features: output scales are the friction-limited steer angle and mu m g", "[fuzzy][fit]") {

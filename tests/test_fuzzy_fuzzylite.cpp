@@ -1,9 +1,10 @@
 // The exported files must mean what our engine computes: fuzzylite 6.0 (the
 // reference implementation, Debian package `fuzzylite`) evaluates each export
 // on the same points and must agree to 1e-6 of each output's range.
-#include <catch2/catch.hpp>
 #include <fmt/core.h>
+#include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +14,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "fuzzy/engine/examples.hpp"
@@ -21,8 +21,8 @@
 #include "fuzzy/io/fis.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
-#include "generator/util/error.hpp"
 #include "fuzzylite_check.hpp"
+#include "generator/util/error.hpp"
 
 namespace fz = swerve::fuzzy;
 using swerve::test::fuzzylite::compare;

@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "fuzzy/learn/fit.hpp"
 #include "fuzzy/controller/label_surface.hpp"
 #include "fuzzy/engine/names.hpp"
+#include "fuzzy/learn/fit.hpp"
 #include "generator/util/error.hpp"
 #include "tests/training_set_fixture.hpp"
 
@@ -34,8 +34,7 @@ std::size_t cell_at(const fz::LabelCells& c, std::array<double, 5> point) {
 
 }  // namespace
 
-TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prior where none reach",
-          "[fuzzy][fit]") {
+TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prior where none reach", "[fuzzy][fit]") {
   const std::vector<fz::Axis> axes = fz::label_input_axes();
   REQUIRE(axes.size() == 5);
   // Braking suffices wholly up to brake_ratio 1; the blend lies above it.
@@ -46,8 +45,8 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   // Two samples at one cell's centre (demands 0.05 and 0.15), and one midway
   // between two cells along clear_ratio (demand 0.4: weight 1/2 in each);
   // all three straight (heading 0, a centre).
-  const std::vector<double> x = {2.0, 0.5, 0.0, 0.0, 0.0,  //
-                                 2.0, 0.5, 0.0, 0.0, 0.0,  //
+  const std::vector<double> x = {2.0, 0.5,   0.0, 0.0, 0.0,  //
+                                 2.0, 0.5,   0.0, 0.0, 0.0,  //
                                  2.0, 0.875, 1.5, 0.0, 0.0};
   const std::vector<double> demand = {0.05, 0.15, 0.4}, brake = {0.0, 0.1, 0.0};
   const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, prior, 0.5);
@@ -67,7 +66,7 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   for (const double clear : {0.5, 1.25}) {
     const std::size_t b = cell_at(c, {1.04, clear, 1.5, 0.0, 0.0});
     CHECK(c.weight[b] == Approx(0.5));
-    CHECK(c.values[b * 2] == Approx(1.0));  // 0.4 + 2 (0.4 - 0) = 1.2: clamped
+    CHECK(c.values[b * 2] == Approx(1.0));                                           // 0.4 + 2 (0.4 - 0) = 1.2: clamped
     CHECK(c.values[cell_at(c, {1.04, clear, 1.5, 0.0, 0.75}) * 2] == Approx(-0.3));  // 0.4 + 2 (0.4 - 0.75)
   }
   CHECK(c.from_labels == 3 * 5);  // three demand cells, five turn_ratio terms each
@@ -114,7 +113,7 @@ TEST_CASE("label surface: the heading separates cells the other inputs share", "
   // labels must not average, and halfway between the heading centres a
   // sample counts half in each.
   const std::vector<fz::Axis> axes = fz::label_input_axes();
-  const std::vector<double> x = {2.0, -1.0, 0.0, 0.1, 0.0,   //
+  const std::vector<double> x = {2.0, -1.0, 0.0, 0.1,  0.0,  //
                                  2.0, -1.0, 0.0, -0.1, 0.0,  //
                                  2.0, -1.0, 0.0, 0.05, 0.0};
   const std::vector<double> demand = {-0.2, 0.2, 0.0}, brake = {0.0, 0.0, 0.0};

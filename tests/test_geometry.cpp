@@ -15,15 +15,13 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kNoEarlyOut = std::numeric_limits<double>::infinity();
 
-Rect square(double cx, double cy, double half, double heading = 0.0) {
-  return {cx, cy, half, half, heading};
-}
+Rect square(double cx, double cy, double half, double heading = 0.0) { return {cx, cy, half, half, heading}; }
 
 // Same scene seen in a frame rotated by phi about the origin and shifted.
 Rect moved(const Rect& r, double phi, double tx, double ty) {
   const double c = std::cos(phi), s = std::sin(phi);
-  return {c * r.centre_x_m - s * r.centre_y_m + tx, s * r.centre_x_m + c * r.centre_y_m + ty,
-          r.half_length_m, r.half_width_m, r.heading_rad + phi};
+  return {c * r.centre_x_m - s * r.centre_y_m + tx, s * r.centre_x_m + c * r.centre_y_m + ty, r.half_length_m,
+          r.half_width_m, r.heading_rad + phi};
 }
 
 }  // namespace
@@ -125,8 +123,7 @@ TEST_CASE("symmetry and invariance under a common rotation and translation", "[g
     REQUIRE(ab.clearance_m == Approx(ba.clearance_m).margin(1e-12));
     // Area bounded by either rectangle's own area; positive exactly when overlapping.
     REQUIRE(ab.overlap_area_m2 <=
-            4 * std::min(a.half_length_m * a.half_width_m, b.half_length_m * b.half_width_m) +
-                1e-9);
+            4 * std::min(a.half_length_m * a.half_width_m, b.half_length_m * b.half_width_m) + 1e-9);
     REQUIRE((ab.overlap_area_m2 > 0.0) == ab.overlap);
     REQUIRE(ab.overlap == (ab.clearance_m < 0.0));
 
@@ -204,14 +201,11 @@ TEST_CASE("road: lanes and signed excess of yawed cars", "[geometry]") {
   CHECK(road_excess_m({0.0, 0.0, 2.09, 0.915, 0.0}, road) == Approx(-0.835));
   // Yawed 10 degrees: the front-left corner rises by 2.09 sin + 0.915 cos.
   const double t = 10.0 * kPi / 180;
-  CHECK(road_excess_m({0.0, 0.0, 2.09, 0.915, t}, road) ==
-        Approx(-(1.75 - 2.09 * std::sin(t) - 0.915 * std::cos(t))));
+  CHECK(road_excess_m({0.0, 0.0, 2.09, 0.915, t}, road) == Approx(-(1.75 - 2.09 * std::sin(t) - 0.915 * std::cos(t))));
   // Yawed 30 degrees near the left edge: a corner is 4 + 1 + cos30 − 5.25 beyond it.
-  CHECK(road_excess_m({0.0, 4.0, 2.0, 1.0, kPi / 6}, road) ==
-        Approx(4.0 + 1.0 + std::cos(kPi / 6) - 5.25));
+  CHECK(road_excess_m({0.0, 4.0, 2.0, 1.0, kPi / 6}, road) == Approx(4.0 + 1.0 + std::cos(kPi / 6) - 5.25));
   // Yawed −30 degrees near the right edge is the mirror image.
-  CHECK(road_excess_m({0.0, -0.5, 2.0, 1.0, -kPi / 6}, road) ==
-        Approx(-1.75 + 0.5 + 1.0 + std::cos(kPi / 6)));
+  CHECK(road_excess_m({0.0, -0.5, 2.0, 1.0, -kPi / 6}, road) == Approx(-1.75 + 0.5 + 1.0 + std::cos(kPi / 6)));
   // Exactly on the edge.
   CHECK(road_excess_m({0.0, 4.25, 2.0, 1.0, 0.0}, road) == Approx(0.0).margin(1e-12));
 }

@@ -145,13 +145,16 @@ TEST_CASE("grid: every kind of mistake gets one line naming the file, the line a
        "string"},
       {"[cases]\nspeed_kmh = [50, \"x\"]\ngap_m = [30]\n",
        "g.toml:2: key 'cases.speed_kmh': expected a number, got a string"},
-      {ok + "[optimiser]\npopulation = 4.5\n", "g.toml:5: key 'optimiser.population': expected an integer, got a number"},
+      {ok + "[optimiser]\npopulation = 4.5\n",
+       "g.toml:5: key 'optimiser.population': expected an integer, got a number"},
       {"[cases]\nspeed_kmh = []\ngap_m = [30]\n",
        "g.toml:2: key 'cases.speed_kmh': empty list: an axis needs at least one value"},
-      {"[cases]\nspeed_kmh = [50]\ngap_m = [-3]\n", "g.toml:3: key 'cases.gap_m': must be between 0 and 10000 (got -3)"},
+      {"[cases]\nspeed_kmh = [50]\ngap_m = [-3]\n",
+       "g.toml:3: key 'cases.gap_m': must be between 0 and 10000 (got -3)"},
       {"[cases]\nspeed_kmh = [50, 900]\ngap_m = [30]\n",
        "g.toml:2: key 'cases.speed_kmh': must be between 1 and 250 (got 900)"},
-      {ok + "obstacle_decel_mps2 = 40\n", "g.toml:4: key 'cases.obstacle_decel_mps2': must be between 0 and 15 (got 40)"},
+      {ok + "obstacle_decel_mps2 = 40\n",
+       "g.toml:4: key 'cases.obstacle_decel_mps2': must be between 0 and 15 (got 40)"},
       {"[cases]\nspeed_kmh = {start = 80, stop = 30, step = 5}\ngap_m = [30]\n",
        "g.toml:2: key 'cases.speed_kmh': the range gives no value: stop (30) is below start (80)"},
       {"[cases]\nspeed_kmh = {start = 30, stop = 80, step = 0}\ngap_m = [30]\n",
@@ -163,7 +166,8 @@ TEST_CASE("grid: every kind of mistake gets one line naming the file, the line a
       {"[cases]\nspeed_kmh = [50]\nsurface = [\"dry\", \"gravel\"]\ngap_m = [30]\n",
        "g.toml:3: key 'cases.surface': unknown surface 'gravel' (expected dry, wet, snow or ice)"},
       {"[cases]\nspeed_kmh = [50]\n", "g.toml:1: key 'cases.gap_m': missing (give gap_m, gap_over_limit or gap_ttc_s)"},
-      {ok + "gap_over_limit = 2\n", "g.toml:4: key 'cases.gap_over_limit': give one of gap_m, gap_over_limit and gap_ttc_s"},
+      {ok + "gap_over_limit = 2\n",
+       "g.toml:4: key 'cases.gap_over_limit': give one of gap_m, gap_over_limit and gap_ttc_s"},
       {"[cases]\nspeed_kmh = [50, 50]\ngap_m = 30\n", "g.toml:2: key 'cases.speed_kmh': value 50 appears twice"},
       {"[[cases]]\nspeed_kmh = [50]\ngap_m = 30\n[[cases]]\nspeed_kmh = [40, 50]\ngap_m = 30\n",
        "g.toml:6: key 'cases[1].gap_m': case 50 km/h on dry, gap 30 m is already in the grid (each case may appear "
@@ -197,14 +201,14 @@ TEST_CASE("grid: a bad grid makes swerve generate exit 2 and write nothing", "[g
   test::ScratchDir tmp("grid_cli");
   const auto grid = test::write_text(tmp / "bad.toml", "[cases]\nspeed_kmh = [50]\nsurface = \"gravel\"\ngap_m = 30\n");
   const auto out = tmp / "out.h5";
-  const std::string cmd = "'" + std::string(SWERVE_BINARY) + "' generate '" + grid.string() + "' -o '" +
-                          out.string() + "' >/dev/null 2>'" + (tmp / "err").string() + "'";
+  const std::string cmd = "'" + std::string(SWERVE_BINARY) + "' generate '" + grid.string() + "' -o '" + out.string() +
+                          "' >/dev/null 2>'" + (tmp / "err").string() + "'";
   const int status = std::system(cmd.c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 2);
-  CHECK(test::slurp(tmp / "err") ==
-        "swerve: error: " + grid.string() + ":3: key 'cases.surface': unknown surface 'gravel' (expected dry, wet, "
-        "snow or ice)\n");
+  CHECK(test::slurp(tmp / "err") == "swerve: error: " + grid.string() +
+                                        ":3: key 'cases.surface': unknown surface 'gravel' (expected dry, wet, "
+                                        "snow or ice)\n");
   CHECK_FALSE(std::filesystem::exists(out));
   CHECK_FALSE(std::filesystem::exists(tmp / "out.h5.parts"));
 }
@@ -234,6 +238,7 @@ TEST_CASE("grid: the closed-loop training grids share no scenario with the held-
   for (const char* f : {"train.toml", "train_swerve.toml", "train_tune.toml"}) {
     INFO(f);
     for (const CaseSpec& t : read_grid_file(dir + f).cases)
-      for (const CaseSpec& h : heldout.cases) CHECK_FALSE(t.speed_mps == h.speed_mps);  // heldout's speeds are off every 5 km/h step
+      for (const CaseSpec& h : heldout.cases)
+        CHECK_FALSE(t.speed_mps == h.speed_mps);  // heldout's speeds are off every 5 km/h step
   }
 }

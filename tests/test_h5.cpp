@@ -59,8 +59,7 @@ void write_sample(const fs::path& path) {
   TableWriter t(f.root(), "summary",
                 {{"speed_mps", Dtype::f64, "m/s"}, {"flag", Dtype::i32, "1"}, {"surface", Dtype::str, "", 8}},
                 "one row per case");
-  t.append({std::vector<double>{10, 20}, std::vector<std::int32_t>{0, 1},
-            std::vector<std::string>{"dry", "ice"}});
+  t.append({std::vector<double>{10, 20}, std::vector<std::int32_t>{0, 1}, std::vector<std::string>{"dry", "ice"}});
   f.close();
 }
 
@@ -129,14 +128,13 @@ TEST_CASE("h5: reading with the wrong type, rank or name is an InputError", "[h5
     f.close();
   }
   File f = File::open_read(p);
-  REQUIRE_THROWS_AS(read_column<double>(f.root(), "i64"), InputError);        // int as float
-  REQUIRE_THROWS_AS(read_column<std::int32_t>(f.root(), "i64"), InputError);  // narrowing
-  REQUIRE_THROWS_AS(read_column<std::uint64_t>(f.root(), "i64"), InputError); // sign
-  REQUIRE_THROWS_AS(read_matrix<double>(f.root(), "d"), InputError);          // rank
+  REQUIRE_THROWS_AS(read_column<double>(f.root(), "i64"), InputError);         // int as float
+  REQUIRE_THROWS_AS(read_column<std::int32_t>(f.root(), "i64"), InputError);   // narrowing
+  REQUIRE_THROWS_AS(read_column<std::uint64_t>(f.root(), "i64"), InputError);  // sign
+  REQUIRE_THROWS_AS(read_matrix<double>(f.root(), "d"), InputError);           // rank
   REQUIRE_THROWS_WITH(read_column<double>(f.root(), "nope"), Catch::Contains("types.h5") && Catch::Contains("nope"));
   REQUIRE_THROWS_AS(write_column(f.root(), "x", std::vector<double>{1}, "", ""), std::invalid_argument);
-  REQUIRE_THROWS_AS(write_matrix(f.root(), "x", std::vector<double>{1, 2, 3}, 2, 2, "1", ""),
-                    std::invalid_argument);
+  REQUIRE_THROWS_AS(write_matrix(f.root(), "x", std::vector<double>{1, 2, 3}, 2, 2, "1", ""), std::invalid_argument);
 }
 
 TEST_CASE("h5: attributes on file, group and dataset round-trip", "[h5]") {
@@ -213,18 +211,17 @@ TEST_CASE("h5: nested groups are created, found and listed", "[h5]") {
 TEST_CASE("h5: compound table round-trips, appends in batches and stores units", "[h5]") {
   H5TempDir tmp;
   const fs::path p = tmp / "table.h5";
-  const std::vector<Field> fields{{"case_id", Dtype::u64, "1"},   {"speed_mps", Dtype::f64, "m/s"},
-                                  {"gap_m", Dtype::f64, "m"},     {"seed", Dtype::i64, "1"},
-                                  {"flag", Dtype::i32, "1"},      {"success", Dtype::u8, "1"},
+  const std::vector<Field> fields{{"case_id", Dtype::u64, "1"},  {"speed_mps", Dtype::f64, "m/s"},
+                                  {"gap_m", Dtype::f64, "m"},    {"seed", Dtype::i64, "1"},
+                                  {"flag", Dtype::i32, "1"},     {"success", Dtype::u8, "1"},
                                   {"surface", Dtype::str, "", 4}};
   {
     File f = File::create(p);
     TableWriter t(f.root(), "summary", fields, "one row per case", 4);
     CHECK(t.rows() == 0);
     t.append({std::vector<std::uint64_t>{0, 1, 2}, std::vector<double>{8.3, 13.9, 22.2},
-              std::vector<double>{20, 30, 40}, std::vector<std::int64_t>{-1, 0, 1},
-              std::vector<std::int32_t>{0, 1, 4}, std::vector<std::uint8_t>{1, 0, 0},
-              std::vector<std::string>{"dry", "wet", "snow"}});
+              std::vector<double>{20, 30, 40}, std::vector<std::int64_t>{-1, 0, 1}, std::vector<std::int32_t>{0, 1, 4},
+              std::vector<std::uint8_t>{1, 0, 0}, std::vector<std::string>{"dry", "wet", "snow"}});
     CHECK(t.rows() == 3);
     // Misuse is caught before anything is written.
     REQUIRE_THROWS_AS(t.append({std::vector<double>{1}}), std::invalid_argument);
@@ -245,9 +242,9 @@ TEST_CASE("h5: compound table round-trips, appends in batches and stores units",
     CHECK(t.rows() == 3);
     CHECK(t.fields().size() == fields.size());
     // 6 more rows: crosses the 4-row chunk boundary.
-    t.append({std::vector<std::uint64_t>{3, 4, 5, 6, 7, 8}, std::vector<double>(6, 30.5),
-              std::vector<double>(6, 50.0), std::vector<std::int64_t>(6, 9), std::vector<std::int32_t>(6, 2),
-              std::vector<std::uint8_t>(6, 1), std::vector<std::string>(6, "ice")});
+    t.append({std::vector<std::uint64_t>{3, 4, 5, 6, 7, 8}, std::vector<double>(6, 30.5), std::vector<double>(6, 50.0),
+              std::vector<std::int64_t>(6, 9), std::vector<std::int32_t>(6, 2), std::vector<std::uint8_t>(6, 1),
+              std::vector<std::string>(6, "ice")});
     CHECK(t.rows() == 9);
     f.close();
   }
@@ -270,8 +267,7 @@ TEST_CASE("h5: compound table round-trips, appends in batches and stores units",
   CHECK(t.get<std::string>("surface") ==
         std::vector<std::string>{"dry", "wet", "snow", "ice", "ice", "ice", "ice", "ice", "ice"});
   Dataset ds = f.root().open_dataset("summary");
-  CHECK(ds.attr<std::vector<std::string>>("units") ==
-        std::vector<std::string>{"1", "m/s", "m", "1", "1", "1", ""});
+  CHECK(ds.attr<std::vector<std::string>>("units") == std::vector<std::string>{"1", "m/s", "m", "1", "1", "1", ""});
   CHECK(ds.attr<std::string>("gap_m_unit") == "m");
   CHECK(ds.attr<std::string>("description") == "one row per case");
   REQUIRE_THROWS_AS(read_table(f.root(), "summary_missing"), InputError);
@@ -323,14 +319,10 @@ TEST_CASE("h5: deflate shrinks a smooth array", "[h5]") {
 TEST_CASE("h5: missing, non-HDF5 and truncated files are InputErrors naming the file", "[h5]") {
   H5TempDir tmp;
   REQUIRE_THROWS_WITH(File::open_read(tmp / "missing.h5"), Catch::Contains("missing.h5"));
-  {
-    std::ofstream(tmp / "text.h5") << "time,speed\n0,1\n";
-  }
+  { std::ofstream(tmp / "text.h5") << "time,speed\n0,1\n"; }
   REQUIRE_THROWS_WITH(File::open_read(tmp / "text.h5"), Catch::Contains("text.h5") && Catch::Contains("not an HDF5"));
   REQUIRE_THROWS_AS(File::open_rw(tmp / "text.h5"), InputError);
-  {
-    std::ofstream(tmp / "empty.h5");
-  }
+  { std::ofstream(tmp / "empty.h5"); }
   REQUIRE_THROWS_AS(File::open_read(tmp / "empty.h5"), InputError);
   REQUIRE_THROWS_AS(File::open_read(tmp.dir), InputError);
 

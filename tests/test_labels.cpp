@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "case_fixture.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
-#include "case_fixture.hpp"
 #include "test_process.hpp"
 
 using namespace swerve;
@@ -16,7 +16,6 @@ namespace {
 
 using test::at_multiple;
 using test::static_case;
-
 
 Assessment reference_assessment(const CaseSpec& c, const SolveSettings& s, const SolveResult& r,
                                 std::span<const double> genes) {
@@ -134,7 +133,8 @@ namespace {
 // Every candidate the search found feasible is a success when re-run at the
 // reference step, and so is the result.
 void check_search_successes_hold(std::size_t budget_factor) {
-  for (const CaseSpec& c : {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(110, 1, Surface::wet), 1.7)}) {
+  for (const CaseSpec& c :
+       {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(110, 1, Surface::wet), 1.7)}) {
     SolveSettings s;
     s.de.generations *= budget_factor;
     s.de.stall_generations *= budget_factor;
@@ -198,7 +198,8 @@ TEST_CASE("labels: the polish never returns worse than it started and keeps to i
 TEST_CASE("labels: bad polish settings are one line naming the option, exit 2, no file", "[labels][cli]") {
   const auto out = std::filesystem::temp_directory_path() / "swerve_bad_polish.h5";
   std::filesystem::remove(out);
-  CHECK_THROWS_WITH(parse_polish_method("newton", "--polish"), Catch::Contains("--polish: unknown polish method 'newton'"));
+  CHECK_THROWS_WITH(parse_polish_method("newton", "--polish"),
+                    Catch::Contains("--polish: unknown polish method 'newton'"));
   PolishSettings p;
   p.max_evaluations = 0;
   CHECK_THROWS_AS(validate(p), InputError);

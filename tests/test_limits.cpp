@@ -32,8 +32,7 @@ LimitInputs dry_static(double v0_mps, double s_m = 1.8) {
 // Time-stepped reference of the same point-mass kinematics: ego holds v0 for
 // the delay, then decelerates at decel until stopped; the obstacle brakes from
 // t = 0. Returns the largest ego-minus-obstacle travel up to horizon_s.
-double stepped_max_relative_m(const LimitInputs& in, double ego_decel_mps2, double horizon_s,
-                              double dt_s) {
+double stepped_max_relative_m(const LimitInputs& in, double ego_decel_mps2, double horizon_s, double dt_s) {
   double t = 0.0, xe = 0.0, ve = in.v0_mps, xo = 0.0, vo = in.v_obj_mps, best = 0.0;
   const double end_s = std::min(horizon_s, 200.0);
   while (t < end_s) {
@@ -130,8 +129,8 @@ TEST_CASE("limits: static obstacle closed forms, with and without delay", "[limi
 
 TEST_CASE("limits: combined never exceeds braking or steering (random cases)", "[limits]") {
   std::mt19937_64 rng(424242);
-  std::uniform_real_distribution<double> v(0.0, 45.0), mu(0.05, 1.1), s(0.0, 3.0), delay(0.0, 0.8),
-      decel(0.0, 8.0), theta(0.0, kHalfPi), coin(0.0, 1.0);
+  std::uniform_real_distribution<double> v(0.0, 45.0), mu(0.05, 1.1), s(0.0, 3.0), delay(0.0, 0.8), decel(0.0, 8.0),
+      theta(0.0, kHalfPi), coin(0.0, 1.0);
   for (int k = 0; k < 300; ++k) {
     LimitInputs in;
     in.v0_mps = v(rng);
@@ -164,8 +163,7 @@ TEST_CASE("limits: constant-speed obstacle equals static at the closing speed", 
     CHECK(m.steering_gap_m == Approx(f.steering_gap_m));
     CHECK(m.lane_change_gap_m == Approx(f.lane_change_gap_m));
     CHECK(m.combined_gap_m == Approx(f.combined_gap_m).epsilon(1e-9));
-    CHECK(m.steer_beats_brake_speed_mps ==
-          Approx(moving.v_obj_mps + 2 * std::sqrt(2 * moving.s_m * moving.mu * kG)));
+    CHECK(m.steer_beats_brake_speed_mps == Approx(moving.v_obj_mps + 2 * std::sqrt(2 * moving.s_m * moving.mu * kG)));
   }
   LimitInputs slower = dry_static(10.0);
   slower.v_obj_mps = 15.0;  // an obstacle pulling away is never reached
@@ -181,8 +179,7 @@ TEST_CASE("limits: braking lead car against a time-stepped simulation", "[limits
     double v0, v_obj, a_obj, mu, delay;
   };
   // Max while both still move, max at the end (lead stops first), and a delay.
-  const Case cases[] = {
-      {20, 15, 4, 1.0, 0.0}, {25, 15, 8, 1.0, 0.0}, {30, 20, 6, 0.5, 0.6}, {15, 12, 9, 0.7, 0.4}};
+  const Case cases[] = {{20, 15, 4, 1.0, 0.0}, {25, 15, 8, 1.0, 0.0}, {30, 20, 6, 0.5, 0.6}, {15, 12, 9, 0.7, 0.4}};
   for (const Case& c : cases) {
     LimitInputs in = dry_static(c.v0);
     in.v_obj_mps = c.v_obj;
@@ -195,8 +192,7 @@ TEST_CASE("limits: braking lead car against a time-stepped simulation", "[limits
     CHECK(steering_only_gap_m(in) == Approx(stepped_max_relative_m(in, 0.0, t_s, dt)).margin(0.01));
     for (const double th : {0.3, 0.9, 1.3}) {
       const double t_th = c.delay + std::sqrt(2 * in.s_m / (a * std::sin(th)));
-      CHECK(combined_gap_at_m(in, th) ==
-            Approx(stepped_max_relative_m(in, a * std::cos(th), t_th, dt)).margin(0.01));
+      CHECK(combined_gap_at_m(in, th) == Approx(stepped_max_relative_m(in, a * std::cos(th), t_th, dt)).margin(0.01));
     }
   }
   // Hand-worked first case: the max is where the relative speed 5 m/s is

@@ -1,9 +1,9 @@
 // swerve replay: a small fitted controller in closed loop, the references, the
 // replay file read back and its metrics recomputed from the stored
 // trajectories, determinism across thread counts, the optimiser cache, bad input.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -39,8 +39,9 @@ fz::Engine fitted_controller() {
         in.insert(in.end(), {gap, y, vy});
         out.insert(out.end(), {steer, gap > 0.0 && gap < 15.0 && y < 1.0 ? 6000.0 : 0.0});
       }
-  return fz::wang_mendel({{"gap_m", -40.0, 120.0, 5}, {"lateral_offset_m", -1.0, 5.0, 4}, {"lateral_speed_mps", -3.0, 3.0, 3}},
-                         {{"steer_rad", -0.06, 0.06, 5, 0.0}, {"brake_n", 0.0, 6000.0, 2, 0.0}}, in, out);
+  return fz::wang_mendel(
+      {{"gap_m", -40.0, 120.0, 5}, {"lateral_offset_m", -1.0, 5.0, 4}, {"lateral_speed_mps", -3.0, 3.0, 3}},
+      {{"steer_rad", -0.06, 0.06, 5, 0.0}, {"brake_n", 0.0, 6000.0, 2, 0.0}}, in, out);
 }
 
 // Four scenarios (static, moving and offset obstacles, dry and wet), every
@@ -160,8 +161,10 @@ TEST_CASE("replay: stored metrics equal a recomputation from the stored trajecto
       }
       const std::string p = std::string(d) + "_";
       // Exact within kExactClearanceWithin_m; beyond it the metrics keep a lower bound.
-      if (min_clr < kExactClearanceWithin_m) CHECK(s.get<double>(p + "min_clearance_m")[i] == Approx(min_clr).margin(1e-9));
-      else CHECK(s.get<double>(p + "min_clearance_m")[i] <= min_clr);
+      if (min_clr < kExactClearanceWithin_m)
+        CHECK(s.get<double>(p + "min_clearance_m")[i] == Approx(min_clr).margin(1e-9));
+      else
+        CHECK(s.get<double>(p + "min_clearance_m")[i] <= min_clr);
       CHECK(s.get<double>(p + "peak_ay_mps2")[i] == Approx(peak_ay).margin(1e-9));
       CHECK(s.get<double>(p + "peak_beta_rad")[i] == Approx(peak_beta).margin(1e-12));
       CHECK(s.get<double>(p + "max_road_excess_m")[i] == Approx(excess).margin(1e-12));
@@ -201,7 +204,8 @@ TEST_CASE("replay: brake-only stops in the closed-form braking distance", "[repl
       c.speed_mps = kmh / 3.6;
       c.surface = surf;
       const double D = cfg.surfaces.tyre(surf, cfg.switches).D;
-      const double expected = v.mass_kg / (2.0 * k) * std::log1p(k * c.speed_mps * c.speed_mps / (v.mass_kg * D * v.gravity_mps2));
+      const double expected =
+          v.mass_kg / (2.0 * k) * std::log1p(k * c.speed_mps * c.speed_mps / (v.mass_kg * D * v.gravity_mps2));
       c.obstacle.gap_m = expected + 5.0;  // just beyond: brake-only must stop short and succeed
       const DriverRun r = run_brake_only(c, s, estimate_horizon_s(c, s.vehicle));
       INFO(to_string(surf) << " " << kmh << " km/h");
@@ -252,8 +256,8 @@ TEST_CASE("replay figures: the peak a_y ratio where brake-only fails, fuzzy a_y 
   const struct {
     double fuzzy_ay, optimiser_ay;
     bool brake_ok, fuzzy_ok;
-  } rows[] = {{0.01, 2.0, true, true},  {0.01, 2.0, true, true}, {0.0, 0.0, true, true},
-              {4.4, 4.0, false, true},  {3.3, 3.0, false, true}, {9.0, 3.0, false, false}};
+  } rows[] = {{0.01, 2.0, true, true}, {0.01, 2.0, true, true}, {0.0, 0.0, true, true},
+              {4.4, 4.0, false, true}, {3.3, 3.0, false, true}, {9.0, 3.0, false, false}};
   ReplayRun run;
   for (const auto& row : rows) {
     ScenarioResult r;

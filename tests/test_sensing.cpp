@@ -166,9 +166,11 @@ TEST_CASE("sensing: a grid's [sensing] section", "[sensing]") {
   const Grid plain = parse_grid(cases, "plain.toml");
   CHECK(plain.sensing.friction_bias == 0.0);
   CHECK_FALSE(plain.sensing.estimate_lead_decel);
-  const Grid g = parse_grid("[sensing]\nfriction_bias = -0.2\nobstacle_latency_s = 0.05\nobstacle_noise = 1\n"
-                            "estimate_lead_decel = true\nnominal_tyres = true\n" + cases,
-                            "g.toml");
+  const Grid g = parse_grid(
+      "[sensing]\nfriction_bias = -0.2\nobstacle_latency_s = 0.05\nobstacle_noise = 1\n"
+      "estimate_lead_decel = true\nnominal_tyres = true\n" +
+          cases,
+      "g.toml");
   CHECK(g.sensing.friction_bias == -0.2);
   CHECK(g.sensing.obstacle_latency_s == 0.05);
   CHECK(g.sensing.obstacle_noise == 1.0);

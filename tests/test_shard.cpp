@@ -1,8 +1,8 @@
 // Shards: the partition (disjoint, covering, deterministic, balanced), the
 // --shard flag and Slurm's variables, sharded sweeps merged into the file an
 // unsharded run writes, and the merge's refusals.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -89,7 +89,7 @@ TEST_CASE("shard: the partition is disjoint, covers every case, and balances exp
       joined.insert(joined.end(), s.begin(), s.end());
     }
     std::sort(joined.begin(), joined.end());
-    CHECK(joined == cases);  // covering, and disjoint (no index twice)
+    CHECK(joined == cases);                         // covering, and disjoint (no index twice)
     CHECK(partition_cases(g, cases, n) == shards);  // deterministic
     // Greedy LPT: no shard exceeds the mean by more than one case's cost.
     const ShardBalance b = shard_balance(g, shards);
@@ -106,8 +106,8 @@ TEST_CASE("shard: the partition is disjoint, covers every case, and balances exp
   CHECK(shard_balance(g, shards).max_over_mean < shard_balance(g, slices).max_over_mean);
 
   // The partition of a selection only uses the selected cases.
-  const std::vector<std::size_t> every_third = selected_cases(parse_case_selection("::3", "--cases"), g.cases.size(),
-                                                              "--cases");
+  const std::vector<std::size_t> every_third =
+      selected_cases(parse_case_selection("::3", "--cases"), g.cases.size(), "--cases");
   std::set<std::size_t> seen;
   for (const auto& s : partition_cases(g, every_third, 5))
     for (std::size_t i : s) CHECK(seen.insert(i).second);
@@ -141,7 +141,9 @@ TEST_CASE("shard: --shard K/N, auto from Slurm's array variables, and clear erro
   CHECK(error_of([&] { resolve("auto", none); }) ==
         "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not a Slurm job array task); "
         "give K/N");
-  CHECK(error_of([&] { resolve("", {"6", "4", "0"}); }) ==
+  CHECK(error_of([&] {
+          resolve("", {"6", "4", "0"});
+        }) ==
         "--shard auto: task 6 of an array of 4 starting at 0 is not shard 0 to 3: submit a contiguous array "
         "(--array=0-3, no step)");
   CHECK(error_of([&] { resolve("", {"x", "4", "0"}); }).starts_with("--shard auto: SLURM_ARRAY_TASK_ID 'x'"));
@@ -178,36 +180,43 @@ TEST_CASE("shard: the merged shards are the unsharded run's file; merge names mi
   std::string cases1;
   for (std::size_t i : part1) cases1 += fmt::format("{}{}", cases1.empty() ? "" : ", ", i);
   const fs::path bad = tmp / "bad.h5";
-  CHECK(error_of([&] { merge_datasets({shards[0], shards[2]}, bad, complete_merge()); }) ==
+  CHECK(error_of([&] {
+          merge_datasets({shards[0], shards[2]}, bad, complete_merge());
+        }) ==
         fmt::format("cannot merge into '{}': missing shard 1/3: cases {} ({} of the 12 cases of selection 'all') are "
                     "in no input",
                     bad.string(), cases1, part1.size()));
   // A duplicated shard (the same file twice, or a copy).
   fs::copy_file(shards[1], tmp / "copy.h5");
-  CHECK(error_of([&] { merge_datasets({shards[0], shards[1], shards[2], tmp / "copy.h5"}, bad, complete_merge()); }) ==
-        fmt::format("cannot merge: shard 1/3 is given twice, as '{}' and '{}'", shards[1].string(),
-                    (tmp / "copy.h5").string()));
+  CHECK(error_of([&] {
+          merge_datasets({shards[0], shards[1], shards[2], tmp / "copy.h5"}, bad, complete_merge());
+        }) == fmt::format("cannot merge: shard 1/3 is given twice, as '{}' and '{}'", shards[1].string(),
+                          (tmp / "copy.h5").string()));
   // A shard of another partition, and a whole run among shards.
   REQUIRE(sweep_shard(g, tmp / "other-1.h5", Shard{1, 4}).complete);
-  CHECK(error_of([&] { merge_datasets({shards[0], tmp / "other-1.h5"}, bad, complete_merge()); }) ==
-        fmt::format("cannot merge: '{}' is shard 0/3 but '{}' is shard 1/4: shards of different partitions (N)",
-                    shards[0].string(), (tmp / "other-1.h5").string()));
-  CHECK(error_of([&] { merge_datasets({shards[0], tmp / "single.h5"}, bad, complete_merge()); })
-            .starts_with("cannot merge: case "));
+  CHECK(error_of([&] {
+          merge_datasets({shards[0], tmp / "other-1.h5"}, bad, complete_merge());
+        }) == fmt::format("cannot merge: '{}' is shard 0/3 but '{}' is shard 1/4: shards of different partitions (N)",
+                          shards[0].string(), (tmp / "other-1.h5").string()));
+  CHECK(error_of([&] {
+          merge_datasets({shards[0], tmp / "single.h5"}, bad, complete_merge());
+        }).starts_with("cannot merge: case "));
   // A shard of another grid (its text differs, here only by the name).
   std::string other_text = test::tiny_grid(3);
   other_text.replace(other_text.find("\"tiny\""), 6, "\"other\"");
   const Grid other = parse_grid(other_text, "other.toml");
   REQUIRE(sweep_shard(other, tmp / "othergrid-1.h5", Shard{1, 3}).complete);
-  CHECK(error_of([&] { merge_datasets({shards[0], tmp / "othergrid-1.h5", shards[2]}, bad, complete_merge()); }) ==
-        fmt::format("cannot merge '{}' and '{}': they differ in the grid file (grid_toml)", shards[0].string(),
-                    (tmp / "othergrid-1.h5").string()));
+  CHECK(error_of([&] {
+          merge_datasets({shards[0], tmp / "othergrid-1.h5", shards[2]}, bad, complete_merge());
+        }) == fmt::format("cannot merge '{}' and '{}': they differ in the grid file (grid_toml)", shards[0].string(),
+                          (tmp / "othergrid-1.h5").string()));
   CHECK_FALSE(fs::exists(bad));
 
   // --resume of a shard checks it is the same shard.
   CHECK(sweep_shard(g, shards[0], Shard{0, 3}, true).already_complete);
-  CHECK(error_of([&] { sweep_shard(g, shards[0], Shard{1, 3}, true); }) ==
-        fmt::format("--resume: '{}' was made with another shard (0/3, this run: 1/3)", shards[0].string()));
+  CHECK(error_of([&] {
+          sweep_shard(g, shards[0], Shard{1, 3}, true);
+        }) == fmt::format("--resume: '{}' was made with another shard (0/3, this run: 1/3)", shards[0].string()));
 }
 
 TEST_CASE("shard: swerve generate --shard and swerve merge exit 2 with one line for bad input", "[shard][cli]") {

@@ -2,17 +2,17 @@
 // outcomes that respect the physical limits.
 #include <catch2/catch.hpp>
 
+#include <tbb/global_control.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <tbb/global_control.h>
 
+#include "case_fixture.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"
-#include "case_fixture.hpp"
 
 using namespace swerve;
 
@@ -101,13 +101,13 @@ TEST_CASE("the thesis's flags and multiplicative penalties", "[solve]") {
     bool dead;
   };
   const Row rows[] = {
-      {0.8, 0.0, -0.3, 0.0, 0, 1.0, false},   // clean
-      {-0.1, 0.2, -0.3, 0.0, 1, 5.0, false},  // touches, small area
-      {0.8, 0.0, 0.2, 0.0, 1, 5.0, false},    // a little off the road
-      {0.8, 0.0, -0.3, 0.5, 2, 10.0, false},  // still moving sideways at the end
-      {-0.1, 0.2, -0.3, 0.5, 3, 20.0, false}, // both
-      {-1.0, 2.5, -0.3, 0.0, 4, 1.0, true},   // large overlap: death
-      {0.8, 0.0, 1.2, 0.0, 4, 1.0, true},     // far off the road: death
+      {0.8, 0.0, -0.3, 0.0, 0, 1.0, false},    // clean
+      {-0.1, 0.2, -0.3, 0.0, 1, 5.0, false},   // touches, small area
+      {0.8, 0.0, 0.2, 0.0, 1, 5.0, false},     // a little off the road
+      {0.8, 0.0, -0.3, 0.5, 2, 10.0, false},   // still moving sideways at the end
+      {-0.1, 0.2, -0.3, 0.5, 3, 20.0, false},  // both
+      {-1.0, 2.5, -0.3, 0.0, 4, 1.0, true},    // large overlap: death
+      {0.8, 0.0, 1.2, 0.0, 4, 1.0, true},      // far off the road: death
   };
   for (const Row& r : rows) {
     RunMetrics m = clean_run();
@@ -156,7 +156,8 @@ TEST_CASE("a lane-balanced steer brings the single-track car back straight and i
     for (std::size_t k = 0; k < 5; ++k) g[L.sp_begin + k] = knots[k];
     const ReferenceRun run = run_reference(c, s, decode(g, e), horizon_s);
     INFO(to_string(balance) << ": final y " << run.metrics.final_y_m << " m, heading "
-                            << run.metrics.final_psi_rad * 180 / 3.14159 << " deg, peak a_y " << run.metrics.peak_ay_mps2);
+                            << run.metrics.final_psi_rad * 180 / 3.14159 << " deg, peak a_y "
+                            << run.metrics.peak_ay_mps2);
     CHECK(run.metrics.peak_ay_mps2 > 1.0);
     CHECK(run.metrics.peak_ay_mps2 < 4.0);
     const double heading_deg = std::abs(run.metrics.final_psi_rad) * 180.0 / 3.14159265358979;
@@ -167,8 +168,10 @@ TEST_CASE("a lane-balanced steer brings the single-track car back straight and i
       CHECK(heading_deg < 0.05);
       CHECK(std::abs(run.metrics.final_lateral_speed_mps) < 0.02);
     }
-    if (balance == SteerBalance::lane) CHECK(offset_m < 0.05);
-    else CHECK(offset_m > 1.0);
+    if (balance == SteerBalance::lane)
+      CHECK(offset_m < 0.05);
+    else
+      CHECK(offset_m > 1.0);
   }
 }
 
@@ -184,7 +187,7 @@ TEST_CASE("a case braking alone cannot solve is solved by a swerve", "[solve]") 
   CHECK(r.label_source != LabelSource::full_brake);
   double max_abs_y = 0.0;
   for (const Sample& p : r.trajectory.samples) max_abs_y = std::max(max_abs_y, std::abs(p.y_m));
-  CHECK(max_abs_y > 1.5);  // beside the obstacle, not behind it
+  CHECK(max_abs_y > 1.5);                       // beside the obstacle, not behind it
   CHECK(std::abs(r.metrics.final_y_m) <= 0.5);  // and back in lane
   REQUIRE(r.search.history.size() == r.search.generations + 1);
 }
@@ -234,7 +237,8 @@ TEST_CASE("a case gives identical results serially, in parallel and with one thr
   REQUIRE(a.best_genes == d.best_genes);
   REQUIRE(a.search.evaluations == b.search.evaluations);
   REQUIRE(a.trajectory.samples.size() == b.trajectory.samples.size());
-  for (std::size_t k = 0; k < a.trajectory.samples.size(); ++k) REQUIRE(a.trajectory.samples[k].y_m == b.trajectory.samples[k].y_m);
+  for (std::size_t k = 0; k < a.trajectory.samples.size(); ++k)
+    REQUIRE(a.trajectory.samples[k].y_m == b.trajectory.samples[k].y_m);
   for (std::size_t g = 0; g < a.search.history.size(); ++g)
     REQUIRE(a.search.history[g].best_objective == d.search.history[g].best_objective);
 }

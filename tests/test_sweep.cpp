@@ -1,7 +1,7 @@
 // The sweep: results independent of threads, order and grid composition;
 // interruptions and resumes lose nothing and change nothing.
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <atomic>
 #include <filesystem>
@@ -21,8 +21,8 @@ using swerve::test::ScratchDir;
 
 namespace {
 
-SweepReport sweep(const Grid& g, const fs::path& out, int threads, bool resume = false,
-                  std::function<bool()> stop = {}, std::size_t commit_cases = 16) {
+SweepReport sweep(const Grid& g, const fs::path& out, int threads, bool resume = false, std::function<bool()> stop = {},
+                  std::size_t commit_cases = 16) {
   SweepOptions o;
   o.threads = threads;
   o.resume = resume;
@@ -102,7 +102,8 @@ TEST_CASE("sweep: stopped part-way and resumed, the file equals an uninterrupted
   const SweepReport ref = sweep(g, tmp / "ref.h5", 2);
 
   std::atomic<int> polls{0};
-  const SweepReport first = sweep(g, tmp / "run.h5", 2, false, [&] { return ++polls > 5; }, 2);
+  const SweepReport first = sweep(
+      g, tmp / "run.h5", 2, false, [&] { return ++polls > 5; }, 2);
   CHECK(first.interrupted);
   CHECK_FALSE(first.complete);
   CHECK(first.computed >= 4);  // what was in flight was finished and committed
@@ -133,7 +134,8 @@ TEST_CASE("sweep: --resume refuses a journal made from another grid file or othe
   ScratchDir tmp("sweep_refuse");
   const Grid g = parse_grid(test::tiny_grid(2), "tiny.toml");
   std::atomic<int> polls{0};
-  sweep(g, tmp / "run.h5", 1, false, [&] { return ++polls > 2; }, 1);
+  sweep(
+      g, tmp / "run.h5", 1, false, [&] { return ++polls > 2; }, 1);
   REQUIRE(fs::exists(tmp / "run.h5.parts"));
 
   const Grid edited = parse_grid(test::tiny_grid(2) + "# a comment\n", "tiny.toml");
@@ -171,7 +173,8 @@ TEST_CASE("merge: the result does not depend on how the cases were split into fi
   fs::create_directories(tmp / "a");
   fs::create_directories(tmp / "b");
   const std::vector<fs::path> a{write_part(tmp / "a", root, cases({0, 1, 2, 3, 4, 5, 6, 7}))};
-  const std::vector<fs::path> b{write_part(tmp / "b", root, cases({6, 1})), write_part(tmp / "b", root, cases({0, 7, 3})),
+  const std::vector<fs::path> b{write_part(tmp / "b", root, cases({6, 1})),
+                                write_part(tmp / "b", root, cases({0, 7, 3})),
                                 write_part(tmp / "b", root, cases({2, 5, 4}))};
   MergeOptions mo;
   mo.created_utc = test::fixed_time;
@@ -182,7 +185,8 @@ TEST_CASE("merge: the result does not depend on how the cases were split into fi
   CHECK(idx == std::vector<std::uint64_t>{0, 1, 2, 3, 4, 5, 6, 7});
 
   fs::create_directories(tmp / "c");
-  const std::vector<fs::path> dup{write_part(tmp / "c", root, cases({0, 1})), write_part(tmp / "c", root, cases({3, 1}))};
+  const std::vector<fs::path> dup{write_part(tmp / "c", root, cases({0, 1})),
+                                  write_part(tmp / "c", root, cases({3, 1}))};
   CHECK_THROWS_WITH(merge_datasets(dup, tmp / "c.h5", mo), Catch::Contains("cannot merge: case 1 is in both"));
   CHECK_FALSE(fs::exists(tmp / "c.h5"));
 }

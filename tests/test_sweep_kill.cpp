@@ -60,7 +60,8 @@ KillTrial kill_and_resume(const fs::path& grid, const fs::path& out, int kills, 
     std::this_thread::sleep_for(std::chrono::duration<double>(rng.uniform(0.0, span_s)));
     ::kill(pid, SIGKILL);
     const int status = wait_status(pid);
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++t.kills;
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      ++t.kills;
     else if (fs::exists(out) && !fs::exists(out.string() + ".parts")) {
       // It finished before the kill: start over so every kill lands in a run.
       fs::remove(out);
@@ -121,8 +122,8 @@ TEST_CASE("sweep: at least 10 random SIGKILLs across one run, each followed by -
   const double t_ref = run_to_end(grid, tmp / "ref.h5", {"--threads", "2"}, tmp / "log");
   // Kills spread so that together they cut into about 3/4 of the run's work.
   const KillTrial t = kill_and_resume(grid, tmp / "run.h5", 12, 1.5 * t_ref / 12, 777, tmp / "log");
-  WARN("kill-and-resume trial: " << t.kills << " SIGKILLs landed in " << t.attempts << " runs; reference run "
-                                 << t_ref << " s");
+  WARN("kill-and-resume trial: " << t.kills << " SIGKILLs landed in " << t.attempts << " runs; reference run " << t_ref
+                                 << " s");
   CHECK(t.kills >= 10);
   check_same_cases(tmp / "run.h5", tmp / "ref.h5");
 }

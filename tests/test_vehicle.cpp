@@ -168,8 +168,11 @@ TEST_CASE("actuator lags: a pre-filter on the command, costing at most a delay o
       const double cap = resolved_brake_max_n(lagged.actuators, lagged.vehicle, lagged.switches, D);
       const Trajectory ideal = run([](double) { return Input{0.0, 1e9}; }, v0, duration, s);
       const Trajectory slow = run([](double) { return Input{0.0, 1e9}; }, v0, duration, s, lagged);
-      const Trajectory filtered =
-          run([&](double t) { return Input{0.0, cap * (1.0 - std::exp(-t / tau))}; }, v0, duration, s);
+      const Trajectory filtered = run(
+          [&](double t) {
+            return Input{0.0, cap * (1.0 - std::exp(-t / tau))};
+          },
+          v0, duration, s);
       INFO(to_string(s) << ", tau " << tau << " s");
       REQUIRE(slow.stopped);
       REQUIRE(slow.samples.size() == filtered.samples.size());
@@ -189,7 +192,8 @@ TEST_CASE("the example vehicles load and obey the closed forms", "[vehicle]") {
   // valid file, brake to the closed-form distance and turn at the linear
   // bicycle model's steady yaw rate, like the default car.
   std::size_t n = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/vehicles")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/vehicles")) {
     if (entry.path().extension() != ".toml") continue;
     ++n;
     const VehicleConfig cfg = load_vehicle_file(entry.path().string());
@@ -197,8 +201,11 @@ TEST_CASE("the example vehicles load and obey the closed forms", "[vehicle]") {
     INFO(entry.path().filename().string());
     CHECK(v.mass_kg != VehicleConfig{}.vehicle.mass_kg);  // really another car
     const double v0 = 80.0 / 3.6, D = cfg.surfaces.dry.D;
-    const Trajectory stop = run([](double) { return Input{0.0, 1e9}; }, v0, 1.5 * v0 / (D * v.gravity_mps2) + 1.0,
-                                Surface::dry, cfg);
+    const Trajectory stop = run(
+        [](double) {
+          return Input{0.0, 1e9};
+        },
+        v0, 1.5 * v0 / (D * v.gravity_mps2) + 1.0, Surface::dry, cfg);
     REQUIRE(stop.stopped);
     CHECK(stop.samples.back().x_m == Approx(closed_form_stop_m(cfg, Surface::dry, v0)).epsilon(0.02));
     const double delta = 0.3 * deg;
@@ -227,12 +234,18 @@ TEST_CASE("small-angle steady yaw rate matches the linear bicycle model", "[vehi
 TEST_CASE("point model: small-angle lateral acceleration v^2 delta / L, saturating at D g", "[vehicle]") {
   const VehicleConfig cfg;
   const double L = cfg.vehicle.wheelbase_m();
-  const Trajectory small = run([](double) { return Input{0.5 * deg, 0.0}; }, 20.0, 2.0, Surface::dry, cfg,
-                               Model::point);
+  const Trajectory small = run(
+      [](double) {
+        return Input{0.5 * deg, 0.0};
+      },
+      20.0, 2.0, Surface::dry, cfg, Model::point);
   const Sample& e = small.samples.back();
   CHECK(e.ay_mps2 == Approx(e.vx_mps * e.vx_mps * 0.5 * deg / L).epsilon(1e-6));
-  const Trajectory big = run([](double) { return Input{15.0 * deg, 0.0}; }, 30.0, 2.0, Surface::snow, cfg,
-                             Model::point);
+  const Trajectory big = run(
+      [](double) {
+        return Input{15.0 * deg, 0.0};
+      },
+      30.0, 2.0, Surface::snow, cfg, Model::point);
   CHECK(std::fabs(big.samples.back().ay_mps2) <= 0.3 * 9.81 * (1.0 + 1e-9));
   CHECK(std::fabs(big.samples.back().ay_mps2) == Approx(0.3 * 9.81).epsilon(0.01));
 }
@@ -275,8 +288,8 @@ TEST_CASE("halving the default step moves the end of a 10 s manoeuvre by under 1
     for (Surface s : all_surfaces) {
       const Trajectory a = run(cmd, 30.0, 10.0, s, {}, m, default_step_s);
       const Trajectory b = run(cmd, 30.0, 10.0, s, {}, m, 0.5 * default_step_s);
-      const double moved = std::hypot(a.samples.back().x_m - b.samples.back().x_m,
-                                      a.samples.back().y_m - b.samples.back().y_m);
+      const double moved =
+          std::hypot(a.samples.back().x_m - b.samples.back().x_m, a.samples.back().y_m - b.samples.back().y_m);
       INFO(to_string(m) << ", " << to_string(s) << ": end moved " << moved << " m");
       CHECK(moved < 1e-3);
     }

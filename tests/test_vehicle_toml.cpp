@@ -58,11 +58,13 @@ brake_max_n = 1000
 TEST_CASE("bad vehicle files: one line naming file, line, key and problem", "[vehicle][toml]") {
   using Catch::Matchers::Contains;
   CHECK_THAT(error_of("[vehicle]\nmas_kg = 1500\n"), Contains("bad_vehicle.toml:2: key 'vehicle.mas_kg': unknown key"));
-  CHECK_THAT(error_of("[vehicle]\nmass_kg = -3\n"), Contains(":2: key 'vehicle.mass_kg': must be between 100 and 50000 (got -3)"));
+  CHECK_THAT(error_of("[vehicle]\nmass_kg = -3\n"),
+             Contains(":2: key 'vehicle.mass_kg': must be between 100 and 50000 (got -3)"));
   CHECK_THAT(error_of("[vehicle]\nmass_kg = \"heavy\"\n"),
              Contains("key 'vehicle.mass_kg': expected a number, got a string"));
   CHECK_THAT(error_of("[tyres.ice]\nB = 4\nC = 2\nD = 0.1\n"), Contains("key 'tyres.ice.E': missing"));
-  CHECK_THAT(error_of("[switches]\nload_transfer = 1\n"), Contains("key 'switches.load_transfer': expected true or false"));
+  CHECK_THAT(error_of("[switches]\nload_transfer = 1\n"),
+             Contains("key 'switches.load_transfer': expected true or false"));
   CHECK_THAT(error_of("[wheels]\nx = 1\n"), Contains("key 'wheels': unknown key"));
   CHECK_THAT(error_of("[vehicle\nmass_kg = 1\n"), Contains("bad_vehicle.toml:1:"));
   const std::string msg = error_of("[vehicle]\nmass_kg = -3\n");

@@ -75,8 +75,7 @@ TEST_CASE("verify: a clean dataset verifies, and every dataset in it has a check
   CHECK_THAT(verify_text(r), Catch::EndsWith(": OK\n"));
 }
 
-TEST_CASE("verify: a flipped byte in one case's trajectory or object header is caught and named by case",
-          "[verify]") {
+TEST_CASE("verify: a flipped byte in one case's trajectory or object header is caught and named by case", "[verify]") {
   ScratchDir tmp("verify_flip");
   REQUIRE(sweep(tmp / "run.h5").complete);
   fs::copy_file(tmp / "run.h5", tmp / "data.h5");
@@ -100,9 +99,9 @@ TEST_CASE("verify: merge refuses a damaged input and writes nothing", "[verify][
   ScratchDir tmp("verify_merge");
   REQUIRE(sweep(tmp / "run.h5").complete);
   flip(tmp / "run.h5", value_address(tmp / "run.h5", "cases/000003/trajectory/x_m") + 3);
-  CHECK_THROWS_WITH(merge_datasets({tmp / "run.h5"}, tmp / "out.h5", {}),
-                    Catch::Contains("cannot merge") && Catch::Contains("case 3 is damaged") &&
-                        Catch::Contains("/cases/000003"));
+  CHECK_THROWS_WITH(merge_datasets({tmp / "run.h5"}, tmp / "out.h5", {}), Catch::Contains("cannot merge") &&
+                                                                              Catch::Contains("case 3 is damaged") &&
+                                                                              Catch::Contains("/cases/000003"));
   CHECK_FALSE(fs::exists(tmp / "out.h5"));
 }
 
@@ -116,8 +115,8 @@ TEST_CASE("verify: --resume refuses a damaged part and names it", "[verify][swee
   const PartInfo info = read_part(parts.front());
   const std::string vx = "cases/" + case_group_name(info.cases.front()) + "/trajectory/vx_mps";
   flip(parts.front(), value_address(parts.front(), vx) + 12);
-  CHECK_THROWS_WITH(sweep(tmp / "run.h5", {}, true),
-                    Catch::Contains(parts.front().string()) && Catch::Contains("is damaged") &&
-                        Catch::Contains("delete it and its cases are computed again"));
+  CHECK_THROWS_WITH(sweep(tmp / "run.h5", {}, true), Catch::Contains(parts.front().string()) &&
+                                                         Catch::Contains("is damaged") &&
+                                                         Catch::Contains("delete it and its cases are computed again"));
   CHECK_FALSE(fs::exists(tmp / "run.h5"));
 }

@@ -48,8 +48,7 @@ AnchorState derivative(const AnchorState& s, double delta, double brake, const M
   // Kinematic blend below dynamic_above_mps (as the product does).
   const double r_kin = s.vx * std::tan(delta) / L, vy_kin = p.b_m * r_kin;
   const double tau = p.kinematic_time_constant_s;
-  const double w =
-      std::clamp((s.vx - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps), 0.0, 1.0);
+  const double w = std::clamp((s.vx - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps), 0.0, 1.0);
   const double ax_kin = (fx_f + fx_r - f_aero) / m;
 
   const double cp = std::cos(s.psi), sp = std::sin(s.psi);
@@ -73,9 +72,9 @@ AnchorState rk4_step(const AnchorState& s, double steer, double brake, double dt
   const AnchorState k3 = derivative(add(s, k2, 0.5 * dt), steer, brake, p);
   const AnchorState k4 = derivative(add(s, k3, dt), steer, brake, p);
   const double w = dt / 6.0;
-  return {s.x + w * (k1.x + 2.0 * (k2.x + k3.x) + k4.x),       s.y + w * (k1.y + 2.0 * (k2.y + k3.y) + k4.y),
+  return {s.x + w * (k1.x + 2.0 * (k2.x + k3.x) + k4.x),           s.y + w * (k1.y + 2.0 * (k2.y + k3.y) + k4.y),
           s.psi + w * (k1.psi + 2.0 * (k2.psi + k3.psi) + k4.psi), s.vx + w * (k1.vx + 2.0 * (k2.vx + k3.vx) + k4.vx),
-          s.vy + w * (k1.vy + 2.0 * (k2.vy + k3.vy) + k4.vy),   s.r + w * (k1.r + 2.0 * (k2.r + k3.r) + k4.r)};
+          s.vy + w * (k1.vy + 2.0 * (k2.vy + k3.vy) + k4.vy),      s.r + w * (k1.r + 2.0 * (k2.r + k3.r) + k4.r)};
 }
 
 }  // namespace swerve::anchor

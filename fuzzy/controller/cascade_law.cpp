@@ -53,7 +53,8 @@ std::optional<double> fit_track_limit(const TrainingSet& set, double gravity_mps
       double peak = 0.0;
       for (std::size_t k = i + 1; k < end; ++k) {
         const double dt = set.time_s[k] - set.time_s[k - 1];
-        if (dt > 0.0) peak = std::max(peak, std::fabs(at(k, speed) - at(k - 1, speed)) / (dt * at(k, mu) * gravity_mps2));
+        if (dt > 0.0)
+          peak = std::max(peak, std::fabs(at(k, speed) - at(k - 1, speed)) / (dt * at(k, mu) * gravity_mps2));
       }
       peaks.push_back(peak);
     }
@@ -65,8 +66,8 @@ std::optional<double> fit_track_limit(const TrainingSet& set, double gravity_mps
 }
 
 CascadeLaw parse_cascade_law(std::string_view text, std::string_view option) {
-  const auto v = parse_number_list(text, 6, "six numbers clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop",
-                                   option);
+  const auto v = parse_number_list(
+      text, 6, "six numbers clear_gain,clear_limit,track_limit,stop_band,yaw_gain,brake_stop", option);
   if (!(v[3] > 0.0)) throw InputError(fmt::format("{}: stop_band must be > 0 (got '{}')", option, text));
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }

@@ -44,12 +44,12 @@ inline constexpr std::array<std::string_view, 4> cascade_inputs{"brake_ratio", "
                                                                 "turn_ratio"};
 
 struct CascadeLaw {
-  double clear_gain = 1.3;    // lateral acceleration fraction per unit clear_ratio (> 1: a margin)
-  double clear_limit = 1.0;   // the most the clearance may ask for (the friction limit)
-  double track_limit = 0.7;   // the most the stopping loop may ask for (fitted)
-  double stop_band_m = 2.0;   // stopping error at which the stopping loop saturates
-  double yaw_gain = 2.0;      // steer fraction per unit of (demand - turn_ratio)
-  double brake_stop = 1.5;    // brake fraction while braking suffices (above 1: the actuator's limit decides)
+  double clear_gain = 1.3;   // lateral acceleration fraction per unit clear_ratio (> 1: a margin)
+  double clear_limit = 1.0;  // the most the clearance may ask for (the friction limit)
+  double track_limit = 0.7;  // the most the stopping loop may ask for (fitted)
+  double stop_band_m = 2.0;  // stopping error at which the stopping loop saturates
+  double yaw_gain = 2.0;     // steer fraction per unit of (demand - turn_ratio)
+  double brake_stop = 1.5;   // brake fraction while braking suffices (above 1: the actuator's limit decides)
 };
 
 // The fixed axes, in cascade_inputs' order, and the outputs' (steer, brake fractions).

@@ -41,9 +41,9 @@ FeatureBinding bind_features(const Engine& engine, const std::string& file) {
   const auto find = [&](std::string_view name) {
     const std::size_t i = index(name);
     if (i == outs.size())
-      throw InputError(fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {}, or {} and {})",
-                                   file, name, output_names[0], output_names[1], fraction_output_names[0],
-                                   fraction_output_names[1]));
+      throw InputError(
+          fmt::format("{}: no output variable '{}' (a controller rulebase has outputs {} and {}, or {} and {})", file,
+                      name, output_names[0], output_names[1], fraction_output_names[0], fraction_output_names[1]));
     return i;
   };
   b.steer_output = find(names[0]);
@@ -81,7 +81,8 @@ Input FuzzyController::command(double, const State& sensed, const SensedObstacle
   }
   // An output no rule fired for, with no finite default, is NaN: no demand
   // then (no steer, no brake) rather than a NaN that would poison the model.
-  const OutputScales k = binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
+  const OutputScales k =
+      binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
   const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
   return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
 }

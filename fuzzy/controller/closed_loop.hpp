@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "fuzzy/engine/engine.hpp"
 #include "fuzzy/controller/features.hpp"
+#include "fuzzy/engine/engine.hpp"
 #include "generator/replay/controller.hpp"
 
 namespace swerve::fuzzy {

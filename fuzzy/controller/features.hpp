@@ -29,8 +29,8 @@
 #include "generator/replay/sensing.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/vehicle/params.hpp"
-#include "generator/vehicle/tyre.hpp"
 #include "generator/vehicle/state.hpp"
+#include "generator/vehicle/tyre.hpp"
 
 namespace swerve::fuzzy {
 
@@ -88,14 +88,14 @@ std::string_view to_string(Side side) noexcept;
 //    the yaw outruns what the tyres can hold, the start of a spin.
 inline constexpr std::size_t feature_count = 16;
 inline constexpr std::array<std::string_view, feature_count> feature_names{
-    "gap_m",              // obstacle rear minus ego front bumper along the road; < 0 once alongside/past
-    "closing_speed_mps",  // ego dX/dt minus obstacle speed (> 0: closing)
-    "lateral_offset_m",   // ego CG y from the ego lane centre, side-normalised (+ towards the evasion side)
-    "heading_rad",        // yaw relative to the road, side-normalised
-    "lateral_speed_mps",  // dY/dt in the road frame, side-normalised
-    "speed_mps",          // ego body-frame forward speed vx
-    "friction",           // peak friction coefficient of the surface (Pacejka D)
-    "obstacle_offset_m",  // obstacle centre y from the ego lane centre, side-normalised
+    "gap_m",                // obstacle rear minus ego front bumper along the road; < 0 once alongside/past
+    "closing_speed_mps",    // ego dX/dt minus obstacle speed (> 0: closing)
+    "lateral_offset_m",     // ego CG y from the ego lane centre, side-normalised (+ towards the evasion side)
+    "heading_rad",          // yaw relative to the road, side-normalised
+    "lateral_speed_mps",    // dY/dt in the road frame, side-normalised
+    "speed_mps",            // ego body-frame forward speed vx
+    "friction",             // peak friction coefficient of the surface (Pacejka D)
+    "obstacle_offset_m",    // obstacle centre y from the ego lane centre, side-normalised
     "brake_ratio",          // needed deceleration / (mu g)
     "time_to_collision_s",  // gap / closing speed
     "clearance_needed_m",   // lateral distance still to move to clear the obstacle's edge + margin
@@ -105,8 +105,8 @@ inline constexpr std::array<std::string_view, feature_count> feature_names{
     "stopping_error_m",     // lateral error left after stopping the sideways motion at a share of mu g
     "turn_ratio",           // v r / (mu g), side-normalised
 };
-inline constexpr std::array<std::string_view, feature_count> feature_units{"m", "m/s", "m", "rad", "m/s", "m/s", "1", "m",
-                                                                           "1", "s", "m", "1", "m", "1", "m", "1"};
+inline constexpr std::array<std::string_view, feature_count> feature_units{
+    "m", "m/s", "m", "rad", "m/s", "m/s", "1", "m", "1", "s", "m", "1", "m", "1", "m", "1"};
 
 // The index of a feature by name; feature_count if there is none.
 constexpr std::size_t feature_index(std::string_view name) {

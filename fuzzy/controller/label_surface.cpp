@@ -8,7 +8,8 @@
 namespace swerve::fuzzy {
 
 std::vector<Axis> label_input_axes() {
-  return {{brake_ratio_full, brake_ratio_full + 0.04, 2}, {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
+  return {
+      {brake_ratio_full, brake_ratio_full + 0.04, 2}, {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
 }
 
 namespace {
@@ -80,7 +81,8 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       if (!labelled(e) || e / stride[0] != d / stride[0]) continue;
       double dist = 0.0;
       for (std::size_t j = 1; j < nd; ++j) {
-        const double k = static_cast<double>((d / stride[j]) % axes[j].n) - static_cast<double>((e / stride[j]) % axes[j].n);
+        const double k =
+            static_cast<double>((d / stride[j]) % axes[j].n) - static_cast<double>((e / stride[j]) % axes[j].n);
         dist += k * k;
       }
       if (source[d] == demand_cells || dist < best) {

@@ -78,9 +78,9 @@ std::vector<Axis> label_input_axes();
 inline constexpr double brake_ratio_full = 1.0;
 
 struct LabelCells {
-  std::vector<double> centres;  // cells x inputs, row-major (cell_centres order)
-  std::vector<double> values;   // cells x 2: steer and brake fractions
-  std::vector<double> weight;   // per cell: the summed firing strength of the labels of its own demand cell
+  std::vector<double> centres;   // cells x inputs, row-major (cell_centres order)
+  std::vector<double> values;    // cells x 2: steer and brake fractions
+  std::vector<double> weight;    // per cell: the summed firing strength of the labels of its own demand cell
   std::size_t from_labels = 0;   // rules of a cell with labels enough
   std::size_t from_nearest = 0;  // rules that took the nearest labelled cell's
   std::size_t from_prior = 0;    // rules of a brake_ratio term without labels

@@ -49,11 +49,11 @@ void check_terms(const std::string& engine, const std::string& what, const std::
   }
 }
 
-void check_range(const std::string& engine, const std::string& what, const std::string& variable,
-                 double minimum, double maximum) {
+void check_range(const std::string& engine, const std::string& what, const std::string& variable, double minimum,
+                 double maximum) {
   if (!(std::isfinite(minimum) && std::isfinite(maximum) && minimum < maximum)) {
-    fail(engine, fmt::format("{} '{}': range [{}, {}] must be finite with minimum < maximum", what,
-                             variable, minimum, maximum));
+    fail(engine, fmt::format("{} '{}': range [{}, {}] must be finite with minimum < maximum", what, variable, minimum,
+                             maximum));
   }
 }
 
@@ -64,9 +64,8 @@ void Workspace::restart() {
   std::fill(previous_.begin(), previous_.end(), std::numeric_limits<double>::quiet_NaN());
 }
 
-Engine::Engine(std::string name, std::vector<InputVariable> inputs,
-               std::vector<OutputVariable> outputs, std::vector<RuleBlock> rule_blocks,
-               std::string description)
+Engine::Engine(std::string name, std::vector<InputVariable> inputs, std::vector<OutputVariable> outputs,
+               std::vector<RuleBlock> rule_blocks, std::string description)
     : name_(std::move(name)),
       description_(std::move(description)),
       inputs_(std::move(inputs)),
@@ -97,13 +96,12 @@ void Engine::compile() {
     check_terms(name_, "input variable", v.name, v.terms, v.minimum, v.maximum);
     for (const Term& t : v.terms) {
       if (std::holds_alternative<Constant>(t.shape)) {
-        fail(name_, fmt::format("input variable '{}', term '{}': Constant terms are for outputs",
-                                v.name, t.name));
+        fail(name_, fmt::format("input variable '{}', term '{}': Constant terms are for outputs", v.name, t.name));
       }
     }
     c_inputs_.push_back({static_cast<std::uint32_t>(input_shapes_.size()),
-                         static_cast<std::uint32_t>(input_shapes_.size() + v.terms.size()),
-                         v.minimum, v.maximum, v.lock_range});
+                         static_cast<std::uint32_t>(input_shapes_.size() + v.terms.size()), v.minimum, v.maximum,
+                         v.lock_range});
     for (const Term& t : v.terms) input_shapes_.push_back(t.shape);
   }
 
@@ -111,23 +109,22 @@ void Engine::compile() {
     check_name("output variable", v.name);
     check_range(name_, "output variable", v.name, v.minimum, v.maximum);
     check_terms(name_, "output variable", v.name, v.terms, v.minimum, v.maximum);
-    const bool constant_terms = std::all_of(v.terms.begin(), v.terms.end(), [](const Term& t) {
-      return std::holds_alternative<Constant>(t.shape);
-    });
-    const bool any_constant = std::any_of(v.terms.begin(), v.terms.end(), [](const Term& t) {
-      return std::holds_alternative<Constant>(t.shape);
-    });
+    const bool constant_terms = std::all_of(v.terms.begin(), v.terms.end(),
+                                            [](const Term& t) { return std::holds_alternative<Constant>(t.shape); });
+    const bool any_constant = std::any_of(v.terms.begin(), v.terms.end(),
+                                          [](const Term& t) { return std::holds_alternative<Constant>(t.shape); });
     if (v.defuzzifier == Defuzzifier::centroid) {
       if (any_constant) {
         fail(name_, fmt::format("output variable '{}': Constant terms need the WeightedAverage "
-                                "defuzzifier", v.name));
+                                "defuzzifier",
+                                v.name));
       }
       if (v.aggregation == SNorm::none) {
         fail(name_, fmt::format("output variable '{}': Centroid needs an aggregation operator", v.name));
       }
       if (v.resolution < 1 || v.resolution > max_resolution) {
-        fail(name_, fmt::format("output variable '{}': resolution {} is not in [1, {}]", v.name,
-                                v.resolution, max_resolution));
+        fail(name_, fmt::format("output variable '{}': resolution {} is not in [1, {}]", v.name, v.resolution,
+                                max_resolution));
       }
     } else if (!constant_terms) {
       fail(name_, fmt::format("output variable '{}': WeightedAverage needs Constant terms", v.name));
@@ -210,8 +207,8 @@ void Engine::compile() {
           imp = imp == -1 ? this_imp : (imp == this_imp ? imp : -2);
         }
         ++conclusions_per_output[k.output];
-        conclusions_.push_back({static_cast<std::uint32_t>(k.output),
-                                output_term_begin[k.output] + static_cast<std::uint32_t>(k.term)});
+        conclusions_.push_back(
+            {static_cast<std::uint32_t>(k.output), output_term_begin[k.output] + static_cast<std::uint32_t>(k.term)});
       }
       c.conclusion_end = static_cast<std::uint32_t>(conclusions_.size());
       rules_.push_back(c);
@@ -273,8 +270,7 @@ Workspace Engine::make_workspace() const {
 
 std::span<const double> Engine::process(std::span<const double> inputs) {
   if (inputs.size() != inputs_.size()) {
-    throw std::invalid_argument(fmt::format("engine '{}' has {} inputs, got {}", name_,
-                                            inputs_.size(), inputs.size()));
+    throw std::invalid_argument(fmt::format("engine '{}' has {} inputs, got {}", name_, inputs_.size(), inputs.size()));
   }
   process(inputs.data(), own_.out_.data(), own_);
   return own_.out_;
@@ -282,8 +278,8 @@ std::span<const double> Engine::process(std::span<const double> inputs) {
 
 void Engine::process(const double* inputs, double* outputs, Workspace& ws) const {
   if (ws.mu_.size() != input_shapes_.size() || ws.degree_.size() != output_shapes_.size() ||
-      ws.entries_.size() != entry_capacity_ || ws.y_.size() < max_resolution_ ||
-      ws.stack_.size() < stack_depth_ || ws.last_.size() != outputs_.size()) {
+      ws.entries_.size() != entry_capacity_ || ws.y_.size() < max_resolution_ || ws.stack_.size() < stack_depth_ ||
+      ws.last_.size() != outputs_.size()) {
     throw std::invalid_argument(fmt::format("engine '{}': workspace was made by another engine", name_));
   }
   // Fuzzify: every input term once.
@@ -416,8 +412,8 @@ double Engine::centroid(std::size_t o, Workspace& ws) const {
     for (std::size_t i = 0; i < res; ++i) {
       double mu = 0.0;
       for (std::size_t k = 0; k < n; ++k) {
-        const double m = c.tabulated ? grid_mu_[grid_mu_begin_[e[k].term] + i]
-                                     : membership(output_shapes_[e[k].term], x[i]);
+        const double m =
+            c.tabulated ? grid_mu_[grid_mu_begin_[e[k].term] + i] : membership(output_shapes_[e[k].term], x[i]);
         mu = compute(v.aggregation, mu, compute(e[k].implication, m, e[k].degree));
       }
       y[i] = mu;

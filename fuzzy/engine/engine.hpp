@@ -97,10 +97,10 @@ class Engine {
   };
   struct CompiledOutput {
     std::uint32_t term_begin, term_end;
-    std::uint32_t entry_begin;      // this output's slice of Workspace::entries_
-    bool fold_terms;                // max aggregation with a single implication
-    TNorm implication;              // when fold_terms
-    std::size_t grid_begin;         // into grid_x_ / (per term) grid_mu_
+    std::uint32_t entry_begin;  // this output's slice of Workspace::entries_
+    bool fold_terms;            // max aggregation with a single implication
+    TNorm implication;          // when fold_terms
+    std::size_t grid_begin;     // into grid_x_ / (per term) grid_mu_
     bool tabulated;
   };
 

@@ -9,28 +9,71 @@ namespace {
 
 // Rule keywords, fuzzylite hedges, fuzzylite's FunctionFactory names, and the
 // FCL block tags (a variable called END_VAR would close its FCL block).
-constexpr std::string_view reserved[] = {
-    "if", "then", "is", "and", "or", "with", "not", "any", "very", "somewhat",
-    "seldom", "extremely", "gt", "ge", "eq", "neq", "le", "lt", "min", "max",
-    "acos", "asin", "atan", "ceil", "cos", "cosh", "exp", "abs", "fabs", "floor",
-    "log", "log10", "round", "sin", "sinh", "sqrt", "tan", "tanh", "log1p",
-    "acosh", "asinh", "atanh", "pow", "atan2", "fmod", "FUNCTION_BLOCK",
-    "END_FUNCTION_BLOCK", "VAR_INPUT", "VAR_OUTPUT", "END_VAR", "FUZZIFY",
-    "END_FUZZIFY", "DEFUZZIFY", "END_DEFUZZIFY", "RULEBLOCK", "END_RULEBLOCK"};
+constexpr std::string_view reserved[] = {"if",
+                                         "then",
+                                         "is",
+                                         "and",
+                                         "or",
+                                         "with",
+                                         "not",
+                                         "any",
+                                         "very",
+                                         "somewhat",
+                                         "seldom",
+                                         "extremely",
+                                         "gt",
+                                         "ge",
+                                         "eq",
+                                         "neq",
+                                         "le",
+                                         "lt",
+                                         "min",
+                                         "max",
+                                         "acos",
+                                         "asin",
+                                         "atan",
+                                         "ceil",
+                                         "cos",
+                                         "cosh",
+                                         "exp",
+                                         "abs",
+                                         "fabs",
+                                         "floor",
+                                         "log",
+                                         "log10",
+                                         "round",
+                                         "sin",
+                                         "sinh",
+                                         "sqrt",
+                                         "tan",
+                                         "tanh",
+                                         "log1p",
+                                         "acosh",
+                                         "asinh",
+                                         "atanh",
+                                         "pow",
+                                         "atan2",
+                                         "fmod",
+                                         "FUNCTION_BLOCK",
+                                         "END_FUNCTION_BLOCK",
+                                         "VAR_INPUT",
+                                         "VAR_OUTPUT",
+                                         "END_VAR",
+                                         "FUZZIFY",
+                                         "END_FUZZIFY",
+                                         "DEFUZZIFY",
+                                         "END_DEFUZZIFY",
+                                         "RULEBLOCK",
+                                         "END_RULEBLOCK"};
 
 }  // namespace
 
 std::string name_problem(std::string_view name) {
   if (name.empty()) return "name is empty";
-  const auto is_start = [](char c) {
-    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
-  };
-  const auto is_rest = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  };
+  const auto is_start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  const auto is_rest = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
   if (!is_start(name.front()) || !std::all_of(name.begin(), name.end(), is_rest)) {
-    return "name '" + std::string(name) +
-           "' is not an identifier (letters, digits and '_', not starting with a digit)";
+    return "name '" + std::string(name) + "' is not an identifier (letters, digits and '_', not starting with a digit)";
   }
   if (std::find(std::begin(reserved), std::end(reserved), name) != std::end(reserved)) {
     return "name '" + std::string(name) + "' is a reserved word in fuzzylite rules";

@@ -10,8 +10,8 @@
 namespace swerve::fuzzy {
 namespace {
 
-Rule chain_rule(const std::vector<Proposition>& propositions, Token::Kind op,
-                std::vector<Conclusion> consequent, double weight) {
+Rule chain_rule(const std::vector<Proposition>& propositions, Token::Kind op, std::vector<Conclusion> consequent,
+                double weight) {
   Rule rule;
   for (std::size_t i = 0; i < propositions.size(); ++i) {
     rule.antecedent.push_back({Token::Kind::proposition, propositions[i]});
@@ -61,8 +61,7 @@ std::size_t find_term(const std::vector<Term>& terms, std::string_view name) {
 }
 
 bool is_hedge(std::string_view token) {
-  return token == "very" || token == "somewhat" || token == "seldom" ||
-         token == "extremely" || token == "any";
+  return token == "very" || token == "somewhat" || token == "seldom" || token == "extremely" || token == "any";
 }
 
 [[noreturn]] void fail(const std::string& message) { throw InputError(message); }
@@ -76,8 +75,7 @@ int precedence(Token::Kind kind) {
   return 3;
 }
 
-std::vector<Token> parse_antecedent(const std::vector<std::string>& tokens,
-                                    const std::vector<InputVariable>& inputs,
+std::vector<Token> parse_antecedent(const std::vector<std::string>& tokens, const std::vector<InputVariable>& inputs,
                                     const std::vector<OutputVariable>& outputs) {
   // Shunting-yard; `stack` holds pending operators and '(' (as kind proposition).
   std::vector<Token> postfix;
@@ -122,8 +120,7 @@ std::vector<Token> parse_antecedent(const std::vector<std::string>& tokens,
     }
     if (tok == "and" || tok == "or") {
       const Token::Kind kind = tok == "and" ? Token::Kind::conjunction : Token::Kind::disjunction;
-      while (!stack.empty() && !stack.back().is_paren &&
-             precedence(stack.back().kind) >= precedence(kind)) {
+      while (!stack.empty() && !stack.back().is_paren && precedence(stack.back().kind) >= precedence(kind)) {
         postfix.push_back({stack.back().kind, {}});
         stack.pop_back();
       }
@@ -179,13 +176,11 @@ std::vector<Conclusion> parse_consequent(const std::vector<std::string>& tokens,
 
 }  // namespace
 
-Rule conjunction_rule(const std::vector<Proposition>& propositions,
-                      std::vector<Conclusion> consequent, double weight) {
+Rule conjunction_rule(const std::vector<Proposition>& propositions, std::vector<Conclusion> consequent, double weight) {
   return chain_rule(propositions, Token::Kind::conjunction, std::move(consequent), weight);
 }
 
-Rule disjunction_rule(const std::vector<Proposition>& propositions,
-                      std::vector<Conclusion> consequent, double weight) {
+Rule disjunction_rule(const std::vector<Proposition>& propositions, std::vector<Conclusion> consequent, double weight) {
   return chain_rule(propositions, Token::Kind::disjunction, std::move(consequent), weight);
 }
 
@@ -202,8 +197,8 @@ Rule parse_rule(std::string_view text, const std::vector<InputVariable>& inputs,
   while (with < tokens.size() && tokens[with] != "with") ++with;
 
   Rule rule;
-  rule.antecedent = parse_antecedent({tokens.begin() + 1, tokens.begin() + static_cast<std::ptrdiff_t>(then)},
-                                     inputs, outputs);
+  rule.antecedent =
+      parse_antecedent({tokens.begin() + 1, tokens.begin() + static_cast<std::ptrdiff_t>(then)}, inputs, outputs);
   rule.consequent = parse_consequent(
       {tokens.begin() + static_cast<std::ptrdiff_t>(then) + 1, tokens.begin() + static_cast<std::ptrdiff_t>(with)},
       outputs);

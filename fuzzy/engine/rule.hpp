@@ -49,10 +49,10 @@ struct RuleBlock {
 };
 
 // `p1 and p2 and ...` (left-associative) / `p1 or p2 or ...`.
-Rule conjunction_rule(const std::vector<Proposition>& propositions,
-                      std::vector<Conclusion> consequent, double weight = 1.0);
-Rule disjunction_rule(const std::vector<Proposition>& propositions,
-                      std::vector<Conclusion> consequent, double weight = 1.0);
+Rule conjunction_rule(const std::vector<Proposition>& propositions, std::vector<Conclusion> consequent,
+                      double weight = 1.0);
+Rule disjunction_rule(const std::vector<Proposition>& propositions, std::vector<Conclusion> consequent,
+                      double weight = 1.0);
 
 // fuzzylite's rule syntax: `if a is x and (b is not y or c is z) then o is t
 // and p is u with 0.5`. Throws InputError with a message naming the problem

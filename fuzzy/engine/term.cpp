@@ -40,9 +40,7 @@ Interval peak(const Discrete& t) {
   if (t.xy.back().second == best) out.hi = infinity;
   return out;
 }
-Interval peak(const GaussianProduct& t) {
-  return {std::min(t.mean_a, t.mean_b), std::max(t.mean_a, t.mean_b)};
-}
+Interval peak(const GaussianProduct& t) { return {std::min(t.mean_a, t.mean_b), std::max(t.mean_a, t.mean_b)}; }
 Interval peak(const PiShape& t) { return {t.top_left, t.top_right}; }
 Interval peak(const Ramp& t) { return t.start < t.end ? Interval{t.end, infinity} : Interval{-infinity, t.end}; }
 Interval peak(const Rectangle& t) { return {t.start, t.end}; }
@@ -117,7 +115,9 @@ std::string own_problem(const PiShape& t) {
              ? std::string()
              : "PiShape needs bottom_left < top_left <= top_right < bottom_right";
 }
-std::string own_problem(const Ramp& t) { return t.start != t.end ? std::string() : "Ramp start must differ from its end"; }
+std::string own_problem(const Ramp& t) {
+  return t.start != t.end ? std::string() : "Ramp start must differ from its end";
+}
 std::string own_problem(const Rectangle& t) {
   return t.start <= t.end ? std::string() : "Rectangle start must not exceed its end";
 }

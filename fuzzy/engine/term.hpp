@@ -24,9 +24,7 @@ namespace swerve::fuzzy {
 inline constexpr double fl_macheps = 1e-6;
 
 // fuzzylite's Op::isEq/isLt/isLE/isGt/isGE (two NaNs count as equal).
-inline bool fl_eq(double a, double b) {
-  return a == b || std::abs(a - b) < fl_macheps || (a != a && b != b);
-}
+inline bool fl_eq(double a, double b) { return a == b || std::abs(a - b) < fl_macheps || (a != a && b != b); }
 inline bool fl_lt(double a, double b) { return !fl_eq(a, b) && a < b; }
 inline bool fl_le(double a, double b) { return fl_eq(a, b) || a < b; }
 inline bool fl_gt(double a, double b) { return !fl_eq(a, b) && a > b; }
@@ -180,9 +178,9 @@ struct ZShape {
 };
 
 // The first four keep their indices (engines and tests switch on them).
-using Shape = std::variant<Triangle, Trapezoid, Gaussian, Constant, Bell, Binary, Concave, Cosine, Discrete,
-                           GaussianProduct, PiShape, Ramp, Rectangle, SShape, Sigmoid, SigmoidDifference,
-                           SigmoidProduct, Spike, ZShape>;
+using Shape =
+    std::variant<Triangle, Trapezoid, Gaussian, Constant, Bell, Binary, Concave, Cosine, Discrete, GaussianProduct,
+                 PiShape, Ramp, Rectangle, SShape, Sigmoid, SigmoidDifference, SigmoidProduct, Spike, ZShape>;
 
 struct Term {
   std::string name;
@@ -219,8 +217,7 @@ inline double membership(const Trapezoid& t, double x) {
 
 inline double membership(const Gaussian& g, double x) {
   if (x != x) return x;
-  return g.height * std::exp((-(x - g.mean) * (x - g.mean)) /
-                             (2.0 * g.standard_deviation * g.standard_deviation));
+  return g.height * std::exp((-(x - g.mean) * (x - g.mean)) / (2.0 * g.standard_deviation * g.standard_deviation));
 }
 
 inline double membership(const Constant& k, double) { return k.value; }
@@ -285,17 +282,23 @@ inline double membership(const GaussianProduct& t, double x) {
 inline double membership(const PiShape& t, double x) {
   if (x != x) return x;
   double s;
-  if (fl_le(x, t.bottom_left)) s = 0.0;
+  if (fl_le(x, t.bottom_left))
+    s = 0.0;
   else if (fl_le(x, 0.5 * (t.bottom_left + t.top_left)))
     s = 2.0 * std::pow((x - t.bottom_left) / (t.top_left - t.bottom_left), 2);
-  else if (fl_lt(x, t.top_left)) s = 1.0 - 2.0 * std::pow((x - t.top_left) / (t.top_left - t.bottom_left), 2);
-  else s = 1.0;
+  else if (fl_lt(x, t.top_left))
+    s = 1.0 - 2.0 * std::pow((x - t.top_left) / (t.top_left - t.bottom_left), 2);
+  else
+    s = 1.0;
   double z;
-  if (fl_le(x, t.top_right)) z = 1.0;
+  if (fl_le(x, t.top_right))
+    z = 1.0;
   else if (fl_le(x, 0.5 * (t.top_right + t.bottom_right)))
     z = 1.0 - 2.0 * std::pow((x - t.top_right) / (t.bottom_right - t.top_right), 2);
-  else if (fl_lt(x, t.bottom_right)) z = 2.0 * std::pow((x - t.bottom_right) / (t.bottom_right - t.top_right), 2);
-  else z = 0.0;
+  else if (fl_lt(x, t.bottom_right))
+    z = 2.0 * std::pow((x - t.bottom_right) / (t.bottom_right - t.top_right), 2);
+  else
+    z = 0.0;
   return t.height * s * z;
 }
 

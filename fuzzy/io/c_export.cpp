@@ -371,7 +371,8 @@ void @process(const @real in[@INPUTS], @real out[@OUTPUTS], @state* state) {
 )";
 
 std::string replace_all(std::string s, std::string_view from, std::string_view to) {
-  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+  for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size())
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -432,10 +433,12 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
       for (std::size_t k = 0; k < rule.antecedent.size(); ++k) {
         const Token& token = rule.antecedent[k];
         const bool want_proposition = k == 0 || k % 2 == 1;
-        chain = chain && (want_proposition ? token.kind == Token::Kind::proposition
-                                           : token.kind == Token::Kind::conjunction);
-        if (token.kind == Token::Kind::conjunction) ops.push_back(op_and);
-        else if (token.kind == Token::Kind::disjunction) ops.push_back(op_or);
+        chain = chain &&
+                (want_proposition ? token.kind == Token::Kind::proposition : token.kind == Token::Kind::conjunction);
+        if (token.kind == Token::Kind::conjunction)
+          ops.push_back(op_and);
+        else if (token.kind == Token::Kind::disjunction)
+          ops.push_back(op_or);
         else {
           const Proposition& p = token.proposition;
           ops.push_back((term_begin[p.input] + static_cast<unsigned>(p.term)) | (p.negated ? negated_bit : 0u));
@@ -475,9 +478,10 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
     if (!weighted) {
       const std::size_t res = static_cast<std::size_t>(v.resolution);
       if (res * (v.terms.size() + 1) > max_table_values) {
-        throw InputError(fmt::format("C export: output '{}' would need {} table values (resolution {} x {} terms); "
-                                     "at most {}", v.name, res * (v.terms.size() + 1), res, v.terms.size(),
-                                     max_table_values));
+        throw InputError(
+            fmt::format("C export: output '{}' would need {} table values (resolution {} x {} terms); "
+                        "at most {}",
+                        v.name, res * (v.terms.size() + 1), res, v.terms.size(), max_table_values));
       }
       resolution = std::max(resolution, res);
       const double dx = (v.maximum - v.minimum) / v.resolution;
@@ -499,12 +503,11 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
       support_begin[global] = first < last ? first : 0;
       support_end[global] = first < last ? last : 0;
     }
-    outputs.push_back(fmt::format("{{{}u, {}u, {}u, {}, {}, {}, {}, {}u, {}, {}, {}, {}, {}, {}}} /* {} */",
-                                  output_term_begin[o], output_term_begin[o] + v.terms.size(), entry_begin,
-                                  fold ? 1 : 0, fold ? implication_of[o] : 1, static_cast<int>(v.aggregation),
-                                  weighted ? 1 : 0, grid_begin, weighted ? 0 : v.resolution, lit(v.minimum),
-                                  lit(v.maximum), lit(v.default_value), v.lock_range ? 1 : 0,
-                                  v.lock_previous ? 1 : 0, v.name));
+    outputs.push_back(fmt::format(
+        "{{{}u, {}u, {}u, {}, {}, {}, {}, {}u, {}, {}, {}, {}, {}, {}}} /* {} */", output_term_begin[o],
+        output_term_begin[o] + v.terms.size(), entry_begin, fold ? 1 : 0, fold ? implication_of[o] : 1,
+        static_cast<int>(v.aggregation), weighted ? 1 : 0, grid_begin, weighted ? 0 : v.resolution, lit(v.minimum),
+        lit(v.maximum), lit(v.default_value), v.lock_range ? 1 : 0, v.lock_previous ? 1 : 0, v.name));
   }
 
   const std::string p(prefix);
@@ -536,19 +539,21 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
       fmt::arg("ni", e.inputs().size()), fmt::arg("no", e.outputs().size()), fmt::arg("real", real_type));
 
   std::string& s = out.source;
-  s = fmt::format("/* {p}.c: written by swerve export from the engine '{name}'; see {p}.h. */\n"
-                  "#include <math.h>\n\n#include \"{p}.h\"\n\n"
-                  "typedef {p}_real real;\n",
-                  fmt::arg("p", p), fmt::arg("name", e.name()));
+  s = fmt::format(
+      "/* {p}.c: written by swerve export from the engine '{name}'; see {p}.h. */\n"
+      "#include <math.h>\n\n#include \"{p}.h\"\n\n"
+      "typedef {p}_real real;\n",
+      fmt::arg("p", p), fmt::arg("name", e.name()));
   if (real == CReal::float64) {
     s += "#define FABS fabs\n#define EXP exp\n#define POW pow\n#define COS cos\n#define ATAN atan\n";
   } else {
     s += "#define FABS fabsf\n#define EXP expf\n#define POW powf\n#define COS cosf\n#define ATAN atanf\n";
   }
-  s += fmt::format("\n#define INPUT_TERMS {}\n#define OUTPUT_TERMS {}\n#define RULES {}\n#define ENTRIES {}\n"
-                   "#define RESOLUTION {}\n#define STACK {}\n#define AND {}u\n#define OR {}u\n#define NEGATED {}u\n\n",
-                   std::max<std::size_t>(input_terms.size(), 1), std::max<unsigned>(output_terms, 1), rules.size(),
-                   std::max<std::size_t>(entries, 1), resolution, stack_depth, op_and, op_or, negated_bit);
+  s += fmt::format(
+      "\n#define INPUT_TERMS {}\n#define OUTPUT_TERMS {}\n#define RULES {}\n#define ENTRIES {}\n"
+      "#define RESOLUTION {}\n#define STACK {}\n#define AND {}u\n#define OR {}u\n#define NEGATED {}u\n\n",
+      std::max<std::size_t>(input_terms.size(), 1), std::max<unsigned>(output_terms, 1), rules.size(),
+      std::max<std::size_t>(entries, 1), resolution, stack_depth, op_and, op_or, negated_bit);
   s += fmt::format("const char* const {}_input_names[{}] = {{{}}};\n", p, e.inputs().size(), quoted_names(e.inputs()));
   s += fmt::format("const char* const {}_output_names[{}] = {{{}}};\n\n", p, e.outputs().size(),
                    quoted_names(e.outputs()));

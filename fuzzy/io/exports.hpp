@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzzy/io/c_export.hpp"
 #include "fuzzy/engine/engine.hpp"
+#include "fuzzy/io/c_export.hpp"
 
 namespace swerve::fuzzy {
 

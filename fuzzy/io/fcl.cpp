@@ -53,9 +53,12 @@ std::string to_fcl(const Engine& e) {
     if (v.aggregation != SNorm::none) s += fmt::format("  ACCU : {};\n", names(v.aggregation).fcl);
     // fuzzylite: LOCK sets lock-previous outright, DEFAULT's "| NC" only adds
     // to it, so the locks go on their own line and DEFAULT stays plain.
-    if (v.lock_previous && v.lock_range) s += "  LOCK : PREVIOUS | RANGE;\n";
-    else if (v.lock_previous) s += "  LOCK : PREVIOUS;\n";
-    else if (v.lock_range) s += "  LOCK : RANGE;\n";
+    if (v.lock_previous && v.lock_range)
+      s += "  LOCK : PREVIOUS | RANGE;\n";
+    else if (v.lock_previous)
+      s += "  LOCK : PREVIOUS;\n";
+    else if (v.lock_range)
+      s += "  LOCK : RANGE;\n";
     s += fmt::format("  DEFAULT := {};\n", format_number(v.default_value));
     s += "END_DEFUZZIFY\n";
   }

@@ -54,14 +54,17 @@ std::string fis_term(const Engine& e, const std::string& variable, bool input, d
           // As a trapezoid a <= b <= c <= d; MATLAB needs a < b <= c < d, finite.
           const bool triangle = std::is_same_v<S, Triangle>;
           double a = s.a, b = s.b, c, d;
-          if constexpr (std::is_same_v<S, Triangle>) c = s.b, d = s.c;
-          else c = s.c, d = s.d;
+          if constexpr (std::is_same_v<S, Triangle>)
+            c = s.b, d = s.c;
+          else
+            c = s.c, d = s.d;
           // fuzzylite: an infinite outer vertex makes the whole side 1.
           if (a == -infinity) a = far_left - width, b = far_left;
           if (d == infinity) c = far_right, d = far_right + width;
           if (!input && a == b && a == minimum) a = minimum - width;
           if (!input && c == d && d == maximum) d = maximum + width;
-          if (a == b || c == d) refuse("a vertical edge (a == b or c == d), which MATLAB's trimf and trapmf cannot draw");
+          if (a == b || c == d)
+            refuse("a vertical edge (a == b or c == d), which MATLAB's trimf and trapmf cannot draw");
           if (triangle && b == c) return mf("trimf", {a, b, d});
           return mf("trapmf", {a, b, c, d});
         } else if constexpr (std::is_same_v<S, Gaussian>) {
@@ -129,8 +132,8 @@ std::string to_fis(const Engine& e) {
 
   for (std::size_t i = 0; i < e.inputs().size(); ++i) {
     const InputVariable& v = e.inputs()[i];
-    s += fmt::format("\n[Input{}]\nName='{}'\nRange=[{}]\nNumMFs={}\n", i + 1, v.name,
-                     numbers({v.minimum, v.maximum}), v.terms.size());
+    s += fmt::format("\n[Input{}]\nName='{}'\nRange=[{}]\nNumMFs={}\n", i + 1, v.name, numbers({v.minimum, v.maximum}),
+                     v.terms.size());
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
       s += fmt::format("MF{}={}\n", t + 1, fis_term(e, v.name, true, v.minimum, v.maximum, v.terms[t]));
     }
@@ -159,7 +162,8 @@ std::string to_fis(const Engine& e) {
     }
     if (has_and && has_or) reject(e, fmt::format("rule {} mixes 'and' with 'or'", r + 1));
     for (const Conclusion& c : rule.consequent) {
-      if (out[c.output] != 0) reject(e, fmt::format("rule {} names output '{}' twice", r + 1, e.outputs()[c.output].name));
+      if (out[c.output] != 0)
+        reject(e, fmt::format("rule {} names output '{}' twice", r + 1, e.outputs()[c.output].name));
       out[c.output] = static_cast<long>(c.term + 1);
     }
     std::string line;

@@ -86,8 +86,7 @@ class FllReader {
     close_section();
     if (!seen_engine_) fail_at(1, "missing 'Engine: <name>' line");
     try {
-      return Engine(engine_name_, std::move(inputs_), std::move(outputs_), std::move(blocks_),
-                    description_);
+      return Engine(engine_name_, std::move(inputs_), std::move(outputs_), std::move(blocks_), description_);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", filename_, e.what()));
     }
@@ -146,14 +145,13 @@ class FllReader {
 
   // Checks that needed the whole section (its range may follow its terms).
   void close_section() {
-    const auto check = [&](const std::string& variable, const std::vector<Term>& terms, double minimum,
-                           double maximum, bool has_range) {
+    const auto check = [&](const std::string& variable, const std::vector<Term>& terms, double minimum, double maximum,
+                           bool has_range) {
       if (!has_range) fail_at(section_line_, fmt::format("variable '{}' has no 'range'", variable));
       for (std::size_t i = 0; i < terms.size(); ++i) {
         if (!peak_within(terms[i].shape, minimum, maximum)) {
-          fail_at(term_lines_[i], fmt::format("term '{}' outside its range [{}, {}] of variable '{}'",
-                                              terms[i].name, format_number(minimum),
-                                              format_number(maximum), variable));
+          fail_at(term_lines_[i], fmt::format("term '{}' outside its range [{}, {}] of variable '{}'", terms[i].name,
+                                              format_number(minimum), format_number(maximum), variable));
         }
       }
     };
@@ -172,8 +170,10 @@ class FllReader {
   }
 
   bool is_variable_name_taken(const std::string& n) const {
-    for (const auto& v : inputs_) if (v.name == n) return true;
-    for (const auto& v : outputs_) if (v.name == n) return true;
+    for (const auto& v : inputs_)
+      if (v.name == n) return true;
+    for (const auto& v : outputs_)
+      if (v.name == n) return true;
     return false;
   }
 
@@ -236,23 +236,31 @@ class FllReader {
     }
 
     switch (section_) {
-      case Section::none:
-        fail(fmt::format("unknown keyword '{}' outside a block", key));
+      case Section::none: fail(fmt::format("unknown keyword '{}' outside a block", key));
       case Section::input: {
         InputVariable& v = inputs_.back();
-        if (key == "range") range(value, v.minimum, v.maximum);
-        else if (key == "lock-range") v.lock_range = boolean(value, key);
-        else if (key == "term") term(value, v.terms);
-        else fail(fmt::format("unknown keyword '{}' in InputVariable '{}'", key, v.name));
+        if (key == "range")
+          range(value, v.minimum, v.maximum);
+        else if (key == "lock-range")
+          v.lock_range = boolean(value, key);
+        else if (key == "term")
+          term(value, v.terms);
+        else
+          fail(fmt::format("unknown keyword '{}' in InputVariable '{}'", key, v.name));
         return;
       }
       case Section::output: {
         OutputVariable& v = outputs_.back();
-        if (key == "range") range(value, v.minimum, v.maximum);
-        else if (key == "lock-range") v.lock_range = boolean(value, key);
-        else if (key == "lock-previous" || key == "lock-valid") v.lock_previous = boolean(value, key);
-        else if (key == "default") v.default_value = number(value, key);
-        else if (key == "term") term(value, v.terms);
+        if (key == "range")
+          range(value, v.minimum, v.maximum);
+        else if (key == "lock-range")
+          v.lock_range = boolean(value, key);
+        else if (key == "lock-previous" || key == "lock-valid")
+          v.lock_previous = boolean(value, key);
+        else if (key == "default")
+          v.default_value = number(value, key);
+        else if (key == "term")
+          term(value, v.terms);
         else if (key == "aggregation" || key == "accumulation") {
           if (!parse_fll_name(value, v.aggregation)) fail(fmt::format("unsupported aggregation '{}'", value));
         } else if (key == "defuzzifier") {
@@ -330,9 +338,7 @@ class FllReader {
 
 }  // namespace
 
-Engine read_fll(std::string_view text, std::string_view filename) {
-  return FllReader(filename).read(text);
-}
+Engine read_fll(std::string_view text, std::string_view filename) { return FllReader(filename).read(text); }
 
 std::string read_fll_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -346,8 +352,8 @@ std::string read_fll_text(const std::string& path) {
   if (text.starts_with("\x89HDF\r\n\x1a\n"))
     throw InputError(fmt::format("{}: is an HDF5 file, not a rulebase (give the .fll file swerve fit writes)", path));
   if (text.find("Engine:") == std::string::npos)
-    throw InputError(fmt::format("{}: not an FLL rulebase (no 'Engine:' line; give the .fll file swerve fit writes)",
-                                 path));
+    throw InputError(
+        fmt::format("{}: not an FLL rulebase (no 'Engine:' line; give the .fll file swerve fit writes)", path));
   return text;
 }
 

@@ -26,9 +26,12 @@ T make(const std::vector<double>& p) {
     return d;
   } else {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
-      if constexpr (has_height<T>) return T{p[I]..., p.size() > arity<T> ? p[arity<T>] : 1.0};
-      else return T{p[I]...};
-    }(std::make_index_sequence<arity<T>>{});
+      if constexpr (has_height<T>)
+        return T{p[I]..., p.size() > arity<T> ? p[arity<T>] : 1.0};
+      else
+        return T{p[I]...};
+    }
+    (std::make_index_sequence<arity<T>>{});
   }
 }
 
@@ -40,8 +43,9 @@ std::string arity_problem(const std::vector<double>& p) {
   } else {
     constexpr std::size_t n = arity<T>;
     if (p.size() == n || (has_height<T> && p.size() == n + 1)) return {};
-    return has_height<T> ? fmt::format("{} takes {} parameters (+ optional height), found {}", T::fll_class, n, p.size())
-                         : fmt::format("{} takes {} parameter(s), found {}", T::fll_class, n, p.size());
+    return has_height<T>
+               ? fmt::format("{} takes {} parameters (+ optional height), found {}", T::fll_class, n, p.size())
+               : fmt::format("{} takes {} parameter(s), found {}", T::fll_class, n, p.size());
   }
 }
 
@@ -51,7 +55,8 @@ std::string parse_as(const std::string& name, const std::vector<double>& p, Shap
     std::string known;
     [&]<std::size_t... K>(std::index_sequence<K...>) {
       ((known += (K ? ", " : "") + std::string(std::variant_alternative_t<K, Shape>::fll_class)), ...);
-    }(std::make_index_sequence<std::variant_size_v<Shape>>{});
+    }
+    (std::make_index_sequence<std::variant_size_v<Shape>>{});
     return fmt::format("unsupported term class '{}' (known: {})", name, known);
   } else {
     using T = std::variant_alternative_t<I, Shape>;

@@ -12,7 +12,6 @@ std::string shape_parameters(const Shape& s);
 
 // Builds a shape from fuzzylite's class name and parameters; returns an
 // empty string on success or the problem.
-std::string parse_shape(const std::string& class_name, const std::vector<double>& parameters,
-                        Shape& out);
+std::string parse_shape(const std::string& class_name, const std::vector<double>& parameters, Shape& out);
 
 }  // namespace swerve::fuzzy

@@ -75,7 +75,8 @@ struct ClosedLoopTuneResult {
 };
 
 // InputError for an empty grid or invalid settings.
-ClosedLoopTuneResult tune_closed_loop(const TermLayout& layout, const Engine& rules, std::span<const double> start_genes,
-                                      const Grid& scenarios, const ClosedLoopTuneOptions& options);
+ClosedLoopTuneResult tune_closed_loop(const TermLayout& layout, const Engine& rules,
+                                      std::span<const double> start_genes, const Grid& scenarios,
+                                      const ClosedLoopTuneOptions& options);
 
 }  // namespace swerve::fuzzy

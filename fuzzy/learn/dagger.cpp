@@ -27,7 +27,8 @@ void validate(const DaggerOptions& o) {
   if (!(o.label_weight > 0.0))
     throw InputError(fmt::format("--dagger-label-weight: must be > 0 (got {})", o.label_weight));
   if (!(o.label_lookahead_s >= 0.0 && o.label_lookahead_s <= 1.0))
-    throw InputError(fmt::format("--dagger-label-lookahead-s: must be between 0 and 1 s (got {})", o.label_lookahead_s));
+    throw InputError(
+        fmt::format("--dagger-label-lookahead-s: must be between 0 and 1 s (got {})", o.label_lookahead_s));
   if (!(o.trajectory_weight >= 0.0))
     throw InputError(fmt::format("--dagger-trajectory-weight: must be >= 0 (got {})", o.trajectory_weight));
   validate(o.randomise);
@@ -112,17 +113,19 @@ std::vector<Replay> replay(const Engine& engine, const Grid& scenarios, const Cl
     std::vector<Visit> candidates;
     FuzzyController controller(engine, binding);
     const ClosedLoopSettings drawn = randomised(loop, randomise, case_seed(mix64(loop.seed + iteration), c));
-    const DriverRun run = run_closed_loop(c, settings, horizon_s, controller, drawn, [&](const Simulator& sim, const RunMetrics& so_far) {
-      if (states == 0 || sim.steps() == 0 || sim.steps() % every != 0 || sim.stopped() || sim.time_s() > last_s) return;
-      if (sim.state().vx_mps < 1.0) return;
-      CaseSpec from = case_from(c, sim, so_far);
-      try {  // a car that has spun round is past helping, and no case starts from there
-        validate(from);
-      } catch (const InputError&) {
-        return;
-      }
-      candidates.push_back({i, sim.time_s(), std::move(from)});
-    });
+    const DriverRun run =
+        run_closed_loop(c, settings, horizon_s, controller, drawn, [&](const Simulator& sim, const RunMetrics& so_far) {
+          if (states == 0 || sim.steps() == 0 || sim.steps() % every != 0 || sim.stopped() || sim.time_s() > last_s)
+            return;
+          if (sim.state().vx_mps < 1.0) return;
+          CaseSpec from = case_from(c, sim, so_far);
+          try {  // a car that has spun round is past helping, and no case starts from there
+            validate(from);
+          } catch (const InputError&) {
+            return;
+          }
+          candidates.push_back({i, sim.time_s(), std::move(from)});
+        });
     Replay& r = out[i];
     r.assessment = run.assessment;
     r.cost = run_cost(run);
@@ -159,10 +162,10 @@ Grid label_grid(const std::vector<Visit>& visits, const Grid& scenarios, const s
     g.continuations.push_back(std::move(planned));
   }
   g.file = fmt::format("DAgger iteration {}", iteration);
-  g.text = fmt::format("# DAgger iteration {} on {} ({} scenarios): {} visited states\n# states digest {}\n"
-                       "# settings {}\n",
-                       iteration, scenarios.name, scenarios.cases.size(), visits.size(), text_digest(states),
-                       settings_json(g.settings));
+  g.text = fmt::format(
+      "# DAgger iteration {} on {} ({} scenarios): {} visited states\n# states digest {}\n"
+      "# settings {}\n",
+      iteration, scenarios.name, scenarios.cases.size(), visits.size(), text_digest(states), settings_json(g.settings));
   return g;
 }
 
@@ -175,7 +178,8 @@ std::size_t append_labels(TrainingSet& set, const std::filesystem::path& labels,
                           const Grid& scenarios, std::size_t iteration, double weight, double lookahead_s) {
   const h5::File f = h5::File::open_read(labels);
   const h5::Table t = h5::read_table(f.root(), "summary");
-  if (t.rows() != visits.size()) throw InputError(fmt::format("{}: {} cases, expected {}", labels.string(), t.rows(), visits.size()));
+  if (t.rows() != visits.size())
+    throw InputError(fmt::format("{}: {} cases, expected {}", labels.string(), t.rows(), visits.size()));
   const VehicleConfig& cfg = scenarios.settings.vehicle;
   const auto& case_index = summary_column<std::uint64_t>(t, "case_index", labels);
   const auto& success = summary_column<std::uint8_t>(t, "success", labels);

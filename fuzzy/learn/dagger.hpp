@@ -45,7 +45,7 @@
 namespace swerve::fuzzy {
 
 struct DaggerOptions {
-  std::size_t iterations = 3;          // >= 1: rounds of labelling (K + 1 fits)
+  std::size_t iterations = 3;  // >= 1: rounds of labelling (K + 1 fits)
   std::size_t states_per_scenario = 6;
   double label_weight = 20.0;
   // What the dataset's trajectory samples weigh in the labels structure's
@@ -61,7 +61,7 @@ struct DaggerOptions {
   // under them.
   SensingRandomisation randomise;
   FitOptions fit;
-  SweepOptions sweep;                  // threads, progress, stop; resume is always on
+  SweepOptions sweep;  // threads, progress, stop; resume is always on
 };
 
 // InputError naming the command-line option of the first setting out of range.
@@ -78,9 +78,9 @@ struct DaggerIteration {
   std::size_t iteration = 0;  // k: fitted on T_k
   std::size_t samples = 0;    // in T_k
   std::size_t rules_from_labels = 0, rules_from_prior = 0;
-  ClosedLoopScore training;   // the rulebase on the scenarios
-  std::size_t states = 0;     // visited states solved again (0 after the last fit)
-  std::size_t labels = 0;     // labels appended to T_{k+1} (one per state)
+  ClosedLoopScore training;         // the rulebase on the scenarios
+  std::size_t states = 0;           // visited states solved again (0 after the last fit)
+  std::size_t labels = 0;           // labels appended to T_{k+1} (one per state)
   std::size_t label_successes = 0;  // of them, from a re-solve that succeeded
   double replay_wall_s = 0.0, label_wall_s = 0.0, fit_wall_s = 0.0;
   bool labels_resumed = false;  // the labels were already in DIR
@@ -88,11 +88,11 @@ struct DaggerIteration {
 
 struct DaggerResult {
   std::vector<DaggerIteration> iterations;
-  std::size_t best = 0;     // index into iterations
+  std::size_t best = 0;          // index into iterations
   std::optional<FitResult> fit;  // the best iteration's (set on return)
-  TrainingSet best_set;     // T_best: `swerve fit` on it gives the same rulebase
-  TrainingSet set;          // every label of every iteration
-  bool interrupted = false;  // a stop request ended it; what was committed stays in DIR
+  TrainingSet best_set;          // T_best: `swerve fit` on it gives the same rulebase
+  TrainingSet set;               // every label of every iteration
+  bool interrupted = false;      // a stop request ended it; what was committed stays in DIR
 };
 
 // `dataset`: the source of `base`; the scenarios found in it (same case

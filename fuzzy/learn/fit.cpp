@@ -21,7 +21,7 @@ namespace swerve::fuzzy {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double output_margin = 2.5;    // output range beyond the end centres, in spacings
+constexpr double output_margin = 2.5;  // output range beyond the end centres, in spacings
 
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -141,9 +141,8 @@ struct StructureName {
   FitStructure structure;
   std::string_view name;
 };
-constexpr StructureName structure_names[] = {{FitStructure::labels, "labels"},
-                                              {FitStructure::wang_mendel, "wang-mendel"},
-                                              {FitStructure::cascade, "cascade"}};
+constexpr StructureName structure_names[] = {
+    {FitStructure::labels, "labels"}, {FitStructure::wang_mendel, "wang-mendel"}, {FitStructure::cascade, "cascade"}};
 }  // namespace
 
 bool on_cascade_inputs(FitStructure s) { return s == FitStructure::cascade || s == FitStructure::labels; }
@@ -188,7 +187,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     push_brake.push_back(set.push_brake_n[i] / set.output_scales[i * output_count + 1]);
     for (std::size_t j : inputs) x.push_back(set.features[i * feature_count + j]);
     for (std::size_t k = 0; k < output_count; ++k)
-      y.push_back(set.outputs[i * output_count + k] / (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
+      y.push_back(set.outputs[i * output_count + k] /
+                  (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
   }
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
   if (cascade_grid && (inputs != grid_fit_inputs(o.structure) || !o.fraction_outputs))
@@ -242,7 +242,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   wm.engine_name = o.engine_name;
   wm.resolution = 100;  // what FIS and FCL can express
   std::vector<double> cell_x, cell_y;
-  if (cascade_grid) {  // the law (cascade: at every cell; labels: the prior); track_limit from the optimiser's peak turn
+  if (cascade_grid) {  // the law (cascade: at every cell; labels: the prior); track_limit from the optimiser's peak
+                       // turn
     rep.cascade_law = o.cascade_law.value_or(CascadeLaw{});
     if (!o.cascade_law) {
       const std::optional<double> limit = fit_track_limit(set, VehicleParams{}.gravity_mps2);
@@ -260,24 +261,25 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     cell_y = cells.values;
   }
   const bool from_cells = cascade_grid;
-  const Engine wm_engine = from_cells ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm)
-                                      : wang_mendel(in_vars, out_vars, x, y, wm);
+  const Engine wm_engine =
+      from_cells ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm) : wang_mendel(in_vars, out_vars, x, y, wm);
   // Same rules, outputs on symmetric triangles in the widened range.
   std::vector<OutputVariable> outs = wm_engine.outputs();
   for (std::size_t k = 0; k < outs.size(); ++k) {
     outs[k].minimum = L.outputs[k].lo - output_margin * L.outputs[k].spacing();
     outs[k].maximum = L.outputs[k].hi + output_margin * L.outputs[k].spacing();
   }
-  Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
-               o.structure == FitStructure::labels
-                   ? "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's "
-                     "plans achieve over their next push there, or in the nearest labelled cell; the demand steered for by a "
-                     "yaw loop); inputs side-normalised to a left evasion"
-               : o.structure == FitStructure::cascade
-                   ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
-                     "tuned by DE); inputs side-normalised to a left evasion"
-                   : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
-                     "left evasion");
+  Engine rules(
+      o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
+      o.structure == FitStructure::labels
+          ? "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's "
+            "plans achieve over their next push there, or in the nearest labelled cell; the demand steered for by a "
+            "yaw loop); inputs side-normalised to a left evasion"
+      : o.structure == FitStructure::cascade
+          ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
+            "tuned by DE); inputs side-normalised to a left evasion"
+          : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
+            "left evasion");
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);
   rep.rule_count = baseline.rule_count();
@@ -286,7 +288,8 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
 
   // Tuning on an evenly strided subset of the training samples.
   TuneProblem problem{L, rules, {}, {}, steer_max, brake_max};
-  const std::size_t stride = std::max<std::size_t>(1, (rep.training_samples + o.tune_samples - 1) / std::max<std::size_t>(1, o.tune_samples));
+  const std::size_t stride =
+      std::max<std::size_t>(1, (rep.training_samples + o.tune_samples - 1) / std::max<std::size_t>(1, o.tune_samples));
   for (std::size_t i = 0; i < rep.training_samples; i += stride) {
     problem.x.insert(problem.x.end(), x.begin() + i * ni, x.begin() + (i + 1) * ni);
     problem.y.insert(problem.y.end(), y.begin() + i * output_count, y.begin() + (i + 1) * output_count);

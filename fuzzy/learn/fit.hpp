@@ -71,7 +71,7 @@ struct FitOptions {
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values
   std::size_t tune_generations = 30;  // 0: Wang–Mendel only
   std::size_t tune_population = 20;
-  std::size_t tune_samples = 4000;    // training samples the tuning fitness uses (evenly strided)
+  std::size_t tune_samples = 4000;  // training samples the tuning fitness uses (evenly strided)
   std::uint64_t seed = 1;
   std::string engine_name = "swerve_fuzzy";
 };
@@ -93,11 +93,11 @@ struct FitReport {
   // rules_from_labels took the nearest labelled cell's (fuzzy/controller/label_surface.hpp)
   std::size_t rules_from_labels = 0, rules_from_nearest = 0, rules_from_prior = 0;
   bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
-  ErrorFigures baseline_training, baseline_heldout;  // Wang–Mendel
-  ErrorFigures tuned_training, tuned_heldout;        // after tuning
+  ErrorFigures baseline_training, baseline_heldout;    // Wang–Mendel
+  ErrorFigures tuned_training, tuned_heldout;          // after tuning
   double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
   std::size_t tune_generations = 0, tune_evaluations = 0;
-  double wang_mendel_cpu_s = 0.0, tune_cpu_s = 0.0;    // process CPU time (all threads)
+  double wang_mendel_cpu_s = 0.0, tune_cpu_s = 0.0;  // process CPU time (all threads)
   double wang_mendel_wall_s = 0.0, tune_wall_s = 0.0;
 };
 

@@ -24,8 +24,7 @@ std::vector<std::string> partition_term_names(std::size_t n) {
 std::vector<Term> uniform_partition(double minimum, double maximum, std::size_t n) {
   if (n < 2) throw InputError(fmt::format("a partition needs at least 2 terms, got {}", n));
   if (!(std::isfinite(minimum) && std::isfinite(maximum) && minimum < maximum)) {
-    throw InputError(fmt::format("partition range [{}, {}] must be finite with minimum < maximum",
-                                 minimum, maximum));
+    throw InputError(fmt::format("partition range [{}, {}] must be finite with minimum < maximum", minimum, maximum));
   }
   // Centres computed from the ends, so the last is exactly `maximum`.
   std::vector<double> c(n);

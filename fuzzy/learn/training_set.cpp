@@ -31,7 +31,7 @@ constexpr const char* side_rule_text =
 // The vehicle and friction a dataset was made with, from its vehicle_json.
 struct DatasetVehicle {
   VehicleParams vehicle;
-  TyreParams tyre[4];                             // by Surface
+  TyreParams tyre[4];                            // by Surface
   double slip_90_rad[4] = {0.0, 0.0, 0.0, 0.0};  // slip_at_force_fraction_rad(tyre, 0.9) by Surface
 };
 
@@ -59,7 +59,8 @@ DatasetVehicle parse_vehicle(const std::string& text, const std::filesystem::pat
       out.slip_90_rad[static_cast<int>(s)] = slip_at_force_fraction_rad(tyre, 0.9);
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: root attribute vehicle_json is not the expected JSON ({})", file.string(), e.what()));
+    throw InputError(
+        fmt::format("{}: root attribute vehicle_json is not the expected JSON ({})", file.string(), e.what()));
   }
   return out;
 }
@@ -73,7 +74,8 @@ SettleThresholds parse_settle(const std::string& text, const std::filesystem::pa
     const auto o = nlohmann::json::parse(text).at("objective");
     return {o.at("settle_offset_m"), o.at("settle_lateral_speed_mps")};
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: root attribute settings_json is not the expected JSON ({})", file.string(), e.what()));
+    throw InputError(
+        fmt::format("{}: root attribute settings_json is not the expected JSON ({})", file.string(), e.what()));
   }
 }
 
@@ -100,7 +102,8 @@ void TrainingSet::add(const TrainingSample& s) {
 }
 
 std::vector<std::uint8_t> heldout_split(std::span<const std::uint64_t> cases, double fraction, std::uint64_t seed) {
-  if (!(fraction >= 0.0 && fraction < 1.0)) throw InputError(fmt::format("held-out fraction {} is not in [0, 1)", fraction));
+  if (!(fraction >= 0.0 && fraction < 1.0))
+    throw InputError(fmt::format("held-out fraction {} is not in [0, 1)", fraction));
   const std::size_t n = cases.size();
   std::size_t k = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(n)));
   if (fraction > 0.0 && n >= 2) k = std::clamp<std::size_t>(k, 1, n - 1);
@@ -149,7 +152,8 @@ TrainingSet extract_training_set(const std::filesystem::path& file, const Traini
     if (success[r]) set.cases.push_back(index[r]);
   }
   if (set.cases.empty()) {
-    throw InputError(fmt::format("{}: no successful case among its {} (nothing to learn from)", file.string(), summary.rows()));
+    throw InputError(
+        fmt::format("{}: no successful case among its {} (nothing to learn from)", file.string(), summary.rows()));
   }
   set.case_heldout = heldout_split(set.cases, options.heldout_fraction, options.seed);
 
@@ -233,7 +237,8 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
   {
     const h5::Group& r = f.root();
     write_file_origin(r, {training_set_schema_name, training_set_schema_version, {}, {}, std::nullopt});
-    const auto fn = strings(feature_names), fu = strings(feature_units), on = strings(output_names), ou = strings(output_units);
+    const auto fn = strings(feature_names), fu = strings(feature_units), on = strings(output_names),
+               ou = strings(output_units);
     r.set_attr("feature_names", std::span<const std::string>(fn));
     r.set_attr("feature_units", std::span<const std::string>(fu));
     r.set_attr("output_names", std::span<const std::string>(on));
@@ -248,33 +253,41 @@ void write_training_set(const std::filesystem::path& file, const TrainingSet& s)
     r.set_attr("heldout_fraction", s.options.heldout_fraction);
     r.set_attr("seed", static_cast<std::int64_t>(s.options.seed));
     const h5::Storage big{s.count() > 4096, 0};
-    auto feats = h5::write_matrix(r, "features", s.features, s.count(), feature_count, "1",
-                                  "side-normalised features, one row per sample; columns and units in @columns/@units", big);
+    auto feats =
+        h5::write_matrix(r, "features", s.features, s.count(), feature_count, "1",
+                         "side-normalised features, one row per sample; columns and units in @columns/@units", big);
     feats.set_attr("columns", std::span<const std::string>(fn));
     feats.set_attr("units", std::span<const std::string>(fu));
-    auto outs = h5::write_matrix(r, "outputs", s.outputs, s.count(), output_count, "1",
-                                 "side-normalised outputs (steer towards the evasion side, brake), one row per sample", big);
+    auto outs =
+        h5::write_matrix(r, "outputs", s.outputs, s.count(), output_count, "1",
+                         "side-normalised outputs (steer towards the evasion side, brake), one row per sample", big);
     outs.set_attr("columns", std::span<const std::string>(on));
     outs.set_attr("units", std::span<const std::string>(ou));
     auto scales = h5::write_matrix(r, "output_scales", s.output_scales, s.count(), output_count, "1",
                                    "per sample, what steer_fraction and brake_fraction are fractions of: L mu g / v^2 "
-                                   "(capped at 15 deg) and mu m g (fuzzy/controller/features.hpp output_scales)", big);
+                                   "(capped at 15 deg) and mu m g (fuzzy/controller/features.hpp output_scales)",
+                                   big);
     const std::vector<std::string> scale_units{"rad", "N"};
     scales.set_attr("columns", std::span<const std::string>(on));
     scales.set_attr("units", std::span<const std::string>(scale_units));
     h5::write_column(r, "demand", s.demand, "1",
                      "the lateral acceleration over mu g the sample's plan reaches in its next push (side-normalised; "
-                     "fuzzy/learn/demand_label.hpp): the labels structure's label", big);
+                     "fuzzy/learn/demand_label.hpp): the labels structure's label",
+                     big);
     h5::write_column(r, "push_brake_n", s.push_brake_n, "N",
-                     "the mean brake force of the sample's plan over the same push: the labels structure's brake label", big);
-    h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)", big);
+                     "the mean brake force of the sample's plan over the same push: the labels structure's brake label",
+                     big);
+    h5::write_column(r, "case_index", s.case_index, "1", "case of the sample (its /cases/NNNNNN in the source dataset)",
+                     big);
     h5::write_column(r, "heldout", s.heldout, "1", "1: the sample's case is held back from training", big);
     h5::write_column(r, "time_s", s.time_s, "s", "time of the sample in its case (bookkeeping, not a feature)", big);
     h5::write_column(r, "iteration", s.iteration, "1",
                      "0: sampled from the source dataset; k: labelled by DAgger iteration k", big);
     h5::write_column(r, "source", s.source, "1",
-                     "0: a point of an optimal trajectory; 1: a state a controller visited, solved again from there", big);
-    h5::write_column(r, "weight", s.weight, "1", "how much the sample counts in a weighted fit (1: a trajectory point)", big);
+                     "0: a point of an optimal trajectory; 1: a state a controller visited, solved again from there",
+                     big);
+    h5::write_column(r, "weight", s.weight, "1", "how much the sample counts in a weighted fit (1: a trajectory point)",
+                     big);
     const h5::Group cases = r.create_group("cases");
     h5::write_column(cases, "case_index", s.cases, "1", "successful cases of the source dataset");
     h5::write_column(cases, "side", s.case_side, "1", "0: the solution evades left, 1: right (mirrored)");
@@ -287,12 +300,14 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   const h5::File f = h5::File::open_read(file);
   const h5::Group& r = f.root();
   if (!r.has_attr("schema") || r.attr<std::string>("schema") != training_set_schema_name)
-    throw InputError(fmt::format("{}: not a swerve training set (no schema attribute '{}')", file.string(), training_set_schema_name));
+    throw InputError(fmt::format("{}: not a swerve training set (no schema attribute '{}')", file.string(),
+                                 training_set_schema_name));
   if (r.attr<std::int64_t>("schema_version") != training_set_schema_version)
     throw InputError(fmt::format("{}: training set schema version {} (this swerve reads {})", file.string(),
                                  r.attr<std::int64_t>("schema_version"), training_set_schema_version));
   if (r.attr<std::vector<std::string>>("feature_names") != strings(feature_names))
-    throw InputError(fmt::format("{}: its features are not this swerve's ({})", file.string(), fmt::join(feature_names, " ")));
+    throw InputError(
+        fmt::format("{}: its features are not this swerve's ({})", file.string(), fmt::join(feature_names, " ")));
   TrainingSet s;
   const auto feats = h5::read_matrix<double>(r, "features");
   const auto outs = h5::read_matrix<double>(r, "outputs");
@@ -314,9 +329,8 @@ TrainingSet read_training_set(const std::filesystem::path& file) {
   const std::size_t n = s.case_index.size();
   if (feats.cols != feature_count || outs.cols != output_count || feats.rows != n || outs.rows != n ||
       scales.cols != output_count || scales.rows != n || s.demand.size() != n || s.push_brake_n.size() != n ||
-      s.heldout.size() != n || s.time_s.size() != n || s.iteration.size() != n || s.source.size() != n || s.weight.size() != n ||
-      s.case_side.size() != s.cases.size() ||
-      s.case_heldout.size() != s.cases.size())
+      s.heldout.size() != n || s.time_s.size() != n || s.iteration.size() != n || s.source.size() != n ||
+      s.weight.size() != n || s.case_side.size() != s.cases.size() || s.case_heldout.size() != s.cases.size())
     throw InputError(fmt::format("{}: training set arrays have inconsistent shapes", file.string()));
   s.source_file = r.attr<std::string>("source_file");
   s.source_grid_name = r.attr<std::string>("source_grid_name");

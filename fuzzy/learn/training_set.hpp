@@ -48,9 +48,9 @@ struct TrainingSample {
   Features features{};
   double steer_rad = 0.0;  // side-normalised, as the features
   double brake_n = 0.0;
-  double demand = 0.0;     // the lateral-acceleration demand over mu g its plan says (fuzzy/learn/demand_label.hpp)
+  double demand = 0.0;        // the lateral-acceleration demand over mu g its plan says (fuzzy/learn/demand_label.hpp)
   double push_brake_n = 0.0;  // its plan's mean brake over the same push
-  OutputScales scales;     // what the fractions are fractions of
+  OutputScales scales;        // what the fractions are fractions of
   std::uint64_t case_index = 0;
   bool heldout = false;
   double time_s = 0.0;
@@ -68,8 +68,8 @@ struct TrainingSet {
   std::vector<double> demand;
   std::vector<double> push_brake_n;
   std::vector<std::uint64_t> case_index;
-  std::vector<std::uint8_t> heldout;  // 1: sample of a held-back case
-  std::vector<double> time_s;         // where in its case the sample was taken: bookkeeping, NOT an input
+  std::vector<std::uint8_t> heldout;     // 1: sample of a held-back case
+  std::vector<double> time_s;            // where in its case the sample was taken: bookkeeping, NOT an input
   std::vector<std::uint64_t> iteration;  // 0: the source dataset's; k: labelled by DAgger iteration k
   std::vector<std::uint8_t> source;      // SampleSource
   // How much the sample counts in a fit that weighs samples (the labels
@@ -78,7 +78,7 @@ struct TrainingSet {
   std::vector<double> weight;
   // Per successful case, in case order.
   std::vector<std::uint64_t> cases;
-  std::vector<std::uint8_t> case_side;     // 0 left, 1 right (the solution's side)
+  std::vector<std::uint8_t> case_side;  // 0 left, 1 right (the solution's side)
   std::vector<std::uint8_t> case_heldout;
   // Provenance.
   std::string source_file, source_grid_name, source_swerve_commit;

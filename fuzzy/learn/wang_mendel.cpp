@@ -26,14 +26,14 @@ Engine wang_mendel(const std::vector<FitVariable>& inputs, const std::vector<Fit
   if (inputs.empty() || outputs.empty()) throw InputError("wang_mendel: needs at least one input and one output");
   const std::size_t n_in = inputs.size(), n_out = outputs.size();
   if (input_samples.size() % n_in != 0) {
-    throw InputError(fmt::format("wang_mendel: {} input values is not a multiple of {} inputs",
-                                 input_samples.size(), n_in));
+    throw InputError(
+        fmt::format("wang_mendel: {} input values is not a multiple of {} inputs", input_samples.size(), n_in));
   }
   const std::size_t count = input_samples.size() / n_in;
   if (count == 0) throw InputError("wang_mendel: no samples");
   if (output_samples.size() != count * n_out) {
-    throw InputError(fmt::format("wang_mendel: {} samples of inputs but {} output values for {} outputs",
-                                 count, output_samples.size(), n_out));
+    throw InputError(fmt::format("wang_mendel: {} samples of inputs but {} output values for {} outputs", count,
+                                 output_samples.size(), n_out));
   }
 
   std::vector<InputVariable> in_vars;
@@ -68,13 +68,15 @@ Engine wang_mendel(const std::vector<FitVariable>& inputs, const std::vector<Fit
     double degree = 1.0, mu;
     for (std::size_t j = 0; j < n_in; ++j) {
       const double x = input_samples[s * n_in + j];
-      if (!std::isfinite(x)) throw InputError(fmt::format("wang_mendel: sample {}, input '{}' is not finite", s, inputs[j].name));
+      if (!std::isfinite(x))
+        throw InputError(fmt::format("wang_mendel: sample {}, input '{}' is not finite", s, inputs[j].name));
       key = key * inputs[j].term_count + best_term(in_vars[j].terms, x, mu);
       degree *= mu;
     }
     for (std::size_t k = 0; k < n_out; ++k) {
       const double y = output_samples[s * n_out + k];
-      if (!std::isfinite(y)) throw InputError(fmt::format("wang_mendel: sample {}, output '{}' is not finite", s, outputs[k].name));
+      if (!std::isfinite(y))
+        throw InputError(fmt::format("wang_mendel: sample {}, output '{}' is not finite", s, outputs[k].name));
       out_terms[s * n_out + k] = best_term(out_vars[k].terms, y, mu);
       degree *= mu;
     }

@@ -38,5 +38,4 @@ Engine wang_mendel(const std::vector<FitVariable>& inputs, const std::vector<Fit
                    std::span<const double> input_samples, std::span<const double> output_samples,
                    const WangMendelOptions& options = {});
 
-
 }  // namespace swerve::fuzzy

@@ -47,8 +47,7 @@ double separated_distance_m(const std::array<Point, 4>& pa, const std::array<Poi
   const Edges ea = edges_of(pa), eb = edges_of(pb);
   double best2 = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 4; ++k) {
-    best2 = std::min(
-        {best2, squared_distance_to_edges(pa[k], eb), squared_distance_to_edges(pb[k], ea)});
+    best2 = std::min({best2, squared_distance_to_edges(pa[k], eb), squared_distance_to_edges(pb[k], ea)});
   }
   return std::sqrt(best2);
 }
@@ -108,14 +107,10 @@ Contact contact(const Rect& a, const Rect& b, double exact_within_m) {
   const double cr = std::abs(ca * cb + sa * sb), sr = std::abs(sa * cb - ca * sb);
   const Point d{dx, dy};
   // Overlap of the two projections on each edge normal (separating-axis test).
-  const double on_ua =
-      a.half_length_m + b.half_length_m * cr + b.half_width_m * sr - std::abs(dot(d, {ca, sa}));
-  const double on_va =
-      a.half_width_m + b.half_length_m * sr + b.half_width_m * cr - std::abs(dot(d, {-sa, ca}));
-  const double on_ub =
-      b.half_length_m + a.half_length_m * cr + a.half_width_m * sr - std::abs(dot(d, {cb, sb}));
-  const double on_vb =
-      b.half_width_m + a.half_length_m * sr + a.half_width_m * cr - std::abs(dot(d, {-sb, cb}));
+  const double on_ua = a.half_length_m + b.half_length_m * cr + b.half_width_m * sr - std::abs(dot(d, {ca, sa}));
+  const double on_va = a.half_width_m + b.half_length_m * sr + b.half_width_m * cr - std::abs(dot(d, {-sa, ca}));
+  const double on_ub = b.half_length_m + a.half_length_m * cr + a.half_width_m * sr - std::abs(dot(d, {cb, sb}));
+  const double on_vb = b.half_width_m + a.half_length_m * sr + a.half_width_m * cr - std::abs(dot(d, {-sb, cb}));
   const double depth_m = std::min({on_ua, on_va, on_ub, on_vb});
 
   const std::array<Point, 4> pa = corners(a, ca, sa);

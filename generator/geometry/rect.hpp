@@ -31,8 +31,8 @@ inline std::array<Point, 4> corners(const Rect& r) {
 // The car body is placed from its centre of gravity: the body centre sits
 // (front − rear)/2 ahead of the CG along the yaw direction, since a car's CG
 // is rarely at the middle of its length.
-inline Rect body_rect(double cg_x_m, double cg_y_m, double yaw_rad, double cg_to_front_m,
-                      double cg_to_rear_m, double width_m) {
+inline Rect body_rect(double cg_x_m, double cg_y_m, double yaw_rad, double cg_to_front_m, double cg_to_rear_m,
+                      double width_m) {
   const double ahead_m = 0.5 * (cg_to_front_m - cg_to_rear_m);
   return {cg_x_m + ahead_m * std::cos(yaw_rad), cg_y_m + ahead_m * std::sin(yaw_rad),
           0.5 * (cg_to_front_m + cg_to_rear_m), 0.5 * width_m, yaw_rad};

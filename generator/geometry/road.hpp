@@ -16,12 +16,8 @@ struct Road {
 enum class Lane { off_road_right, ego, other, off_road_left };
 
 // Derived from the right edge so a road with other widths stays self-consistent.
-constexpr double ego_lane_centre_y_m(const Road& r) {
-  return r.right_edge_y_m + 0.5 * r.lane_width_m;
-}
-constexpr double other_lane_centre_y_m(const Road& r) {
-  return ego_lane_centre_y_m(r) + r.lane_width_m;
-}
+constexpr double ego_lane_centre_y_m(const Road& r) { return r.right_edge_y_m + 0.5 * r.lane_width_m; }
+constexpr double other_lane_centre_y_m(const Road& r) { return ego_lane_centre_y_m(r) + r.lane_width_m; }
 constexpr double lane_divider_y_m(const Road& r) { return r.right_edge_y_m + r.lane_width_m; }
 
 // A point exactly on a line belongs to the lane on its right (lower y) side,

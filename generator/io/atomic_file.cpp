@@ -112,8 +112,8 @@ void AtomicOutput::commit() {
   // The rename is done; a failed directory sync only weakens durability after
   // a power cut, and the file is in place, so report it without undoing.
   if (int err = fsync_path(dir_of(final_), true))
-    throw InputError(fmt::format("wrote '{}' but could not sync its directory: {}", final_.string(),
-                                 std::strerror(err)));
+    throw InputError(
+        fmt::format("wrote '{}' but could not sync its directory: {}", final_.string(), std::strerror(err)));
 }
 
 }  // namespace swerve

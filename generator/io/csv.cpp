@@ -31,7 +31,8 @@ std::vector<std::string_view> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -47,9 +48,7 @@ bool parse_double(std::string_view s, double& out) {
 
 }  // namespace
 
-bool CsvTable::has(std::string_view name) const {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
+bool CsvTable::has(std::string_view name) const { return std::find(names.begin(), names.end(), name) != names.end(); }
 
 const std::vector<double>& CsvTable::column(std::string_view name) const {
   auto it = std::find(names.begin(), names.end(), name);
@@ -63,8 +62,8 @@ CsvTable read_numeric_csv(const std::filesystem::path& path, const std::vector<s
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
-    throw InputError(fmt::format("{}: cannot open ({})", file,
-                                 std::filesystem::exists(path, ec) ? "unreadable" : "no such file"));
+    throw InputError(
+        fmt::format("{}: cannot open ({})", file, std::filesystem::exists(path, ec) ? "unreadable" : "no such file"));
   }
   if (std::filesystem::is_directory(path)) throw InputError(file + ": is a directory, not a CSV file");
   std::ostringstream text;
@@ -107,8 +106,8 @@ CsvTable parse_numeric_csv(std::string_view input, const std::string& file,
           throw InputError(fmt::format("{}:{}: column {} '{}': unknown column (expected: {})", file, line_no, k + 1,
                                        name, fmt::join(required, ", ")));
         table.names.emplace_back(name);
-        increasing.push_back(std::find(options.strictly_increasing.begin(), options.strictly_increasing.end(),
-                                       name) != options.strictly_increasing.end());
+        increasing.push_back(std::find(options.strictly_increasing.begin(), options.strictly_increasing.end(), name) !=
+                             options.strictly_increasing.end());
       }
       for (const std::string& r : required)
         if (!table.has(r)) throw InputError(fmt::format("{}:{}: missing required column '{}'", file, line_no, r));
@@ -117,24 +116,25 @@ CsvTable parse_numeric_csv(std::string_view input, const std::string& file,
     }
 
     if (fields.size() != table.names.size())
-      throw InputError(fmt::format("{}:{}: expected {} fields, found {}", file, line_no, table.names.size(),
-                                   fields.size()));
+      throw InputError(
+          fmt::format("{}:{}: expected {} fields, found {}", file, line_no, table.names.size(), fields.size()));
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const std::string& name = table.names[k];
       double v = 0;
       if (fields[k].empty())
         throw InputError(fmt::format("{}:{}: column {} '{}': empty field", file, line_no, k + 1, name));
       if (!parse_double(fields[k], v))
-        throw InputError(fmt::format("{}:{}: column {} '{}': '{}' is not a number", file, line_no, k + 1, name,
-                                     fields[k]));
+        throw InputError(
+            fmt::format("{}:{}: column {} '{}': '{}' is not a number", file, line_no, k + 1, name, fields[k]));
       if (!std::isfinite(v))
-        throw InputError(fmt::format("{}:{}: column {} '{}': '{}' is not a finite number", file, line_no, k + 1,
-                                     name, fields[k]));
+        throw InputError(
+            fmt::format("{}:{}: column {} '{}': '{}' is not a finite number", file, line_no, k + 1, name, fields[k]));
       std::vector<double>& col = table.columns[k];
       if (increasing[k] && !col.empty() && !(v > col.back()))
-        throw InputError(fmt::format("{}:{}: column {} '{}': {} does not exceed the previous value {} (values must "
-                                     "increase strictly)",
-                                     file, line_no, k + 1, name, v, col.back()));
+        throw InputError(
+            fmt::format("{}:{}: column {} '{}': {} does not exceed the previous value {} (values must "
+                        "increase strictly)",
+                        file, line_no, k + 1, name, v, col.back()));
       col.push_back(v);
     }
   }
@@ -151,8 +151,8 @@ void write_numeric_csv(const std::filesystem::path& path, const CsvTable& table)
   for (std::size_t k = 0; k < table.names.size(); ++k) {
     const std::string& n = table.names[k];
     if (n.empty() || n.find_first_of(",\"\r\n") != std::string::npos || trim(n) != n || !seen.insert(n).second)
-      throw std::invalid_argument(fmt::format("write_numeric_csv {}: bad or duplicate column name '{}'",
-                                              path.string(), n));
+      throw std::invalid_argument(
+          fmt::format("write_numeric_csv {}: bad or duplicate column name '{}'", path.string(), n));
     if (table.columns[k].size() != table.rows())
       throw std::invalid_argument(fmt::format("write_numeric_csv {}: column '{}' has {} rows, expected {}",
                                               path.string(), n, table.columns[k].size(), table.rows()));

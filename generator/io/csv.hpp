@@ -27,7 +27,7 @@ struct CsvTable {
 };
 
 struct CsvOptions {
-  bool reject_unknown_columns = false;         // columns not in required_columns are errors
+  bool reject_unknown_columns = false;           // columns not in required_columns are errors
   std::vector<std::string> strictly_increasing;  // these columns must rise row to row (and are required)
 };
 

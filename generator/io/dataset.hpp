@@ -24,8 +24,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "generator/io/file_origin.hpp"
@@ -53,7 +53,7 @@ std::vector<LayoutItem> root_attribute_layout();
 std::vector<LayoutItem> summary_layout();
 std::vector<LayoutItem> timing_layout();
 std::vector<LayoutItem> case_attribute_layout();  // "a/@b": attribute b of subgroup a
-std::vector<LayoutItem> case_dataset_layout();  // every dataset is 1-D
+std::vector<LayoutItem> case_dataset_layout();    // every dataset is 1-D
 // Objects whose content is not reproducible: "/timing" and "/@created_utc".
 std::vector<std::string> non_reproducible_paths();
 
@@ -74,14 +74,13 @@ std::string vehicle_json(const VehicleConfig& v);
 
 // What a file holds besides its cases.
 struct DatasetHeader {
-  std::string grid_toml;             // "" for a case from `swerve solve`
+  std::string grid_toml;  // "" for a case from `swerve solve`
   std::string grid_name;
   std::uint64_t grid_case_count = 1;
   std::string case_selection = "all";  // the cases of the grid this file is for
   std::string shard = "all";           // "K/N": only shard K of N of those (generator/sweep/shard.hpp)
-  std::string created_utc;           // "" = now, or $SOURCE_DATE_EPOCH when set
+  std::string created_utc;             // "" = now, or $SOURCE_DATE_EPOCH when set
 };
-
 
 // The root attributes as stored: what identifies a run (compared by --resume,
 // copied by a merge).

@@ -17,7 +17,8 @@ void write_file_origin(const h5::Group& root, const FileOrigin& o) {
   }
   root.set_attr("swerve_version", o.swerve_version.empty() ? std::string_view(swerve_version()) : o.swerve_version);
   root.set_attr("swerve_commit", o.swerve_commit.empty() ? std::string_view(swerve_commit()) : o.swerve_commit);
-  if (o.created_utc) root.set_attr("created_utc", o.created_utc->empty() ? creation_time_utc() : std::string(*o.created_utc));
+  if (o.created_utc)
+    root.set_attr("created_utc", o.created_utc->empty() ? creation_time_utc() : std::string(*o.created_utc));
 }
 
 std::string creation_time_utc() {

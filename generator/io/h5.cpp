@@ -98,8 +98,7 @@ Handle file_apl(const std::filesystem::path& path) {
   hid_t id = H5Pcreate(H5P_FILE_ACCESS);
   if (id < 0) fail_path(path, "cannot create file access list");
   Handle p(id, H5Pclose);
-  if (H5Pset_libver_bounds(id, H5F_LIBVER_V18, H5F_LIBVER_V18) < 0)
-    fail_path(path, "cannot set format version bounds");
+  if (H5Pset_libver_bounds(id, H5F_LIBVER_V18, H5F_LIBVER_V18) < 0) fail_path(path, "cannot set format version bounds");
   return p;
 }
 
@@ -196,8 +195,8 @@ void check_readable(hid_t stored, hid_t loc, std::string_view what) {
     ok = ok && cls == H5T_INTEGER && (H5Tget_sign(stored) != H5T_SGN_NONE) == want_signed;
   }
   if (!ok)
-    throw InputError(fmt::format("{}: {} is {}, cannot be read as {}", where(loc), what,
-                                 type_name(stored), Traits<T>::name));
+    throw InputError(
+        fmt::format("{}: {} is {}, cannot be read as {}", where(loc), what, type_name(stored), Traits<T>::name));
 }
 
 Handle string_type(hid_t loc, std::size_t fixed_bytes) {
@@ -275,8 +274,7 @@ void require_scalar(const OpenAttr& a, hid_t loc, std::string_view name) {
 
 std::vector<std::string> read_strings(const OpenAttr& a, hid_t loc, std::string_view name) {
   if (H5Tget_class(a.type.get()) != H5T_STRING)
-    throw InputError(fmt::format("{}: attribute '{}' is {}, not a string", where(loc), name,
-                                 type_name(a.type.get())));
+    throw InputError(fmt::format("{}: attribute '{}' is {}, not a string", where(loc), name, type_name(a.type.get())));
   std::string what = fmt::format("cannot read attribute '{}'", name);
   std::vector<std::string> out;
   out.reserve(a.count);
@@ -302,8 +300,7 @@ std::vector<std::string> read_strings(const OpenAttr& a, hid_t loc, std::string_
 
 // ---- Handle ----------------------------------------------------------------
 
-Handle::Handle(Handle&& other) noexcept
-    : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+Handle::Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
 
 Handle& Handle::operator=(Handle&& other) noexcept {
   if (this != &other) {
@@ -409,11 +406,10 @@ std::int64_t Object::attr<std::int64_t>(std::string_view name) const {
   require_scalar(a, id(), name);
   hid_t t = a.type.get();
   // An unsigned integer narrower than 64 bits always fits.
-  bool ok = H5Tget_class(t) == H5T_INTEGER &&
-            (H5Tget_sign(t) != H5T_SGN_NONE ? H5Tget_size(t) <= 8 : H5Tget_size(t) < 8);
+  bool ok =
+      H5Tget_class(t) == H5T_INTEGER && (H5Tget_sign(t) != H5T_SGN_NONE ? H5Tget_size(t) <= 8 : H5Tget_size(t) < 8);
   if (!ok)
-    throw InputError(fmt::format("{}: attribute '{}' is {}, cannot be read as int64", where(id()), name,
-                                 type_name(t)));
+    throw InputError(fmt::format("{}: attribute '{}' is {}, cannot be read as int64", where(id()), name, type_name(t)));
   std::int64_t v = 0;
   check(H5Aread(a.attr.get(), H5T_NATIVE_INT64, &v), id(), "cannot read attribute");
   return v;
@@ -484,17 +480,15 @@ Group Group::open_group(std::string_view path) const {
   quiet();
   std::string p(path);
   if (p != "." && !exists(p)) throw InputError(fmt::format("{}: no group '{}'", where(id()), p));
-  return Group(Handle(check(H5Gopen2(id(), p.c_str(), H5P_DEFAULT), id(),
-                            fmt::format("cannot open group '{}'", p)),
-                      H5Gclose));
+  return Group(
+      Handle(check(H5Gopen2(id(), p.c_str(), H5P_DEFAULT), id(), fmt::format("cannot open group '{}'", p)), H5Gclose));
 }
 
 Dataset Group::open_dataset(std::string_view path) const {
   quiet();
   std::string p(path);
   if (!exists(p)) throw InputError(fmt::format("{}: no dataset '{}'", where(id()), p));
-  return Dataset(Handle(check(H5Dopen2(id(), p.c_str(), H5P_DEFAULT), id(),
-                              fmt::format("cannot open dataset '{}'", p)),
+  return Dataset(Handle(check(H5Dopen2(id(), p.c_str(), H5P_DEFAULT), id(), fmt::format("cannot open dataset '{}'", p)),
                         H5Dclose));
 }
 
@@ -518,7 +512,9 @@ std::vector<std::string> sorted_names(hid_t loc,
 }
 }  // namespace
 
-std::vector<std::string> link_names(hid_t group) { return sorted_names<H5L_info_t>(group, H5Literate, "cannot list group"); }
+std::vector<std::string> link_names(hid_t group) {
+  return sorted_names<H5L_info_t>(group, H5Literate, "cannot list group");
+}
 
 std::vector<std::string> attribute_names(hid_t object) {
   return sorted_names<H5A_info_t>(object, H5Aiterate2, "cannot list attributes");
@@ -547,9 +543,9 @@ Handle dataset_creation_properties(hid_t loc, const std::vector<hsize_t>& dims, 
   const std::size_t rows = dims.empty() ? 1 : static_cast<std::size_t>(dims[0]);
   const std::size_t bytes = rows * row_bytes;
   if (bytes > 0 && (bytes > compact_max_bytes || storage.deflate || storage.chunk_rows > 0))
-    return chunked_cpl(loc, dims, row_bytes, storage.deflate,
-                       std::min(rows, storage.chunk_rows ? storage.chunk_rows
-                                                         : static_cast<std::size_t>(auto_chunk_rows(row_bytes))));
+    return chunked_cpl(
+        loc, dims, row_bytes, storage.deflate,
+        std::min(rows, storage.chunk_rows ? storage.chunk_rows : static_cast<std::size_t>(auto_chunk_rows(row_bytes))));
   Handle p = plist(H5P_DATASET_CREATE, loc);
   check(H5Pset_obj_track_times(p.get(), false), loc, "cannot set dataset properties");
   if (bytes > 0) check(H5Pset_layout(p.get(), H5D_COMPACT), loc, "cannot set compact layout");
@@ -626,9 +622,8 @@ void File::close() {
 namespace {
 
 template <class T>
-Dataset write_array(const Group& g, std::string_view name, std::span<const T> values,
-                    const std::vector<hsize_t>& dims, std::string_view unit,
-                    std::string_view description, Storage storage) {
+Dataset write_array(const Group& g, std::string_view name, std::span<const T> values, const std::vector<hsize_t>& dims,
+                    std::string_view unit, std::string_view description, Storage storage) {
   quiet();
   if (unit.empty())
     throw std::invalid_argument(fmt::format("h5: dataset '{}' needs a unit (\"1\" if dimensionless)", name));
@@ -641,10 +636,10 @@ Dataset write_array(const Group& g, std::string_view name, std::span<const T> va
   // Chunks cannot be empty, so an empty array stays contiguous.
   Handle dcpl = dataset_creation_properties(loc, dims, sizeof(T), storage);
   std::string nm(name);
-  Dataset ds(Handle(check(H5Dcreate2(loc, nm.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT,
-                                     dcpl.get(), H5P_DEFAULT),
-                          loc, fmt::format("cannot create dataset '{}'", nm)),
-                    H5Dclose));
+  Dataset ds(
+      Handle(check(H5Dcreate2(loc, nm.c_str(), Traits<T>::file(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                   loc, fmt::format("cannot create dataset '{}'", nm)),
+             H5Dclose));
   if (n > 0)
     check(H5Dwrite(ds.id(), Traits<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), loc,
           fmt::format("cannot write dataset '{}'", nm));
@@ -662,8 +657,8 @@ std::vector<T> read_array(const Group& g, std::string_view path, std::size_t wan
   check_readable<T>(type.get(), ds.id(), what);
   shape = ds.shape();
   if (shape.size() != want_rank)
-    throw InputError(fmt::format("{}: {} has {} dimensions, expected {}", where(ds.id()), what, shape.size(),
-                                 want_rank));
+    throw InputError(
+        fmt::format("{}: {} has {} dimensions, expected {}", where(ds.id()), what, shape.size(), want_rank));
   std::size_t n = std::accumulate(shape.begin(), shape.end(), std::size_t{1}, std::multiplies<>());
   std::vector<T> out(n);
   if (n > 0)
@@ -674,28 +669,26 @@ std::vector<T> read_array(const Group& g, std::string_view path, std::size_t wan
 
 }  // namespace
 
-#define SWERVE_H5_ARRAYS(T)                                                                           \
-  Dataset write_column(const Group& g, std::string_view name, std::span<const T> values,             \
-                       std::string_view unit, std::string_view description, Storage storage) {       \
-    return write_array<T>(g, name, values, {static_cast<hsize_t>(values.size())}, unit, description, \
-                          storage);                                                                   \
-  }                                                                                                   \
-  Dataset write_matrix(const Group& g, std::string_view name, std::span<const T> values,             \
-                       std::size_t rows, std::size_t cols, std::string_view unit,                    \
-                       std::string_view description, Storage storage) {                              \
-    return write_array<T>(g, name, values, {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)}, \
-                          unit, description, storage);                                               \
-  }                                                                                                   \
-  template <>                                                                                         \
-  std::vector<T> read_column<T>(const Group& g, std::string_view path) {                             \
-    std::vector<std::size_t> shape;                                                                   \
-    return read_array<T>(g, path, 1, shape);                                                          \
-  }                                                                                                   \
-  template <>                                                                                         \
-  Matrix<T> read_matrix<T>(const Group& g, std::string_view path) {                                  \
-    std::vector<std::size_t> shape;                                                                   \
-    std::vector<T> v = read_array<T>(g, path, 2, shape);                                              \
-    return Matrix<T>{shape[0], shape[1], std::move(v)};                                               \
+#define SWERVE_H5_ARRAYS(T)                                                                                      \
+  Dataset write_column(const Group& g, std::string_view name, std::span<const T> values, std::string_view unit,  \
+                       std::string_view description, Storage storage) {                                          \
+    return write_array<T>(g, name, values, {static_cast<hsize_t>(values.size())}, unit, description, storage);   \
+  }                                                                                                              \
+  Dataset write_matrix(const Group& g, std::string_view name, std::span<const T> values, std::size_t rows,       \
+                       std::size_t cols, std::string_view unit, std::string_view description, Storage storage) { \
+    return write_array<T>(g, name, values, {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)}, unit,       \
+                          description, storage);                                                                 \
+  }                                                                                                              \
+  template <>                                                                                                    \
+  std::vector<T> read_column<T>(const Group& g, std::string_view path) {                                         \
+    std::vector<std::size_t> shape;                                                                              \
+    return read_array<T>(g, path, 1, shape);                                                                     \
+  }                                                                                                              \
+  template <>                                                                                                    \
+  Matrix<T> read_matrix<T>(const Group& g, std::string_view path) {                                              \
+    std::vector<std::size_t> shape;                                                                              \
+    std::vector<T> v = read_array<T>(g, path, 2, shape);                                                         \
+    return Matrix<T>{shape[0], shape[1], std::move(v)};                                                          \
   }
 
 SWERVE_H5_ARRAYS(double)
@@ -785,20 +778,26 @@ std::vector<Field> fields_from_type(hid_t type, const Dataset& ds, std::string_v
     H5T_class_t cls = H5Tget_class(m.get());
     std::size_t size = H5Tget_size(m.get());
     bool is_signed = cls == H5T_INTEGER && H5Tget_sign(m.get()) != H5T_SGN_NONE;
-    if (cls == H5T_FLOAT && size == 8) f.type = Dtype::f64;
-    else if (cls == H5T_INTEGER && size == 8) f.type = is_signed ? Dtype::i64 : Dtype::u64;
-    else if (cls == H5T_INTEGER && size == 4 && is_signed) f.type = Dtype::i32;
-    else if (cls == H5T_INTEGER && size == 1 && !is_signed) f.type = Dtype::u8;
+    if (cls == H5T_FLOAT && size == 8)
+      f.type = Dtype::f64;
+    else if (cls == H5T_INTEGER && size == 8)
+      f.type = is_signed ? Dtype::i64 : Dtype::u64;
+    else if (cls == H5T_INTEGER && size == 4 && is_signed)
+      f.type = Dtype::i32;
+    else if (cls == H5T_INTEGER && size == 1 && !is_signed)
+      f.type = Dtype::u8;
     else if (cls == H5T_STRING && H5Tis_variable_str(m.get()) == 0) {
       f.type = Dtype::str;
       f.str_bytes = size;
     } else {
-      throw InputError(fmt::format("{}: table field '{}' has unsupported type {}", where(ds.id()), f.name,
-                                   type_name(m.get())));
+      throw InputError(
+          fmt::format("{}: table field '{}' has unsupported type {}", where(ds.id()), f.name, type_name(m.get())));
     }
     std::string unit_attr = f.name + "_unit";
-    if (ds.has_attr(unit_attr)) f.unit = ds.attr<std::string>(unit_attr);
-    else if (static_cast<std::size_t>(i) < units.size()) f.unit = units[static_cast<std::size_t>(i)];
+    if (ds.has_attr(unit_attr))
+      f.unit = ds.attr<std::string>(unit_attr);
+    else if (static_cast<std::size_t>(i) < units.size())
+      f.unit = units[static_cast<std::size_t>(i)];
     fields.push_back(std::move(f));
   }
   return fields;
@@ -828,8 +827,8 @@ const Column& Table::column(std::string_view name) const {
 TableWriter::TableWriter(Dataset ds, std::vector<Field> fields, std::size_t rows)
     : ds_(std::move(ds)), fields_(std::move(fields)), rows_(rows) {}
 
-TableWriter::TableWriter(const Group& g, std::string_view name, std::vector<Field> fields,
-                         std::string_view description, std::size_t chunk_rows)
+TableWriter::TableWriter(const Group& g, std::string_view name, std::vector<Field> fields, std::string_view description,
+                         std::size_t chunk_rows)
     : fields_(std::move(fields)) {
   quiet();
   validate_fields(fields_, name);
@@ -840,10 +839,10 @@ TableWriter::TableWriter(const Group& g, std::string_view name, std::vector<Fiel
   Handle space = space_handle(H5Screate_simple(1, &dims, &maxdims), loc);
   Handle dcpl = chunked_cpl(loc, {0}, H5Tget_size(ftype.get()), true, chunk_rows);
   std::string nm(name);
-  ds_ = Dataset(Handle(check(H5Dcreate2(loc, nm.c_str(), ftype.get(), space.get(), H5P_DEFAULT, dcpl.get(),
-                                        H5P_DEFAULT),
-                             loc, fmt::format("cannot create table '{}'", nm)),
-                       H5Dclose));
+  ds_ =
+      Dataset(Handle(check(H5Dcreate2(loc, nm.c_str(), ftype.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                           loc, fmt::format("cannot create table '{}'", nm)),
+                     H5Dclose));
   ds_.set_attr("description", description);
   std::vector<std::string> units;
   for (const Field& f : fields_) {
@@ -876,12 +875,11 @@ void TableWriter::append(const std::vector<ColumnView>& columns) {
   std::size_t n = columns.empty() ? 0 : view_size(columns.front());
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i].index() != static_cast<std::size_t>(fields_[i].type))
-      throw std::invalid_argument(fmt::format("h5: table {}: column '{}' has the wrong element type", ds_.path(),
-                                              fields_[i].name));
+      throw std::invalid_argument(
+          fmt::format("h5: table {}: column '{}' has the wrong element type", ds_.path(), fields_[i].name));
     if (view_size(columns[i]) != n)
-      throw std::invalid_argument(fmt::format("h5: table {}: column '{}' has {} rows, column '{}' has {}",
-                                              ds_.path(), fields_[i].name, view_size(columns[i]),
-                                              fields_[0].name, n));
+      throw std::invalid_argument(fmt::format("h5: table {}: column '{}' has {} rows, column '{}' has {}", ds_.path(),
+                                              fields_[i].name, view_size(columns[i]), fields_[0].name, n));
   }
   if (n == 0) return;
   std::vector<std::size_t> offsets;
@@ -910,11 +908,9 @@ void TableWriter::append(const std::vector<ColumnView>& columns) {
   check(H5Dset_extent(loc, &new_rows), loc, "cannot extend table");
   Handle fspace(check(H5Dget_space(loc), loc, "cannot get dataspace"), H5Sclose);
   hsize_t start = rows_, count = n;
-  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr), loc,
-        "cannot select rows");
+  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr), loc, "cannot select rows");
   Handle mspace = space_handle(H5Screate_simple(1, &count, nullptr), loc);
-  check(H5Dwrite(loc, mtype.get(), mspace.get(), fspace.get(), H5P_DEFAULT, buf.data()), loc,
-        "cannot append rows");
+  check(H5Dwrite(loc, mtype.get(), mspace.get(), fspace.get(), H5P_DEFAULT, buf.data()), loc, "cannot append rows");
   rows_ += n;
 }
 
@@ -932,8 +928,7 @@ Table read_table(const Group& g, std::string_view path) {
   Table t;
   t.fields = fields_from_type(ftype.get(), ds, path);
   std::vector<std::size_t> shape = ds.shape();
-  if (shape.size() != 1)
-    throw InputError(fmt::format("{}: table '{}' is not one-dimensional", where(loc), path));
+  if (shape.size() != 1) throw InputError(fmt::format("{}: table '{}' is not one-dimensional", where(loc), path));
   std::size_t n = shape[0];
   std::vector<std::size_t> offsets;
   Handle mtype = compound_type(t.fields, false, loc, offsets);

@@ -88,15 +88,16 @@ class Object {
   void set_attr(std::string_view name, double value) const;
   void set_attr(std::string_view name, std::int64_t value) const;
   template <class I>
-    requires std::is_integral_v<I> && (!std::is_same_v<I, std::int64_t>)
-  void set_attr(std::string_view name, I value) const { set_attr(name, checked_i64(value)); }
+  requires std::is_integral_v<I> &&
+      (!std::is_same_v<I, std::int64_t>)void set_attr(std::string_view name, I value) const {
+    set_attr(name, checked_i64(value));
+  }
   void set_attr(std::string_view name, std::string_view value, StrKind kind = StrKind::variable) const;
   void set_attr(std::string_view name, const char* value, StrKind kind = StrKind::variable) const {
     set_attr(name, std::string_view(value), kind);
   }
   void set_attr(std::string_view name, std::span<const double> values) const;
-  void set_attr(std::string_view name, std::span<const std::string> values,
-                StrKind kind = StrKind::variable) const;
+  void set_attr(std::string_view name, std::span<const std::string> values, StrKind kind = StrKind::variable) const;
 
   bool has_attr(std::string_view name) const;
   // T is one of double, std::int64_t, std::string, std::vector<double>,
@@ -131,8 +132,8 @@ class Group : public Object {
   Group open_group(std::string_view path) const;
   Group require_group(std::string_view path) const;  // open, or create if missing
   Dataset open_dataset(std::string_view path) const;
-  bool exists(std::string_view path) const;      // any link; false if an intermediate is missing
-  std::vector<std::string> children() const;     // link names, in name order
+  bool exists(std::string_view path) const;   // any link; false if an intermediate is missing
+  std::vector<std::string> children() const;  // link names, in name order
 
   explicit Group(Handle h) : Object(std::move(h)) {}  // adopts an open group id
 };
@@ -200,33 +201,28 @@ Handle dataset_creation_properties(hid_t loc, const std::vector<hsize_t>& dims, 
                                    Storage storage = {});
 
 // 1-D arrays. `unit` must not be empty ("1" for dimensionless).
-Dataset write_column(const Group& g, std::string_view name, std::span<const double> values,
-                     std::string_view unit, std::string_view description, Storage storage = {});
-Dataset write_column(const Group& g, std::string_view name, std::span<const std::int64_t> values,
-                     std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_column(const Group& g, std::string_view name, std::span<const double> values, std::string_view unit,
+                     std::string_view description, Storage storage = {});
+Dataset write_column(const Group& g, std::string_view name, std::span<const std::int64_t> values, std::string_view unit,
+                     std::string_view description, Storage storage = {});
 Dataset write_column(const Group& g, std::string_view name, std::span<const std::uint64_t> values,
                      std::string_view unit, std::string_view description, Storage storage = {});
-Dataset write_column(const Group& g, std::string_view name, std::span<const std::int32_t> values,
-                     std::string_view unit, std::string_view description, Storage storage = {});
-Dataset write_column(const Group& g, std::string_view name, std::span<const std::uint8_t> values,
-                     std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_column(const Group& g, std::string_view name, std::span<const std::int32_t> values, std::string_view unit,
+                     std::string_view description, Storage storage = {});
+Dataset write_column(const Group& g, std::string_view name, std::span<const std::uint8_t> values, std::string_view unit,
+                     std::string_view description, Storage storage = {});
 
 // 2-D arrays, row-major: values.size() == rows * cols.
-Dataset write_matrix(const Group& g, std::string_view name, std::span<const double> values,
-                     std::size_t rows, std::size_t cols, std::string_view unit,
-                     std::string_view description, Storage storage = {});
-Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::int64_t> values,
-                     std::size_t rows, std::size_t cols, std::string_view unit,
-                     std::string_view description, Storage storage = {});
-Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::uint64_t> values,
-                     std::size_t rows, std::size_t cols, std::string_view unit,
-                     std::string_view description, Storage storage = {});
-Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::int32_t> values,
-                     std::size_t rows, std::size_t cols, std::string_view unit,
-                     std::string_view description, Storage storage = {});
-Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::uint8_t> values,
-                     std::size_t rows, std::size_t cols, std::string_view unit,
-                     std::string_view description, Storage storage = {});
+Dataset write_matrix(const Group& g, std::string_view name, std::span<const double> values, std::size_t rows,
+                     std::size_t cols, std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::int64_t> values, std::size_t rows,
+                     std::size_t cols, std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::uint64_t> values, std::size_t rows,
+                     std::size_t cols, std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::int32_t> values, std::size_t rows,
+                     std::size_t cols, std::string_view unit, std::string_view description, Storage storage = {});
+Dataset write_matrix(const Group& g, std::string_view name, std::span<const std::uint8_t> values, std::size_t rows,
+                     std::size_t cols, std::string_view unit, std::string_view description, Storage storage = {});
 
 template <class T>
 struct Matrix {
@@ -255,12 +251,11 @@ struct Field {
   std::size_t str_bytes = 0;  // fixed length of a str field (UTF-8 bytes, null-padded)
 };
 
-using Column = std::variant<std::vector<double>, std::vector<std::int64_t>,
-                            std::vector<std::uint64_t>, std::vector<std::int32_t>,
-                            std::vector<std::uint8_t>, std::vector<std::string>>;
-using ColumnView = std::variant<std::span<const double>, std::span<const std::int64_t>,
-                                std::span<const std::uint64_t>, std::span<const std::int32_t>,
-                                std::span<const std::uint8_t>, std::span<const std::string>>;
+using Column = std::variant<std::vector<double>, std::vector<std::int64_t>, std::vector<std::uint64_t>,
+                            std::vector<std::int32_t>, std::vector<std::uint8_t>, std::vector<std::string>>;
+using ColumnView =
+    std::variant<std::span<const double>, std::span<const std::int64_t>, std::span<const std::uint64_t>,
+                 std::span<const std::int32_t>, std::span<const std::uint8_t>, std::span<const std::string>>;
 ColumnView view(const Column& column);
 
 struct Table {
@@ -277,8 +272,8 @@ struct Table {
 // A 1-D compound dataset, chunked with unlimited length, shuffle + gzip 4.
 class TableWriter {
  public:
-  TableWriter(const Group& g, std::string_view name, std::vector<Field> fields,
-              std::string_view description, std::size_t chunk_rows = 1024);
+  TableWriter(const Group& g, std::string_view name, std::vector<Field> fields, std::string_view description,
+              std::size_t chunk_rows = 1024);
   static TableWriter open(const Group& g, std::string_view name);  // append to an existing table
   // One view per field, in field order, all of the same length.
   void append(const std::vector<ColumnView>& columns);
@@ -292,8 +287,7 @@ class TableWriter {
   std::size_t rows_ = 0;
 };
 
-void write_table(const Group& g, std::string_view name, const Table& table,
-                 std::string_view description);
+void write_table(const Group& g, std::string_view name, const Table& table, std::string_view description);
 Table read_table(const Group& g, std::string_view path);
 
 }  // namespace swerve::h5

@@ -75,7 +75,8 @@ void check_global_heaps(const std::filesystem::path& path) {
     // else is other data that happens to hold the four letters.
     if (p + header > m.size || m.data[p + 4] != 1 || m.data[p + 5] || m.data[p + 6] || m.data[p + 7]) continue;
     const std::uint64_t size = decode(m.data + p + 8, L);
-    if (size < min_collection || size > m.size - p) bad(p, fmt::format("collection size {} does not fit the file", size));
+    if (size < min_collection || size > m.size - p)
+      bad(p, fmt::format("collection size {} does not fit the file", size));
     const std::size_t end = p + static_cast<std::size_t>(size);
     // The objects, walked as H5HG's loader walks them: index, references,
     // reserved, size, then the data padded to 8 bytes; index 0 is the free space.

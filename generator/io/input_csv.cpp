@@ -33,8 +33,10 @@ InputTable parse_input_csv(std::string_view text, const std::string& file) {
 double simulate_duration_s(const InputTable& table, std::optional<double> duration_s) {
   const double d = duration_s.value_or(table.t_s.back());
   if (!(d > 0.0 && d <= 600.0))
-    throw InputError(fmt::format("--duration-s: must be in (0, 600] s (got {}; without the flag it is the "
-                                 "last row's time)", d));
+    throw InputError(
+        fmt::format("--duration-s: must be in (0, 600] s (got {}; without the flag it is the "
+                    "last row's time)",
+                    d));
   return d;
 }
 

@@ -16,10 +16,14 @@ nlohmann::ordered_json solve_summary_json(const SolveResult& r) {
   const RunMetrics& m = r.metrics;
   const Assessment& a = r.assessment;
   nlohmann::ordered_json j;
-  j["case"] = {{"speed_kmh", r.spec.speed_mps * 3.6},     {"surface", to_string(r.spec.surface)},
-               {"gap_m", o.gap_m},                         {"obstacle_speed_kmh", o.speed_mps * 3.6},
-               {"obstacle_decel_mps2", o.decel_mps2},      {"obstacle_offset_m", o.lateral_offset_m},
-               {"obstacle_length_m", o.length_m},          {"obstacle_width_m", o.width_m}};
+  j["case"] = {{"speed_kmh", r.spec.speed_mps * 3.6},
+               {"surface", to_string(r.spec.surface)},
+               {"gap_m", o.gap_m},
+               {"obstacle_speed_kmh", o.speed_mps * 3.6},
+               {"obstacle_decel_mps2", o.decel_mps2},
+               {"obstacle_offset_m", o.lateral_offset_m},
+               {"obstacle_length_m", o.length_m},
+               {"obstacle_width_m", o.width_m}};
   if (const auto& st = r.spec.start) {
     const State& x = st->vehicle.state;
     j["case"]["start"] = {{"y_m", x.y_m},
@@ -86,9 +90,10 @@ std::string solve_summary_text(const SolveResult& r) {
   s += fmt::format("\noutcome   {} (thesis flag {})\n", to_string(a.outcome), a.thesis_flag);
   s += fmt::format("objective {:.4f} = time {:.4f}, lateral {:.4f}, position {:.4f} (weighted); violation {:.4f}\n",
                    a.objective, a.f_time, a.f_lateral, a.f_position, a.violation);
-  s += fmt::format("motion    min clearance {:.3f} m, peak lateral acceleration {:.2f} m/s^2, {:.2f} s in the "
-                   "other lane, end offset {:.3f} m{}\n",
-                   m.min_clearance_m, m.peak_ay_mps2, m.time_other_lane_s, m.final_y_m, m.stopped ? ", stopped" : "");
+  s += fmt::format(
+      "motion    min clearance {:.3f} m, peak lateral acceleration {:.2f} m/s^2, {:.2f} s in the "
+      "other lane, end offset {:.3f} m{}\n",
+      m.min_clearance_m, m.peak_ay_mps2, m.time_other_lane_s, m.final_y_m, m.stopped ? ", stopped" : "");
   s += fmt::format("limits    braking {:.1f} m, steering {:.1f} m, combined {:.1f} m: gap = {:.2f} x combined{}{}\n",
                    L.braking_gap_m, L.steering_gap_m, L.combined_gap_m, gap_over_combined_limit(o.gap_m, L),
                    o.gap_m < L.braking_gap_m ? ", beyond braking alone" : ", braking alone suffices",
@@ -97,10 +102,11 @@ std::string solve_summary_text(const SolveResult& r) {
   for (const ReferenceJudgement& b : r.judged)
     if (b.source != LabelSource::search)
       s += fmt::format(" {} {} ({:.4f})", to_string(b.source), to_string(b.assessment.outcome), b.assessment.objective);
-  s += fmt::format("\nsearch    {} evaluations, {} generations ({}), {} baseline and {} polish evaluations, horizon "
-                   "{:.2f} s, {:.2f} s wall\n",
-                   r.search.evaluations, r.search.generations, to_string(r.search.stop), r.baseline_evaluations,
-                   r.polish_evaluations, r.horizon_s, r.wall_time_s);
+  s += fmt::format(
+      "\nsearch    {} evaluations, {} generations ({}), {} baseline and {} polish evaluations, horizon "
+      "{:.2f} s, {:.2f} s wall\n",
+      r.search.evaluations, r.search.generations, to_string(r.search.stop), r.baseline_evaluations,
+      r.polish_evaluations, r.horizon_s, r.wall_time_s);
   return s;
 }
 

@@ -94,17 +94,19 @@ std::string start_case_toml(const CaseSpec& c) {
   const AccruedMetrics& a = st.accrued;
   std::string out;
   out += fmt::format("speed_kmh = {}\nsurface = \"{}\"\n\n", number(c.speed_mps * 3.6), to_string(c.surface));
-  out += fmt::format("[obstacle]\ngap_m = {}\nspeed_kmh = {}\ndecel_mps2 = {}\noffset_m = {}\nlength_m = {}\nwidth_m = {}\n\n",
-                     number(o.gap_m), number(o.speed_mps * 3.6), number(o.decel_mps2), number(o.lateral_offset_m),
-                     number(o.length_m), number(o.width_m));
-  out += fmt::format("[ego]\ny_m = {}\npsi_rad = {}\nvx_mps = {}\nvy_mps = {}\nr_radps = {}\nsteer_rad = {}\nbrake_n = {}\n\n",
-                     number(x.y_m), number(x.psi_rad), number(x.vx_mps), number(x.vy_mps), number(x.r_radps),
-                     number(st.vehicle.applied.steer_rad), number(st.vehicle.applied.brake_n));
-  out += fmt::format("[accrued]\nelapsed_s = {}\nmin_clearance_m = {}\nmax_overlap_area_m2 = {}\nmax_road_excess_m = {}\n"
-                     "peak_ay_mps2 = {}\npeak_beta_rad = {}\ntime_other_lane_s = {}\n",
-                     number(a.elapsed_s), number(a.min_clearance_m), number(a.max_overlap_area_m2),
-                     number(a.max_road_excess_m), number(a.peak_ay_mps2), number(a.peak_beta_rad),
-                     number(a.time_other_lane_s));
+  out += fmt::format(
+      "[obstacle]\ngap_m = {}\nspeed_kmh = {}\ndecel_mps2 = {}\noffset_m = {}\nlength_m = {}\nwidth_m = {}\n\n",
+      number(o.gap_m), number(o.speed_mps * 3.6), number(o.decel_mps2), number(o.lateral_offset_m), number(o.length_m),
+      number(o.width_m));
+  out += fmt::format(
+      "[ego]\ny_m = {}\npsi_rad = {}\nvx_mps = {}\nvy_mps = {}\nr_radps = {}\nsteer_rad = {}\nbrake_n = {}\n\n",
+      number(x.y_m), number(x.psi_rad), number(x.vx_mps), number(x.vy_mps), number(x.r_radps),
+      number(st.vehicle.applied.steer_rad), number(st.vehicle.applied.brake_n));
+  out += fmt::format(
+      "[accrued]\nelapsed_s = {}\nmin_clearance_m = {}\nmax_overlap_area_m2 = {}\nmax_road_excess_m = {}\n"
+      "peak_ay_mps2 = {}\npeak_beta_rad = {}\ntime_other_lane_s = {}\n",
+      number(a.elapsed_s), number(a.min_clearance_m), number(a.max_overlap_area_m2), number(a.max_road_excess_m),
+      number(a.peak_ay_mps2), number(a.peak_beta_rad), number(a.time_other_lane_s));
   return out;
 }
 

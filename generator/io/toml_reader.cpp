@@ -64,8 +64,10 @@ double number_of(const toml::node& n, const TomlSection& where, std::string_view
   const bool low = check.min_exclusive ? v <= check.min : v < check.min;
   if (low || v > check.max) {
     std::string want;
-    if (check.max >= 1e300) want = fmt::format("{} {}", check.min_exclusive ? ">" : ">=", check.min);
-    else want = fmt::format("between {} and {}", check.min, check.max);
+    if (check.max >= 1e300)
+      want = fmt::format("{} {}", check.min_exclusive ? ">" : ">=", check.min);
+    else
+      want = fmt::format("between {} and {}", check.min, check.max);
     where.fail_at(n, key, fmt::format("must be {} (got {})", want, v));
   }
   return v;
@@ -136,8 +138,8 @@ toml::table parse_toml_text(std::string_view text, const std::string& name) {
   try {
     return toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}:{}: {}", name, e.source().begin.line, e.source().begin.column,
-                                 e.description()));
+    throw InputError(
+        fmt::format("{}:{}:{}: {}", name, e.source().begin.line, e.source().begin.column, e.description()));
   }
 }
 
@@ -146,8 +148,8 @@ toml::table parse_toml_file(const std::string& path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     if (e.source().begin.line == 0) throw InputError(fmt::format("{}: {}", path, e.description()));
-    throw InputError(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column,
-                                 e.description()));
+    throw InputError(
+        fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column, e.description()));
   }
 }
 

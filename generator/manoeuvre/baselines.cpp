@@ -133,8 +133,9 @@ std::vector<Baseline> best_baselines(const ManoeuvreProblem& problem, double fri
     std::size_t best = 0;
     for (std::size_t i = 1; i < count; ++i)
       if (better(evals[i], evals[best])) best = i;
-    out.push_back({source, std::vector<double>(members.begin() + static_cast<std::ptrdiff_t>(best * n),
-                                               members.begin() + static_cast<std::ptrdiff_t>((best + 1) * n)),
+    out.push_back({source,
+                   std::vector<double>(members.begin() + static_cast<std::ptrdiff_t>(best * n),
+                                       members.begin() + static_cast<std::ptrdiff_t>((best + 1) * n)),
                    evals[best], count});
   }
   return out;

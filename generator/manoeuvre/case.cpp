@@ -62,9 +62,10 @@ void validate(const CaseSpec& c) {
     return;
   }
   if (!std::isfinite(predicted_collision_time_s(c)))
-    throw InputError(fmt::format("obstacle_speed_kmh: the obstacle ({:g} km/h) is not slower than the car ({:g} km/h) "
-                                 "and does not brake, so the gap never closes",
-                                 o.speed_mps * 3.6, kmh));
+    throw InputError(
+        fmt::format("obstacle_speed_kmh: the obstacle ({:g} km/h) is not slower than the car ({:g} km/h) "
+                    "and does not brake, so the gap never closes",
+                    o.speed_mps * 3.6, kmh));
 }
 
 CaseSpec case_from(const CaseSpec& c, const Simulator& sim, const RunMetrics& so_far) {
@@ -95,7 +96,8 @@ double predicted_collision_time_s(const CaseSpec& c) {
 }
 
 double passing_time_s(const CaseSpec& c, const VehicleConfig& cfg) {
-  const double closing = std::max(1.0, c.current_speed_mps() - obstacle_speed_mps(c.obstacle, predicted_collision_time_s(c)));
+  const double closing =
+      std::max(1.0, c.current_speed_mps() - obstacle_speed_mps(c.obstacle, predicted_collision_time_s(c)));
   return (cfg.vehicle.body_length_m() + c.obstacle.length_m) / closing;
 }
 
@@ -111,9 +113,9 @@ double estimate_horizon_s(const CaseSpec& c, const VehicleConfig& cfg) {
   const double t_settle = std::max(1.5, lateral_time_constants_s(4.0, c.current_speed_mps(), tyre, g));
   // The lags delay every response by about their time constant.
   const ActuatorLimits& a = cfg.actuators;
-  return std::clamp(t_reach + t_pass + t_return + t_settle + a.delay_s + a.brake_time_constant_s +
-                        a.steer_time_constant_s,
-                    3.0, 40.0);
+  return std::clamp(
+      t_reach + t_pass + t_return + t_settle + a.delay_s + a.brake_time_constant_s + a.steer_time_constant_s, 3.0,
+      40.0);
 }
 
 PassingShift passing_shift(const CaseSpec& c, const VehicleConfig& cfg, double clearance_margin_m) {
@@ -146,17 +148,27 @@ Limits case_limits(const CaseSpec& c, const VehicleConfig& cfg, double clearance
 }
 
 std::uint64_t case_seed(std::uint64_t base_seed, const CaseSpec& c) {
-  const double values[] = {c.speed_mps,           static_cast<double>(c.surface), c.obstacle.gap_m,
-                           c.obstacle.length_m,   c.obstacle.width_m,             c.obstacle.lateral_offset_m,
-                           c.obstacle.speed_mps,  c.obstacle.decel_mps2};
+  const double values[] = {
+      c.speed_mps,        static_cast<double>(c.surface), c.obstacle.gap_m,     c.obstacle.length_m,
+      c.obstacle.width_m, c.obstacle.lateral_offset_m,    c.obstacle.speed_mps, c.obstacle.decel_mps2};
   if (!c.start) return derive_seed(base_seed, values);
   const State& x = c.start->vehicle.state;
   const Input& u = c.start->vehicle.applied;
   const AccruedMetrics& a = c.start->accrued;
-  const double start[] = {x.y_m,           x.psi_rad,           x.vx_mps,          x.vy_mps,
-                          x.r_radps,       u.steer_rad,         u.brake_n,         a.elapsed_s,
-                          a.min_clearance_m, a.max_overlap_area_m2, a.max_road_excess_m, a.peak_ay_mps2,
-                          a.peak_beta_rad, a.time_other_lane_s};
+  const double start[] = {x.y_m,
+                          x.psi_rad,
+                          x.vx_mps,
+                          x.vy_mps,
+                          x.r_radps,
+                          u.steer_rad,
+                          u.brake_n,
+                          a.elapsed_s,
+                          a.min_clearance_m,
+                          a.max_overlap_area_m2,
+                          a.max_road_excess_m,
+                          a.peak_ay_mps2,
+                          a.peak_beta_rad,
+                          a.time_other_lane_s};
   return derive_seed(derive_seed(base_seed, values), start);
 }
 

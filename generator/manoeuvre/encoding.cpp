@@ -164,8 +164,8 @@ SteerBalance parse_steer_balance(std::string_view name, std::string_view where) 
 
 void validate(const EncodingSettings& s) {
   require(s.steer_points >= 0, "steer_points", [&] { return fmt::format("must be >= 0 (got {})", s.steer_points); });
-  require(s.steer_shape != SteerShape::thesis_polynomial || s.steer_points <= kMaxPolynomialSteerPoints,
-          "steer_points", [&] {
+  require(s.steer_shape != SteerShape::thesis_polynomial || s.steer_points <= kMaxPolynomialSteerPoints, "steer_points",
+          [&] {
             return fmt::format("must be <= {} for the thesis polynomial (got {})", kMaxPolynomialSteerPoints,
                                s.steer_points);
           });
@@ -241,16 +241,14 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   m.segments_ = n + 1;
   m.inv_window_ = 1.0 / window_s;
   m.knot_values_rad_.assign(n + 2, 0.0);
-  for (std::size_t k = 0; k < n; ++k)
-    m.knot_values_rad_[k + 1] = (2.0 * genes[L.sp_begin + k] - 1.0) * s.steer_max_rad;
+  for (std::size_t k = 0; k < n; ++k) m.knot_values_rad_[k + 1] = (2.0 * genes[L.sp_begin + k] - 1.0) * s.steer_max_rad;
 
   // Repair put P strictly inside the window whenever it lies inside (0, 1).
   // One polynomial through crowded and sparse nodes swings wildly between
   // them, so the thesis's polynomial keeps its equally spaced nodes.
   const double p_fraction = s.collision_time_s / s.horizon_s;
   m.phase_knots_ = s.steer_knots == SteerKnots::phase && s.steer_shape == SteerShape::clamped_spline &&
-                   p_fraction > kSteerTimeMargin &&
-                   p_fraction < 1.0 - kSteerTimeMargin;
+                   p_fraction > kSteerTimeMargin && p_fraction < 1.0 - kSteerTimeMargin;
   m.knot_times_s_.resize(n + 2);
   if (m.phase_knots_) {
     m.bend_s_ = s.steer_bend_s < 0.0
@@ -393,8 +391,8 @@ void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
 
 Manoeuvre Manoeuvre::shifted(double d) const {
   Manoeuvre m = *this;
-  for (double* t : {&m.steer_start_s_, &m.steer_end_s_, &m.bend_s_, &m.brake_start_s_, &m.brake_full_s_,
-                    &m.brake_release_start_s_})
+  for (double* t :
+       {&m.steer_start_s_, &m.steer_end_s_, &m.bend_s_, &m.brake_start_s_, &m.brake_full_s_, &m.brake_release_start_s_})
     *t -= d;
   for (double& t : m.knot_times_s_) t -= d;
   return m;

@@ -57,19 +57,19 @@ enum class SteerKnots { uniform, phase };
 enum class SteerBalance { none, heading, lane };
 
 struct EncodingSettings {
-  int steer_points = 5;                  // N, >= 0 (thesis "steer order"); polynomial: <= 20
+  int steer_points = 5;  // N, >= 0 (thesis "steer order"); polynomial: <= 20
   SteerShape steer_shape = SteerShape::clamped_spline;
   SteerKnots steer_knots = SteerKnots::uniform;
-  double horizon_s = 0.0;                // T, > 0
-  double collision_time_s = 0.0;         // P·T, predicted collision time; +inf = never
+  double horizon_s = 0.0;         // T, > 0
+  double collision_time_s = 0.0;  // P·T, predicted collision time; +inf = never
   // Phase knots bend here [s]; < 0: at P·T. Held in [P·T, midway from P·T to
   // st2·T], so that the return keeps a share of the window and the knots move
   // continuously with st2. solve() puts it where the car has passed the obstacle.
   double steer_bend_s = -1.0;
   SteerBalance steer_balance = SteerBalance::none;
-  double steer_max_rad = 0.0;            // > 0, road-wheel angle for sp = 0 or 1
-  double brake_max_n = 0.0;              // >= 0, force for bp1 = 1
-  double brake_release_s = 0.2;          // >= 0, duration of the linear release after bt3
+  double steer_max_rad = 0.0;    // > 0, road-wheel angle for sp = 0 or 1
+  double brake_max_n = 0.0;      // >= 0, force for bp1 = 1
+  double brake_release_s = 0.2;  // >= 0, duration of the linear release after bt3
   // A case that starts mid-manoeuvre has two more genes, s0 and b0 (the
   // last two): what to command from t = 0, the steer (2 s0 − 1)·steer_max
   // held until st1·T and the brake b0·brake_max held until bt1·T. The steer
@@ -155,7 +155,7 @@ class Manoeuvre {
     double slope_per_s;
   };
   ValueSlope steer_local(double t_s) const noexcept;  // t_s strictly inside the window
-  void fit_steer();                                    // the curve through knot_values_rad_
+  void fit_steer();                                   // the curve through knot_values_rad_
   void balance_steer(SteerBalance balance, double steer_max_rad);
   // The initial steer's blend into the window, h(u) at u = (t − start) / window.
   double blend(double t_s) const noexcept;
@@ -170,7 +170,7 @@ class Manoeuvre {
   double bend_s_ = 0.0, segments_per_s_before_ = 0.0, segments_per_s_after_ = 0.0;
   std::vector<double> knot_times_s_;   // N + 2, both ends included
   std::vector<double> inv_segment_s_;  // 1/s per segment (phase)
-  double inv_window_ = 0.0;        // 1/s, polynomial's local variable
+  double inv_window_ = 0.0;            // 1/s, polynomial's local variable
   std::size_t segments_ = 0;
   std::vector<double> knot_values_rad_;
   std::vector<double> coefficients_;  // spline: 4 per segment, local u in [0,1]; polynomial: Newton coefficients

@@ -44,8 +44,7 @@ struct Mover {
 // difference is quadratic between the breakpoints of either motion, so its
 // maximum is at a breakpoint, the horizon, or where the relative speed is zero.
 double max_relative_travel_m(const Mover& ego, const Mover& obj, double horizon_s) {
-  std::array<double, 6> t{0.0,        ego.hold_s,        ego.stop_time_s(),
-                          obj.hold_s, obj.stop_time_s(), horizon_s};
+  std::array<double, 6> t{0.0, ego.hold_s, ego.stop_time_s(), obj.hold_s, obj.stop_time_s(), horizon_s};
   std::sort(t.begin(), t.end());
   const auto rel = [&](double at) { return ego.position_m(at) - obj.position_m(at); };
   double best_m = 0.0;  // r(0) = 0
@@ -93,8 +92,8 @@ double constant_speed_gap_m(const LimitInputs& in, double shift_factor) {
 
 void require(bool ok, const char* field, const char* what, double got) {
   if (!ok) {
-    throw InputError(std::string("physical limits: ") + field + " must be " + what + " (got " +
-                     std::to_string(got) + ")");
+    throw InputError(std::string("physical limits: ") + field + " must be " + what + " (got " + std::to_string(got) +
+                     ")");
   }
 }
 
@@ -106,8 +105,7 @@ void validate(const LimitInputs& in) {
   require(ok(in.v_obj_mps), "v_obj_mps", "finite and >= 0", in.v_obj_mps);
   require(ok(in.a_obj_mps2), "a_obj_mps2", "finite and >= 0", in.a_obj_mps2);
   require(ok(in.mu), "mu", "finite and >= 0", in.mu);
-  require(ok(in.gravity_mps2) && in.gravity_mps2 > 0.0, "gravity_mps2", "finite and > 0",
-          in.gravity_mps2);
+  require(ok(in.gravity_mps2) && in.gravity_mps2 > 0.0, "gravity_mps2", "finite and > 0", in.gravity_mps2);
   require(ok(in.s_m), "s_m", "finite and >= 0", in.s_m);
   require(ok(in.delay_s), "delay_s", "finite and >= 0", in.delay_s);
 }
@@ -115,8 +113,7 @@ void validate(const LimitInputs& in) {
 double braking_only_gap_m(const LimitInputs& in) {
   validate(in);
   if (in.s_m == 0.0) return 0.0;
-  return max_relative_travel_m({in.v0_mps, in.delay_s, friction_accel_mps2(in)}, obstacle(in),
-                               kInf);
+  return max_relative_travel_m({in.v0_mps, in.delay_s, friction_accel_mps2(in)}, obstacle(in), kInf);
 }
 
 double steering_only_gap_m(const LimitInputs& in) { return constant_speed_gap_m(in, 2.0); }
@@ -134,8 +131,7 @@ double combined_gap_at_m(const LimitInputs& in, double theta_rad) {
   const double t_s = shift_time_s(2.0, in.s_m, a * std::sin(theta));
   // If the ego stops before t_s the relative travel only falls afterwards, so
   // the horizon delay + t_s also covers "min(t_s, stop time)".
-  return max_relative_travel_m({in.v0_mps, in.delay_s, a * std::cos(theta)}, obstacle(in),
-                               in.delay_s + t_s);
+  return max_relative_travel_m({in.v0_mps, in.delay_s, a * std::cos(theta)}, obstacle(in), in.delay_s + t_s);
 }
 
 CombinedOptimum combined_optimum(const LimitInputs& in) {
@@ -210,11 +206,7 @@ double steer_beats_brake_speed_mps(const LimitInputs& in) {
 
 Limits limits_for(const LimitInputs& in) {
   const CombinedOptimum c = combined_optimum(in);
-  return {braking_only_gap_m(in),
-          steering_only_gap_m(in),
-          lane_change_gap_m(in),
-          c.gap_m,
-          c.theta_rad,
+  return {braking_only_gap_m(in),         steering_only_gap_m(in), lane_change_gap_m(in), c.gap_m, c.theta_rad,
           steer_beats_brake_speed_mps(in)};
 }
 
@@ -223,8 +215,8 @@ double gap_over_combined_limit(double gap_m, const Limits& limits) {
 }
 
 LimitsBeaten limits_beaten(double gap_m, const Limits& limits) {
-  return {gap_m > limits.braking_gap_m, gap_m > limits.steering_gap_m,
-          gap_m > limits.lane_change_gap_m, gap_m > limits.combined_gap_m};
+  return {gap_m > limits.braking_gap_m, gap_m > limits.steering_gap_m, gap_m > limits.lane_change_gap_m,
+          gap_m > limits.combined_gap_m};
 }
 
 }  // namespace swerve

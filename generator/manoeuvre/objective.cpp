@@ -74,8 +74,8 @@ ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m) 
 }
 
 AccruedMetrics accrued_metrics(const RunMetrics& m, double elapsed_s) {
-  return {elapsed_s,         m.min_clearance_m, m.max_overlap_area_m2, m.max_road_excess_m,
-          m.peak_ay_mps2,    m.peak_beta_rad,   m.time_other_lane_s};
+  return {elapsed_s,      m.min_clearance_m, m.max_overlap_area_m2, m.max_road_excess_m,
+          m.peak_ay_mps2, m.peak_beta_rad,   m.time_other_lane_s};
 }
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s,
@@ -190,25 +190,32 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   const double unresolved = std::max(0.0, m.unresolved_m);
   a.violation = kCollisionWeight * clearance_short + kRoadWeight * road + offset + lateral_speed + heading + unresolved;
 
-  if (clearance_short > 0.0) a.outcome = Outcome::collision;
-  else if (road > 0.0) a.outcome = Outcome::off_road;
-  else if (unresolved > 0.0) a.outcome = Outcome::unresolved;
-  else if (offset + lateral_speed + heading > 0.0) a.outcome = Outcome::not_settled;
-  else a.outcome = Outcome::success;
+  if (clearance_short > 0.0)
+    a.outcome = Outcome::collision;
+  else if (road > 0.0)
+    a.outcome = Outcome::off_road;
+  else if (unresolved > 0.0)
+    a.outcome = Outcome::unresolved;
+  else if (offset + lateral_speed + heading > 0.0)
+    a.outcome = Outcome::not_settled;
+  else
+    a.outcome = Outcome::success;
 
   // The thesis's flags (its table 3.2): contact or excursion graded by size,
   // and the end lateral speed.
   const bool touched = m.min_clearance_m < 0.0;
-  const bool large = (touched && m.max_overlap_area_m2 > s.thesis_small_overlap_m2) ||
-                     m.max_road_excess_m > s.thesis_far_off_road_m;
+  const bool large =
+      (touched && m.max_overlap_area_m2 > s.thesis_small_overlap_m2) || m.max_road_excess_m > s.thesis_far_off_road_m;
   const bool small = touched || m.max_road_excess_m > 0.0;
   const bool moving = std::fabs(m.final_lateral_speed_mps) > s.settle_lateral_speed_mps;
   a.thesis_flag = large ? 4 : small && moving ? 3 : small ? 1 : moving ? 2 : 0;
   const double penalty[] = {1.0, s.thesis_penalty_flag1, s.thesis_penalty_flag2, s.thesis_penalty_flag3, 1.0};
   a.thesis_objective = a.objective * penalty[a.thesis_flag];
 
-  if (s.kind == ObjectiveKind::feasibility) a.evaluation = {a.objective, a.violation, false};
-  else a.evaluation = {a.thesis_objective, 0.0, a.thesis_flag == 4};
+  if (s.kind == ObjectiveKind::feasibility)
+    a.evaluation = {a.objective, a.violation, false};
+  else
+    a.evaluation = {a.thesis_objective, 0.0, a.thesis_flag == 4};
   return a;
 }
 

@@ -31,8 +31,8 @@ struct ObjectiveSettings {
   // "no collision" a little stricter than touching, so a controller fitted
   // to the optimum is not trained on grazes.
   double clearance_margin_m = 0.2;
-  double settle_offset_m = 0.5;           // |y| at the end, from the ego lane centre
-  double settle_lateral_speed_mps = 0.2;  // |dY/dt| at the end
+  double settle_offset_m = 0.5;                                // |y| at the end, from the ego lane centre
+  double settle_lateral_speed_mps = 0.2;                       // |dY/dt| at the end
   double settle_heading_rad = 1.0 * std::numbers::pi / 180.0;  // else the car drifts after the horizon
   // A body corner within this of a road edge counts as off the road. 0 for
   // the reference run; a search at a coarser step sets it (search_objective).
@@ -64,13 +64,13 @@ ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m);
 struct RunMetrics {
   static constexpr double inf = std::numeric_limits<double>::infinity();
   double duration_s = 0.0;
-  double min_clearance_m = inf;      // signed; < 0 is penetration depth
+  double min_clearance_m = inf;  // signed; < 0 is penetration depth
   double max_overlap_area_m2 = 0.0;
   double first_contact_s = std::numeric_limits<double>::quiet_NaN();
-  double max_road_excess_m = -inf;   // > 0: beyond an edge
-  double peak_ay_mps2 = 0.0;         // max |a_y|
-  double peak_beta_rad = 0.0;        // max |body slip|
-  double time_other_lane_s = 0.0;    // CG beyond the lane divider
+  double max_road_excess_m = -inf;  // > 0: beyond an edge
+  double peak_ay_mps2 = 0.0;        // max |a_y|
+  double peak_beta_rad = 0.0;       // max |body slip|
+  double time_other_lane_s = 0.0;   // CG beyond the lane divider
   double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;
   double final_lateral_speed_mps = 0.0;  // dY/dt in the ground frame
   double final_speed_mps = 0.0;
@@ -102,8 +102,7 @@ class MetricsAccumulator {
   // A run of `duration_s` that goes on from `carried`: its metrics cover
   // both (duration_s in RunMetrics is then elapsed + duration; first_contact_s
   // is on this run's clock).
-  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s,
-                     const AccruedMetrics& carried = {});
+  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s, const AccruedMetrics& carried = {});
   // The state at time t, held for dt.
   void add(double t_s, const State& s, double ay_mps2, double dt_s);
   // The state at the end of the run (t_s <= duration: a stopped car stays put till the end).
@@ -131,10 +130,10 @@ struct Assessment {
   Outcome outcome = Outcome::success;
   int thesis_flag = 0;
   double f_time = 0.0, f_lateral = 0.0, f_position = 0.0;
-  double objective = 0.0;  // the weighted sum
-  double violation = 0.0;  // 0 exactly on success
+  double objective = 0.0;         // the weighted sum
+  double violation = 0.0;         // 0 exactly on success
   double thesis_objective = 0.0;  // objective x the flag's penalty (meaningless for flag 4)
-  Evaluation evaluation;  // the ranking under the chosen ObjectiveKind
+  Evaluation evaluation;          // the ranking under the chosen ObjectiveKind
 };
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m);
@@ -149,6 +148,7 @@ Evaluation running_lower_bound(const RunMetrics& so_far, const ObjectiveSettings
 
 // The search's judgement of a member that fell short of the clearance margin:
 // ranked by the shortfall and the road excess alone, `floor` above them.
-Evaluation shortfall_evaluation(const RunMetrics& so_far, const ObjectiveSettings& s, double gravity_mps2, double floor);
+Evaluation shortfall_evaluation(const RunMetrics& so_far, const ObjectiveSettings& s, double gravity_mps2,
+                                double floor);
 
 }  // namespace swerve

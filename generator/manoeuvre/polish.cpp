@@ -82,8 +82,7 @@ std::vector<std::string_view> polish_method_names() {
 PolishMethod parse_polish_method(std::string_view name, std::string_view where) {
   for (PolishMethod m : polish_methods)
     if (name == to_string(m)) return m;
-  throw InputError(
-      fmt::format("{}: unknown polish method '{}' (expected none, bobyqa, cobyla or sbplx)", where, name));
+  throw InputError(fmt::format("{}: unknown polish method '{}' (expected none, bobyqa, cobyla or sbplx)", where, name));
 }
 
 void validate(const PolishSettings& s) {

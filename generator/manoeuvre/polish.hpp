@@ -24,9 +24,10 @@ std::string_view to_string(PolishMethod m);
 PolishMethod parse_polish_method(std::string_view name, std::string_view where);
 
 struct PolishSettings {
-  PolishMethod method = PolishMethod::cobyla;  // docs/studies/2026-12-22-optimiser-figures.md "Optimal labels": objective gained per CPU s
-  std::size_t max_evaluations = 150;  // > 0 unless method is none
-  double initial_step = 0.02;         // first step of every gene (genes live in [0, 1])
+  PolishMethod method = PolishMethod::cobyla;  // docs/studies/2026-12-22-optimiser-figures.md "Optimal labels":
+                                               // objective gained per CPU s
+  std::size_t max_evaluations = 150;           // > 0 unless method is none
+  double initial_step = 0.02;                  // first step of every gene (genes live in [0, 1])
   // The polish's integration step [s], or the search's where that is finer:
   // at 4 ms a polished member keeps more of its gain at the reference step
   // than at the single-track search's 8 ms (docs/studies/2026-12-21-search-step.md).

@@ -34,7 +34,8 @@ struct SearchClient {
   bool observe(std::size_t i, const LaneSample& s) {
     metrics[i].add(s.t_s, s.state, s.ay_mps2, step_s);
     if (shortfall_floor) {
-      if (metrics[i].last_clearance_m() < objective->clearance_margin_m) short_of_margin[i] = 1;
+      if (metrics[i].last_clearance_m() < objective->clearance_margin_m)
+        short_of_margin[i] = 1;
       else if (short_of_margin[i]) {
         decided[i] = shortfall_evaluation(metrics[i].metrics(), *objective, gravity_mps2, *shortfall_floor);
         return false;
@@ -57,8 +58,8 @@ struct SearchClient {
 }  // namespace
 
 ManoeuvreProblem::ManoeuvreProblem(Model model, const VehicleConfig& cfg, const CaseSpec& spec,
-                                   const EncodingSettings& encoding, const ObjectiveSettings& objective,
-                                   double step_s, bool parallel)
+                                   const EncodingSettings& encoding, const ObjectiveSettings& objective, double step_s,
+                                   bool parallel)
     : model_(model),
       cfg_(cfg),
       scenario_(spec.scenario()),
@@ -100,15 +101,15 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
     out[first + i].metrics = metrics[i].metrics();
     out[first + i].assessment =
         assess(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, scenario_.road.lane_width_m);
-    if (client.decided[i]) out[first + i].assessment.evaluation = *client.decided[i];
+    if (client.decided[i])
+      out[first + i].assessment.evaluation = *client.decided[i];
     else if (client.short_of_margin[i])  // short of the margin until the end
       out[first + i].assessment.evaluation =
           shortfall_evaluation(out[first + i].metrics, objective_, cfg_.vehicle.gravity_mps2, *shortfall_floor_);
   }
 }
 
-std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members,
-                                                             std::size_t count) const {
+std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members, std::size_t count) const {
   return simulate_members(members, count, {});
 }
 
@@ -130,8 +131,7 @@ std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const dou
   return out;
 }
 
-void ManoeuvreProblem::evaluate(std::span<const double> members, std::size_t count,
-                                std::span<Evaluation> out) const {
+void ManoeuvreProblem::evaluate(std::span<const double> members, std::size_t count, std::span<Evaluation> out) const {
   const std::vector<MemberResult> results = simulate_members(members, count);
   for (std::size_t i = 0; i < count; ++i) out[i] = results[i].assessment.evaluation;
 }

@@ -25,7 +25,8 @@ void validate(const SolveSettings& s) {
   if (s.horizon_s && !(*s.horizon_s > 0.5 && *s.horizon_s <= 120.0))
     throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
   if (!(s.steer_amplitude_factor >= 0.0 && s.steer_amplitude_factor <= 100.0))
-    throw InputError(fmt::format("steer_amplitude_factor: must be between 0 and 100 (got {:g})", s.steer_amplitude_factor));
+    throw InputError(
+        fmt::format("steer_amplitude_factor: must be between 0 and 100 (got {:g})", s.steer_amplitude_factor));
   if (!(s.restarts >= 0 && s.restarts <= 10))
     throw InputError(fmt::format("restarts: must be between 0 and 10 (got {})", s.restarts));
   if (!(s.steer_points >= 1 && s.steer_points <= 20))
@@ -40,7 +41,9 @@ void validate(const SolveSettings& s) {
 
 double default_search_step_s(Model m) { return m == Model::single_track ? 0.008 : 0.004; }
 
-double resolved_search_step_s(const SolveSettings& s) { return s.search_step_s.value_or(default_search_step_s(s.model)); }
+double resolved_search_step_s(const SolveSettings& s) {
+  return s.search_step_s.value_or(default_search_step_s(s.model));
+}
 
 namespace {
 

@@ -48,7 +48,8 @@ struct SolveSettings {
   // 6 knots (balanced: 4 free): 55 of the 61-case subset against 51 with 5 and 52 with 7.
   int steer_points = 6;
   SteerShape steer_shape = SteerShape::clamped_spline;
-  SteerKnots steer_knots = SteerKnots::uniform;  // encoding.hpp; docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures"
+  SteerKnots steer_knots =
+      SteerKnots::uniform;  // encoding.hpp; docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures"
   // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced and
   // 31 with heading only (docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures").
   SteerBalance steer_balance = SteerBalance::lane;

@@ -44,8 +44,17 @@ std::size_t best_index(std::span<const Evaluation> evals) {
 class Run {
  public:
   Run(const detail::DeProblemView& problem, const DeSettings& s, std::uint64_t seed)
-      : p_(problem), s_(s), rng_(seed), n_(s.population), d_(problem.dimension),
-        pop_(n_ * d_), batch_(n_ * d_), evals_(n_), batch_evals_(n_), incumbents_(n_), fresh_(n_, 0) {}
+      : p_(problem),
+        s_(s),
+        rng_(seed),
+        n_(s.population),
+        d_(problem.dimension),
+        pop_(n_ * d_),
+        batch_(n_ * d_),
+        evals_(n_),
+        batch_evals_(n_),
+        incumbents_(n_),
+        fresh_(n_, 0) {}
 
   DeResult operator()(std::span<const double> initial) {
     const std::size_t seeded = initial.size() / d_;
@@ -119,8 +128,7 @@ class Run {
   // Each dead member gets a fresh random member in the next batch with
   // probability death_replacement (u < p has the same law as the thesis's u > 1 − p).
   void pick_dead_for_replacement() {
-    for (std::size_t i = 0; i < n_; ++i)
-      fresh_[i] = evals_[i].dead && rng_.uniform() < s_.death_replacement;
+    for (std::size_t i = 0; i < n_; ++i) fresh_[i] = evals_[i].dead && rng_.uniform() < s_.death_replacement;
   }
 
   // Two distinct indices, both different from i, uniformly.
@@ -187,7 +195,8 @@ class Run {
     g.best_violation = b.violation;
     g.best_feasible = feasible(b);
     g.best_alive = !b.dead;
-    g.dead = static_cast<std::size_t>(std::count_if(evals_.begin(), evals_.end(), [](const Evaluation& e) { return e.dead; }));
+    g.dead = static_cast<std::size_t>(
+        std::count_if(evals_.begin(), evals_.end(), [](const Evaluation& e) { return e.dead; }));
     g.replaced = replaced;
     g.evaluations = result_.evaluations;
     result_.history.push_back(g);
@@ -226,8 +235,7 @@ void validate(const DeSettings& s) {
   require(std::isfinite(s.stall_tolerance) && s.stall_tolerance >= 0.0, "stall_tolerance",
           [&] { return fmt::format("must be finite and >= 0 (got {})", s.stall_tolerance); });
   require(s.max_evaluations == 0 || s.max_evaluations >= s.population, "max_evaluations", [&] {
-    return fmt::format("must be 0 (no budget) or at least the population {} (got {})", s.population,
-                       s.max_evaluations);
+    return fmt::format("must be 0 (no budget) or at least the population {} (got {})", s.population, s.max_evaluations);
   });
 }
 

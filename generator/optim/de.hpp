@@ -38,22 +38,22 @@
 namespace swerve {
 
 struct DeSettings {
-  std::size_t population = 40;        // constant; at least 3
-  std::size_t generations = 200;      // generation budget, not counting the initial population
-  double weight_f = 0.7;              // F, used when dither is off
-  bool dither = false;                // draw F per member (Price et al. "dither")...
-  double weight_f_lo = 0.5;           // ...uniformly in [lo, hi]
+  std::size_t population = 40;    // constant; at least 3
+  std::size_t generations = 200;  // generation budget, not counting the initial population
+  double weight_f = 0.7;          // F, used when dither is off
+  bool dither = false;            // draw F per member (Price et al. "dither")...
+  double weight_f_lo = 0.5;       // ...uniformly in [lo, hi]
   double weight_f_hi = 0.9;
-  double crossover_rate = 0.7;        // CR, probability a gene comes from the donor
-  double mutation_rate = 0.1;         // probability a trial gene is redrawn uniformly
-  double death_replacement = 0.05;    // probability per generation a dead member is replaced
-  std::size_t stall_generations = 30; // stop after this many generations without improvement; 0 = never
-  double stall_tolerance = 1e-9;      // smallest objective (or violation) decrease that counts
+  double crossover_rate = 0.7;         // CR, probability a gene comes from the donor
+  double mutation_rate = 0.1;          // probability a trial gene is redrawn uniformly
+  double death_replacement = 0.05;     // probability per generation a dead member is replaced
+  std::size_t stall_generations = 30;  // stop after this many generations without improvement; 0 = never
+  double stall_tolerance = 1e-9;       // smallest objective (or violation) decrease that counts
   // While the best is infeasible, a violation decrease counts only if it is
   // also at least this fraction of the violation: a search creeping along a
   // plateau of misses stalls instead of spending its budget there.
   double stall_violation_fraction = 0.0;
-  std::size_t max_evaluations = 0;    // evaluation budget incl. the initial population; 0 = none
+  std::size_t max_evaluations = 0;  // evaluation budget incl. the initial population; 0 = none
 };
 
 // Throws InputError naming the setting when a value is out of range.
@@ -77,14 +77,14 @@ struct DeGeneration {
 };
 
 struct DeResult {
-  std::vector<double> best_x;   // dimension genes; the population's best (its first member if all are dead)
-  Evaluation best;              // best.dead == true means no member was ever alive
+  std::vector<double> best_x;         // dimension genes; the population's best (its first member if all are dead)
+  Evaluation best;                    // best.dead == true means no member was ever alive
   std::vector<DeGeneration> history;  // generations + 1 entries
   std::size_t evaluations = 0;
   std::size_t generations = 0;  // generations run after the initial population
   std::size_t death_replacements = 0;
   StopReason stop = StopReason::generation_budget;
-  std::vector<double> population;           // final population, row-major population x dimension
+  std::vector<double> population;  // final population, row-major population x dimension
   std::vector<Evaluation> population_evaluations;
 };
 

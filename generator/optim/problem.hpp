@@ -46,13 +46,15 @@ concept OptimisationProblem = requires(const P& p, std::span<const double> membe
 };
 
 template <class P>
-concept IncumbentAwareProblem =
-    OptimisationProblem<P> && requires(const P& p, std::span<const double> members, std::size_t count,
-                                       std::span<const Evaluation> incumbents, std::span<Evaluation> out) {
-      p.evaluate_against(members, count, incumbents, out);
-    };
+concept IncumbentAwareProblem = OptimisationProblem<P> &&
+    requires(const P& p, std::span<const double> members, std::size_t count, std::span<const Evaluation> incumbents,
+             std::span<Evaluation> out) {
+  p.evaluate_against(members, count, incumbents, out);
+};
 
 template <class P>
-concept RepairableProblem = OptimisationProblem<P> && requires(const P& p, std::span<double> x) { p.repair(x); };
+concept RepairableProblem = OptimisationProblem<P> && requires(const P& p, std::span<double> x) {
+  p.repair(x);
+};
 
 }  // namespace swerve

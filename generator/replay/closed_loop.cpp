@@ -25,9 +25,10 @@ void validate(const ClosedLoopSettings& s, double step_s) {
                                  1.0 / step_s, s.control_rate_hz));
   const double steps = 1.0 / (s.control_rate_hz * step_s);
   if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
-    throw InputError(fmt::format("--control-rate-hz: the control period 1/{:g} s must be a whole number of "
-                                 "integration steps of {:g} s",
-                                 s.control_rate_hz, step_s));
+    throw InputError(
+        fmt::format("--control-rate-hz: the control period 1/{:g} s must be a whole number of "
+                    "integration steps of {:g} s",
+                    s.control_rate_hz, step_s));
   if (!(s.delay_s >= 0.0 && s.delay_s <= 2.0))
     throw InputError(fmt::format("--delay-s: must be between 0 and 2 s (got {:g})", s.delay_s));
   if (!(s.sensor_noise >= 0.0 && s.sensor_noise <= 100.0))

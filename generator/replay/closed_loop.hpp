@@ -27,8 +27,8 @@ struct ClosedLoopSettings {
   double delay_s = 0.0;            // added pure delay on the controller's commands (reaction time)
   double sensor_noise = 0.0;       // multiple of SensorNoiseSigmas; 0 = exact sensing
   SensorNoiseSigmas sigmas;
-  SensingSettings sensing;         // the obstacle track and the controller's beliefs
-  std::uint64_t seed = 1;          // noise seed; each scenario derives its own (case_seed)
+  SensingSettings sensing;  // the obstacle track and the controller's beliefs
+  std::uint64_t seed = 1;   // noise seed; each scenario derives its own (case_seed)
 };
 
 // Throws InputError naming the option: the control period must be a whole

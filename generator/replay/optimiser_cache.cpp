@@ -30,8 +30,7 @@ std::vector<double> cached_genes(const fs::path& file, const ResolvedCase& rc, c
   try {
     const h5::File f = h5::File::open_read(file);
     const DatasetRoot root = read_dataset_root(f);
-    if (root.settings_json != settings_json(s) || root.vehicle_json != vehicle_json(s.vehicle) ||
-        root.case_count != 1)
+    if (root.settings_json != settings_json(s) || root.vehicle_json != vehicle_json(s.vehicle) || root.case_count != 1)
       return {};
     const h5::Table summary = h5::read_table(f.root(), "summary");
     const std::string outcome = summary.get<std::string>("outcome").at(0);
@@ -57,8 +56,8 @@ std::vector<double> cached_genes(const fs::path& file, const ResolvedCase& rc, c
 std::string optimiser_cache_key(const CaseSpec& c, const SolveSettings& s) {
   const Obstacle& o = c.obstacle;
   return text_digest(fmt::format("swerve {} {} optimiser reference\ncase {:a} {} {:a} {:a} {:a} {:a} {:a} {:a}\n{}\n{}",
-                                 swerve_version(), swerve_commit(), c.speed_mps, to_string(c.surface), o.gap_m, o.length_m, o.width_m,
-                                 o.lateral_offset_m, o.speed_mps, o.decel_mps2, settings_json(s),
+                                 swerve_version(), swerve_commit(), c.speed_mps, to_string(c.surface), o.gap_m,
+                                 o.length_m, o.width_m, o.lateral_offset_m, o.speed_mps, o.decel_mps2, settings_json(s),
                                  vehicle_json(s.vehicle)));
 }
 
@@ -90,7 +89,8 @@ OptimiserReference optimiser_reference(const ResolvedCase& rc, const SolveSettin
     std::lock_guard lock(write_mutex);
     std::error_code ec;
     fs::create_directories(cache_dir, ec);
-    if (ec) throw InputError(fmt::format("--cache {}: cannot create the directory: {}", cache_dir.string(), ec.message()));
+    if (ec)
+      throw InputError(fmt::format("--cache {}: cannot create the directory: {}", cache_dir.string(), ec.message()));
     AtomicOutput out(entry);
     {
       h5::File f = h5::File::create(out.temp());

@@ -76,8 +76,10 @@ ReplayFigures replay_figures(const ReplayRun& run) {
       ++f.both_success;
       ay_f.push_back(r.controller.metrics.peak_ay_mps2);
       ay_o.push_back(r.optimiser.run.metrics.peak_ay_mps2);
-      if (br) ay_f_brake.push_back(r.controller.metrics.peak_ay_mps2);
-      else if (r.optimiser.run.metrics.peak_ay_mps2 > 0.0) ratio_swerve.push_back(peak_ay_ratio(r));
+      if (br)
+        ay_f_brake.push_back(r.controller.metrics.peak_ay_mps2);
+      else if (r.optimiser.run.metrics.peak_ay_mps2 > 0.0)
+        ratio_swerve.push_back(peak_ay_ratio(r));
     }
     f.fuzzy_cpu_s += r.timing.fuzzy_cpu_s;
     f.optimiser_cached += r.timing.optimiser_cached;
@@ -107,23 +109,24 @@ std::string replay_figures_text(const ReplayFigures& f, const std::string& outpu
   table("", f.overall);
   table("by surface", f.by_surface);
   table("by speed", f.by_speed);
-  s += fmt::format("fuzzy succeeds in {} of the {} scenarios the optimiser solves ({}), in {} of the {} brake-only "
-                   "solves ({})\n",
-                   f.fuzzy_among_optimiser, f.optimiser_successes, pct(f.fuzzy_among_optimiser, f.optimiser_successes),
-                   f.fuzzy_among_brake, f.brake_successes, pct(f.fuzzy_among_brake, f.brake_successes));
+  s += fmt::format(
+      "fuzzy succeeds in {} of the {} scenarios the optimiser solves ({}), in {} of the {} brake-only "
+      "solves ({})\n",
+      f.fuzzy_among_optimiser, f.optimiser_successes, pct(f.fuzzy_among_optimiser, f.optimiser_successes),
+      f.fuzzy_among_brake, f.brake_successes, pct(f.fuzzy_among_brake, f.brake_successes));
   if (f.both_success)
-    s += fmt::format("peak lateral acceleration where both succeed ({} scenarios): medians fuzzy {:.2f}, optimiser "
-                     "{:.2f} m/s^2; where brake-only fails ({}): median ratio fuzzy/optimiser {:.3f}; where it "
-                     "succeeds ({}, the optimiser brakes): fuzzy median {:.2f} m/s^2\n",
-                     f.both_success, f.median_peak_ay_fuzzy_mps2, f.median_peak_ay_optimiser_mps2,
-                     f.both_success_swerve, f.median_peak_ay_ratio_swerve, f.both_success_brake,
-                     f.median_peak_ay_fuzzy_brake_mps2);
+    s += fmt::format(
+        "peak lateral acceleration where both succeed ({} scenarios): medians fuzzy {:.2f}, optimiser "
+        "{:.2f} m/s^2; where brake-only fails ({}): median ratio fuzzy/optimiser {:.3f}; where it "
+        "succeeds ({}, the optimiser brakes): fuzzy median {:.2f} m/s^2\n",
+        f.both_success, f.median_peak_ay_fuzzy_mps2, f.median_peak_ay_optimiser_mps2, f.both_success_swerve,
+        f.median_peak_ay_ratio_swerve, f.both_success_brake, f.median_peak_ay_fuzzy_brake_mps2);
   else
     s += "peak lateral acceleration: no scenario where both fuzzy and optimiser succeed\n";
-  s += fmt::format("closed loop: {:.1f} scenarios per CPU second ({:.3f} s CPU for {}); optimiser: {} of {} from the "
-                   "cache\n",
-                   f.scenarios_per_cpu_s, f.fuzzy_cpu_s, f.overall[0].scenarios, f.optimiser_cached,
-                   f.overall[0].scenarios);
+  s += fmt::format(
+      "closed loop: {:.1f} scenarios per CPU second ({:.3f} s CPU for {}); optimiser: {} of {} from the "
+      "cache\n",
+      f.scenarios_per_cpu_s, f.fuzzy_cpu_s, f.overall[0].scenarios, f.optimiser_cached, f.overall[0].scenarios);
   s += fmt::format("{} threads, {:.1f} s wall, {:.1f} s CPU; wrote {}\n", f.threads, f.wall_s, f.cpu_s, output);
   return s;
 }

@@ -26,9 +26,8 @@ struct ReplayFigures {
   double median_peak_ay_fuzzy_mps2 = 0.0, median_peak_ay_optimiser_mps2 = 0.0;  // over that set (NaN if empty)
   // That set split by brake-only. Where brake-only fails both must steer, and
   // the median ratio of fuzzy to optimiser peak |a_y| (over the scenarios
-  // where the optimiser's is > 0) says how hard the controller's swerves are. Where it succeeds the optimiser's label is full
-  // braking (a_y 0), so a ratio is meaningless and the controller's own peak
-  // |a_y| is reported instead.
+  // where the optimiser's is > 0) says how hard the controller's swerves are. Where it succeeds the optimiser's label
+  // is full braking (a_y 0), so a ratio is meaningless and the controller's own peak |a_y| is reported instead.
   std::size_t both_success_swerve = 0;
   double median_peak_ay_ratio_swerve = 0.0;  // NaN if empty
   std::size_t both_success_brake = 0;

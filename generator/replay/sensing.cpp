@@ -15,8 +15,8 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
   const Obstacle& o = *scenario.obstacle;
   const Rect r = obstacle_rect(o, vehicle, scenario.road, t_s);
   const double speed_mps = obstacle_speed_mps(o, t_s);
-  return {true,         r.centre_x_m - r.half_length_m, r.centre_y_m, 2.0 * r.half_width_m, 2.0 * r.half_length_m,
-          speed_mps,    speed_mps > 0.0 ? o.decel_mps2 : 0.0};
+  return {true,      r.centre_x_m - r.half_length_m,      r.centre_y_m, 2.0 * r.half_width_m, 2.0 * r.half_length_m,
+          speed_mps, speed_mps > 0.0 ? o.decel_mps2 : 0.0};
 }
 
 void validate(const SensingSettings& s) {
@@ -27,8 +27,8 @@ void validate(const SensingSettings& s) {
   if (!(s.friction_bias > -1.0 && s.friction_bias < 1.0))
     throw InputError(fmt::format("--friction-bias: must be in (-1, 1) (got {:g})", s.friction_bias));
   if (!(s.decel_filter_time_constant_s > 0.0 && s.decel_filter_time_constant_s <= 10.0))
-    throw InputError(fmt::format("decel_filter_time_constant_s: must be in (0, 10] s (got {:g})",
-                                 s.decel_filter_time_constant_s));
+    throw InputError(
+        fmt::format("decel_filter_time_constant_s: must be in (0, 10] s (got {:g})", s.decel_filter_time_constant_s));
 }
 
 void validate(const SensingRandomisation& r) {

@@ -39,12 +39,12 @@ struct ObstacleNoiseSigmas {
 };
 
 struct SensingSettings {
-  double obstacle_noise = 0.0;      // multiple of ObstacleNoiseSigmas; 0 = exact
+  double obstacle_noise = 0.0;  // multiple of ObstacleNoiseSigmas; 0 = exact
   ObstacleNoiseSigmas obstacle_sigmas;
-  double obstacle_latency_s = 0.0;  // the track reports the obstacle as it was this long ago
-  double friction_bias = 0.0;       // the controller's mu is (1 + bias) times the surface's, bias in (-1, 1)
-  bool nominal_tyres = false;       // the controller assumes the default car's tyre shape on each surface
-  bool estimate_lead_decel = false; // the lead's deceleration from the sensed speeds, not given
+  double obstacle_latency_s = 0.0;   // the track reports the obstacle as it was this long ago
+  double friction_bias = 0.0;        // the controller's mu is (1 + bias) times the surface's, bias in (-1, 1)
+  bool nominal_tyres = false;        // the controller assumes the default car's tyre shape on each surface
+  bool estimate_lead_decel = false;  // the lead's deceleration from the sensed speeds, not given
   // The estimate's low-pass filter on the differentiated speed.
   double decel_filter_time_constant_s = 0.3;
 };
@@ -62,10 +62,10 @@ VehicleConfig believed_vehicle(const VehicleConfig& truth, const SensingSettings
 // controller learns from include those its sensing errors lead to. All 0:
 // off (the base settings as given).
 struct SensingRandomisation {
-  double friction_bias_max = 0.0;   // bias ~ U(-max, max)
-  double noise_max = 0.0;           // ego and obstacle noise multiples ~ U(0, max)
-  double latency_max_s = 0.0;       // obstacle latency ~ U(0, max)
-  double lead_decel_share = 0.0;    // the share of scenarios that estimate the lead's deceleration
+  double friction_bias_max = 0.0;  // bias ~ U(-max, max)
+  double noise_max = 0.0;          // ego and obstacle noise multiples ~ U(0, max)
+  double latency_max_s = 0.0;      // obstacle latency ~ U(0, max)
+  double lead_decel_share = 0.0;   // the share of scenarios that estimate the lead's deceleration
   bool active() const {
     return friction_bias_max > 0.0 || noise_max > 0.0 || latency_max_s > 0.0 || lead_decel_share > 0.0;
   }

@@ -20,7 +20,7 @@ inline double rate_limited(double d0, double c0, double c1, double rate, double 
   const double slope = (c1 - c0) / dt, e0 = c0 - d0;
   const double chase = e0 > 0.0 ? rate : e0 < 0.0 ? -rate : (slope > 0.0 ? rate : -rate);
   if (e0 == 0.0 && std::fabs(slope) <= rate) return c1;  // tracking
-  const double closing = slope - chase;                    // d(c - d)/dt while chasing
+  const double closing = slope - chase;                  // d(c - d)/dt while chasing
   if (e0 != 0.0 && e0 * closing < 0.0) {
     const double t_catch = -e0 / closing;
     if (t_catch < dt) {

@@ -5,8 +5,8 @@
 
 namespace swerve {
 
-void step_lanes_avx2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s,
-                     const LaneInputs& u, double* ay) {
+void step_lanes_avx2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s, const LaneInputs& u,
+                     double* ay) {
   detail::step_lanes_impl<xsimd::avx2>(m, p, dt, n, s, u, ay);
 }
 

@@ -2,8 +2,7 @@
 
 namespace swerve {
 
-void step_lanes_avx2(Model, const ModelParams&, double, std::size_t, const LaneBlock&, const LaneInputs&,
-                     double*);
+void step_lanes_avx2(Model, const ModelParams&, double, std::size_t, const LaneBlock&, const LaneInputs&, double*);
 
 namespace {
 bool has_avx2() { return __builtin_cpu_supports("avx2"); }

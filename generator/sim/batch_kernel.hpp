@@ -28,7 +28,7 @@ void step_lanes_impl(Model model, const ModelParams& p, double dt, std::size_t n
   };
   alignas(64) float buf[10][W];
   for (std::size_t i = 0; i < n; i += W) {
-    const double* from[10] = {s.x_m + i,    s.y_m + i,          s.psi_rad + i,  s.vx_mps + i,       s.vy_mps + i,
+    const double* from[10] = {s.x_m + i,     s.y_m + i,        s.psi_rad + i,  s.vx_mps + i,     s.vy_mps + i,
                               s.r_radps + i, u.steer0_rad + i, u.brake0_n + i, u.steer1_rad + i, u.brake1_n + i};
     for (std::size_t v = 0; v < 10; ++v)
       for (std::size_t j = 0; j < W; ++j) buf[v][j] = static_cast<float>(from[v][j]);

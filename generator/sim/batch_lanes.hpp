@@ -21,8 +21,8 @@ struct LaneInputs {
 
 // Advances lanes [0, n) by one RK4 step (n a multiple of lane_padding) and
 // writes each lane's lateral acceleration at the start of the step.
-using StepLanesFn = void (*)(Model, const ModelParams&, double dt, std::size_t n, const LaneBlock&,
-                             const LaneInputs&, double* ay_begin_mps2);
+using StepLanesFn = void (*)(Model, const ModelParams&, double dt, std::size_t n, const LaneBlock&, const LaneInputs&,
+                             double* ay_begin_mps2);
 
 // The widest kernel this CPU runs: AVX2 where available, else SSE2.
 StepLanesFn step_lanes_kernel();

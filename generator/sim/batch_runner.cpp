@@ -2,8 +2,8 @@
 
 namespace swerve {
 
-BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps,
-                         double step_s, const std::optional<VehicleStart>& start, StepLanesFn kernel)
+BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
+                         const std::optional<VehicleStart>& start, StepLanesFn kernel)
     : model_(model),
       params_(resolve_model_params(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),

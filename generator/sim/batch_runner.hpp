@@ -21,8 +21,8 @@ namespace swerve {
 struct LaneSample {
   double t_s;
   State state;
-  Input applied;        // at the road wheels
-  double ay_mps2;       // body-frame lateral acceleration (NaN in finish())
+  Input applied;   // at the road wheels
+  double ay_mps2;  // body-frame lateral acceleration (NaN in finish())
   bool stopped;
 };
 

@@ -3,8 +3,8 @@
 namespace swerve {
 
 namespace {
-void step_sse2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s,
-               const LaneInputs& u, double* ay) {
+void step_sse2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s, const LaneInputs& u,
+               double* ay) {
   detail::step_lanes_impl<xsimd::sse2>(m, p, dt, n, s, u, ay);
 }
 }  // namespace

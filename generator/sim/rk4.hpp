@@ -21,8 +21,8 @@ BasicInput<T> midpoint(const BasicInput<T>& a, const BasicInput<T>& b) {
 // bound; `begin_forces`, when given, receives the forces at the start of the
 // step. Returns the step's change of the state.
 template <class T, class Derivative>
-BasicState<T> rk4_increment(const BasicState<T>& s, const BasicInput<T>& u_begin, const BasicInput<T>& u_end,
-                            double dt, Derivative&& f, BasicForces<T>* begin_forces = nullptr) {
+BasicState<T> rk4_increment(const BasicState<T>& s, const BasicInput<T>& u_begin, const BasicInput<T>& u_end, double dt,
+                            Derivative&& f, BasicForces<T>* begin_forces = nullptr) {
   const BasicInput<T> u_mid = midpoint(u_begin, u_end);
   const BasicState<T> k1 = f(s, u_begin, begin_forces);
   const BasicState<T> k2 = f(add_scaled(s, k1, 0.5 * dt), u_mid, nullptr);
@@ -41,11 +41,11 @@ BasicState<T> rk4_increment(const BasicState<T>& s, const BasicInput<T>& u_begin
 
 // One step: the state plus rk4_increment.
 template <class T, class Derivative>
-BasicState<T> rk4_step(const BasicState<T>& s, const BasicInput<T>& u_begin, const BasicInput<T>& u_end,
-                       double dt, Derivative&& f, BasicForces<T>* begin_forces = nullptr) {
+BasicState<T> rk4_step(const BasicState<T>& s, const BasicInput<T>& u_begin, const BasicInput<T>& u_end, double dt,
+                       Derivative&& f, BasicForces<T>* begin_forces = nullptr) {
   const BasicState<T> d = rk4_increment(s, u_begin, u_end, dt, f, begin_forces);
-  return {s.x_m + d.x_m, s.y_m + d.y_m, s.psi_rad + d.psi_rad, s.vx_mps + d.vx_mps, s.vy_mps + d.vy_mps,
-          s.r_radps + d.r_radps};
+  return {s.x_m + d.x_m,       s.y_m + d.y_m,       s.psi_rad + d.psi_rad,
+          s.vx_mps + d.vx_mps, s.vy_mps + d.vy_mps, s.r_radps + d.r_radps};
 }
 
 }  // namespace swerve

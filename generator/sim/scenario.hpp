@@ -35,8 +35,8 @@ inline double obstacle_speed_mps(const Obstacle& o, double t_s) {
 // The ego CG starts at x = 0 in the middle of its lane.
 inline Rect obstacle_rect(const Obstacle& o, const VehicleParams& v, const Road& road, double t_s) {
   const double rear_x = v.cg_to_front_bumper_m() + o.gap_m + obstacle_travel_m(o, t_s);
-  return {rear_x + 0.5 * o.length_m, ego_lane_centre_y_m(road) + o.lateral_offset_m, 0.5 * o.length_m,
-          0.5 * o.width_m, 0.0};
+  return {rear_x + 0.5 * o.length_m, ego_lane_centre_y_m(road) + o.lateral_offset_m, 0.5 * o.length_m, 0.5 * o.width_m,
+          0.0};
 }
 
 inline Rect car_rect(const State& s, const VehicleParams& v) {

@@ -31,8 +31,7 @@ void check_unique(const std::vector<double>& values, const std::vector<const tom
                   const TomlSection& where, std::string_view key) {
   for (std::size_t i = 0; i < values.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (values[i] == values[j])
-        where.fail_at(*nodes[i], key, fmt::format("value {:g} appears twice", values[i]));
+      if (values[i] == values[j]) where.fail_at(*nodes[i], key, fmt::format("value {:g} appears twice", values[i]));
 }
 
 std::vector<double> read_range(const toml::table& t, const TomlSection& where, std::string_view key,
@@ -89,9 +88,9 @@ std::vector<double> read_number_axis(TomlSection& section, std::string_view key,
     values.push_back(number_of(*n, section, key, check));
     nodes.push_back(n);
   } else {
-    section.fail_at(*n, key,
-                    fmt::format("expected a number, a list of numbers or a range {{start, stop, step}}, got {}",
-                                type_name(*n)));
+    section.fail_at(
+        *n, key,
+        fmt::format("expected a number, a list of numbers or a range {{start, stop, step}}, got {}", type_name(*n)));
   }
   check_unique(values, nodes, section, key);
   return values;

@@ -131,8 +131,8 @@ class Checker {
     for (const char* a : {"unit", "description"})
       if (H5Aexists(ds.id, a) <= 0) problem(fmt::format("{} has no '{}' attribute", path, a));
     if (H5Aexists(ds.id, "unit") > 0) {
-      const std::string unit = h5::Dataset(h5::Handle(H5Dopen2(group, d.name.c_str(), H5P_DEFAULT), H5Dclose))
-                                   .attr<std::string>("unit");
+      const std::string unit =
+          h5::Dataset(h5::Handle(H5Dopen2(group, d.name.c_str(), H5P_DEFAULT), H5Dclose)).attr<std::string>("unit");
       if (unit != d.unit) problem(fmt::format("{} has unit '{}', expected '{}'", path, unit, d.unit));
     }
     hsize_t n = 0;
@@ -165,7 +165,8 @@ class Checker {
       std::optional<std::size_t> first;
       for (const std::string& d : set) {
         if (!lengths.contains(d)) continue;
-        if (!first) first = lengths[d];
+        if (!first)
+          first = lengths[d];
         else if (lengths[d] != *first)
           problem(fmt::format("{}/{} has {} values, {}/{} has {}", gpath, d, lengths[d], gpath, set.front(), *first));
       }
@@ -183,7 +184,8 @@ class Checker {
                           dataset_schema_version));
     std::size_t genes = 0;
     try {
-      genes = json::parse(root.attr<std::string>("settings_json")).at("encoding").at("steer_points").get<std::size_t>() + 6;
+      genes =
+          json::parse(root.attr<std::string>("settings_json")).at("encoding").at("steer_points").get<std::size_t>() + 6;
     } catch (const std::exception&) {
       problem("/: settings_json is not JSON with encoding.steer_points");
     }

@@ -1,8 +1,8 @@
 #include "generator/sweep/estimate.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 
 #include "generator/manoeuvre/baselines.hpp"
 #include "generator/manoeuvre/problem.hpp"
@@ -78,8 +78,7 @@ SweepEstimate estimate_sweep(const Grid& grid, const std::vector<std::size_t>& c
 
   double load[1];
   if (getloadavg(load, 1) == 1) e.load_average = load[0];
-  e.upper_bound_s =
-      (e.search_steps / e.search_steps_per_s + e.reference_steps / e.reference_steps_per_s) / e.threads;
+  e.upper_bound_s = (e.search_steps / e.search_steps_per_s + e.reference_steps / e.reference_steps_per_s) / e.threads;
   return e;
 }
 

@@ -20,13 +20,13 @@ namespace swerve {
 
 struct SweepEstimate {
   std::size_t cases = 0;
-  double search_steps = 0.0;     // every case to case_evaluations_max
+  double search_steps = 0.0;  // every case to case_evaluations_max
   double reference_steps = 0.0;
   double search_steps_per_s = 0.0;     // one thread, measured
   double reference_steps_per_s = 0.0;  // one thread, measured
   int threads = 1;
-  double upper_bound_s = 0.0;    // assuming linear scaling across threads, on idle cores
-  double load_average = -1.0;    // of the machine over the last minute (-1: unknown)
+  double upper_bound_s = 0.0;  // assuming linear scaling across threads, on idle cores
+  double load_average = -1.0;  // of the machine over the last minute (-1: unknown)
 };
 
 // Members one search evaluates at most.

@@ -23,8 +23,8 @@ RemainingTime::Seconds RemainingTime::seconds() const {
   for (const auto& [cls, s] : classes_) cost += s.cost_done, seconds += s.seconds_done, finished += s.finished;
   Seconds out{0.0, seconds};
   if (finished == 0 || cost <= 0.0) return out;
-  const double price = seconds / cost;             // the run's seconds per unit of cost
-  const double prior = 2.0 * cost / finished;      // two mean cases' cost
+  const double price = seconds / cost;         // the run's seconds per unit of cost
+  const double prior = 2.0 * cost / finished;  // two mean cases' cost
   for (const auto& [cls, s] : classes_)
     if (s.cost_left > 0.0) out.left += s.cost_left * (s.seconds_done + prior * price) / (s.cost_done + prior);
   return out;

@@ -68,8 +68,8 @@ double product_size(const Block& b) {
 using CaseKey = std::array<double, 8>;
 CaseKey key_of(const CaseSpec& c) {
   const Obstacle& o = c.obstacle;
-  return {c.speed_mps, static_cast<double>(c.surface), o.gap_m, o.length_m, o.width_m, o.lateral_offset_m,
-          o.speed_mps, o.decel_mps2};
+  return {c.speed_mps, static_cast<double>(c.surface), o.gap_m, o.length_m, o.width_m, o.lateral_offset_m, o.speed_mps,
+          o.decel_mps2};
 }
 
 std::string describe(const CaseSpec& c) {
@@ -134,8 +134,8 @@ void expand(const Block& b, const TomlSection& s, const SolveSettings& settings,
                     continue;
                   }
                   if (!out.seen.insert(key_of(c)).second)
-                    s.fail(gap_key, fmt::format("case {} is already in the grid (each case may appear once)",
-                                                describe(c)));
+                    s.fail(gap_key,
+                           fmt::format("case {} is already in the grid (each case may appear once)", describe(c)));
                   out.cases.push_back(c);
                 }
 }

@@ -132,8 +132,8 @@ void read_settings_sections(TomlSection& root, SolveSettings& s) {
   if (auto sec = root.section("optimiser")) read_optimiser(*sec, s.de);
   read_vehicle_sections(root, s.vehicle);
   if (s.output_interval_s < s.step_s)
-    root.fail("solve", fmt::format("output_interval_s ({:g}) must not be below step_s ({:g})", s.output_interval_s,
-                                   s.step_s));
+    root.fail("solve",
+              fmt::format("output_interval_s ({:g}) must not be below step_s ({:g})", s.output_interval_s, s.step_s));
   try {
     validate(s);
   } catch (const InputError& e) {

@@ -91,8 +91,7 @@ void copy_dataset(hid_t src_parent, const std::string& name, hid_t dst_parent, c
 void copy_into(const h5::Group& src_parent, const std::string& name, const h5::Group& dst_parent) {
   const std::string path = src_parent.path() + (src_parent.path() == "/" ? "" : "/") + name;
   H5O_info_t info;
-  must(H5Oget_info_by_name2(src_parent.id(), name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT), path,
-       "no such object");
+  must(H5Oget_info_by_name2(src_parent.id(), name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT), path, "no such object");
   if (info.type == H5O_TYPE_DATASET) return copy_dataset(src_parent.id(), name, dst_parent.id(), path);
   if (info.type != H5O_TYPE_GROUP) fail(path, "neither a group nor a dataset");
   const h5::Group src = src_parent.open_group(name);

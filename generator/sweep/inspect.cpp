@@ -55,7 +55,8 @@ DatasetOverview inspect_dataset(const std::filesystem::path& path) {
         ++b.cases;
         b.success += success[i];
       }
-      for (const auto& [band, r] : bands) o.by_speed.emplace_back(fmt::format("{}-{} km/h", band * 10, band * 10 + 10), r);
+      for (const auto& [band, r] : bands)
+        o.by_speed.emplace_back(fmt::format("{}-{} km/h", band * 10, band * 10 + 10), r);
     } catch (const std::exception& e) {
       if (o.schema.ok()) throw InputError(fmt::format("{}: cannot read /summary: {}", path.string(), e.what()));
     }
@@ -99,9 +100,9 @@ nlohmann::ordered_json overview_json(const DatasetOverview& o) {
 
 std::string overview_text(const DatasetOverview& o) {
   const DatasetHeader& h = o.root.header;
-  std::string s = fmt::format("file      {}: {} v{}, written by swerve {} ({}) at {}\n", o.path.string(),
-                              dataset_schema_name, dataset_schema_version, o.root.swerve_version,
-                              o.root.swerve_commit, h.created_utc);
+  std::string s =
+      fmt::format("file      {}: {} v{}, written by swerve {} ({}) at {}\n", o.path.string(), dataset_schema_name,
+                  dataset_schema_version, o.root.swerve_version, o.root.swerve_commit, h.created_utc);
   s += fmt::format("grid      {}: {} cases of {} (selection {}{})\n", h.grid_name.empty() ? "(unnamed)" : h.grid_name,
                    o.cases, h.grid_case_count, h.case_selection,
                    h.shard == "all" ? "" : fmt::format(", shard {}", h.shard));
@@ -122,12 +123,13 @@ std::string overview_text(const DatasetOverview& o) {
   const json st = settings_of(o.root);
   if (st.is_object()) {
     auto str = [](const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
-    s += fmt::format("settings  {} model, {} objective, horizon {}, {} steer points, population {}, generations {}, "
-                     "stall {}, seed {}\n",
-                     str(st.value("model", json())), str(st["objective"].value("kind", json())),
-                     str(st.value("horizon_s", json())), str(st["encoding"].value("steer_points", json())),
-                     str(st["optimiser"].value("population", json())), str(st["optimiser"].value("generations", json())),
-                     str(st["optimiser"].value("stall_generations", json())), str(st.value("seed", json())));
+    s += fmt::format(
+        "settings  {} model, {} objective, horizon {}, {} steer points, population {}, generations {}, "
+        "stall {}, seed {}\n",
+        str(st.value("model", json())), str(st["objective"].value("kind", json())), str(st.value("horizon_s", json())),
+        str(st["encoding"].value("steer_points", json())), str(st["optimiser"].value("population", json())),
+        str(st["optimiser"].value("generations", json())), str(st["optimiser"].value("stall_generations", json())),
+        str(st.value("seed", json())));
   }
   if (o.schema.ok()) {
     s += fmt::format("schema    ok ({} case groups checked)\n", o.schema.cases_checked);

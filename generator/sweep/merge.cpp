@@ -133,10 +133,10 @@ std::vector<Shard> check_shards(const std::vector<DatasetRoot>& roots, const std
     if (label == "all") continue;
     const Shard sh = parse_shard(label, fmt::format("{}: attribute shard", inputs[i].string()));
     if (count_input && sh.count != count)
-      throw InputError(fmt::format("cannot merge: '{}' is shard {} but '{}' is shard {}: shards of different "
-                                   "partitions (N)",
-                                   inputs[*count_input].string(), roots[*count_input].header.shard,
-                                   inputs[i].string(), label));
+      throw InputError(
+          fmt::format("cannot merge: '{}' is shard {} but '{}' is shard {}: shards of different "
+                      "partitions (N)",
+                      inputs[*count_input].string(), roots[*count_input].header.shard, inputs[i].string(), label));
     count = sh.count;
     count_input = i;
     if (auto [it, fresh] = by_index.emplace(sh.index, i); !fresh)
@@ -166,12 +166,13 @@ void check_coverage(const DatasetRoot& root, const std::vector<RowRef>& rows, co
   if (missing.empty()) return;
   std::string shards;
   for (const Shard& s : absent) shards += fmt::format("{}{}", shards.empty() ? "" : ", ", shard_label(s));
-  throw InputError(fmt::format("cannot merge into '{}': {}{}case{} {} ({} of the {} cases of selection '{}') {} in "
-                               "no input",
-                               output.string(), shards.empty() ? "" : "missing shard",
-                               shards.empty() ? "" : fmt::format("{} {}: ", absent.size() == 1 ? "" : "s", shards),
-                               missing.size() == 1 ? "" : "s", list_cases(missing), missing.size(), wanted.size(),
-                               h.case_selection, missing.size() == 1 ? "is" : "are"));
+  throw InputError(
+      fmt::format("cannot merge into '{}': {}{}case{} {} ({} of the {} cases of selection '{}') {} in "
+                  "no input",
+                  output.string(), shards.empty() ? "" : "missing shard",
+                  shards.empty() ? "" : fmt::format("{} {}: ", absent.size() == 1 ? "" : "s", shards),
+                  missing.size() == 1 ? "" : "s", list_cases(missing), missing.size(), wanted.size(), h.case_selection,
+                  missing.size() == 1 ? "is" : "are"));
 }
 
 }  // namespace
@@ -185,8 +186,8 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
       throw InputError(fmt::format("cannot merge '{}': {}", inputs[i].string(), damage_summary(v)));
     const h5::File f = h5::File::open_read(inputs[i]);
     roots.push_back(read_dataset_root(f));
-    if (i > 0) check_same_run(roots.front(), roots[i], inputs.front(), inputs[i], !options.case_selection,
-                              !options.complete);
+    if (i > 0)
+      check_same_run(roots.front(), roots[i], inputs.front(), inputs[i], !options.case_selection, !options.complete);
     summaries.push_back(h5::read_table(f.root(), "summary"));
     timings.push_back(h5::read_table(f.root(), "timing"));
   }
@@ -199,8 +200,8 @@ MergeResult merge_datasets(const std::vector<fs::path>& inputs, const fs::path& 
       throw InputError(fmt::format("cannot merge: case {} is in both '{}' and '{}'", rows[k].case_index,
                                    inputs[rows[k - 1].input].string(), inputs[rows[k].input].string()));
   if (timing_rows.size() != rows.size())
-    throw InputError(fmt::format("cannot merge into '{}': the inputs' /timing and /summary row counts differ",
-                                 output.string()));
+    throw InputError(
+        fmt::format("cannot merge into '{}': the inputs' /timing and /summary row counts differ", output.string()));
   if (options.case_selection) root.header.case_selection = *options.case_selection;
   if (options.complete) {
     check_coverage(root, rows, absent, output);

@@ -51,8 +51,8 @@ void remove_part_temporaries(const std::filesystem::path& dir);
 struct PartInfo {
   std::filesystem::path path;
   DatasetRoot root;
-  std::vector<std::size_t> cases;      // case indices, as in its summary
-  std::vector<std::string> outcomes;   // parallel to cases
+  std::vector<std::size_t> cases;     // case indices, as in its summary
+  std::vector<std::string> outcomes;  // parallel to cases
 };
 
 // Throws InputError naming the file when it is not a readable swerve dataset.
@@ -60,7 +60,7 @@ PartInfo read_part(const std::filesystem::path& path);
 
 // Writes one batch atomically; returns its path.
 std::filesystem::path write_part(const std::filesystem::path& dir, const DatasetRoot& root,
-                    const std::vector<std::pair<std::size_t, const SolveResult*>>& cases);
+                                 const std::vector<std::pair<std::size_t, const SolveResult*>>& cases);
 
 // Removes the directory: first renamed out of the way (atomic), so a run
 // killed while deleting never leaves a half-emptied journal that looks live.

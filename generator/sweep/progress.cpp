@@ -47,8 +47,10 @@ void ProgressPrinter::stop() {
   cv_.notify_all();
   thread_.join();
   const std::string line = progress_line(sample_());
-  if (live_) fmt::print(out_, "\r\033[K{}\n", line);
-  else fmt::print(out_, "{}\n", line);
+  if (live_)
+    fmt::print(out_, "\r\033[K{}\n", line);
+  else
+    fmt::print(out_, "{}\n", line);
   std::fflush(out_);
 }
 

@@ -9,14 +9,15 @@ namespace swerve {
 namespace {
 
 std::string settings_line(const SolveSettings& s) {
-  return fmt::format("{} model, {} objective, horizon {}, {} steer points, population {}, up to {} generations{}, "
-                     "search step {:g} ms, seed {}",
-                     to_string(s.model), to_string(s.objective.kind),
-                     s.horizon_s ? fmt::format("{:g} s", *s.horizon_s) : std::string("estimated per case"),
-                     s.steer_points, s.de.population, s.de.generations,
-                     s.de.stall_generations ? fmt::format(" (stop after {} without improvement)", s.de.stall_generations)
-                                            : std::string(),
-                     resolved_search_step_s(s) * 1000.0, s.seed);
+  return fmt::format(
+      "{} model, {} objective, horizon {}, {} steer points, population {}, up to {} generations{}, "
+      "search step {:g} ms, seed {}",
+      to_string(s.model), to_string(s.objective.kind),
+      s.horizon_s ? fmt::format("{:g} s", *s.horizon_s) : std::string("estimated per case"), s.steer_points,
+      s.de.population, s.de.generations,
+      s.de.stall_generations ? fmt::format(" (stop after {} without improvement)", s.de.stall_generations)
+                             : std::string(),
+      resolved_search_step_s(s) * 1000.0, s.seed);
 }
 
 double rate_per_s(const SweepReport& r) { return r.wall_s > 0 ? static_cast<double>(r.computed) / r.wall_s : 0.0; }
@@ -49,12 +50,13 @@ std::string plan_text(const Grid& g, const std::string& selection, const SweepEs
   if (g.skipped_below_limit) s += fmt::format(", {} skipped below the combined limit", g.skipped_below_limit);
   s += fmt::format("\nselection {}: {} cases\n", selection, e.cases);
   s += fmt::format("settings  {}\n", settings_line(g.settings));
-  s += fmt::format("estimate  at most {} on {} idle thread{}: {:.3g} search steps at {:.2f} M steps/s per thread "
-                   "(measured now in CPU time) if every case runs every search and restart to its budget of {} "
-                   "evaluations ({} restarts at most); searches that stall, cases that need no restart and members "
-                   "cut once they cannot win take less",
-                   format_duration(e.upper_bound_s), e.threads, e.threads == 1 ? "" : "s", e.search_steps,
-                   e.search_steps_per_s / 1e6, evaluation_budget(g.settings.de), g.settings.restarts);
+  s += fmt::format(
+      "estimate  at most {} on {} idle thread{}: {:.3g} search steps at {:.2f} M steps/s per thread "
+      "(measured now in CPU time) if every case runs every search and restart to its budget of {} "
+      "evaluations ({} restarts at most); searches that stall, cases that need no restart and members "
+      "cut once they cannot win take less",
+      format_duration(e.upper_bound_s), e.threads, e.threads == 1 ? "" : "s", e.search_steps,
+      e.search_steps_per_s / 1e6, evaluation_budget(g.settings.de), g.settings.restarts);
   if (e.load_average >= 0)
     s += fmt::format("; load average now {:.1f}{}", e.load_average,
                      e.load_average > 0.5 * e.threads ? ", so expect longer" : "");
@@ -72,10 +74,10 @@ void add_shard_plan(nlohmann::ordered_json& plan, const Shard& shard, const Shar
 }
 
 std::string shard_plan_text(const Shard& shard, const ShardBalance& b) {
-  return fmt::format("shards    {} by expected cost (integration steps): max/mean {:.4f}, min/mean {:.4f}; shard {} "
-                     "costs {:.3g} steps\n",
-                     shard.count, b.max_over_mean, b.min_over_mean, shard_label(shard),
-                     static_cast<double>(b.cost.at(shard.index)));
+  return fmt::format(
+      "shards    {} by expected cost (integration steps): max/mean {:.4f}, min/mean {:.4f}; shard {} "
+      "costs {:.3g} steps\n",
+      shard.count, b.max_over_mean, b.min_over_mean, shard_label(shard), static_cast<double>(b.cost.at(shard.index)));
 }
 
 nlohmann::ordered_json sweep_summary_json(const Grid& g, const SweepReport& r, const std::string& digest) {
@@ -104,17 +106,18 @@ nlohmann::ordered_json sweep_summary_json(const Grid& g, const SweepReport& r, c
 
 std::string sweep_summary_text(const Grid& g, const SweepReport& r, const std::string& digest) {
   const std::size_t finished = r.computed + r.resumed;
-  std::string s = fmt::format("grid      {}: {} cases{} ({} computed now, {} from an earlier run)\n", g.file,
-                              r.total, r.shard == "all" ? "" : fmt::format(" of shard {}", r.shard), r.computed,
-                              r.resumed);
+  std::string s = fmt::format("grid      {}: {} cases{} ({} computed now, {} from an earlier run)\n", g.file, r.total,
+                              r.shard == "all" ? "" : fmt::format(" of shard {}", r.shard), r.computed, r.resumed);
   s += fmt::format("outcomes  {} of {} succeeded ({:.1f}%)", r.success, finished,
                    finished ? 100.0 * static_cast<double>(r.success) / static_cast<double>(finished) : 0.0);
   for (const auto& [o, n] : r.outcomes)
     if (o != "success") s += fmt::format(", {} {}", o, n);
   s += fmt::format("\ntime      {:.1f} s wall, {:.1f} s CPU, {} thread{}: {:.3g} cases/s\n", r.wall_s, r.cpu_s,
                    r.threads, r.threads == 1 ? "" : "s", rate_per_s(r));
-  if (r.already_complete) s += fmt::format("nothing to do: {} is complete\n", r.output.string());
-  else if (r.complete) s += fmt::format("wrote     {}\n", r.output.string());
+  if (r.already_complete)
+    s += fmt::format("nothing to do: {} is complete\n", r.output.string());
+  else if (r.complete)
+    s += fmt::format("wrote     {}\n", r.output.string());
   if (!digest.empty()) s += fmt::format("digest    {} (content without /timing)\n", digest);
   return s;
 }

@@ -18,9 +18,8 @@ std::vector<std::pair<std::uint64_t, std::size_t>> run_order(std::vector<std::pa
     return ka != kb ? ka < kb : a.second < b.second;
   });
   const auto tail = cases.begin() + static_cast<std::ptrdiff_t>(cases.size() - (cases.size() + 4) / 5);
-  std::sort(tail, cases.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  });
+  std::sort(tail, cases.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
   return cases;
 }
 

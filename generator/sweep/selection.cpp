@@ -41,8 +41,8 @@ std::vector<std::size_t> selected_cases(const CaseSelection& s, std::size_t tota
   std::vector<std::size_t> out;
   for (std::size_t i = s.start; i < std::min(s.stop, total); i += s.step) out.push_back(i);
   if (out.empty())
-    throw InputError(fmt::format("{}: the slice {} selects no case of the grid's {}", flag,
-                                 canonical_selection(s, total), total));
+    throw InputError(
+        fmt::format("{}: the slice {} selects no case of the grid's {}", flag, canonical_selection(s, total), total));
   return out;
 }
 

@@ -37,13 +37,15 @@ std::optional<Shard> from_slurm(const SlurmArrayEnv& env, std::string_view flag)
   const auto id = number(env.task_id), count = number(env.task_count);
   const auto min = env.task_min ? number(env.task_min) : std::optional<std::size_t>(0);
   if (!id || !count || !min)
-    throw InputError(fmt::format("{} auto: SLURM_ARRAY_TASK_ID '{}', SLURM_ARRAY_TASK_COUNT '{}' or "
-                                 "SLURM_ARRAY_TASK_MIN '{}' is not a non-negative integer",
-                                 flag, env.task_id, env.task_count, env.task_min ? env.task_min : ""));
+    throw InputError(
+        fmt::format("{} auto: SLURM_ARRAY_TASK_ID '{}', SLURM_ARRAY_TASK_COUNT '{}' or "
+                    "SLURM_ARRAY_TASK_MIN '{}' is not a non-negative integer",
+                    flag, env.task_id, env.task_count, env.task_min ? env.task_min : ""));
   if (*id < *min || *id - *min >= *count)
-    throw InputError(fmt::format("{} auto: task {} of an array of {} starting at {} is not shard 0 to {}: submit "
-                                 "a contiguous array (--array=0-{}, no step)",
-                                 flag, *id, *count, *min, *count == 0 ? 0 : *count - 1, *count == 0 ? 0 : *count - 1));
+    throw InputError(
+        fmt::format("{} auto: task {} of an array of {} starting at {} is not shard 0 to {}: submit "
+                    "a contiguous array (--array=0-{}, no step)",
+                    flag, *id, *count, *min, *count == 0 ? 0 : *count - 1, *count == 0 ? 0 : *count - 1));
   return Shard{*id - *min, *count};
 }
 
@@ -72,9 +74,10 @@ std::optional<Shard> resolve_shard(std::string_view text, const SlurmArrayEnv& e
   if (text.empty()) return from_slurm(env, flag);
   if (text == "auto") {
     if (auto s = from_slurm(env, flag)) return s;
-    throw InputError(fmt::format("{} auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not a Slurm "
-                                 "job array task); give K/N",
-                                 flag));
+    throw InputError(
+        fmt::format("{} auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not a Slurm "
+                    "job array task); give K/N",
+                    flag));
   }
   return parse_shard(text, flag);
 }
@@ -94,14 +97,13 @@ CaseCost case_cost(const CaseSpec& c, const SolveSettings& s) {
 std::vector<std::vector<std::size_t>> partition_cases(const Grid& grid, const std::vector<std::size_t>& cases,
                                                       std::size_t count) {
   if (count < 1 || cases.size() < count)
-    throw InputError(fmt::format("--shard: {} shards of {} cases: use at most {} shards", count, cases.size(),
-                                 cases.size()));
+    throw InputError(
+        fmt::format("--shard: {} shards of {} cases: use at most {} shards", count, cases.size(), cases.size()));
   std::vector<std::pair<std::uint64_t, std::size_t>> by_cost;  // (cost, case index)
   by_cost.reserve(cases.size());
   for (std::size_t i : cases) by_cost.emplace_back(case_cost(grid.cases.at(i), grid.settings).steps, i);
-  std::sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  });
+  std::sort(by_cost.begin(), by_cost.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
   // Min-heap of (load, shard): the least loaded shard, the lower one on ties.
   using Load = std::pair<std::uint64_t, std::size_t>;
   std::priority_queue<Load, std::vector<Load>, std::greater<>> loads;

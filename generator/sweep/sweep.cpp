@@ -150,9 +150,10 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
   const fs::path& parts = report.parts_dir;
   if (fs::exists(parts)) {
     if (!opt.resume)
-      throw InputError(fmt::format("'{}' holds the cases of an unfinished run: add --resume to continue it, or "
-                                   "delete the directory to start again",
-                                   parts.string()));
+      throw InputError(
+          fmt::format("'{}' holds the cases of an unfinished run: add --resume to continue it, or "
+                      "delete the directory to start again",
+                      parts.string()));
   } else {
     if (opt.resume && fs::exists(output)) {
       const DatasetRoot found = read_dataset_root(h5::File::open_read(output));
@@ -239,9 +240,9 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
                 return;
               }
               const auto [cost, index] = to_run[k];
-              const Continuation* planned =
-                  grid.continuations.empty() || grid.continuations.at(index).genes.empty() ? nullptr
-                                                                                           : &grid.continuations[index];
+              const Continuation* planned = grid.continuations.empty() || grid.continuations.at(index).genes.empty()
+                                                ? nullptr
+                                                : &grid.continuations[index];
               auto r = std::make_unique<SolveResult>(solve(grid.cases[index], settings, planned));
               const std::string outcome(to_string(r->assessment.outcome));
               if (r->assessment.outcome == Outcome::success) ++successes;
@@ -261,9 +262,10 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
       } catch (const InputError&) {
       }
       if (opt.on_finish) opt.on_finish();
-      throw InputError(fmt::format("{}; the cases committed so far are in '{}': run the same command with --resume "
-                                   "once the cause is fixed",
-                                   e.what(), parts.string()));
+      throw InputError(
+          fmt::format("{}; the cases committed so far are in '{}': run the same command with --resume "
+                      "once the cause is fixed",
+                      e.what(), parts.string()));
     } catch (...) {
       committer.flush();  // keep what is finished, then report the failure
       if (opt.on_finish) opt.on_finish();
@@ -284,9 +286,10 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     try {
       merge_datasets(list_part_files(parts), output, mo);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}; every case is committed in '{}': run the same command with --resume once the "
-                                   "cause is fixed",
-                                   e.what(), parts.string()));
+      throw InputError(
+          fmt::format("{}; every case is committed in '{}': run the same command with --resume once the "
+                      "cause is fixed",
+                      e.what(), parts.string()));
     }
     remove_parts_dir(parts);
     report.complete = true;

@@ -40,15 +40,15 @@ struct SweepOptions {
 
 struct SweepReport {
   std::filesystem::path output, parts_dir;
-  std::string shard = "all";  // shard_label()
-  std::size_t total = 0;     // selected cases (of the shard)
-  std::size_t resumed = 0;   // found committed by an earlier run
-  std::size_t computed = 0;  // solved and committed by this run
-  std::size_t success = 0;   // over resumed + computed
+  std::string shard = "all";                    // shard_label()
+  std::size_t total = 0;                        // selected cases (of the shard)
+  std::size_t resumed = 0;                      // found committed by an earlier run
+  std::size_t computed = 0;                     // solved and committed by this run
+  std::size_t success = 0;                      // over resumed + computed
   std::map<std::string, std::size_t> outcomes;  // over resumed + computed
-  std::size_t parts = 0;     // batches committed by this run
-  bool complete = false;     // every case is in and OUTPUT is written
-  bool already_complete = false;  // --resume found OUTPUT finished, nothing to do
+  std::size_t parts = 0;                        // batches committed by this run
+  bool complete = false;                        // every case is in and OUTPUT is written
+  bool already_complete = false;                // --resume found OUTPUT finished, nothing to do
   bool interrupted = false;
   int threads = 0;
   double wall_s = 0.0, cpu_s = 0.0;

@@ -80,8 +80,10 @@ class VerifyVisitor : public h5::Visitor {
   void unreadable(const std::string& path, const std::string& reason) override { damage(path, reason); }
 
   void damage(const std::string& path, std::string reason) {
-    if (const auto c = case_of(path)) r_.cases[*c].push_back({path, std::move(reason)});
-    else r_.other.push_back({path, std::move(reason)});
+    if (const auto c = case_of(path))
+      r_.cases[*c].push_back({path, std::move(reason)});
+    else
+      r_.other.push_back({path, std::move(reason)});
   }
 
   std::set<std::size_t> case_groups;
@@ -151,8 +153,9 @@ std::string damage_summary(const VerifyReport& r) {
   if (count == 0) return "not damaged";
   const bool in_case = !r.cases.empty();
   const Damage& first = in_case ? r.cases.begin()->second.front() : r.other.front();
-  std::string out = in_case ? fmt::format("case {} is damaged ({}: {})", r.cases.begin()->first, first.path, first.reason)
-                            : fmt::format("{} is damaged ({})", first.path, first.reason);
+  std::string out = in_case
+                        ? fmt::format("case {} is damaged ({}: {})", r.cases.begin()->first, first.path, first.reason)
+                        : fmt::format("{} is damaged ({})", first.path, first.reason);
   if (count > 1) out += fmt::format(", and {} more object{}", count - 1, count == 2 ? "" : "s");
   return out;
 }
@@ -164,9 +167,10 @@ std::string verify_text(const VerifyReport& r) {
     out += fmt::format("; {} case{} without a content digest (written before digests were added)",
                        r.cases_without_digest, r.cases_without_digest == 1 ? "" : "s");
   if (r.unprotected > 0)
-    out += fmt::format("; {} dataset{} without a checksum (written before checksums were added: their damage can "
-                       "go unseen)",
-                       r.unprotected, r.unprotected == 1 ? "" : "s");
+    out += fmt::format(
+        "; {} dataset{} without a checksum (written before checksums were added: their damage can "
+        "go unseen)",
+        r.unprotected, r.unprotected == 1 ? "" : "s");
   if (r.ok()) return out + ": OK\n";
   out += fmt::format(": {} damaged case{}, {} damaged object{} outside /cases\n", r.cases.size(),
                      r.cases.size() == 1 ? "" : "s", r.other.size(), r.other.size() == 1 ? "" : "s");

@@ -26,13 +26,13 @@ struct Damage {
 
 struct VerifyReport {
   std::filesystem::path file;
-  std::size_t objects = 0;     // groups and datasets read
-  std::size_t values = 0;      // datasets and attributes read
-  std::size_t bytes = 0;       // their values' bytes
-  std::size_t unprotected = 0; // non-empty datasets neither compact nor with Fletcher-32 (older files)
+  std::size_t objects = 0;               // groups and datasets read
+  std::size_t values = 0;                // datasets and attributes read
+  std::size_t bytes = 0;                 // their values' bytes
+  std::size_t unprotected = 0;           // non-empty datasets neither compact nor with Fletcher-32 (older files)
   std::size_t cases_without_digest = 0;  // case groups without a content_digest (older files)
   std::map<std::size_t, std::vector<Damage>> cases;  // damage inside /cases/NNNNNN, by case index
-  std::vector<Damage> other;                          // damage anywhere else
+  std::vector<Damage> other;                         // damage anywhere else
   bool ok() const { return cases.empty() && other.empty(); }
   std::vector<std::size_t> damaged_cases() const;
 };

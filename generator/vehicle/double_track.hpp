@@ -132,16 +132,23 @@ BasicState<T> double_track_derivative(const BasicState<T>& s, const BasicInput<T
   const Body body = body_of(w);
 
   const T ax_body = (body.fx_n - f_aero) / p.mass_kg;  // = dvx/dt - r vy
-  const T ay_body = body.fy_n / p.mass_kg;              // = dvy/dt + r vx
+  const T ay_body = body.fy_n / p.mass_kg;             // = dvy/dt + r vx
   const T yaw_acc = body.mz_nm / p.yaw_inertia_kgm2;
 
   // Below walking pace, the single-track model's kinematic blend.
   const T ax_kin = (wheel_fx_sum(w) - f_aero) / p.mass_kg;
   const detail::Blended<T> b = detail::blend_kinematic(s, delta, sd, cd, {ax_body, ay_body, yaw_acc, ax_kin}, p);
   if (forces) {
-    *forces = {0.5 * (alpha_fl + alpha_fr), 0.5 * (alpha_rl + alpha_rr), w.fl.fz_n + w.fr.fz_n, w.rl.fz_n + w.rr.fz_n,
-               w.fl.fx_n + w.fr.fx_n,       w.rl.fx_n + w.rr.fx_n,       w.fl.fy_n + w.fr.fy_n, w.rl.fy_n + w.rr.fy_n,
-               b.ax_mps2,                   b.ay_mps2};
+    *forces = {0.5 * (alpha_fl + alpha_fr),
+               0.5 * (alpha_rl + alpha_rr),
+               w.fl.fz_n + w.fr.fz_n,
+               w.rl.fz_n + w.rr.fz_n,
+               w.fl.fx_n + w.fr.fx_n,
+               w.rl.fx_n + w.rr.fx_n,
+               w.fl.fy_n + w.fr.fy_n,
+               w.rl.fy_n + w.rr.fy_n,
+               b.ax_mps2,
+               b.ay_mps2};
   }
   return b.d;
 }

@@ -27,16 +27,34 @@ inline double abs(double x) { return std::fabs(x); }
 template <class A>
 using floats = xsimd::batch<float, A>;
 
-template <class A> floats<A> min(const floats<A>& a, const floats<A>& b) { return xsimd::min(a, b); }
-template <class A> floats<A> max(const floats<A>& a, const floats<A>& b) { return xsimd::max(a, b); }
+template <class A>
+floats<A> min(const floats<A>& a, const floats<A>& b) {
+  return xsimd::min(a, b);
+}
+template <class A>
+floats<A> max(const floats<A>& a, const floats<A>& b) {
+  return xsimd::max(a, b);
+}
 template <class A>
 floats<A> select(const xsimd::batch_bool<float, A>& c, const floats<A>& a, const floats<A>& b) {
   return xsimd::select(c, a, b);
 }
-template <class A> floats<A> sqrt(const floats<A>& x) { return xsimd::sqrt(x); }
-template <class A> floats<A> atan(const floats<A>& x) { return xsimd::atan(x); }
-template <class A> floats<A> atan2(const floats<A>& y, const floats<A>& x) { return xsimd::atan2(y, x); }
-template <class A> floats<A> abs(const floats<A>& x) { return xsimd::abs(x); }
+template <class A>
+floats<A> sqrt(const floats<A>& x) {
+  return xsimd::sqrt(x);
+}
+template <class A>
+floats<A> atan(const floats<A>& x) {
+  return xsimd::atan(x);
+}
+template <class A>
+floats<A> atan2(const floats<A>& y, const floats<A>& x) {
+  return xsimd::atan2(y, x);
+}
+template <class A>
+floats<A> abs(const floats<A>& x) {
+  return xsimd::abs(x);
+}
 
 // sin and cos of every lane by one Cody-Waite reduction by multiples of pi/2
 // (pi/2 in three parts, exact products for |x| < 2^16 pi/2) and Cephes'
@@ -61,17 +79,20 @@ void sincos(const floats<A>& x, floats<A>& s, floats<A>& c) {
   s = xsimd::select(quadrant >= B(2.0f), -s, s);
   c = xsimd::select((quadrant == B(1.0f)) | (quadrant == B(2.0f)), -c, c);
 }
-template <class A> floats<A> sin(const floats<A>& x) {
+template <class A>
+floats<A> sin(const floats<A>& x) {
   floats<A> s, c;
   sincos(x, s, c);
   return s;
 }
-template <class A> floats<A> cos(const floats<A>& x) {
+template <class A>
+floats<A> cos(const floats<A>& x) {
   floats<A> s, c;
   sincos(x, s, c);
   return c;
 }
-template <class A> floats<A> tan(const floats<A>&, const floats<A>& sin_x, const floats<A>& cos_x) {
+template <class A>
+floats<A> tan(const floats<A>&, const floats<A>& sin_x, const floats<A>& cos_x) {
   return sin_x / cos_x;
 }
 

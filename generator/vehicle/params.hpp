@@ -91,7 +91,7 @@ struct SurfaceTable {
 };
 
 struct ActuatorLimits {
-  double steer_max_rad = 15.0 * 3.14159265358979323846 / 180.0;       // road-wheel angle
+  double steer_max_rad = 15.0 * 3.14159265358979323846 / 180.0;         // road-wheel angle
   double steer_rate_max_radps = 40.0 * 3.14159265358979323846 / 180.0;  // road-wheel rate
   // <= 0 means "ideal ABS": large enough for both axles to reach their friction caps
   // under the brake split (see resolved_brake_max_n).

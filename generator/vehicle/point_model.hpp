@@ -21,12 +21,11 @@ BasicState<T> point_derivative(const BasicState<T>& s, const BasicInput<T>& u, c
   const T brake_demand = lane::max(u.brake_n, T(0.0));
   const T roll = rolling_coefficient(v, p) * weight;
   const T brake = p.switches.friction_ellipse ? lane::min(brake_demand, T(grip) - roll) : brake_demand;
-  const T drive =
-      p.switches.drive_release ? lane::max(T(0.0), p.drive_force_n - brake_demand) : T(p.drive_force_n);
+  const T drive = p.switches.drive_release ? lane::max(T(0.0), p.drive_force_n - brake_demand) : T(p.drive_force_n);
   const T f_long = drive - brake - roll - p.aero_n_per_mps2 * v * v;
   const T u_long = f_long / grip;
-  const T lat_cap = p.switches.friction_ellipse ? grip * lane::sqrt(lane::max(T(0.0), T(1.0) - u_long * u_long))
-                                                : T(grip);
+  const T lat_cap =
+      p.switches.friction_ellipse ? grip * lane::sqrt(lane::max(T(0.0), T(1.0) - u_long * u_long)) : T(grip);
   // Heading rate v delta / L, limited so that m v psi_dot stays within the cap.
   const T rate_cap = lat_cap / (p.mass_kg * lane::max(v, T(1e-3)));
   const T heading_rate = lane::max(-rate_cap, lane::min(rate_cap, v * u.steer_rad / L));

@@ -85,8 +85,8 @@ Blended<T> blend_kinematic(const BasicState<T>& s, const T& delta, const T& sin_
   const T r_kin = vx * lane::tan(delta, sin_delta, cos_delta) / L;
   const T vy_kin = p.b_m * r_kin;
   const T tau = T(p.kinematic_time_constant_s);
-  const T w = lane::min(T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) /
-                                                       (p.dynamic_above_mps - p.kinematic_below_mps)));
+  const T w = lane::min(
+      T(1.0), lane::max(T(0.0), (vx - p.kinematic_below_mps) / (p.dynamic_above_mps - p.kinematic_below_mps)));
   Blended<T> out;
   T sp, cp;
   lane::sincos(s.psi_rad, sp, cp);

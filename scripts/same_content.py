@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Whether two swerve HDF5 files hold the same content but for who wrote them and when.
+
+    scripts/same_content.py A.h5 B.h5
+
+Compares every group, dataset and attribute (NaN equal to NaN) except the build's
+commit (`swerve_commit`), the creation time (`created_utc`) and `/timing`: what a
+restructuring of the code must leave unchanged. `swerve inspect`'s content digest
+covers the commit too, so two builds print different digests for the same content.
+Exit 0 when the same, 1 with the first differences listed otherwise.
+"""
+import sys
+
+import h5py
+import numpy as np
+
+SKIP_ATTRS = {"swerve_commit", "created_utc"}
+SKIP_PATHS = {"/timing"}
+
+
+def same(u, v):
+    u, v = np.asarray(u), np.asarray(v)
+    try:
+        return np.array_equal(u, v, equal_nan=True)
+    except TypeError:  # strings
+        return np.array_equal(u, v)
+
+
+def walk(x, y, path, diffs):
+    ka, kb = set(x.attrs) - SKIP_ATTRS, set(y.attrs) - SKIP_ATTRS
+    if ka != kb:
+        diffs.append(f"{path or '/'}: attributes only on one side: {sorted(ka ^ kb)}")
+    diffs.extend(f"{path or '/'}@{k}" for k in sorted(ka & kb) if not same(x.attrs[k], y.attrs[k]))
+    if isinstance(x, h5py.Dataset) or isinstance(y, h5py.Dataset):
+        if not (isinstance(x, h5py.Dataset) and isinstance(y, h5py.Dataset)) or not same(x[()], y[()]):
+            diffs.append(path)
+        return
+    if set(x) != set(y):
+        diffs.append(f"{path or '/'}: members only on one side: {sorted(set(x) ^ set(y))}")
+    for k in sorted(set(x) & set(y)):
+        if f"{path}/{k}" not in SKIP_PATHS:
+            walk(x[k], y[k], f"{path}/{k}", diffs)
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__.strip().split("\n\n")[1].strip())
+    diffs = []
+    with h5py.File(sys.argv[1], "r") as a, h5py.File(sys.argv[2], "r") as b:
+        walk(a, b, "", diffs)
+    if diffs:
+        print(f"{len(diffs)} differences, the first: " + "; ".join(diffs[:10]))
+        sys.exit(1)
+    print("same content (but for the commit, the creation time and /timing)")
+
+
+if __name__ == "__main__":
+    main()

@@ -26,6 +26,7 @@
 #include "fuzzy/learn/closed_loop_tune.hpp"
 #include "fuzzy/learn/dagger.hpp"
 #include "fuzzy/learn/fit.hpp"
+#include "fuzzy/learn/structure.hpp"
 #include "fuzzy/learn/training_set.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/sweep/grid.hpp"
@@ -175,21 +176,22 @@ void run(const FitCliOptions& o) {
   }
   fuzzy::FitOptions fo;
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
-  const bool cascade_grid = fuzzy::on_cascade_inputs(fo.structure);
-  if (cascade_grid && !o.inputs.empty())
+  const fuzzy::Structure& structure = fuzzy::structure(fo.structure);
+  const bool fixed_grid = !structure.inputs.empty();
+  if (fixed_grid && !o.inputs.empty())
     throw InputError(
         fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));
   if (!o.cascade_law.empty()) {
-    if (!cascade_grid) throw InputError("--cascade-law: needs --structure cascade or labels (its prior)");
+    if (!fixed_grid) throw InputError("--cascade-law: needs --structure cascade or labels (its prior)");
     fo.cascade_law = fuzzy::parse_cascade_law(o.cascade_law, "--cascade-law");
   }
   fo.inputs = !o.inputs.empty() ? fuzzy::parse_fit_inputs(o.inputs, "--inputs")
-              : cascade_grid    ? fuzzy::grid_fit_inputs(fo.structure)
+              : fixed_grid      ? fuzzy::grid_fit_inputs(fo.structure)
                                 : fuzzy::default_fit_inputs();
   if (o.outputs != "fraction" && o.outputs != "absolute")
     throw InputError(fmt::format("--outputs: '{}' is neither 'fraction' nor 'absolute'", o.outputs));
   fo.fraction_outputs = o.outputs == "fraction";
-  if (cascade_grid && !fo.fraction_outputs)
+  if (fixed_grid && !fo.fraction_outputs)
     throw InputError(fmt::format("--outputs: the {} structure outputs fractions", o.structure));
   fo.terms = o.terms;
   fo.label_min_weight = o.label_min_weight;
@@ -197,7 +199,7 @@ void run(const FitCliOptions& o) {
   // The cascade's rules are not fitted to the samples, so tuning them towards
   // the samples' steer would only undo the law; the labels' conclusions
   // already are their cells' weighted means: no tuning unless asked for.
-  fo.tune_generations = cascade_grid && !o.tune_generations_given ? 0 : o.tune_generations;
+  fo.tune_generations = fixed_grid && !o.tune_generations_given ? 0 : o.tune_generations;
   fo.tune_population = o.tune_population;
   note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
                    set.cases.size(), o.tune_generations));
@@ -286,15 +288,7 @@ void run(const FitCliOptions& o) {
     j["terms"] = o.terms;
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
-    if (r.structure == fuzzy::FitStructure::labels)
-      j["rules_set_by"] = {{"labels", r.rules_from_labels},
-                           {"labels_of_nearest_cell", r.rules_from_nearest},
-                           {"prior", r.rules_from_prior}};
-    if (cascade_grid)
-      j["cascade_law"] = {{"given", !o.cascade_law.empty()},          {"track_limit_fitted", r.track_limit_fitted},
-                          {"clear_gain", r.cascade_law.clear_gain},   {"clear_limit", r.cascade_law.clear_limit},
-                          {"track_limit", r.cascade_law.track_limit}, {"stop_band_m", r.cascade_law.stop_band_m},
-                          {"yaw_gain", r.cascade_law.yaw_gain},       {"brake_stop", r.cascade_law.brake_stop}};
+    if (structure.report_json) structure.report_json(r, j);
     j["wang_mendel"] = {{"training", figures_json(r.baseline_training)},
                         {"heldout", figures_json(r.baseline_heldout)},
                         {"fitness", r.baseline_fitness}};
@@ -351,29 +345,11 @@ void run(const FitCliOptions& o) {
   std::vector<std::string> axes_text;  // "5 clear_ratio", in the engine's input order
   for (const auto& in : fit.engine.inputs()) axes_text.push_back(fmt::format("{} {}", in.terms.size(), in.name));
   const std::string terms_text =
-      cascade_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure, fmt::join(axes_text, ", "))
-                   : fmt::format("{} terms on each of the inputs {}", o.terms, fmt::join(input_names, ", "));
+      fixed_grid ? fmt::format("{} structure: fixed axes of {} terms", o.structure, fmt::join(axes_text, ", "))
+                 : fmt::format("{} terms on each of the inputs {}", o.terms, fmt::join(input_names, ", "));
   fmt::print("rules: {} ({}); coverage: training {:.1f}%, held back {:.1f}%\n", r.rule_count, terms_text,
              100.0 * r.tuned_training.coverage, 100.0 * r.tuned_heldout.coverage);
-  if (r.structure == fuzzy::FitStructure::labels)
-    fmt::print(
-        "rules set by the optimiser's labels: {} of {} ({:.1f}%; {} of them by the nearest labelled cell's); by "
-        "the cascade law (the prior, where no label reaches): {}\n",
-        r.rules_from_labels, r.rules_from_labels + r.rules_from_prior,
-        100.0 * static_cast<double>(r.rules_from_labels) /
-            static_cast<double>(std::max<std::size_t>(1, r.rules_from_labels + r.rules_from_prior)),
-        r.rules_from_nearest, r.rules_from_prior);
-  if (cascade_grid)
-    fmt::print(
-        "{} ({}): lateral demand a = max(min({:.3g} clear_ratio, {:.3g}), stopping_error_m / {:.3g} "
-        "within +-{:.3g}); steer fraction = a + {:.3g} (a - turn_ratio); brake fraction {:.3g} while braking "
-        "suffices, else 0\n",
-        r.structure == fuzzy::FitStructure::labels ? "prior, cascade law" : "cascade law",
-        !o.cascade_law.empty() ? "given"
-        : r.track_limit_fitted ? "track_limit fitted"
-                               : "the defaults: no training case needs a swerve to fit track_limit on",
-        r.cascade_law.clear_gain, r.cascade_law.clear_limit, r.cascade_law.stop_band_m, r.cascade_law.track_limit,
-        r.cascade_law.yaw_gain, r.cascade_law.brake_stop);
+  if (structure.report_text) fmt::print("{}", structure.report_text(r));
   fmt::print("RMSE                       steer [rad]    brake [N]\n");
   const auto row = [](const char* what, const fuzzy::ErrorFigures& e) {
     fmt::print("  {:<24} {:>11.5f} {:>12.1f}\n", what, e.rmse_steer_rad, e.rmse_brake_n);
@@ -437,17 +413,10 @@ void add_fit(CLI::App& app) {
                   "fraction: steer_fraction, brake_fraction (of the friction-limited steer angle and mu m g at the "
                   "sensed speed); absolute: steer_rad, brake_n")
       ->capture_default_str();
-  cmd->add_option(
-         "--structure", o->structure,
-         "labels: each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in "
-         "the nearest labelled cell), the demand steered for through the cascade's yaw loop (inputs "
-         "brake_ratio,clear_ratio,stopping_error_m,turn_ratio; the cascade law only where a brake_ratio term has "
-         "no label); "
-         "wang-mendel: one rule per visited cell of the samples (the data-driven baseline); cascade: every cell "
-         "says a hand-written clearance/stopping "
-         "law with a yaw-rate inner loop (inputs brake_ratio,clear_ratio,stopping_error_m,turn_ratio; no "
-         "RMSE tuning unless --tune-generations is given)")
-      ->capture_default_str();
+  std::string structure_help;
+  for (const fuzzy::Structure& st : fuzzy::structures())
+    structure_help += fmt::format("{}{}: {}", structure_help.empty() ? "" : "; ", st.name, st.help);
+  cmd->add_option("--structure", o->structure, structure_help)->capture_default_str();
   cmd->add_option("--label-min-weight", o->label_min_weight,
                   "labels structure: a cell whose labels weigh less than this (in samples) takes the prior")
       ->capture_default_str();

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "fuzzy/controller/closed_loop.hpp"
-#include "fuzzy/controller/label_surface.hpp"
 #include "fuzzy/learn/partition.hpp"
+#include "fuzzy/learn/structure.hpp"
 #include "fuzzy/learn/term_layout.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/optim/de.hpp"
@@ -111,13 +111,6 @@ std::vector<std::size_t> default_fit_inputs() {
           feature_index("lateral_speed_mps"), feature_index("speed_mps"), feature_index("friction")};
 }
 
-std::string grid_input_list(FitStructure s) {
-  return s == FitStructure::labels ? fmt::format("{}", fmt::join(label_inputs, ","))
-                                   : fmt::format("{}", fmt::join(cascade_inputs, ","));
-}
-
-std::vector<std::size_t> grid_fit_inputs(FitStructure s) { return parse_fit_inputs(grid_input_list(s), "grid inputs"); }
-
 std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_view option) {
   std::vector<std::size_t> out;
   std::size_t pos = 0;
@@ -136,37 +129,9 @@ std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_vie
   return out;
 }
 
-namespace {
-struct StructureName {
-  FitStructure structure;
-  std::string_view name;
-};
-constexpr StructureName structure_names[] = {
-    {FitStructure::labels, "labels"}, {FitStructure::wang_mendel, "wang-mendel"}, {FitStructure::cascade, "cascade"}};
-}  // namespace
-
-bool on_cascade_inputs(FitStructure s) { return s == FitStructure::cascade || s == FitStructure::labels; }
-
-std::string_view to_string(FitStructure s) {
-  for (const StructureName& n : structure_names)
-    if (n.structure == s) return n.name;
-  return "?";
-}
-
-std::string fit_structure_names() {
-  std::string out;
-  for (const StructureName& n : structure_names) out += (out.empty() ? "" : ", ") + std::string(n.name);
-  return out;
-}
-
-FitStructure parse_fit_structure(std::string_view name, std::string_view where) {
-  for (const StructureName& n : structure_names)
-    if (n.name == name) return n.structure;
-  throw InputError(fmt::format("{}: unknown structure '{}' (expected one of {})", where, name, fit_structure_names()));
-}
-
 FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
-  const bool cascade_grid = on_cascade_inputs(o.structure);
+  const Structure& st = structure(o.structure);
+  const bool fixed_grid = st.grid != nullptr;
   const std::vector<std::size_t> inputs = o.inputs.empty() ? default_fit_inputs() : o.inputs;
   const std::size_t ni = inputs.size();
   for (std::size_t j : inputs)
@@ -175,23 +140,24 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(o.range_quantile >= 0.0 && o.range_quantile < 0.5)) throw InputError("range quantile must be in [0, 0.5)");
   FitReport rep;
   for (std::uint8_t h : set.case_heldout) (h ? rep.heldout_cases : rep.training_cases) += 1;
-  std::vector<double> x, y, w, demand, push_brake;  // the last two: the labels structure's labels (fractions)
+  FitSamples samples;
+  std::vector<double>&x = samples.x, &y = samples.y;
   for (std::size_t i = 0; i < set.count(); ++i) {
     if (set.heldout[i]) {
       ++rep.heldout_samples;
       continue;
     }
     ++rep.training_samples;
-    w.push_back(set.weight[i]);
-    demand.push_back(set.demand[i]);
-    push_brake.push_back(set.push_brake_n[i] / set.output_scales[i * output_count + 1]);
+    samples.w.push_back(set.weight[i]);
+    samples.demand.push_back(set.demand[i]);
+    samples.push_brake.push_back(set.push_brake_n[i] / set.output_scales[i * output_count + 1]);
     for (std::size_t j : inputs) x.push_back(set.features[i * feature_count + j]);
     for (std::size_t k = 0; k < output_count; ++k)
       y.push_back(set.outputs[i * output_count + k] /
                   (o.fraction_outputs ? set.output_scales[i * output_count + k] : 1.0));
   }
   if (rep.training_samples == 0) throw InputError("the training split has no samples");
-  if (cascade_grid && (inputs != grid_fit_inputs(o.structure) || !o.fraction_outputs))
+  if (fixed_grid && (inputs != grid_fit_inputs(o.structure) || !o.fraction_outputs))
     throw InputError(fmt::format("the {} structure reads exactly the inputs {} and outputs fractions",
                                  to_string(o.structure), grid_input_list(o.structure)));
   if (!(o.label_min_weight > 0.0))
@@ -226,9 +192,11 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   if (!(steer_max > 1e-6)) steer_max = 0.01;
   if (!(brake_max > 1e-3)) brake_max = 1.0;
   L.outputs = {{-steer_max, steer_max, o.terms}, {0.0, brake_max, o.terms}};
-  if (cascade_grid) {  // every axis fixed: the features and outputs are already in units of what the tyres allow
-    L.inputs = o.structure == FitStructure::labels ? label_input_axes() : cascade_input_axes();
-    L.outputs = cascade_output_axes();
+  FixedGrid grid;
+  if (fixed_grid) {  // every axis fixed: the features and outputs are already in units of what the tyres allow
+    grid = st.grid(set, samples, o, rep);
+    L.inputs = grid.inputs;
+    L.outputs = grid.outputs;
     steer_max = L.outputs[0].hi;
     brake_max = L.outputs[1].hi;
     for (std::size_t j = 0; j < ni; ++j) in_vars[j] = {in_vars[j].name, L.inputs[j].lo, L.inputs[j].hi, L.inputs[j].n};
@@ -241,45 +209,16 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   WangMendelOptions wm;
   wm.engine_name = o.engine_name;
   wm.resolution = 100;  // what FIS and FCL can express
-  std::vector<double> cell_x, cell_y;
-  if (cascade_grid) {  // the law (cascade: at every cell; labels: the prior); track_limit from the optimiser's peak
-                       // turn
-    rep.cascade_law = o.cascade_law.value_or(CascadeLaw{});
-    if (!o.cascade_law) {
-      const std::optional<double> limit = fit_track_limit(set, VehicleParams{}.gravity_mps2);
-      rep.track_limit_fitted = limit.has_value();
-      if (limit) rep.cascade_law.track_limit = *limit;
-    }
-  }
-  if (o.structure == FitStructure::cascade) cascade_cell_samples(rep.cascade_law, L.inputs, cell_x, cell_y);
-  if (o.structure == FitStructure::labels) {  // each cell's labels, its nearest labelled cell's, or the prior
-    const LabelCells cells = label_cells(L.inputs, x, demand, push_brake, w, rep.cascade_law, o.label_min_weight);
-    rep.rules_from_labels = cells.from_labels + cells.from_nearest;
-    rep.rules_from_nearest = cells.from_nearest;
-    rep.rules_from_prior = cells.from_prior;
-    cell_x = cells.centres;
-    cell_y = cells.values;
-  }
-  const bool from_cells = cascade_grid;
-  const Engine wm_engine =
-      from_cells ? wang_mendel(in_vars, out_vars, cell_x, cell_y, wm) : wang_mendel(in_vars, out_vars, x, y, wm);
+  const Engine wm_engine = fixed_grid ? wang_mendel(in_vars, out_vars, grid.cell_x, grid.cell_y, wm)
+                                      : wang_mendel(in_vars, out_vars, x, y, wm);
   // Same rules, outputs on symmetric triangles in the widened range.
   std::vector<OutputVariable> outs = wm_engine.outputs();
   for (std::size_t k = 0; k < outs.size(); ++k) {
     outs[k].minimum = L.outputs[k].lo - output_margin * L.outputs[k].spacing();
     outs[k].maximum = L.outputs[k].hi + output_margin * L.outputs[k].spacing();
   }
-  Engine rules(
-      o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
-      o.structure == FitStructure::labels
-          ? "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's "
-            "plans achieve over their next push there, or in the nearest labelled cell; the demand steered for by a "
-            "yaw loop); inputs side-normalised to a left evasion"
-      : o.structure == FitStructure::cascade
-          ? "Mamdani controller made by swerve fit (a cascade law: clearance and stopping, then yaw; "
-            "tuned by DE); inputs side-normalised to a left evasion"
-          : "Mamdani controller fitted by swerve fit (Wang-Mendel, tuned by DE); inputs side-normalised to a "
-            "left evasion");
+  Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
+               std::string(st.description));
   const std::vector<double> baseline_genes(L.genes(), 0.5);
   Engine baseline = build_engine(L, rules, baseline_genes);
   rep.rule_count = baseline.rule_count();

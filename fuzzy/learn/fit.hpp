@@ -32,27 +32,13 @@
 
 namespace swerve::fuzzy {
 
-// How the rules are made, by name (`swerve fit --structure`):
-//   labels            the cascade's inputs on a fixed grid, each cell's
-//                     lateral-acceleration demand and brake the labels'
-//                     weighted mean there (or in the nearest labelled cell),
-//                     the demand steered for through the prior's yaw loop; the
-//                     cascade law only in a brake_ratio term without labels
-//                     (label_surface.hpp);
-//   wang-mendel       one rule per visited cell of the chosen inputs (the
-//                     data-driven baseline);
-//   cascade           every cell says the hand-written cascade law (the prior,
-//                     and the hand-made baseline).
-// (A PD tracking law fitted to the samples, with and without the heading,
-// lost to the cascade in closed loop and was removed on 2026-12-22:
-// docs/studies/2026-12-22-controller-figures.md, "Closed-loop attempts".)
+// How the rules are made (`swerve fit --structure`; the registry and what
+// each one does: structure.hpp).
 enum class FitStructure { labels, wang_mendel, cascade };
 std::string_view to_string(FitStructure s);
 // InputError naming `where` and the names there are.
 FitStructure parse_fit_structure(std::string_view name, std::string_view where);
 std::string fit_structure_names();  // "labels, wang-mendel, ..."
-// cascade or labels: the cascade's inputs on fixed axes, fraction outputs, a cascade law.
-bool on_cascade_inputs(FitStructure s);
 
 struct FitOptions {
   FitStructure structure = FitStructure::labels;
@@ -92,6 +78,7 @@ struct FitReport {
   // labels: how each rule's conclusion was set; rules_from_nearest of the
   // rules_from_labels took the nearest labelled cell's (fuzzy/controller/label_surface.hpp)
   std::size_t rules_from_labels = 0, rules_from_nearest = 0, rules_from_prior = 0;
+  bool cascade_law_given = false;   // the law came from the options
   bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
   ErrorFigures baseline_training, baseline_heldout;    // Wang–Mendel
   ErrorFigures tuned_training, tuned_heldout;          // after tuning

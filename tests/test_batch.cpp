@@ -98,7 +98,10 @@ TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
 }
 
 TEST_CASE("the AVX2 and SSE2 kernels give identical bits", "[batch]") {
-  if (std::string(step_lanes_kernel_name()) != "avx2") SUCCEED("no AVX2 on this CPU: nothing to compare");
+  if (std::string(step_lanes_kernel_name()) != "avx2") {
+    WARN("no AVX2 on this CPU: the kernels cannot be compared here");  // not a pass by comparing SSE2 with itself
+    return;
+  }
   Rng rng(11);
   std::vector<Profile> profiles;
   for (int i = 0; i < 16; ++i) profiles.push_back(random_profile(rng));

@@ -101,8 +101,11 @@ TEST_CASE("closed-loop tuning lowers the closed-loop cost and is the same on 1 a
   o.consequents = true;
   o.generations = 2;
   const fz::ClosedLoopTuneResult rules = run(2);
-  CHECK(rules.tuned.cost <= rules.start.cost);
+  CHECK(rules.genes.size() > one.genes.size());  // the rules' conclusions are genes too
   CHECK(rules.start.cost == start.cost);
+  // The cost it reports is the rulebase's it returns, and the tuning never ends above its start.
+  CHECK(rules.tuned.cost == fz::closed_loop_score(rules.engine, grid, o.loop).cost);
+  CHECK(rules.tuned.cost <= rules.start.cost);
 }
 
 namespace {

@@ -142,7 +142,7 @@ TEST_CASE("cascade: the rulebase says the law at every cell centre", "[fuzzy][fi
 
 TEST_CASE("cascade: in closed loop on the single-track model it swerves past where braking cannot stop",
           "[fuzzy][fit]") {
-  // 100 km/h on dry at 1.6 x the combined limit, and 60 km/h on wet at 2 x:
+  // 100 km/h on dry and 90 km/h on wet at 1.6 x the combined limit:
   // braking alone is not enough; the cascade rulebase must miss the obstacle,
   // stay on the road and come back to settle in its lane.
   const Grid grid = parse_grid(R"(name = "cascade-test"
@@ -151,9 +151,9 @@ speed_kmh = 100
 surface = "dry"
 gap_over_limit = 1.6
 [[cases]]
-speed_kmh = 60
+speed_kmh = 90
 surface = "wet"
-gap_over_limit = 2.0
+gap_over_limit = 1.6
 )",
                                "cascade-test.toml");
   const fz::FitResult fit = fz::fit_controller(ramp_samples(), cascade_options());
@@ -161,8 +161,13 @@ gap_over_limit = 2.0
     INFO(c.speed_mps * 3.6 << " km/h");
     const double horizon_s = estimate_horizon_s(c, grid.settings.vehicle);
     fz::FuzzyController controller(fit.engine, fz::bind_features(fit.engine, "cascade.fll"));
+    // Braking alone collides here: the case needs the swerve.
+    REQUIRE(run_brake_only(c, grid.settings, horizon_s).assessment.outcome != Outcome::success);
     const DriverRun run = run_closed_loop(c, grid.settings, horizon_s, controller, {});
     CHECK(run.assessment.outcome == Outcome::success);
     CHECK(run.metrics.min_clearance_m >= 0.2);
+    double max_abs_y = 0.0;
+    for (const Sample& p : run.trajectory.samples) max_abs_y = std::max(max_abs_y, std::fabs(p.y_m));
+    CHECK(max_abs_y > 1.5);  // beside the obstacle, not behind it
   }
 }

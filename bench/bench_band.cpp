@@ -7,7 +7,7 @@
 //
 //   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K]
 //   [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots
-//   uniform|phase] [--steer-balance none|heading|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
+//   uniform|phase] [--steer-balance none|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
 //   [--restarts R] [--search-step-s S] [--polish-step-s S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>

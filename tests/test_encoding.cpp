@@ -390,7 +390,7 @@ std::array<double, 2> sampled_moments(const Manoeuvre& m) {
 }
 }  // namespace
 
-TEST_CASE("steer balance: heading zeroes the steer's integral, lane its first moment too", "[encoding]") {
+TEST_CASE("steer balance: lane zeroes the steer's integral and its first moment", "[encoding]") {
   for (SteerKnots knots : kKnots)
     for (SteerShape shape : kShapes) {
       auto s = settings(shape, 5, knots);
@@ -403,13 +403,9 @@ TEST_CASE("steer balance: heading zeroes the steer's integral, lane its first mo
         const auto [f0, f1] = sampled_moments(free);
         const double window = free.steer_end_s() - free.steer_start_s();
         const double scale0 = s.steer_max_rad * window, scale1 = scale0 * window;
-        s.steer_balance = SteerBalance::heading;
-        const Manoeuvre heading = decode(g, s);
         s.steer_balance = SteerBalance::lane;
         const Manoeuvre lane = decode(g, s);
-        const auto [h0, h1] = sampled_moments(heading);
         const auto [l0, l1] = sampled_moments(lane);
-        REQUIRE(std::abs(h0) < 1e-6 * scale0);
         REQUIRE(std::abs(l0) < 1e-6 * scale0);
         REQUIRE(std::abs(l1) < 1e-6 * scale1);
         // Unbalanced steer is not balanced by chance (so the checks above can fail).
@@ -428,7 +424,7 @@ TEST_CASE("steer balance: heading zeroes the steer's integral, lane its first mo
 }
 
 TEST_CASE("steer balance leaves balanced knots alone and mirrors exactly", "[encoding]") {
-  for (SteerBalance balance : {SteerBalance::heading, SteerBalance::lane}) {
+  for (SteerBalance balance : {SteerBalance::lane}) {
     auto s = settings();
     s.steer_balance = balance;
     const GeneLayout L = gene_layout(s);
@@ -455,8 +451,7 @@ TEST_CASE("steer balance leaves balanced knots alone and mirrors exactly", "[enc
 }
 
 TEST_CASE("steer balance names: parse and print; unknown names are errors naming the option", "[encoding]") {
-  for (SteerBalance b : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane})
-    CHECK(parse_steer_balance(to_string(b), "x") == b);
+  for (SteerBalance b : {SteerBalance::none, SteerBalance::lane}) CHECK(parse_steer_balance(to_string(b), "x") == b);
   CHECK_THROWS_AS(parse_steer_balance("both", "--steer-balance"), InputError);
   CHECK_THROWS_WITH(parse_steer_balance("both", "--steer-balance"),
                     Catch::Contains("--steer-balance") && Catch::Contains("both"));

@@ -139,7 +139,7 @@ TEST_CASE("from state: the encoding holds the start genes' steer and brake, then
   hold_start_genes(genes, e);  // s0 and b0 from what the wheels hold
   CHECK(genes[10] == Approx(0.7));
   CHECK(genes[11] == Approx(0.375));
-  for (const SteerBalance b : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane}) {
+  for (const SteerBalance b : {SteerBalance::none, SteerBalance::lane}) {
     e.steer_balance = b;
     const Manoeuvre m = decode(genes, e);
     INFO(to_string(b));

@@ -145,7 +145,7 @@ TEST_CASE("a lane-balanced steer brings the single-track car back straight and i
   SolveSettings s;
   s.steer_points = 5;
   const double horizon_s = 12.0;
-  for (SteerBalance balance : {SteerBalance::none, SteerBalance::heading, SteerBalance::lane}) {
+  for (SteerBalance balance : {SteerBalance::none, SteerBalance::lane}) {
     s.steer_balance = balance;
     const EncodingSettings e = encoding_for(c, s, horizon_s);
     const GeneLayout L = gene_layout(e);

@@ -110,8 +110,7 @@ struct Named {
 constexpr Named<SteerShape> steer_shapes[] = {{SteerShape::clamped_spline, "spline"},
                                               {SteerShape::thesis_polynomial, "polynomial"}};
 constexpr Named<SteerKnots> steer_knot_kinds[] = {{SteerKnots::uniform, "uniform"}, {SteerKnots::phase, "phase"}};
-constexpr Named<SteerBalance> steer_balances[] = {
-    {SteerBalance::none, "none"}, {SteerBalance::heading, "heading"}, {SteerBalance::lane, "lane"}};
+constexpr Named<SteerBalance> steer_balances[] = {{SteerBalance::none, "none"}, {SteerBalance::lane, "lane"}};
 
 template <class E, std::size_t N>
 std::vector<std::string_view> names_of(const Named<E> (&table)[N]) {
@@ -346,8 +345,8 @@ std::array<double, 2> Manoeuvre::steer_moments() const noexcept {
 
 void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
   const std::size_t n = knot_values_rad_.size() - 2;
-  const std::size_t rows = balance == SteerBalance::lane ? 2 : balance == SteerBalance::heading ? 1 : 0;
-  if (rows == 0 || n <= rows) return;
+  constexpr std::size_t rows = 2;  // the two moments
+  if (balance == SteerBalance::none || n <= rows) return;
   // A (rows x n): the moments of each knot's own curve (the curve is linear in the knots).
   const std::vector<double> y = knot_values_rad_;
   std::vector<std::array<double, 2>> a(n);
@@ -369,14 +368,8 @@ void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
     r0 += a[k][0] * y[k + 1];
     r1 += a[k][1] * y[k + 1];
   }
-  double l0 = 0.0, l1 = 0.0;
-  if (rows == 1) {
-    l0 = r0 / g00;
-  } else {
-    const double det = g00 * g11 - g01 * g01;
-    l0 = (g11 * r0 - g01 * r1) / det;
-    l1 = (g00 * r1 - g01 * r0) / det;
-  }
+  const double det = g00 * g11 - g01 * g01;
+  const double l0 = (g11 * r0 - g01 * r1) / det, l1 = (g00 * r1 - g01 * r0) / det;
   double peak = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     knot_values_rad_[k + 1] = y[k + 1] - a[k][0] * l0 - a[k][1] * l1;

@@ -31,14 +31,17 @@
 // linear conditions. For a linear single-track car at constant speed the
 // heading change is the yaw-rate gain times ∫δ dt, and once ∫δ dt = 0 the
 // sideways shift is the gain times −∫ t δ dt (moments of an LTI response), so
-//   heading: the knots are projected (least change) onto ∫δ dt = 0;
-//   lane:    onto ∫δ dt = 0 and ∫ t δ dt = 0;
+//   lane: the knots are projected (least change) onto ∫δ dt = 0 and ∫ t δ dt = 0;
+//   none: the thesis's encoding, the knots as the genes say;
+// (the heading's condition alone, ∫δ dt = 0, solved 31 of 61 band cases
+// against both conditions' 51 and was removed:
+// docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures")
 // then scaled down together if a knot exceeds steer_max (scaling keeps both
 // moments zero). Tyres near saturation and braking break the linear argument,
 // so the search still refines; what it no longer has to find is the thin set
 // of windows that end straight and back in lane, where unbalanced searches
-// stall ("swerve and stay", "return and drift"). Needs N > 1 (heading) or N > 2
-// (lane); below that the steer is left as it is.
+// stall ("swerve and stay", "return and drift"). Needs N > 2; below that the
+// steer is left as it is.
 //
 // Brake: 0 (or the initial brake) before bt1·T, linear ramp to bp1·brake_max at bt2·T, hold until
 // bt3·T, then a linear release over brake_release_s (0 = instant) so the force
@@ -54,7 +57,7 @@ namespace swerve {
 
 enum class SteerShape { clamped_spline, thesis_polynomial };
 enum class SteerKnots { uniform, phase };
-enum class SteerBalance { none, heading, lane };
+enum class SteerBalance { none, lane };
 
 struct EncodingSettings {
   int steer_points = 5;  // N, >= 0 (thesis "steer order"); polynomial: <= 20
@@ -192,7 +195,7 @@ SteerShape parse_steer_shape(std::string_view name, std::string_view where);
 std::vector<std::string_view> steer_knots_names();  // uniform, phase
 std::string_view to_string(SteerKnots k);
 SteerKnots parse_steer_knots(std::string_view name, std::string_view where);
-std::vector<std::string_view> steer_balance_names();  // none, heading, lane
+std::vector<std::string_view> steer_balance_names();  // none, lane
 std::string_view to_string(SteerBalance b);
 SteerBalance parse_steer_balance(std::string_view name, std::string_view where);
 

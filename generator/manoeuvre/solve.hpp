@@ -50,8 +50,8 @@ struct SolveSettings {
   SteerShape steer_shape = SteerShape::clamped_spline;
   SteerKnots steer_knots =
       SteerKnots::uniform;  // encoding.hpp; docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures"
-  // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced and
-  // 31 with heading only (docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures").
+  // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced
+  // (docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures").
   SteerBalance steer_balance = SteerBalance::lane;
   double brake_release_s = 0.2;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):

@@ -209,13 +209,13 @@ void run_job(Job& job, const Case& c, const SolveSettings& base, const std::shar
     return;
   }
   const auto t0 = clock::now();
-  const double horizon_s = case_horizon_s(c.spec, s);
-  const EncodingSettings enc = encoding_for(c.spec, s, horizon_s);
+  const ResolvedCase rc = resolve_case(c.spec, s);
+  const double horizon_s = rc.horizon_s;
+  const EncodingSettings& enc = rc.encoding;
   auto problem = std::make_shared<const ManoeuvreProblem>(s.model, s.vehicle, c.spec, enc, s.objective,
                                                           resolved_search_step_s(s), false);
   // pagmo seeds are 32-bit; each optimiser draws from its own stream of the case's seed.
-  const std::uint64_t seed64 =
-      case_seed(s.seed, c.spec) ^ (0x9E3779B97F4A7C15ull * static_cast<unsigned>(job.optimiser));
+  const std::uint64_t seed64 = rc.seed ^ (0x9E3779B97F4A7C15ull * static_cast<unsigned>(job.optimiser));
   const unsigned seed = static_cast<unsigned>(seed64 ^ (seed64 >> 32));
   pagmo::problem prob{PagmoManoeuvre{problem, stats}};
   pagmo::population pop(prob, s.de.population, seed);
@@ -257,9 +257,10 @@ std::string cell(const Job& j) {
 // call (how pagmo calls) against one population-sized batch (how swerve's DE
 // calls), on one core.
 void print_call_cost(const Case& c, const SolveSettings& s) {
-  const double horizon_s = estimate_horizon_s(c.spec, s.vehicle);
-  const EncodingSettings enc = encoding_for(c.spec, s, horizon_s);
-  const ManoeuvreProblem problem(s.model, s.vehicle, c.spec, enc, s.objective, resolved_search_step_s(s), false);
+  const ResolvedCase rc = resolve_case(c.spec, s);
+  const double horizon_s = rc.horizon_s;
+  const ManoeuvreProblem problem(s.model, s.vehicle, c.spec, rc.encoding, s.objective, resolved_search_step_s(s),
+                                 false);
   const std::size_t n = problem.dimension(), count = s.de.population;
   std::vector<double> members(count * n);
   for (std::size_t i = 0; i < members.size(); ++i)

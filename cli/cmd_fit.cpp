@@ -177,7 +177,7 @@ void run(const FitCliOptions& o) {
   fuzzy::FitOptions fo;
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
   const fuzzy::Structure& structure = fuzzy::structure(fo.structure);
-  const bool fixed_grid = !structure.inputs.empty();
+  const bool fixed_grid = structure.fixed_grid();
   if (fixed_grid && !o.inputs.empty())
     throw InputError(
         fmt::format("--inputs: the {} structure reads exactly {}", o.structure, fuzzy::grid_input_list(fo.structure)));

@@ -131,7 +131,7 @@ std::vector<std::size_t> parse_fit_inputs(std::string_view list, std::string_vie
 
 FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   const Structure& st = structure(o.structure);
-  const bool fixed_grid = st.grid != nullptr;
+  const bool fixed_grid = st.fixed_grid();
   const std::vector<std::size_t> inputs = o.inputs.empty() ? default_fit_inputs() : o.inputs;
   const std::size_t ni = inputs.size();
   for (std::size_t j : inputs)

@@ -54,6 +54,9 @@ struct Structure {
   // The report's lines beyond the common figures, and its JSON members.
   std::string (*report_text)(const FitReport&) = nullptr;
   void (*report_json)(const FitReport&, nlohmann::ordered_json&) = nullptr;
+
+  // Fixed axes over `inputs` and fraction outputs, rather than partitions of the data.
+  bool fixed_grid() const { return grid != nullptr; }
 };
 
 // Every structure, the default (labels) first.

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "generator/util/error.hpp"
+#include "generator/util/named.hpp"
 
 namespace swerve {
 
@@ -102,44 +103,10 @@ double phase_knot_s(double u, double start_s, double bend_s, double end_s) {
 
 namespace {
 
-template <class E>
-struct Named {
-  E value;
-  std::string_view name;
-};
 constexpr Named<SteerShape> steer_shapes[] = {{SteerShape::clamped_spline, "spline"},
                                               {SteerShape::thesis_polynomial, "polynomial"}};
 constexpr Named<SteerKnots> steer_knot_kinds[] = {{SteerKnots::uniform, "uniform"}, {SteerKnots::phase, "phase"}};
 constexpr Named<SteerBalance> steer_balances[] = {{SteerBalance::none, "none"}, {SteerBalance::lane, "lane"}};
-
-template <class E, std::size_t N>
-std::vector<std::string_view> names_of(const Named<E> (&table)[N]) {
-  std::vector<std::string_view> out;
-  for (const Named<E>& n : table) out.push_back(n.name);
-  return out;
-}
-
-template <class E, std::size_t N>
-std::string_view name_of(const Named<E> (&table)[N], E value) {
-  for (const Named<E>& n : table)
-    if (n.value == value) return n.name;
-  return "?";
-}
-
-// "a or b", "a, b or c"
-template <class E, std::size_t N>
-std::string alternatives(const Named<E> (&table)[N]) {
-  std::string out;
-  for (std::size_t k = 0; k < N; ++k) out += (k == 0 ? "" : k + 1 == N ? " or " : ", ") + std::string(table[k].name);
-  return out;
-}
-
-template <class E, std::size_t N>
-E parse_named(const Named<E> (&table)[N], std::string_view name, std::string_view where, std::string_view what) {
-  for (const Named<E>& n : table)
-    if (n.name == name) return n.value;
-  throw InputError(fmt::format("{}: unknown {} '{}' (expected {})", where, what, name, alternatives(table)));
-}
 
 }  // namespace
 

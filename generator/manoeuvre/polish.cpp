@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "generator/util/error.hpp"
+#include "generator/util/named.hpp"
 
 namespace swerve {
 
@@ -58,31 +59,17 @@ double call(unsigned n, const double* x, double* grad, void* data) {
 
 }  // namespace
 
-std::string_view to_string(PolishMethod m) {
-  switch (m) {
-    case PolishMethod::none: return "none";
-    case PolishMethod::bobyqa: return "bobyqa";
-    case PolishMethod::cobyla: return "cobyla";
-    case PolishMethod::sbplx: return "sbplx";
-  }
-  return "?";
-}
-
 namespace {
-constexpr PolishMethod polish_methods[] = {PolishMethod::none, PolishMethod::bobyqa, PolishMethod::cobyla,
-                                           PolishMethod::sbplx};
+constexpr Named<PolishMethod> polish_methods[] = {{PolishMethod::none, "none"},
+                                                  {PolishMethod::bobyqa, "bobyqa"},
+                                                  {PolishMethod::cobyla, "cobyla"},
+                                                  {PolishMethod::sbplx, "sbplx"}};
 }  // namespace
 
-std::vector<std::string_view> polish_method_names() {
-  std::vector<std::string_view> out;
-  for (PolishMethod m : polish_methods) out.push_back(to_string(m));
-  return out;
-}
-
+std::string_view to_string(PolishMethod m) { return name_of(polish_methods, m); }
+std::vector<std::string_view> polish_method_names() { return names_of(polish_methods); }
 PolishMethod parse_polish_method(std::string_view name, std::string_view where) {
-  for (PolishMethod m : polish_methods)
-    if (name == to_string(m)) return m;
-  throw InputError(fmt::format("{}: unknown polish method '{}' (expected none, bobyqa, cobyla or sbplx)", where, name));
+  return parse_named(polish_methods, name, where, "polish method");
 }
 
 void validate(const PolishSettings& s) {

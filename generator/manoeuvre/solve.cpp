@@ -164,7 +164,6 @@ ResolvedCase resolve_case(const CaseSpec& c, const SolveSettings& s) {
   rc.spec = c;
   rc.horizon_s = case_horizon_s(c, s);
   rc.encoding = encoding_for(c, s, rc.horizon_s);
-  rc.collision_time_s = rc.encoding.collision_time_s;
   rc.seed = case_seed(s.seed, c);
   rc.limits = case_limits(c, s.vehicle, s.objective.clearance_margin_m);
   return rc;
@@ -181,7 +180,7 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
   SolveResult r;
   r.spec = c;
   r.horizon_s = rc.horizon_s;
-  r.collision_time_s = rc.collision_time_s;
+  r.collision_time_s = rc.encoding.collision_time_s;
   r.seed = rc.seed;
   r.limits = rc.limits;
 

@@ -110,11 +110,10 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
 // cache, the sweep's estimate and DAgger alike.
 struct ResolvedCase {
   CaseSpec spec;
-  double horizon_s = 0.0;         // the settings' horizon, or estimate_horizon_s()
-  double collision_time_s = 0.0;  // predicted_collision_time_s() (inf: never)
-  std::uint64_t seed = 0;         // case_seed(settings' base seed, spec)
-  Limits limits;                  // case_limits() at the objective's clearance margin
-  EncodingSettings encoding;      // encoding_for() at that horizon
+  double horizon_s = 0.0;     // the settings' horizon, or estimate_horizon_s()
+  std::uint64_t seed = 0;     // case_seed(settings' base seed, spec)
+  Limits limits;              // case_limits() at the objective's clearance margin
+  EncodingSettings encoding;  // encoding_for() at that horizon; its collision_time_s is the case's
 };
 // Validates the case and the settings (InputError).
 ResolvedCase resolve_case(const CaseSpec& c, const SolveSettings& s);

@@ -28,7 +28,6 @@
 #include <variant>
 #include <vector>
 
-#include "generator/io/file_origin.hpp"
 #include "generator/io/h5.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/error.hpp"

@@ -201,8 +201,8 @@ void run(const FitCliOptions& o) {
   // already are their cells' weighted means: no tuning unless asked for.
   fo.tune_generations = fixed_grid && !o.tune_generations_given ? 0 : o.tune_generations;
   fo.tune_population = o.tune_population;
-  note(fmt::format("fitting {} samples of {} cases (Wang-Mendel, then {} generations of tuning)", set.count(),
-                   set.cases.size(), o.tune_generations));
+  note(fmt::format("fitting {} samples of {} cases ({} rules, then {} generations of tuning)", set.count(),
+                   set.cases.size(), o.structure, fo.tune_generations));
   std::optional<fuzzy::DaggerResult> dagger;
   std::filesystem::path dagger_dir;
   if (dagger_grid) {
@@ -289,9 +289,9 @@ void run(const FitCliOptions& o) {
     j["rule_count"] = r.rule_count;
     j["structure"] = o.structure;
     if (structure.report_json) structure.report_json(r, j);
-    j["wang_mendel"] = {{"training", figures_json(r.baseline_training)},
-                        {"heldout", figures_json(r.baseline_heldout)},
-                        {"fitness", r.baseline_fitness}};
+    j["untuned"] = {{"training", figures_json(r.untuned_training)},
+                    {"heldout", figures_json(r.untuned_heldout)},
+                    {"fitness", r.untuned_fitness}};
     j["tuned"] = {{"training", figures_json(r.tuned_training)},
                   {"heldout", figures_json(r.tuned_heldout)},
                   {"fitness", r.tuned_fitness},
@@ -299,7 +299,7 @@ void run(const FitCliOptions& o) {
                   {"evaluations", r.tune_evaluations}};
     j["time"] = {{"cpu_s", cpu_s},
                  {"wall_s", wall_s},
-                 {"wang_mendel_cpu_s", r.wang_mendel_cpu_s},
+                 {"rules_cpu_s", r.rules_cpu_s},
                  {"tune_cpu_s", r.tune_cpu_s},
                  {"tune_wall_s", r.tune_wall_s}};
     if (cl)
@@ -358,12 +358,12 @@ void run(const FitCliOptions& o) {
     row("held back", r.tuned_heldout);
     row("training", r.tuned_training);
   } else {
-    row("Wang-Mendel, held back", r.baseline_heldout);
+    row("untuned, held back", r.untuned_heldout);
     row("tuned, held back", r.tuned_heldout);
-    row("Wang-Mendel, training", r.baseline_training);
+    row("untuned, training", r.untuned_training);
     row("tuned, training", r.tuned_training);
     fmt::print("tuning: {} generations, {} evaluations, fitness {:.6g} -> {:.6g}\n", r.tune_generations,
-               r.tune_evaluations, r.baseline_fitness, r.tuned_fitness);
+               r.tune_evaluations, r.untuned_fitness, r.tuned_fitness);
   }
   if (cl)
     fmt::print(
@@ -387,8 +387,8 @@ void run(const FitCliOptions& o) {
   if (r.tune_generations == 0)
     fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall)\n", cpu_s, wall_s);
   else
-    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); Wang-Mendel {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
-               r.wang_mendel_cpu_s, r.tune_cpu_s);
+    fmt::print("fit time: {:.2f} s CPU ({:.2f} s wall); rules {:.2f} s CPU, tuning {:.2f} s CPU\n", cpu_s, wall_s,
+               r.rules_cpu_s, r.tune_cpu_s);
   fmt::print("wrote {}\n", fmt::join(written, " "));
 }
 
@@ -396,10 +396,11 @@ void run(const FitCliOptions& o) {
 
 void add_fit(CLI::App& app) {
   auto o = std::make_shared<FitCliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "fit",
-      "Fit a Mamdani fuzzy controller (Wang-Mendel + DE tuning) from a dataset's successful cases; writes "
-      "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
+  CLI::App* cmd =
+      app.add_subcommand("fit",
+                         "Fit a Mamdani fuzzy controller from a dataset's successful cases (the --structure's rules, "
+                         "DE tuning if asked); writes "
+                         "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
   cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")
       ->required();
   cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();

@@ -87,7 +87,7 @@ TEST_CASE("fit: Wang-Mendel on samples of a known rule table recovers the table"
   o.tune_generations = 0;
   const fz::FitResult fit = fz::fit_controller(set, o);
   REQUIRE(fit.report.rule_count == cells.size());
-  CHECK(fit.report.baseline_training.coverage == 1.0);
+  CHECK(fit.report.untuned_training.coverage == 1.0);
 
   // Every rule is a table entry.
   std::map<Cell, std::pair<std::size_t, std::size_t>> rules;
@@ -147,7 +147,7 @@ TEST_CASE("fit: tuning never ends worse than Wang-Mendel and is deterministic", 
   o.tune_generations = 6;
   o.tune_population = 8;
   const fz::FitResult a = fz::fit_controller(set, o);
-  CHECK(a.report.tuned_fitness <= a.report.baseline_fitness);
+  CHECK(a.report.tuned_fitness <= a.report.untuned_fitness);
   CHECK(a.report.tune_evaluations == 8 * 7);
   CHECK(a.report.heldout_cases == 1);
   CHECK(a.report.heldout_samples > 0);

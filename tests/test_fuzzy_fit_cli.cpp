@@ -82,7 +82,7 @@ TEST_CASE("swerve fit: a real fit, its exports checked by fuzzylite, refit from 
   CHECK(report["successful_cases"].get<int>() >= 3);
   CHECK(report["heldout_cases"].get<int>() >= 1);
   CHECK(report["rule_count"].get<int>() > 0);
-  CHECK(report["tuned"]["fitness"].get<double>() <= report["wang_mendel"]["fitness"].get<double>());
+  CHECK(report["tuned"]["fitness"].get<double>() <= report["untuned"]["fitness"].get<double>());
   for (const char* f : {"rules.fll", "rules.fis", "rules.fcl", "rules.train.h5"}) CHECK(fs::exists(dir / f));
 
   // The default structure learns from the labels: its five inputs, in

@@ -219,11 +219,11 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   }
   Engine rules(o.engine_name, wm_engine.inputs(), std::move(outs), wm_engine.rule_blocks(),
                std::string(st.description));
-  const std::vector<double> baseline_genes(L.genes(), 0.5);
-  Engine baseline = build_engine(L, rules, baseline_genes);
-  rep.rule_count = baseline.rule_count();
-  rep.wang_mendel_cpu_s = process_cpu_s() - cpu0;
-  rep.wang_mendel_wall_s = wall_clock_s() - wall0;
+  const std::vector<double> untuned_genes(L.genes(), 0.5);
+  Engine untuned = build_engine(L, rules, untuned_genes);
+  rep.rule_count = untuned.rule_count();
+  rep.rules_cpu_s = process_cpu_s() - cpu0;
+  rep.rules_wall_s = wall_clock_s() - wall0;
 
   // Tuning on an evenly strided subset of the training samples.
   TuneProblem problem{L, rules, {}, {}, steer_max, brake_max};
@@ -233,16 +233,16 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
     problem.x.insert(problem.x.end(), x.begin() + i * ni, x.begin() + (i + 1) * ni);
     problem.y.insert(problem.y.end(), y.begin() + i * output_count, y.begin() + (i + 1) * output_count);
   }
-  rep.baseline_fitness = problem.fitness(baseline_genes);
-  std::vector<double> best = baseline_genes;
-  rep.tuned_fitness = rep.baseline_fitness;
+  rep.untuned_fitness = problem.fitness(untuned_genes);
+  std::vector<double> best = untuned_genes;
+  rep.tuned_fitness = rep.untuned_fitness;
   const double cpu1 = process_cpu_s(), wall1 = wall_clock_s();
   if (o.tune_generations > 0) {
     const DeSettings de = term_tuning_de(o.tune_population, o.tune_generations);
-    const DeResult r = differential_evolution(problem, de, o.seed, baseline_genes);
+    const DeResult r = differential_evolution(problem, de, o.seed, untuned_genes);
     rep.tune_generations = r.generations;
     rep.tune_evaluations = r.evaluations;
-    if (r.best.objective < rep.baseline_fitness) {
+    if (r.best.objective < rep.untuned_fitness) {
       best = r.best_x;
       rep.tuned_fitness = r.best.objective;
     }
@@ -251,11 +251,11 @@ FitResult fit_controller(const TrainingSet& set, const FitOptions& o) {
   rep.tune_wall_s = wall_clock_s() - wall1;
   Engine tuned = build_engine(L, rules, best);
 
-  rep.baseline_training = evaluate_engine(baseline, set, set.heldout, 0);
-  rep.baseline_heldout = evaluate_engine(baseline, set, set.heldout, 1);
+  rep.untuned_training = evaluate_engine(untuned, set, set.heldout, 0);
+  rep.untuned_heldout = evaluate_engine(untuned, set, set.heldout, 1);
   rep.tuned_training = evaluate_engine(tuned, set, set.heldout, 0);
   rep.tuned_heldout = evaluate_engine(tuned, set, set.heldout, 1);
-  return {std::move(baseline), std::move(tuned), rep, L, rules, best};
+  return {std::move(untuned), std::move(tuned), rep, L, rules, best};
 }
 
 }  // namespace swerve::fuzzy

@@ -1,10 +1,11 @@
 #pragma once
-// Fitting the controller: Wang–Mendel on the training split of a TrainingSet,
-// then tuning of the membership functions (every input term's and every
-// output term's centre) with the project's DE to cut the error on the
-// training split; the held-back cases measure both.
+// Fitting the controller: the structure's rules (fuzzy/learn/structure.hpp:
+// Wang–Mendel on the training split, or a fixed grid whose conclusions the
+// structure sets), then, if asked, tuning of the membership functions (every
+// input term's and every output term's centre) with the project's DE to cut
+// the error on the training split; the held-back cases measure both.
 //
-// Partitions: each input N triangles on [q, 1 - q] quantiles of its training
+// Wang–Mendel's partitions: each input N triangles on [q, 1 - q] quantiles of its training
 // values, shoulders at the ends (values beyond saturate); each output N
 // symmetric triangles on [min, max] of its training values (steer symmetric
 // about 0, so an odd N has a "straight" term centred on 0; brake from 0), in
@@ -15,8 +16,8 @@
 // Tuning genes: one per term centre, each moving that centre within ±0.4 of
 // the baseline spacing (so centres stay ordered); the baseline (all 0.5) is a
 // seeded member, and DE's replacement is greedy, so tuning never ends worse on
-// the training split than Wang–Mendel. The rules themselves (which term each
-// cell concludes) stay those of Wang–Mendel.
+// the training split than the untuned rules. The rules themselves (which term
+// each cell concludes) stay those the structure made.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -78,19 +79,19 @@ struct FitReport {
   // labels: how each rule's conclusion was set; rules_from_nearest of the
   // rules_from_labels took the nearest labelled cell's (fuzzy/controller/label_surface.hpp)
   std::size_t rules_from_labels = 0, rules_from_nearest = 0, rules_from_prior = 0;
-  bool cascade_law_given = false;   // the law came from the options
-  bool track_limit_fitted = false;  // its track_limit came from the samples (else given, or the default)
-  ErrorFigures baseline_training, baseline_heldout;    // Wang–Mendel
-  ErrorFigures tuned_training, tuned_heldout;          // after tuning
-  double baseline_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
+  bool cascade_law_given = false;                  // the law came from the options
+  bool track_limit_fitted = false;                 // its track_limit came from the samples (else given, or the default)
+  ErrorFigures untuned_training, untuned_heldout;  // the structure's rules before any tuning
+  ErrorFigures tuned_training, tuned_heldout;      // after tuning
+  double untuned_fitness = 0.0, tuned_fitness = 0.0;  // the tuning objective (normalised RMSE sum)
   std::size_t tune_generations = 0, tune_evaluations = 0;
-  double wang_mendel_cpu_s = 0.0, tune_cpu_s = 0.0;  // process CPU time (all threads)
-  double wang_mendel_wall_s = 0.0, tune_wall_s = 0.0;
+  double rules_cpu_s = 0.0, tune_cpu_s = 0.0;  // process CPU time (all threads): making the rules, tuning
+  double rules_wall_s = 0.0, tune_wall_s = 0.0;
 };
 
 struct FitResult {
-  Engine baseline;  // Wang–Mendel
-  Engine engine;    // tuned (== baseline's numbers when tune_generations == 0)
+  Engine untuned;  // the structure's rules on the even terms
+  Engine engine;   // tuned (== untuned's numbers when tune_generations == 0)
   FitReport report;
   // What further tuning starts from: engine == build_engine(layout, rules, genes).
   TermLayout layout;

@@ -15,6 +15,7 @@ void add_inspect(CLI::App& app);
 void add_merge(CLI::App& app);
 void add_replay(CLI::App& app);
 void add_fit(CLI::App& app);
+void add_settings(CLI::App& app);
 
 }  // namespace swerve::cli
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   swerve::cli::add_merge(app);
   swerve::cli::add_replay(app);
   swerve::cli::add_fit(app);
+  swerve::cli::add_settings(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -26,6 +26,7 @@ EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int poi
   s.steer_max_rad = 0.26;
   s.brake_max_n = 8000.0;
   s.brake_release_s = 0.2;
+  s.steer_balance = SteerBalance::none;  // the knots as the genes say, not their projection
   return s;
 }
 

@@ -209,8 +209,8 @@ TEST_CASE("labels: bad polish settings are one line naming the option, exit 2, n
   };
   const Bad bad[] = {
       {{"--polish", "newton"}, "--polish: unknown polish method 'newton'"},
-      {{"--polish-evaluations", "-5"}, "--polish-evaluations: must be at least 1 (got -5)"},
-      {{"--polish-evaluations", "0"}, "--polish-evaluations: must be at least 1 (got 0)"},
+      {{"--polish-evaluations", "-5"}, "--polish-evaluations: must be between 1 and 1000000 (got -5)"},
+      {{"--polish-evaluations", "0"}, "--polish-evaluations: must be between 1 and 1000000 (got 0)"},
   };
   const auto log = std::filesystem::temp_directory_path() / "swerve_bad_polish.log";
   for (const Bad& b : bad) {

@@ -16,6 +16,7 @@
 #include "generator/io/file_origin.hpp"
 #include "generator/io/h5_digest.hpp"
 #include "generator/io/trajectory_io.hpp"
+#include "generator/manoeuvre/settings_table.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -429,59 +430,43 @@ std::string vehicle_json(const VehicleConfig& c) {
   return j.dump();
 }
 
-std::string settings_json(const SolveSettings& s) {
-  const ObjectiveSettings& o = s.objective;
-  const DeSettings& d = s.de;
+namespace {
+
+// Each row of the settings table (settings_table.hpp) into its group and key.
+struct SettingsJson {
   nlohmann::ordered_json j;
-  j["model"] = to_string(s.model);
-  j["objective"] = {{"kind", to_string(o.kind)},
-                    {"weight_time", o.weight_time},
-                    {"weight_lateral", o.weight_lateral},
-                    {"weight_position", o.weight_position},
-                    {"lateral_term", to_string(o.lateral_term)},
-                    {"body_slip_reference_rad", o.body_slip_reference_rad},
-                    {"clearance_margin_m", o.clearance_margin_m},
-                    {"settle_offset_m", o.settle_offset_m},
-                    {"settle_lateral_speed_mps", o.settle_lateral_speed_mps},
-                    {"settle_heading_rad", o.settle_heading_rad},
-                    {"thesis_small_overlap_m2", o.thesis_small_overlap_m2},
-                    {"thesis_far_off_road_m", o.thesis_far_off_road_m},
-                    {"thesis_penalties", {o.thesis_penalty_flag1, o.thesis_penalty_flag2, o.thesis_penalty_flag3}}};
-  j["horizon_s"] = s.horizon_s ? nlohmann::ordered_json(*s.horizon_s) : nlohmann::ordered_json("estimated");
-  j["encoding"] = {{"steer_points", s.steer_points},
-                   {"steer_shape", std::string(to_string(s.steer_shape))},
-                   {"steer_knots", std::string(to_string(s.steer_knots))},
-                   {"steer_balance", std::string(to_string(s.steer_balance))},
-                   {"brake_release_s", s.brake_release_s},
-                   {"steer_amplitude_factor", s.steer_amplitude_factor},
-                   {"warm_start", s.warm_start},
-                   {"restarts", s.restarts}};
-  j["optimiser"] = {{"population", d.population},
-                    {"generations", d.generations},
-                    {"weight_f", d.weight_f},
-                    {"dither", d.dither},
-                    {"weight_f_lo", d.weight_f_lo},
-                    {"weight_f_hi", d.weight_f_hi},
-                    {"crossover_rate", d.crossover_rate},
-                    {"mutation_rate", d.mutation_rate},
-                    {"death_replacement", d.death_replacement},
-                    {"stall_generations", d.stall_generations},
-                    {"stall_tolerance", d.stall_tolerance},
-                    {"stall_violation_fraction", d.stall_violation_fraction},
-                    {"max_evaluations", d.max_evaluations}};
-  j["search_step_s"] = resolved_search_step_s(s);
-  j["step_s"] = s.step_s;
-  j["output_interval_s"] = s.output_interval_s;
-  j["search_margins"] = {{"search_clearance_margin_m", s.search_margins.clearance_m},
-                         {"search_road_margin_m", s.search_margins.road_m},
-                         {"search_settle_fraction", s.search_margins.settle_fraction}};
-  j["reference_candidates"] = s.reference_candidates;
-  j["polish"] = {{"method", to_string(s.polish.method)},
-                 {"max_evaluations", s.polish.max_evaluations},
-                 {"initial_step", s.polish.initial_step},
-                 {"step_s", s.polish.step_s}};
-  j["seed"] = s.seed;
-  return j.dump();
+  const SolveSettings& s;
+
+  nlohmann::ordered_json& slot(const SettingInfo& i) {
+    nlohmann::ordered_json& group = i.group.empty() ? j : j[std::string(i.group)];
+    return group[std::string(i.stored)];
+  }
+  template <class T>
+  void operator()(const SettingInfo& i, const T& f) {
+    slot(i) = f;
+  }
+  void operator()(const SettingInfo& i, const std::optional<double>& f) {
+    if (f)
+      slot(i) = *f;
+    else if (i.resolved)
+      slot(i) = i.resolved(s);
+    else
+      slot(i) = std::string(i.absent);
+  }
+  template <class E>
+  void operator()(const SettingInfo& i, Choice<E> c) {
+    slot(i) = std::string(to_string(c.value));
+  }
+  void operator()(const SettingInfo& i, Penalties p) { slot(i) = p.value; }
+};
+
+}  // namespace
+
+std::string settings_json(const SolveSettings& s) {
+  SolveSettings copy = s;
+  SettingsJson out{nlohmann::ordered_json::object(), s};
+  visit_settings(copy, out);
+  return out.j.dump();
 }
 
 DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h) {

@@ -61,15 +61,7 @@ double number_of(const toml::node& n, const TomlSection& where, std::string_view
     where.fail_at(n, key, fmt::format("expected a number, got {}", type_name(n)));
   }
   if (!std::isfinite(v)) where.fail_at(n, key, "must be finite");
-  const bool low = check.min_exclusive ? v <= check.min : v < check.min;
-  if (low || v > check.max) {
-    std::string want;
-    if (check.max >= 1e300)
-      want = fmt::format("{} {}", check.min_exclusive ? ">" : ">=", check.min);
-    else
-      want = fmt::format("between {} and {}", check.min, check.max);
-    where.fail_at(n, key, fmt::format("must be {} (got {})", want, v));
-  }
+  if (const auto problem = check.problem(v)) where.fail_at(n, key, *problem);
   return v;
 }
 

@@ -11,16 +11,9 @@
 #include <string>
 #include <string_view>
 
-namespace swerve {
+#include "generator/util/number_check.hpp"
 
-// A range check on a number: the message says what was expected.
-struct NumberCheck {
-  double min = -1e300, max = 1e300;
-  bool min_exclusive = false;
-  static NumberCheck positive() { return {0.0, 1e300, true}; }
-  static NumberCheck non_negative() { return {0.0, 1e300, false}; }
-  static NumberCheck between(double lo, double hi) { return {lo, hi, false}; }
-};
+namespace swerve {
 
 class TomlSection {
  public:

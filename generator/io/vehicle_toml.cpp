@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <numbers>
+#include "generator/util/units.hpp"
 
 namespace swerve {
 
@@ -72,7 +72,7 @@ void read_switches(TomlSection& s, ModelSwitches& sw) {
 }
 
 void read_actuators(TomlSection& s, ActuatorLimits& a) {
-  constexpr double deg = std::numbers::pi / 180.0;
+  constexpr double deg = rad_per_deg;
   double steer_max_deg = a.steer_max_rad / deg, rate_deg = a.steer_rate_max_radps / deg;
   s.read("steer_max_deg", steer_max_deg, NumberCheck{0.0, 60.0, true});
   s.read("steer_rate_max_degps", rate_deg, NumberCheck{0.0, 1000.0, true});

@@ -59,8 +59,16 @@ enum class SteerShape { clamped_spline, thesis_polynomial };
 enum class SteerKnots { uniform, phase };
 enum class SteerBalance { none, lane };
 
+// The encoding's defaults, which SolveSettings takes: 6 knots (balanced, 4
+// free) solved 55 of the 61-case band subset against 51 with 5 and 52 with 7;
+// the lane balance 51 against 40 unbalanced
+// (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
+inline constexpr int default_steer_points = 6;
+inline constexpr SteerBalance default_steer_balance = SteerBalance::lane;
+inline constexpr double default_brake_release_s = 0.2;
+
 struct EncodingSettings {
-  int steer_points = 5;  // N, >= 0 (thesis "steer order"); polynomial: <= 20
+  int steer_points = default_steer_points;  // N, >= 0 (thesis "steer order"); polynomial: <= 20
   SteerShape steer_shape = SteerShape::clamped_spline;
   SteerKnots steer_knots = SteerKnots::uniform;
   double horizon_s = 0.0;         // T, > 0
@@ -69,10 +77,10 @@ struct EncodingSettings {
   // st2·T], so that the return keeps a share of the window and the knots move
   // continuously with st2. solve() puts it where the car has passed the obstacle.
   double steer_bend_s = -1.0;
-  SteerBalance steer_balance = SteerBalance::none;
-  double steer_max_rad = 0.0;    // > 0, road-wheel angle for sp = 0 or 1
-  double brake_max_n = 0.0;      // >= 0, force for bp1 = 1
-  double brake_release_s = 0.2;  // >= 0, duration of the linear release after bt3
+  SteerBalance steer_balance = default_steer_balance;
+  double steer_max_rad = 0.0;                        // > 0, road-wheel angle for sp = 0 or 1
+  double brake_max_n = 0.0;                          // >= 0, force for bp1 = 1
+  double brake_release_s = default_brake_release_s;  // >= 0, duration of the linear release after bt3
   // A case that starts mid-manoeuvre has two more genes, s0 and b0 (the
   // last two): what to command from t = 0, the steer (2 s0 − 1)·steer_max
   // held until st1·T and the brake b0·brake_max held until bt1·T. The steer

@@ -7,22 +7,26 @@
 
 #include "generator/geometry/contact.hpp"
 #include "generator/util/error.hpp"
+#include "generator/util/named.hpp"
 
 namespace swerve {
 
-std::string_view to_string(ObjectiveKind k) { return k == ObjectiveKind::thesis ? "thesis" : "feasibility"; }
-std::string_view to_string(LateralTerm t) { return t == LateralTerm::body_slip ? "body-slip" : "acceleration"; }
+namespace {
+constexpr Named<ObjectiveKind> objective_kinds[] = {{ObjectiveKind::feasibility, "feasibility"},
+                                                    {ObjectiveKind::thesis, "thesis"}};
+constexpr Named<LateralTerm> lateral_terms[] = {{LateralTerm::acceleration, "acceleration"},
+                                                {LateralTerm::body_slip, "body-slip"}};
+}  // namespace
 
+std::string_view to_string(ObjectiveKind k) { return name_of(objective_kinds, k); }
+std::string_view to_string(LateralTerm t) { return name_of(lateral_terms, t); }
+std::vector<std::string_view> objective_kind_names() { return names_of(objective_kinds); }
+std::vector<std::string_view> lateral_term_names() { return names_of(lateral_terms); }
 ObjectiveKind parse_objective(std::string_view name, std::string_view where) {
-  if (name == "feasibility") return ObjectiveKind::feasibility;
-  if (name == "thesis") return ObjectiveKind::thesis;
-  throw InputError(fmt::format("{}: unknown objective '{}' (expected feasibility or thesis)", where, name));
+  return parse_named(objective_kinds, name, where, "objective");
 }
-
 LateralTerm parse_lateral_term(std::string_view name, std::string_view where) {
-  if (name == "acceleration") return LateralTerm::acceleration;
-  if (name == "body-slip") return LateralTerm::body_slip;
-  throw InputError(fmt::format("{}: unknown lateral term '{}' (expected acceleration or body-slip)", where, name));
+  return parse_named(lateral_terms, name, where, "lateral term");
 }
 
 std::string_view to_string(Outcome o) {
@@ -209,7 +213,7 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   const bool small = touched || m.max_road_excess_m > 0.0;
   const bool moving = std::fabs(m.final_lateral_speed_mps) > s.settle_lateral_speed_mps;
   a.thesis_flag = large ? 4 : small && moving ? 3 : small ? 1 : moving ? 2 : 0;
-  const double penalty[] = {1.0, s.thesis_penalty_flag1, s.thesis_penalty_flag2, s.thesis_penalty_flag3, 1.0};
+  const double penalty[] = {1.0, s.thesis_penalties[0], s.thesis_penalties[1], s.thesis_penalties[2], 1.0};
   a.thesis_objective = a.objective * penalty[a.thesis_flag];
 
   if (s.kind == ObjectiveKind::feasibility)

@@ -3,12 +3,15 @@
 // how it ranks (docs/method.md §5): the default feasibility ranking, and the thesis's
 // flags with multiplicative penalties, both computed for every run so the two
 // schemes can be compared on the same results.
+#include <array>
 #include <limits>
 #include <numbers>
 #include <string_view>
+#include <vector>
 
 #include "generator/optim/evaluation.hpp"
 #include "generator/sim/scenario.hpp"
+#include "generator/util/units.hpp"
 
 namespace swerve {
 
@@ -16,6 +19,8 @@ enum class ObjectiveKind { feasibility, thesis };
 enum class LateralTerm { acceleration, body_slip };
 std::string_view to_string(ObjectiveKind k);
 std::string_view to_string(LateralTerm t);
+std::vector<std::string_view> objective_kind_names();  // feasibility, thesis
+std::vector<std::string_view> lateral_term_names();    // acceleration, body-slip
 ObjectiveKind parse_objective(std::string_view name, std::string_view where);
 LateralTerm parse_lateral_term(std::string_view name, std::string_view where);
 
@@ -26,14 +31,14 @@ struct ObjectiveSettings {
   double weight_lateral = 0.2;
   double weight_position = 0.6;
   LateralTerm lateral_term = LateralTerm::acceleration;  // f_lat = peak |a_y| / g, or peak |beta| / reference
-  double body_slip_reference_rad = 3.0 * std::numbers::pi / 180.0;
+  double body_slip_reference_rad = 3.0 * rad_per_deg;
   // Success: every condition below. The clearance margin makes swerve's
   // "no collision" a little stricter than touching, so a controller fitted
   // to the optimum is not trained on grazes.
   double clearance_margin_m = 0.2;
-  double settle_offset_m = 0.5;                                // |y| at the end, from the ego lane centre
-  double settle_lateral_speed_mps = 0.2;                       // |dY/dt| at the end
-  double settle_heading_rad = 1.0 * std::numbers::pi / 180.0;  // else the car drifts after the horizon
+  double settle_offset_m = 0.5;                   // |y| at the end, from the ego lane centre
+  double settle_lateral_speed_mps = 0.2;          // |dY/dt| at the end
+  double settle_heading_rad = 1.0 * rad_per_deg;  // else the car drifts after the horizon
   // A body corner within this of a road edge counts as off the road. 0 for
   // the reference run; a search at a coarser step sets it (search_objective).
   double road_margin_m = 0.0;
@@ -41,7 +46,7 @@ struct ObjectiveSettings {
   // large one (flag 4, "death"), and the end lateral speed of flag 2.
   double thesis_small_overlap_m2 = 0.5;
   double thesis_far_off_road_m = 0.5;
-  double thesis_penalty_flag1 = 5.0, thesis_penalty_flag2 = 10.0, thesis_penalty_flag3 = 20.0;
+  std::array<double, 3> thesis_penalties{5.0, 10.0, 20.0};  // of flags 1, 2 and 3
 };
 
 // Throws InputError naming the setting.

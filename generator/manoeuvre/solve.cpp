@@ -6,37 +6,55 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <concepts>
 #include <optional>
 #include <tuple>
 
 #include "generator/manoeuvre/problem.hpp"
 #include "generator/manoeuvre/seeds.hpp"
+#include "generator/manoeuvre/settings_table.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
 #include "generator/vehicle/tyre.hpp"
 
 namespace swerve {
 
+namespace {
+
+// Every number of the settings table within its row's range.
+struct RangeCheck {
+  static void check(const SettingInfo& i, double v) {
+    if (const auto problem = i.check.problem(v / i.scale))
+      throw InputError(fmt::format("{}.{}: {}", i.section, i.key, *problem));
+  }
+  void operator()(const SettingInfo& i, const double& f) const { check(i, f); }
+  void operator()(const SettingInfo& i, const std::optional<double>& f) const {
+    if (f) check(i, *f);
+  }
+  void operator()(const SettingInfo& i, Penalties p) const {
+    for (double v : p.value) check(i, v);
+  }
+  void operator()(const SettingInfo&, const bool&) const {}
+  template <std::integral I>
+  void operator()(const SettingInfo& i, const I& f) const {
+    check(i, static_cast<double>(f));
+  }
+  template <class E>
+  void operator()(const SettingInfo&, Choice<E>) const {}
+};
+
+}  // namespace
+
 void validate(const SolveSettings& s) {
+  SolveSettings copy = s;
+  visit_settings(copy, RangeCheck{});
   validate(s.objective);
   validate(s.de);
   validate(s.search_margins);
   validate(s.polish);
-  if (s.horizon_s && !(*s.horizon_s > 0.5 && *s.horizon_s <= 120.0))
-    throw InputError(fmt::format("horizon_s: must be in (0.5, 120] s (got {:g})", *s.horizon_s));
-  if (!(s.steer_amplitude_factor >= 0.0 && s.steer_amplitude_factor <= 100.0))
-    throw InputError(
-        fmt::format("steer_amplitude_factor: must be between 0 and 100 (got {:g})", s.steer_amplitude_factor));
-  if (!(s.restarts >= 0 && s.restarts <= 10))
-    throw InputError(fmt::format("restarts: must be between 0 and 10 (got {})", s.restarts));
-  if (!(s.steer_points >= 1 && s.steer_points <= 20))
-    throw InputError(fmt::format("steer_points: must be between 1 and 20 (got {})", s.steer_points));
-  if (s.search_step_s && !(*s.search_step_s >= 1e-4 && *s.search_step_s <= 0.01))
-    throw InputError(fmt::format("search_step_s: must be between 0.0001 and 0.01 s (got {:g})", *s.search_step_s));
-  if (!(s.step_s >= 1e-5 && s.step_s <= 0.01))
-    throw InputError(fmt::format("step_s: must be between 1e-05 and 0.01 s (got {:g})", s.step_s));
-  if (!(s.output_interval_s >= s.step_s && s.output_interval_s <= 1.0))
-    throw InputError(fmt::format("output_interval_s: must be between step_s and 1 s (got {:g})", s.output_interval_s));
+  if (s.output_interval_s < s.step_s)
+    throw InputError(fmt::format("solve.output_interval_s: must not be below step_s ({:g}; got {:g})", s.step_s,
+                                 s.output_interval_s));
 }
 
 double default_search_step_s(Model m) { return m == Model::single_track ? 0.008 : 0.004; }

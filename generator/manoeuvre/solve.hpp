@@ -45,15 +45,12 @@ struct SolveSettings {
   VehicleConfig vehicle;
   ObjectiveSettings objective;
   std::optional<double> horizon_s;  // default: estimate_horizon_s
-  // 6 knots (balanced: 4 free): 55 of the 61-case subset against 51 with 5 and 52 with 7.
-  int steer_points = 6;
+  // The steer and brake encoding (encoding.hpp), with its defaults.
+  int steer_points = default_steer_points;
   SteerShape steer_shape = SteerShape::clamped_spline;
-  SteerKnots steer_knots =
-      SteerKnots::uniform;  // encoding.hpp; docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures"
-  // encoding.hpp. lane: 51 of the 61-case band subset against 40 unbalanced
-  // (docs/studies/2026-12-22-optimiser-figures.md "Optimiser figures").
-  SteerBalance steer_balance = SteerBalance::lane;
-  double brake_release_s = 0.2;
+  SteerKnots steer_knots = SteerKnots::uniform;
+  SteerBalance steer_balance = default_steer_balance;
+  double brake_release_s = default_brake_release_s;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):
   // the road-wheel angle of a neutral-steer car cornering at the friction
   // limit, times the factor, plus the slip angle at which the tyre gives 90%

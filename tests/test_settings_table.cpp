@@ -1,0 +1,146 @@
+// The settings table (generator/manoeuvre/settings_table.hpp) is the one place
+// a setting's key, range, storage and option are written: its rows must be
+// unique, and what settings_sections_toml writes must read back as the same
+// settings, for the defaults and for settings where every row differs.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <set>
+#include <string>
+#include <utility>
+
+#include "generator/io/dataset.hpp"
+#include "generator/io/toml_reader.hpp"
+#include "generator/manoeuvre/settings_table.hpp"
+#include "generator/sweep/grid_settings.hpp"
+
+using namespace swerve;
+
+namespace {
+
+struct Rows {
+  std::set<std::pair<std::string, std::string>> keys, stored;
+  std::set<std::string> flags;
+  std::size_t rows = 0;
+  void add(const SettingInfo& i) {
+    ++rows;
+    CHECK((i.section == "solve" || i.section == "objective" || i.section == "optimiser"));
+    CHECK(keys.emplace(i.section, i.key).second);
+    CHECK(stored.emplace(i.group, i.stored).second);
+    CHECK(!i.doc.empty());
+    if (!i.flag.empty()) CHECK(flags.emplace(i.flag).second);
+  }
+  template <class T>
+  void operator()(const SettingInfo& i, T&) {
+    add(i);
+  }
+  void operator()(const SettingInfo& i, Penalties) { add(i); }
+  template <class E>
+  void operator()(const SettingInfo& i, Choice<E> c) {
+    add(i);
+    for (std::string_view name : c.names()) {  // the help names every choice
+      INFO(i.key << ": " << name);
+      CHECK(i.doc.find(name) != std::string_view::npos);
+    }
+  }
+};
+
+SolveSettings read_back(const std::string& text) {
+  const toml::table t = parse_toml_text(text, "written.toml");
+  TomlSection root(t, "", "written.toml");
+  SolveSettings s;
+  read_settings_sections(root, s);
+  root.finish();
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("settings table: every row once, its choices named in its help", "[settings]") {
+  SolveSettings s;
+  Rows rows;
+  visit_settings(s, rows);
+  // As many rows as settings_json has values: nothing stored without a row.
+  std::size_t values = 0;
+  for (const nlohmann::json& value : nlohmann::json::parse(settings_json(s)))
+    values += value.is_object() ? value.size() : 1;
+  CHECK(rows.rows == values);
+  CHECK_NOTHROW(validate(SolveSettings{}));
+}
+
+TEST_CASE("settings table: the defaults written as TOML read back the same", "[settings]") {
+  const std::string text = settings_sections_toml(SolveSettings{});
+  CHECK(settings_json(read_back(text)) == settings_json(SolveSettings{}));
+  // The optional rows are commented out, saying what their absence means.
+  CHECK(text.find("# horizon_s =   (absent: estimated)") != std::string::npos);
+}
+
+TEST_CASE("settings table: settings that differ in every row read back the same", "[settings]") {
+  SolveSettings s;
+  s.model = Model::double_track;
+  ObjectiveSettings& o = s.objective;
+  o.kind = ObjectiveKind::thesis;
+  o.weight_time = 0.3;
+  o.weight_lateral = 0.1;
+  o.weight_position = 0.55;
+  o.lateral_term = LateralTerm::body_slip;
+  o.body_slip_reference_rad = 4.5 * rad_per_deg;
+  o.clearance_margin_m = 0.15;
+  o.settle_offset_m = 0.4;
+  o.settle_lateral_speed_mps = 0.25;
+  o.settle_heading_rad = 2.0 * rad_per_deg;
+  o.thesis_small_overlap_m2 = 0.7;
+  o.thesis_far_off_road_m = 0.6;
+  o.thesis_penalties = {2.0, 3.0, 4.0};
+  s.horizon_s = 6.5;
+  s.steer_points = 4;
+  s.steer_shape = SteerShape::thesis_polynomial;
+  s.steer_knots = SteerKnots::phase;
+  s.steer_balance = SteerBalance::none;
+  s.brake_release_s = 0.3;
+  s.steer_amplitude_factor = 2.0;
+  s.warm_start = false;
+  s.restarts = 2;
+  DeSettings& d = s.de;
+  d.population = 30;
+  d.generations = 90;
+  d.weight_f = 0.7;
+  d.dither = !d.dither;
+  d.weight_f_lo = 0.4;
+  d.weight_f_hi = 0.9;
+  d.crossover_rate = 0.8;
+  d.mutation_rate = 0.05;
+  d.death_replacement = 0.1;
+  d.stall_generations = 25;
+  d.stall_tolerance = 1e-5;
+  d.stall_violation_fraction = 0.02;
+  d.max_evaluations = 5000;
+  s.search_step_s = 0.002;
+  s.step_s = 0.0005;
+  s.output_interval_s = 0.02;
+  s.search_margins = {0.03, 0.01, 0.2};
+  s.reference_candidates = 5;
+  s.polish.method = PolishMethod::bobyqa;
+  s.polish.max_evaluations = 77;
+  s.polish.initial_step = 0.05;
+  s.polish.step_s = 0.002;
+  s.seed = 12345;
+  REQUIRE(settings_json(s) != settings_json(SolveSettings{}));
+  const SolveSettings back = read_back(settings_sections_toml(s));
+  CHECK(settings_json(back) == settings_json(s));
+  // Each row alone: a row whose reader or writer lost its field would leave the default.
+  CHECK(back.objective.body_slip_reference_rad == Approx(o.body_slip_reference_rad).epsilon(1e-14));
+  CHECK(back.objective.thesis_penalties == o.thesis_penalties);
+  CHECK(back.seed == 12345);
+  CHECK(!back.warm_start);
+}
+
+TEST_CASE("settings table: an out-of-range value names its key", "[settings]") {
+  SolveSettings s;
+  s.steer_points = 30;
+  CHECK_THROWS_WITH(validate(s), "solve.steer_points: must be between 1 and 20 (got 30)");
+  CHECK_THROWS_WITH(
+      read_back("[optimiser]\npopulation = 2\n"),
+      Catch::Contains("written.toml:2: key 'optimiser.population': must be between 3 and 100000 (got 2)"));
+}

@@ -6,8 +6,8 @@
 // per-case time and evaluation rate.
 //
 //   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K]
-//   [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X] [--steer-knots
-//   uniform|phase] [--steer-balance none|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
+//   [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X]
+//   [--steer-balance none|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
 //   [--restarts R] [--search-step-s S] [--polish-step-s S]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
@@ -93,8 +93,6 @@ int main(int argc, char** argv) {
       base.model = parse_model(argv[++i], "--model");
     else if (!std::strcmp(argv[i], "--steer-points"))
       base.steer_points = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--steer-knots") && i + 1 < argc)
-      base.steer_knots = parse_steer_knots(argv[++i], "--steer-knots");
     else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc)
       base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
     else {

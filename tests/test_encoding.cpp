@@ -15,12 +15,10 @@ using namespace swerve;
 
 namespace {
 
-EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int points = 5,
-                          SteerKnots knots = SteerKnots::uniform) {
+EncodingSettings settings(SteerShape shape = SteerShape::clamped_spline, int points = 5) {
   EncodingSettings s;
   s.steer_points = points;
   s.steer_shape = shape;
-  s.steer_knots = knots;
   s.horizon_s = 10.0;
   s.collision_time_s = 4.0;  // P = 0.4
   s.steer_max_rad = 0.26;
@@ -42,14 +40,12 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 const SteerShape kShapes[] = {SteerShape::clamped_spline, SteerShape::thesis_polynomial};
-const SteerKnots kKnots[] = {SteerKnots::uniform, SteerKnots::phase};
 
 // Where knot k of N should sit, from the rule in encoding.hpp.
 double expected_knot_s(const EncodingSettings& s, double st1, double st2, int k) {
   const double u = static_cast<double>(k) / (s.steer_points + 1);
-  const double t1 = st1 * s.horizon_s, t2 = st2 * s.horizon_s, p = s.collision_time_s;
-  if (s.steer_knots == SteerKnots::uniform || s.steer_shape == SteerShape::thesis_polynomial) return t1 + u * (t2 - t1);
-  return u <= 0.5 ? t1 + 2 * u * (p - t1) : p + (2 * u - 1) * (t2 - p);
+  const double t1 = st1 * s.horizon_s, t2 = st2 * s.horizon_s;
+  return t1 + u * (t2 - t1);
 }
 
 }  // namespace
@@ -136,73 +132,71 @@ TEST_CASE("repair puts any vector in range and order, keeps st1 < P < st2, and i
 }
 
 TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points", "[encoding]") {
-  for (SteerKnots knots : kKnots)
-    for (SteerShape shape : kShapes) {
-      const auto s = settings(shape, 5, knots);
-      const GeneLayout L = gene_layout(s);
-      Rng rng(3);
-      for (int trial = 0; trial < 200; ++trial) {
-        const auto g = random_genes(rng, s);
-        const Manoeuvre m = decode(g, s);
-        const double t1 = g[L.st1] * s.horizon_s, t2 = g[L.st2] * s.horizon_s;
-        CHECK(m.steer_start_s() == t1);
-        CHECK(m.steer_end_s() == t2);
-        for (int i = 0; i <= 400; ++i) {
-          const double t = -1.0 + (s.horizon_s + 2.0) * i / 400.0;
-          if (t <= t1 || t >= t2) {
-            REQUIRE(m.steer_rad(t) == 0.0);
-            REQUIRE(m.steer_rate_radps(t) == 0.0);
-          }
-        }
-        for (int k = 1; k <= s.steer_points; ++k) {
-          const double t = expected_knot_s(s, g[L.st1], g[L.st2], k);
-          const double want = (2.0 * g[L.sp_begin + k - 1] - 1.0) * s.steer_max_rad;
-          REQUIRE(m.steer_rad(t) == Approx(want).margin(1e-9));
-          REQUIRE(m.steer_knot_s(static_cast<std::size_t>(k)) == Approx(t).margin(1e-12));
+  for (SteerShape shape : kShapes) {
+    const auto s = settings(shape, 5);
+    const GeneLayout L = gene_layout(s);
+    Rng rng(3);
+    for (int trial = 0; trial < 200; ++trial) {
+      const auto g = random_genes(rng, s);
+      const Manoeuvre m = decode(g, s);
+      const double t1 = g[L.st1] * s.horizon_s, t2 = g[L.st2] * s.horizon_s;
+      CHECK(m.steer_start_s() == t1);
+      CHECK(m.steer_end_s() == t2);
+      for (int i = 0; i <= 400; ++i) {
+        const double t = -1.0 + (s.horizon_s + 2.0) * i / 400.0;
+        if (t <= t1 || t >= t2) {
+          REQUIRE(m.steer_rad(t) == 0.0);
+          REQUIRE(m.steer_rate_radps(t) == 0.0);
         }
       }
+      for (int k = 1; k <= s.steer_points; ++k) {
+        const double t = expected_knot_s(s, g[L.st1], g[L.st2], k);
+        const double want = (2.0 * g[L.sp_begin + k - 1] - 1.0) * s.steer_max_rad;
+        REQUIRE(m.steer_rad(t) == Approx(want).margin(1e-9));
+        REQUIRE(m.steer_knot_s(static_cast<std::size_t>(k)) == Approx(t).margin(1e-12));
+      }
     }
+  }
 }
 
 TEST_CASE("steer value and slope are continuous, and join zero with zero slope", "[encoding]") {
-  for (SteerKnots knots : kKnots)
-    for (SteerShape shape : kShapes) {
-      for (int points : {1, 2, 3, 4, 5, 9}) {
-        const auto s = settings(shape, points, knots);
-        Rng rng(static_cast<std::uint64_t>(points));
-        for (int trial = 0; trial < 50; ++trial) {
-          const Manoeuvre m = decode(random_genes(rng, s), s);
-          // The analytic rate is the derivative of the value (central differences).
-          const double window = m.steer_end_s() - m.steer_start_s();
-          for (int i = 1; i < 500; ++i) {
-            const double t = m.steer_start_s() + window * i / 500.0, h = 1e-6;
-            const double fd = (m.steer_rad(t + h) - m.steer_rad(t - h)) / (2 * h);
-            REQUIRE(m.steer_rate_radps(t) == Approx(fd).epsilon(1e-5).margin(1e-5));
-          }
-          // At every knot, including both ends, the one-sided difference quotients
-          // agree: no jump in value, none in slope. Error budget ~ |f''| h, and
-          // f'' grows as the knot intervals shrink (phase knots crowd on the
-          // short side of P), so h is a fraction of the shortest interval.
-          double shortest = window;
-          for (int k = 0; k <= points; ++k)
-            shortest = std::min(shortest, m.steer_knot_s(static_cast<std::size_t>(k + 1)) -
-                                              m.steer_knot_s(static_cast<std::size_t>(k)));
-          const double h = 1e-6 * shortest;
-          for (int k = 0; k <= points + 1; ++k) {
-            const double t = m.steer_knot_s(static_cast<std::size_t>(k));
-            const double left = (m.steer_rad(t) - m.steer_rad(t - h)) / h;
-            const double right = (m.steer_rad(t + h) - m.steer_rad(t)) / h;
-            REQUIRE(std::abs(m.steer_rad(t + h) - m.steer_rad(t - h)) < 1e-4);
-            REQUIRE(left == Approx(right).margin(1e-3));
-            if (k == 0 || k == points + 1) {
-              REQUIRE(std::abs(m.steer_rad(t)) < 1e-12);
-              REQUIRE(std::abs(left) < 1e-3);
-              REQUIRE(std::abs(right) < 1e-3);
-            }
+  for (SteerShape shape : kShapes) {
+    for (int points : {1, 2, 3, 4, 5, 9}) {
+      const auto s = settings(shape, points);
+      Rng rng(static_cast<std::uint64_t>(points));
+      for (int trial = 0; trial < 50; ++trial) {
+        const Manoeuvre m = decode(random_genes(rng, s), s);
+        // The analytic rate is the derivative of the value (central differences).
+        const double window = m.steer_end_s() - m.steer_start_s();
+        for (int i = 1; i < 500; ++i) {
+          const double t = m.steer_start_s() + window * i / 500.0, h = 1e-6;
+          const double fd = (m.steer_rad(t + h) - m.steer_rad(t - h)) / (2 * h);
+          REQUIRE(m.steer_rate_radps(t) == Approx(fd).epsilon(1e-5).margin(1e-5));
+        }
+        // At every knot, including both ends, the one-sided difference quotients
+        // agree: no jump in value, none in slope. Error budget ~ |f''| h, and
+        // f'' grows as the knot intervals shrink, so h is a fraction of the
+        // shortest interval.
+        double shortest = window;
+        for (int k = 0; k <= points; ++k)
+          shortest = std::min(
+              shortest, m.steer_knot_s(static_cast<std::size_t>(k + 1)) - m.steer_knot_s(static_cast<std::size_t>(k)));
+        const double h = 1e-6 * shortest;
+        for (int k = 0; k <= points + 1; ++k) {
+          const double t = m.steer_knot_s(static_cast<std::size_t>(k));
+          const double left = (m.steer_rad(t) - m.steer_rad(t - h)) / h;
+          const double right = (m.steer_rad(t + h) - m.steer_rad(t)) / h;
+          REQUIRE(std::abs(m.steer_rad(t + h) - m.steer_rad(t - h)) < 1e-4);
+          REQUIRE(left == Approx(right).margin(1e-3));
+          if (k == 0 || k == points + 1) {
+            REQUIRE(std::abs(m.steer_rad(t)) < 1e-12);
+            REQUIRE(std::abs(left) < 1e-3);
+            REQUIRE(std::abs(right) < 1e-3);
           }
         }
       }
     }
+  }
 }
 
 TEST_CASE("the thesis polynomial is zero-valued and zero-sloped at both ends", "[encoding]") {
@@ -223,24 +217,23 @@ TEST_CASE("the thesis polynomial is zero-valued and zero-sloped at both ends", "
 }
 
 TEST_CASE("mirrored steer genes give an exactly mirrored steer", "[encoding]") {
-  for (SteerKnots knots : kKnots)
-    for (SteerShape shape : kShapes) {
-      const auto s = settings(shape, 5, knots);
-      const GeneLayout L = gene_layout(s);
-      Rng rng(21);
-      for (int trial = 0; trial < 100; ++trial) {
-        const auto g = random_genes(rng, s);
-        auto mirrored = g;
-        for (std::size_t k = 0; k < L.sp_count; ++k) mirrored[L.sp_begin + k] = 1.0 - g[L.sp_begin + k];
-        const Manoeuvre a = decode(g, s), b = decode(mirrored, s);
-        for (int i = 0; i <= 1000; ++i) {
-          const double t = s.horizon_s * i / 1000.0;
-          REQUIRE(b.steer_rad(t) == -a.steer_rad(t));
-          REQUIRE(b.steer_rate_radps(t) == -a.steer_rate_radps(t));
-          REQUIRE(b.brake_n(t) == a.brake_n(t));
-        }
+  for (SteerShape shape : kShapes) {
+    const auto s = settings(shape, 5);
+    const GeneLayout L = gene_layout(s);
+    Rng rng(21);
+    for (int trial = 0; trial < 100; ++trial) {
+      const auto g = random_genes(rng, s);
+      auto mirrored = g;
+      for (std::size_t k = 0; k < L.sp_count; ++k) mirrored[L.sp_begin + k] = 1.0 - g[L.sp_begin + k];
+      const Manoeuvre a = decode(g, s), b = decode(mirrored, s);
+      for (int i = 0; i <= 1000; ++i) {
+        const double t = s.horizon_s * i / 1000.0;
+        REQUIRE(b.steer_rad(t) == -a.steer_rad(t));
+        REQUIRE(b.steer_rate_radps(t) == -a.steer_rate_radps(t));
+        REQUIRE(b.brake_n(t) == a.brake_n(t));
       }
     }
+  }
 }
 
 TEST_CASE("brake: zero, ramp, plateau at bp1·max, linear release, zero", "[encoding]") {
@@ -306,73 +299,6 @@ TEST_CASE("decode repairs first; a default manoeuvre does nothing; bad settings 
   CHECK_THROWS_AS(decode(std::vector<double>(5, 0.5), s), std::invalid_argument);
 }
 
-TEST_CASE("phase knots: half the intervals before the collision time, half after; uniform without a collision",
-          "[encoding]") {
-  Rng rng(29);
-  for (int points : {1, 2, 4, 5, 8}) {
-    const auto s = settings(SteerShape::clamped_spline, points, SteerKnots::phase);
-    const double p = s.collision_time_s;
-    for (int trial = 0; trial < 100; ++trial) {
-      const Manoeuvre m = decode(random_genes(rng, s), s);
-      const auto n = static_cast<std::size_t>(points);
-      // Knots increase; with N + 1 intervals, (N + 1)/2 lie wholly before P and as many after it.
-      for (std::size_t k = 0; k <= n; ++k) REQUIRE(m.steer_knot_s(k) < m.steer_knot_s(k + 1));
-      const std::size_t half = (n + 1) / 2;
-      REQUIRE(m.steer_knot_s(half) <= p + 1e-12);
-      REQUIRE(m.steer_knot_s(n + 1 - half) >= p - 1e-12);
-      if ((n + 1) % 2 == 0) REQUIRE(m.steer_knot_s(half) == Approx(p).margin(1e-12));
-      // Equal intervals on each side of P.
-      for (std::size_t k = 1; k < half; ++k)
-        REQUIRE(m.steer_knot_s(k + 1) - m.steer_knot_s(k) ==
-                Approx(m.steer_knot_s(1) - m.steer_knot_s(0)).epsilon(1e-9));
-    }
-  }
-  // A bend given later than P moves the middle knot there, but never past
-  // midway from P to st2.
-  {
-    auto bent = settings(SteerShape::clamped_spline, 5, SteerKnots::phase);
-    const double p = bent.collision_time_s;
-    for (double bend : {p, p + 0.3, p + 50.0}) {
-      bent.steer_bend_s = bend;
-      for (int trial = 0; trial < 50; ++trial) {
-        const Manoeuvre m = decode(random_genes(rng, bent), bent);
-        const double want = std::min(bend, 0.5 * (p + m.steer_end_s()));
-        REQUIRE(m.steer_knot_s(3) == Approx(want).margin(1e-12));
-        REQUIRE(m.steer_knot_s(2) < m.steer_knot_s(3));
-        REQUIRE(m.steer_knot_s(3) < m.steer_knot_s(4));
-      }
-    }
-    bent.steer_bend_s = std::numeric_limits<double>::quiet_NaN();
-    CHECK_THROWS_WITH(validate(bent), Catch::Contains("steer_bend_s"));
-  }
-  // The same genes with no collision in the horizon decode exactly as uniform knots do.
-  auto phase = settings(SteerShape::clamped_spline, 5, SteerKnots::phase);
-  auto uniform = settings(SteerShape::clamped_spline, 5, SteerKnots::uniform);
-  phase.collision_time_s = uniform.collision_time_s = std::numeric_limits<double>::infinity();
-  for (int trial = 0; trial < 20; ++trial) {
-    const auto g = random_genes(rng, uniform);
-    const Manoeuvre a = decode(g, phase), b = decode(g, uniform);
-    for (int i = 0; i <= 500; ++i) {
-      const double t = uniform.horizon_s * i / 500.0;
-      REQUIRE(a.steer_rad(t) == b.steer_rad(t));
-      REQUIRE(a.steer_rate_radps(t) == b.steer_rate_radps(t));
-    }
-  }
-  // The thesis's polynomial keeps its equally spaced nodes.
-  const auto poly_phase = settings(SteerShape::thesis_polynomial, 5, SteerKnots::phase);
-  const auto poly_uniform = settings(SteerShape::thesis_polynomial, 5, SteerKnots::uniform);
-  for (int trial = 0; trial < 20; ++trial) {
-    const auto g = random_genes(rng, poly_uniform);
-    const Manoeuvre a = decode(g, poly_phase), b = decode(g, poly_uniform);
-    for (int i = 0; i <= 500; ++i)
-      REQUIRE(a.steer_rad(uniform.horizon_s * i / 500.0) == b.steer_rad(uniform.horizon_s * i / 500.0));
-  }
-  CHECK(parse_steer_knots("phase", "x") == SteerKnots::phase);
-  CHECK(to_string(SteerKnots::uniform) == std::string_view("uniform"));
-  CHECK_THROWS_WITH(parse_steer_knots("equal", "--steer-knots"),
-                    Catch::Contains("--steer-knots") && Catch::Contains("equal"));
-}
-
 namespace {
 // ∫ δ dt and ∫ (t − st1·T) δ dt by the trapezoid rule on a fine grid: independent of the
 // quadrature decode() uses.
@@ -392,36 +318,35 @@ std::array<double, 2> sampled_moments(const Manoeuvre& m) {
 }  // namespace
 
 TEST_CASE("steer balance: lane zeroes the steer's integral and its first moment", "[encoding]") {
-  for (SteerKnots knots : kKnots)
-    for (SteerShape shape : kShapes) {
-      auto s = settings(shape, 5, knots);
-      Rng rng(11);
-      int scaled = 0;
-      for (int trial = 0; trial < 100; ++trial) {
-        s.steer_balance = SteerBalance::none;
-        const auto g = random_genes(rng, s);
-        const Manoeuvre free = decode(g, s);
-        const auto [f0, f1] = sampled_moments(free);
-        const double window = free.steer_end_s() - free.steer_start_s();
-        const double scale0 = s.steer_max_rad * window, scale1 = scale0 * window;
-        s.steer_balance = SteerBalance::lane;
-        const Manoeuvre lane = decode(g, s);
-        const auto [l0, l1] = sampled_moments(lane);
-        REQUIRE(std::abs(l0) < 1e-6 * scale0);
-        REQUIRE(std::abs(l1) < 1e-6 * scale1);
-        // Unbalanced steer is not balanced by chance (so the checks above can fail).
-        CHECK(std::abs(f0) + std::abs(f1) / window > 1e-3 * scale0);
-        // Same window and brake; knots stay within the steer range (scaled down when the projection overshoots).
-        REQUIRE(lane.steer_start_s() == free.steer_start_s());
-        REQUIRE(lane.steer_end_s() == free.steer_end_s());
-        REQUIRE(lane.brake_peak_n() == free.brake_peak_n());
-        double peak = 0.0;
-        for (double v : lane.steer_knot_values_rad()) peak = std::max(peak, std::abs(v));
-        REQUIRE(peak <= s.steer_max_rad * (1.0 + 1e-12));
-        scaled += peak > s.steer_max_rad * (1.0 - 1e-12);
-      }
-      CHECK(scaled > 0);  // the scaling branch ran
+  for (SteerShape shape : kShapes) {
+    auto s = settings(shape, 5);
+    Rng rng(11);
+    int scaled = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+      s.steer_balance = SteerBalance::none;
+      const auto g = random_genes(rng, s);
+      const Manoeuvre free = decode(g, s);
+      const auto [f0, f1] = sampled_moments(free);
+      const double window = free.steer_end_s() - free.steer_start_s();
+      const double scale0 = s.steer_max_rad * window, scale1 = scale0 * window;
+      s.steer_balance = SteerBalance::lane;
+      const Manoeuvre lane = decode(g, s);
+      const auto [l0, l1] = sampled_moments(lane);
+      REQUIRE(std::abs(l0) < 1e-6 * scale0);
+      REQUIRE(std::abs(l1) < 1e-6 * scale1);
+      // Unbalanced steer is not balanced by chance (so the checks above can fail).
+      CHECK(std::abs(f0) + std::abs(f1) / window > 1e-3 * scale0);
+      // Same window and brake; knots stay within the steer range (scaled down when the projection overshoots).
+      REQUIRE(lane.steer_start_s() == free.steer_start_s());
+      REQUIRE(lane.steer_end_s() == free.steer_end_s());
+      REQUIRE(lane.brake_peak_n() == free.brake_peak_n());
+      double peak = 0.0;
+      for (double v : lane.steer_knot_values_rad()) peak = std::max(peak, std::abs(v));
+      REQUIRE(peak <= s.steer_max_rad * (1.0 + 1e-12));
+      scaled += peak > s.steer_max_rad * (1.0 - 1e-12);
     }
+    CHECK(scaled > 0);  // the scaling branch ran
+  }
 }
 
 TEST_CASE("steer balance leaves balanced knots alone and mirrors exactly", "[encoding]") {

@@ -39,56 +39,45 @@ static_assert(!IncumbentAwareProblem<WithoutCut>);
 
 TEST_CASE("seeds: repaired, steer only inside the window, out-and-back, towards the side the car passes on",
           "[solve][seeds]") {
-  for (SteerKnots knots : {SteerKnots::uniform, SteerKnots::phase})
-    for (double offset : {0.0, 0.6, -0.6}) {
-      SolveSettings s;
-      s.steer_knots = knots;
-      s.steer_points = 5;                    // the template knot by knot, below
-      s.steer_balance = SteerBalance::none;  // the template itself, not its projection
-      const CaseSpec c = tight_case(offset);
-      const double horizon = estimate_horizon_s(c, s.vehicle);
-      const EncodingSettings e = encoding_for(c, s, horizon);
-      const std::size_t n = gene_count(e);
-      const PassSide pass = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
-      // The right of an obstacle 0.6 m left of centre is too narrow for the car: left in all three.
-      CHECK(pass == PassSide::left);
-      const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, pass);
-      REQUIRE(seeds.size() % n == 0);
-      REQUIRE(seeds.size() / n >= 4);
-      REQUIRE(seeds.size() / n <= s.de.population);
-      const double side = side_sign(pass);
-      for (std::size_t k = 0; k < seeds.size() / n; ++k) {
-        std::vector<double> g(seeds.begin() + static_cast<std::ptrdiff_t>(k * n),
-                              seeds.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
-        std::vector<double> again = g;
-        repair(again, e);
-        REQUIRE(again == g);
-        const Manoeuvre m = decode(g, e);
-        CHECK(m.steer_start_s() == 0.0);
-        CHECK(m.steer_rad(m.steer_end_s() + 0.01) == 0.0);
-        // First lobe towards the evasion side, the return lobe the other way.
-        const double w = m.steer_end_s() - m.steer_start_s();
-        if (knots == SteerKnots::uniform) {
-          CHECK(side * m.steer_rad(m.steer_start_s() + w / 8) > 0.0);
-          CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
-        }
-        // Knot by knot (5 knots): out, straighten, through zero at the middle
-        // knot, back, straighten; with phase knots the middle one is the bend:
-        // where the car has passed the obstacle, held between P and midway to st2.
-        REQUIRE(e.steer_points == 5);
-        CHECK(side * m.steer_rad(m.steer_knot_s(1)) > 0.0);
-        CHECK(side * m.steer_rad(m.steer_knot_s(2)) < 0.0);
-        CHECK(std::abs(m.steer_rad(m.steer_knot_s(3))) < 1e-3 * e.steer_max_rad);
-        CHECK(side * m.steer_rad(m.steer_knot_s(4)) < 0.0);
-        CHECK(side * m.steer_rad(m.steer_knot_s(5)) > 0.0);
-        if (knots == SteerKnots::phase) {
-          const double p = e.collision_time_s;
-          CHECK(e.steer_bend_s == Approx(p + passing_time_s(c, s.vehicle)));
-          const double bend = std::clamp(e.steer_bend_s, p, 0.5 * (p + m.steer_end_s()));
-          CHECK(m.steer_knot_s(3) == Approx(bend).margin(1e-9));
-        }
-      }
+  for (double offset : {0.0, 0.6, -0.6}) {
+    SolveSettings s;
+    s.steer_points = 5;                    // the template knot by knot, below
+    s.steer_balance = SteerBalance::none;  // the template itself, not its projection
+    const CaseSpec c = tight_case(offset);
+    const double horizon = estimate_horizon_s(c, s.vehicle);
+    const EncodingSettings e = encoding_for(c, s, horizon);
+    const std::size_t n = gene_count(e);
+    const PassSide pass = passing_shift(c, s.vehicle, s.objective.clearance_margin_m).side;
+    // The right of an obstacle 0.6 m left of centre is too narrow for the car: left in all three.
+    CHECK(pass == PassSide::left);
+    const std::vector<double> seeds = manoeuvre_seeds(e, 0.05, pass);
+    REQUIRE(seeds.size() % n == 0);
+    REQUIRE(seeds.size() / n >= 4);
+    REQUIRE(seeds.size() / n <= s.de.population);
+    const double side = side_sign(pass);
+    for (std::size_t k = 0; k < seeds.size() / n; ++k) {
+      std::vector<double> g(seeds.begin() + static_cast<std::ptrdiff_t>(k * n),
+                            seeds.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+      std::vector<double> again = g;
+      repair(again, e);
+      REQUIRE(again == g);
+      const Manoeuvre m = decode(g, e);
+      CHECK(m.steer_start_s() == 0.0);
+      CHECK(m.steer_rad(m.steer_end_s() + 0.01) == 0.0);
+      // First lobe towards the evasion side, the return lobe the other way.
+      const double w = m.steer_end_s() - m.steer_start_s();
+      CHECK(side * m.steer_rad(m.steer_start_s() + w / 8) > 0.0);
+      CHECK(side * m.steer_rad(m.steer_start_s() + 3 * w / 8) < 0.0);
+      // Knot by knot (5 knots): out, straighten, through zero at the middle
+      // knot, back, straighten.
+      REQUIRE(e.steer_points == 5);
+      CHECK(side * m.steer_rad(m.steer_knot_s(1)) > 0.0);
+      CHECK(side * m.steer_rad(m.steer_knot_s(2)) < 0.0);
+      CHECK(std::abs(m.steer_rad(m.steer_knot_s(3))) < 1e-3 * e.steer_max_rad);
+      CHECK(side * m.steer_rad(m.steer_knot_s(4)) < 0.0);
+      CHECK(side * m.steer_rad(m.steer_knot_s(5)) > 0.0);
     }
+  }
 }
 
 TEST_CASE("cut: a trial stopped early would not have beaten its parent; one that would is exact", "[solve][cut]") {

@@ -96,7 +96,6 @@ TEST_CASE("settings table: settings that differ in every row read back the same"
   s.horizon_s = 6.5;
   s.steer_points = 4;
   s.steer_shape = SteerShape::thesis_polynomial;
-  s.steer_knots = SteerKnots::phase;
   s.steer_balance = SteerBalance::none;
   s.brake_release_s = 0.3;
   s.steer_amplitude_factor = 2.0;

@@ -72,40 +72,12 @@ std::vector<double> clamped_slopes(std::span<const double> y) {
   return slope;
 }
 
-// The same for knots t_0..t_{N+1} at any spacing, slopes per second:
-// h_k m_{k−1} + 2 (h_{k−1} + h_k) m_k + h_{k−1} m_{k+1} = 3 (h_k d_{k−1} + h_{k−1} d_k),
-// h_k = t_{k+1} − t_k, d_k = (y_{k+1} − y_k)/h_k, m_0 = m_{N+1} = 0; strictly
-// diagonally dominant, linear and odd in y like the uniform one.
-std::vector<double> clamped_slopes(std::span<const double> t, std::span<const double> y) {
-  const std::size_t n = y.size() - 2;
-  std::vector<double> slope(y.size(), 0.0);
-  if (n == 0) return slope;
-  std::vector<double> c(n), d(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double h0 = t[k + 1] - t[k], h1 = t[k + 2] - t[k + 1];
-    const double rhs = 3.0 * (h1 * (y[k + 1] - y[k]) / h0 + h0 * (y[k + 2] - y[k + 1]) / h1);
-    const double diag = 2.0 * (h0 + h1), lower = h1, upper = h0;
-    const double denom = k == 0 ? diag : diag - lower * c[k - 1];
-    c[k] = upper / denom;
-    d[k] = (k == 0 ? rhs : rhs - lower * d[k - 1]) / denom;
-  }
-  slope[n] = d[n - 1];
-  for (std::size_t k = n - 1; k-- > 0;) slope[k + 1] = d[k] - c[k] * slope[k + 2];
-  return slope;
-}
-
-// Where knot u (0..1 along the window) sits in time: the phase rule's bend at P.
-double phase_knot_s(double u, double start_s, double bend_s, double end_s) {
-  return u <= 0.5 ? start_s + 2.0 * u * (bend_s - start_s) : bend_s + (2.0 * u - 1.0) * (end_s - bend_s);
-}
-
 }  // namespace
 
 namespace {
 
 constexpr Named<SteerShape> steer_shapes[] = {{SteerShape::clamped_spline, "spline"},
                                               {SteerShape::thesis_polynomial, "polynomial"}};
-constexpr Named<SteerKnots> steer_knot_kinds[] = {{SteerKnots::uniform, "uniform"}, {SteerKnots::phase, "phase"}};
 constexpr Named<SteerBalance> steer_balances[] = {{SteerBalance::none, "none"}, {SteerBalance::lane, "lane"}};
 
 }  // namespace
@@ -114,12 +86,6 @@ std::vector<std::string_view> steer_shape_names() { return names_of(steer_shapes
 std::string_view to_string(SteerShape s) { return name_of(steer_shapes, s); }
 SteerShape parse_steer_shape(std::string_view name, std::string_view where) {
   return parse_named(steer_shapes, name, where, "shape");
-}
-
-std::vector<std::string_view> steer_knots_names() { return names_of(steer_knot_kinds); }
-std::string_view to_string(SteerKnots k) { return name_of(steer_knot_kinds, k); }
-SteerKnots parse_steer_knots(std::string_view name, std::string_view where) {
-  return parse_named(steer_knot_kinds, name, where, "steer knots");
 }
 
 std::vector<std::string_view> steer_balance_names() { return names_of(steer_balances); }
@@ -138,7 +104,6 @@ void validate(const EncodingSettings& s) {
   require(std::isfinite(s.horizon_s) && s.horizon_s > 0.0, "horizon_s",
           [&] { return fmt::format("must be > 0 (got {})", s.horizon_s); });
   require(!std::isnan(s.collision_time_s), "collision_time_s", [] { return "is not a number"; });
-  require(!std::isnan(s.steer_bend_s), "steer_bend_s", [] { return "is not a number"; });
   require(std::isfinite(s.steer_max_rad) && s.steer_max_rad > 0.0, "steer_max_rad",
           [&] { return fmt::format("must be > 0 (got {})", s.steer_max_rad); });
   require(std::isfinite(s.brake_max_n) && s.brake_max_n >= 0.0, "brake_max_n",
@@ -209,32 +174,10 @@ Manoeuvre decode(std::span<const double> genes_in, const EncodingSettings& s) {
   m.knot_values_rad_.assign(n + 2, 0.0);
   for (std::size_t k = 0; k < n; ++k) m.knot_values_rad_[k + 1] = (2.0 * genes[L.sp_begin + k] - 1.0) * s.steer_max_rad;
 
-  // Repair put P strictly inside the window whenever it lies inside (0, 1).
-  // One polynomial through crowded and sparse nodes swings wildly between
-  // them, so the thesis's polynomial keeps its equally spaced nodes.
-  const double p_fraction = s.collision_time_s / s.horizon_s;
-  m.phase_knots_ = s.steer_knots == SteerKnots::phase && s.steer_shape == SteerShape::clamped_spline &&
-                   p_fraction > kSteerTimeMargin && p_fraction < 1.0 - kSteerTimeMargin;
+  const double spacing_s = window_s / static_cast<double>(n + 1);
+  m.inv_knot_spacing_ = 1.0 / spacing_s;
   m.knot_times_s_.resize(n + 2);
-  if (m.phase_knots_) {
-    m.bend_s_ = s.steer_bend_s < 0.0
-                    ? s.collision_time_s
-                    : std::clamp(s.steer_bend_s, s.collision_time_s, 0.5 * (s.collision_time_s + m.steer_end_s_));
-    const double half_segments = 0.5 * static_cast<double>(m.segments_);
-    m.segments_per_s_before_ = half_segments / (m.bend_s_ - m.steer_start_s_);
-    m.segments_per_s_after_ = half_segments / (m.steer_end_s_ - m.bend_s_);
-    for (std::size_t k = 0; k <= n + 1; ++k)
-      m.knot_times_s_[k] = phase_knot_s(static_cast<double>(k) / static_cast<double>(n + 1), m.steer_start_s_,
-                                        m.bend_s_, m.steer_end_s_);
-    m.knot_times_s_[n + 1] = m.steer_end_s_;
-    m.inv_segment_s_.resize(m.segments_);
-    for (std::size_t k = 0; k < m.segments_; ++k)
-      m.inv_segment_s_[k] = 1.0 / (m.knot_times_s_[k + 1] - m.knot_times_s_[k]);
-  } else {
-    const double spacing_s = window_s / static_cast<double>(n + 1);
-    m.inv_knot_spacing_ = 1.0 / spacing_s;
-    for (std::size_t k = 0; k <= n + 1; ++k) m.knot_times_s_[k] = m.steer_start_s_ + static_cast<double>(k) * spacing_s;
-  }
+  for (std::size_t k = 0; k <= n + 1; ++k) m.knot_times_s_[k] = m.steer_start_s_ + static_cast<double>(k) * spacing_s;
 
   m.fit_steer();
   if (s.start_genes) {
@@ -260,11 +203,10 @@ void Manoeuvre::fit_steer() {
   if (shape_ == SteerShape::clamped_spline) {
     // Cubic Hermite form per segment, p(u) = a + b u + c u² + d u³, u in [0, 1]
     // across the segment; slopes per unit of u.
-    const std::vector<double> slope = phase_knots_ ? clamped_slopes(knot_times_s_, y) : clamped_slopes(y);
+    const std::vector<double> slope = clamped_slopes(y);
     coefficients_.resize(4 * segments_);
     for (std::size_t k = 0; k < segments_; ++k) {
-      const double h = phase_knots_ ? knot_times_s_[k + 1] - knot_times_s_[k] : 1.0;
-      const double s0 = slope[k] * h, s1 = slope[k + 1] * h;
+      const double s0 = slope[k], s1 = slope[k + 1];
       const double delta = y[k + 1] - y[k];
       double* c = &coefficients_[4 * k];
       c[0] = y[k];
@@ -351,8 +293,7 @@ void Manoeuvre::balance_steer(SteerBalance balance, double steer_max_rad) {
 
 Manoeuvre Manoeuvre::shifted(double d) const {
   Manoeuvre m = *this;
-  for (double* t :
-       {&m.steer_start_s_, &m.steer_end_s_, &m.bend_s_, &m.brake_start_s_, &m.brake_full_s_, &m.brake_release_start_s_})
+  for (double* t : {&m.steer_start_s_, &m.steer_end_s_, &m.brake_start_s_, &m.brake_full_s_, &m.brake_release_start_s_})
     *t -= d;
   for (double& t : m.knot_times_s_) t -= d;
   return m;
@@ -365,23 +306,11 @@ double Manoeuvre::blend(double t_s) const noexcept {
 
 Manoeuvre::ValueSlope Manoeuvre::steer_local(double t_s) const noexcept {
   if (shape_ == SteerShape::clamped_spline) {
-    std::size_t k;
-    double u, per_s;
-    if (phase_knots_) {
-      // The segment from the bent axis, then the local variable from its own knots.
-      const double x = t_s < bend_s_ ? (t_s - steer_start_s_) * segments_per_s_before_
-                                     : 0.5 * static_cast<double>(segments_) + (t_s - bend_s_) * segments_per_s_after_;
-      k = std::min(static_cast<std::size_t>(x), segments_ - 1);
-      per_s = inv_segment_s_[k];
-      u = (t_s - knot_times_s_[k]) * per_s;
-    } else {
-      const double x = (t_s - steer_start_s_) * inv_knot_spacing_;
-      k = std::min(static_cast<std::size_t>(x), segments_ - 1);
-      u = x - static_cast<double>(k);
-      per_s = inv_knot_spacing_;
-    }
+    const double x = (t_s - steer_start_s_) * inv_knot_spacing_;
+    const std::size_t k = std::min(static_cast<std::size_t>(x), segments_ - 1);
+    const double u = x - static_cast<double>(k);
     const double* c = &coefficients_[4 * k];
-    return {((c[3] * u + c[2]) * u + c[1]) * u + c[0], ((3.0 * c[3] * u + 2.0 * c[2]) * u + c[1]) * per_s};
+    return {((c[3] * u + c[2]) * u + c[1]) * u + c[0], ((3.0 * c[3] * u + 2.0 * c[2]) * u + c[1]) * inv_knot_spacing_};
   }
   const std::size_t n = nodes_.size();
   if (n == 0) return {0.0, 0.0};

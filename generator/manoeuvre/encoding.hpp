@@ -5,24 +5,10 @@
 // Times are fractions of the horizon T.
 //
 // Steer: N knots INSIDE [st1·T, st2·T], value (2 sp_k − 1)·steer_max, plus
-// (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. Where the
-// knots sit (SteerKnots):
-//   uniform (docs/method.md §4, the thesis): t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1);
-//   phase: the same u_k through a time axis bent at B (steer_bend_s, by
-//     default the collision time P·T; solve() uses the time the car has
-//     passed the obstacle):
-//     t(u) = st1·T + 2u (B − st1·T)            for u <= 1/2,
-//     t(u) = B + (2u − 1)(st2·T − B)           for u >= 1/2,
-//     so half of the knot intervals shape the swerve and half the return
-//     after it, however long the return is (with equal spacing a window
-//     long enough for a gentle return leaves the swerve one or two knots). Only
-//     where the knots sit changes: same genes, same repair. With P outside
-//     (0, 1) (no collision predicted in the horizon), and for the thesis's
-//     polynomial (one polynomial through unequal nodes swings wildly between
-//     them), phase is uniform.
-// The curve
-// through them is either a clamped cubic spline (C¹ everywhere, C² inside) or
-// the thesis's single polynomial of degree N + 3. Both may overshoot
+// (st1·T, 0) and (st2·T, 0) with zero slope there; zero outside. The knots sit
+// at t_k = T (st1 + u_k (st2 − st1)), u_k = k/(N + 1) (docs/method.md §4, the thesis).
+// The curve through them is either a clamped cubic spline (C¹ everywhere, C²
+// inside) or the thesis's single polynomial of degree N + 3. Both may overshoot
 // steer_max between knots (the spline slightly, the polynomial at large N
 // badly: Runge); the actuator model clamps, not this code.
 //
@@ -56,7 +42,6 @@
 namespace swerve {
 
 enum class SteerShape { clamped_spline, thesis_polynomial };
-enum class SteerKnots { uniform, phase };
 enum class SteerBalance { none, lane };
 
 // The encoding's defaults, which SolveSettings takes: 6 knots (balanced, 4
@@ -70,13 +55,8 @@ inline constexpr double default_brake_release_s = 0.2;
 struct EncodingSettings {
   int steer_points = default_steer_points;  // N, >= 0 (thesis "steer order"); polynomial: <= 20
   SteerShape steer_shape = SteerShape::clamped_spline;
-  SteerKnots steer_knots = SteerKnots::uniform;
   double horizon_s = 0.0;         // T, > 0
   double collision_time_s = 0.0;  // P·T, predicted collision time; +inf = never
-  // Phase knots bend here [s]; < 0: at P·T. Held in [P·T, midway from P·T to
-  // st2·T], so that the return keeps a share of the window and the knots move
-  // continuously with st2. solve() puts it where the car has passed the obstacle.
-  double steer_bend_s = -1.0;
   SteerBalance steer_balance = default_steer_balance;
   double steer_max_rad = 0.0;                        // > 0, road-wheel angle for sp = 0 or 1
   double brake_max_n = 0.0;                          // >= 0, force for bp1 = 1
@@ -174,14 +154,10 @@ class Manoeuvre {
   std::array<double, 2> steer_moments() const noexcept;
 
   SteerShape shape_ = SteerShape::clamped_spline;
-  bool phase_knots_ = false;
   double steer_start_s_ = 0.0, steer_end_s_ = 0.0;
-  double inv_knot_spacing_ = 0.0;  // 1/s, uniform spline segments
-  // Phase knots: the bend at P, and segments per second before and after it.
-  double bend_s_ = 0.0, segments_per_s_before_ = 0.0, segments_per_s_after_ = 0.0;
-  std::vector<double> knot_times_s_;   // N + 2, both ends included
-  std::vector<double> inv_segment_s_;  // 1/s per segment (phase)
-  double inv_window_ = 0.0;            // 1/s, polynomial's local variable
+  double inv_knot_spacing_ = 0.0;     // 1/s, uniform spline segments
+  std::vector<double> knot_times_s_;  // N + 2, both ends included
+  double inv_window_ = 0.0;           // 1/s, polynomial's local variable
   std::size_t segments_ = 0;
   std::vector<double> knot_values_rad_;
   std::vector<double> coefficients_;  // spline: 4 per segment, local u in [0,1]; polynomial: Newton coefficients
@@ -200,9 +176,6 @@ class Manoeuvre {
 std::vector<std::string_view> steer_shape_names();  // spline, polynomial
 std::string_view to_string(SteerShape s);
 SteerShape parse_steer_shape(std::string_view name, std::string_view where);
-std::vector<std::string_view> steer_knots_names();  // uniform, phase
-std::string_view to_string(SteerKnots k);
-SteerKnots parse_steer_knots(std::string_view name, std::string_view where);
 std::vector<std::string_view> steer_balance_names();  // none, lane
 std::string_view to_string(SteerBalance b);
 SteerBalance parse_steer_balance(std::string_view name, std::string_view where);

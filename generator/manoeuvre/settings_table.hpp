@@ -146,16 +146,6 @@ void visit_settings(SolveSettings& m, V&& v) {
                 "--steer-shape"},
     Choice<SteerShape>{m.steer_shape, steer_shape_names, parse_steer_shape});
   v(SettingInfo{"solve",
-                "steer_knots",
-                "encoding",
-                "steer_knots",
-                "",
-                "where the steer knots sit: uniform (docs/method.md §4) or phase (half before the collision time, "
-                "half after)",
-                {},
-                "--steer-knots"},
-    Choice<SteerKnots>{m.steer_knots, steer_knots_names, parse_steer_knots});
-  v(SettingInfo{"solve",
                 "steer_balance",
                 "encoding",
                 "steer_balance",

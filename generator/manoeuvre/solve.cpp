@@ -123,14 +123,9 @@ EncodingSettings encoding_for(const CaseSpec& c, const SolveSettings& s, double 
   EncodingSettings e;
   e.steer_points = s.steer_points;
   e.steer_shape = s.steer_shape;
-  e.steer_knots = s.steer_knots;
   e.steer_balance = s.steer_balance;
   e.horizon_s = horizon_s;
   e.collision_time_s = predicted_collision_time_s(c);
-  // Phase knots: the swerve lasts until the car's rear has passed the
-  // obstacle's front (estimate_horizon_s's passing time), the return after.
-  // Measured against a bend at P itself: 41 against 31 of the 61 band cases.
-  if (std::isfinite(e.collision_time_s)) e.steer_bend_s = e.collision_time_s + passing_time_s(c, s.vehicle);
   const double mu = s.vehicle.surfaces.tyre(c.surface, s.vehicle.switches).D;
   e.steer_max_rad = s.vehicle.actuators.steer_max_rad;
   if (s.steer_amplitude_factor > 0.0) {

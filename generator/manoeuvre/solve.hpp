@@ -48,7 +48,6 @@ struct SolveSettings {
   // The steer and brake encoding (encoding.hpp), with its defaults.
   int steer_points = default_steer_points;
   SteerShape steer_shape = SteerShape::clamped_spline;
-  SteerKnots steer_knots = SteerKnots::uniform;
   SteerBalance steer_balance = default_steer_balance;
   double brake_release_s = default_brake_release_s;
   // The steer genes span +-min(steer_max, factor x L mu g / v^2 + alpha_90):

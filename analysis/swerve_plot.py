@@ -17,6 +17,7 @@
 A file of the wrong kind gives one line `swerve_plot: error: ...` and exit code 2.
 """
 import argparse
+import importlib
 import os
 import sys
 
@@ -64,16 +65,21 @@ def _save(fig, path, fmt, dpi):
     print(f"wrote {path}")
 
 
-def cmd_case(args):
-    ds = sd.load(args.file)
+def _plot_one_case(args, load, load_case, kind, module_name):
+    """One case of a file: `load` opens it, `load_case` picks the case, the module draws it."""
+    f = load(args.file)
     try:
-        case = sd.load_case(ds, args.case)
+        case = load_case(f, args.case)
         stem = os.path.splitext(os.path.basename(args.file))[0]
-        path, fmt = _output_path(args, f"{stem}_case{case.index:06d}")
-        import plot_case  # matplotlib only once the file is known to be good
-        _save(plot_case.make_figure(ds, case), path, fmt, args.dpi)
+        path, fmt = _output_path(args, f"{stem}_{kind}{case.index:06d}")
+        module = importlib.import_module(module_name)  # matplotlib only once the file is known to be good
+        _save(module.make_figure(f, case), path, fmt, args.dpi)
     finally:
-        ds.close()
+        f.close()
+
+
+def cmd_case(args):
+    _plot_one_case(args, sd.load, sd.load_case, "case", "plot_case")
 
 
 def cmd_grid(args):
@@ -104,15 +110,7 @@ def cmd_surface(args):
 
 
 def cmd_replay(args):
-    rp = sd.load_replay(args.file)
-    try:
-        case = sd.load_replay_case(rp, args.case)
-        stem = os.path.splitext(os.path.basename(args.file))[0]
-        path, fmt = _output_path(args, f"{stem}_replay{case.index:06d}")
-        import plot_replay
-        _save(plot_replay.make_figure(rp, case), path, fmt, args.dpi)
-    finally:
-        rp.close()
+    _plot_one_case(args, sd.load_replay, sd.load_replay_case, "replay", "plot_replay")
 
 
 def parser():

@@ -13,36 +13,13 @@
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/csv.hpp"
 #include "generator/util/error.hpp"
+#include "test_sweep_fixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace swerve;
 
-namespace {
-
-struct CsvTempDir {
-  fs::path dir;
-  CsvTempDir() : dir(fs::temp_directory_path() / ("swerve_test_csv_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~CsvTempDir() {
-    std::error_code ec;
-    fs::permissions(dir, fs::perms::owner_all, ec);
-    fs::remove_all(dir, ec);
-  }
-  fs::path put(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-    return dir / name;
-  }
-  std::size_t entries() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
-  }
-};
-
-}  // namespace
-
 TEST_CASE("csv: written doubles read back bit for bit", "[csv]") {
-  CsvTempDir tmp;
+  swerve::test::ScratchDir tmp("csv");
   const double tiny = std::numeric_limits<double>::denorm_min();
   CsvTable t;
   t.names = {"t_s", "value"};
@@ -64,7 +41,7 @@ TEST_CASE("csv: written doubles read back bit for bit", "[csv]") {
 }
 
 TEST_CASE("csv: tolerated layout variations", "[csv]") {
-  CsvTempDir tmp;
+  swerve::test::ScratchDir tmp("csv");
   fs::path p = tmp.put("crlf.csv", "\xEF\xBB\xBF speed_mps ,gap_m,extra\r\n\r\n+1.5, 2e1 ,0\r\n3,  40,  -1\r\n\r\n");
   CsvTable t = read_numeric_csv(p, {"gap_m", "speed_mps"});
   CHECK(t.names == std::vector<std::string>{"speed_mps", "gap_m", "extra"});
@@ -75,7 +52,7 @@ TEST_CASE("csv: tolerated layout variations", "[csv]") {
 }
 
 TEST_CASE("csv: errors name the file, the line and the column", "[csv]") {
-  CsvTempDir tmp;
+  swerve::test::ScratchDir tmp("csv");
   auto err = [&](const std::string& text, const std::vector<std::string>& required = {"a", "b"},
                  const CsvOptions& opt = {}) -> std::string {
     fs::path p = tmp.put("in.csv", text);
@@ -111,7 +88,7 @@ TEST_CASE("csv: errors name the file, the line and the column", "[csv]") {
 }
 
 TEST_CASE("atomic output: nothing at the final path unless committed, no temp left", "[csv][atomic]") {
-  CsvTempDir tmp;
+  swerve::test::ScratchDir tmp("csv");
   const fs::path final_path = tmp.dir / "result.csv";
   {
     AtomicOutput out(final_path);
@@ -157,7 +134,7 @@ TEST_CASE("atomic output: nothing at the final path unless committed, no temp le
 }
 
 TEST_CASE("atomic output: unusable directories are refused up front", "[csv][atomic]") {
-  CsvTempDir tmp;
+  swerve::test::ScratchDir tmp("csv");
   REQUIRE_THROWS_WITH(check_writable_directory(tmp.dir / "missing"),
                       Catch::Contains("missing") && Catch::Contains("does not exist"));
   REQUIRE_THROWS_WITH(AtomicOutput(tmp.dir / "missing" / "x.h5"), Catch::Contains("missing"));

@@ -12,6 +12,7 @@
 #include "fuzzy/io/fll.hpp"
 #include "generator/replay/closed_loop.hpp"
 #include "generator/sweep/grid.hpp"
+#include "grid_fixture.hpp"
 
 using namespace swerve;
 namespace fz = swerve::fuzzy;
@@ -43,21 +44,7 @@ TEST_CASE("the shipped learned rulebases swerve where braking fails and brake wh
           "[fuzzy][replay]") {
   for (const Shipped& rules : shipped) {
     INFO(rules.file << " on the " << to_string(rules.model) << " model");
-    const Grid swerves = parse_grid(R"(name = "learned-swerves"
-[[cases]]
-speed_kmh = 90
-surface = "dry"
-gap_over_limit = 1.3
-[[cases]]
-speed_kmh = 110
-surface = "wet"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 50
-surface = "snow"
-gap_over_limit = 1.6
-)",
-                                    "learned-swerves.toml");
+    const Grid swerves = swerve::test::fixture_grid("learned-swerves");
     for (const CaseSpec& c : swerves.cases) {
       INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
       const Runs r = drive(c, swerves.settings, rules);
@@ -69,18 +56,7 @@ gap_over_limit = 1.6
       CHECK(r.fuzzy.metrics.peak_ay_mps2 > 0.5 * mu_g);  // a swerve, not a token steer
     }
     // 1.6x at 50 km/h: at 1.3x the double-track car's longer stop no longer makes it.
-    const Grid brakes = parse_grid(R"(name = "learned-brakes"
-[[cases]]
-speed_kmh = 50
-surface = "dry"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 60
-surface = "dry"
-obstacle_speed_kmh = 20
-gap_over_limit = 1.3
-)",
-                                   "learned-brakes.toml");
+    const Grid brakes = swerve::test::fixture_grid("learned-brakes");
     for (const CaseSpec& c : brakes.cases) {
       INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m");
       const Runs r = drive(c, brakes.settings, rules);

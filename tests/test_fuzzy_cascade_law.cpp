@@ -14,6 +14,7 @@
 #include "generator/replay/closed_loop.hpp"
 #include "generator/sweep/grid.hpp"
 #include "generator/util/error.hpp"
+#include "grid_fixture.hpp"
 #include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
@@ -145,17 +146,7 @@ TEST_CASE("cascade: in closed loop on the single-track model it swerves past whe
   // 100 km/h on dry and 90 km/h on wet at 1.6 x the combined limit:
   // braking alone is not enough; the cascade rulebase must miss the obstacle,
   // stay on the road and come back to settle in its lane.
-  const Grid grid = parse_grid(R"(name = "cascade-test"
-[[cases]]
-speed_kmh = 100
-surface = "dry"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 90
-surface = "wet"
-gap_over_limit = 1.6
-)",
-                               "cascade-test.toml");
+  const Grid grid = swerve::test::fixture_grid("cascade-test");
   const fz::FitResult fit = fz::fit_controller(ramp_samples(), cascade_options());
   for (const CaseSpec& c : grid.cases) {
     INFO(c.speed_mps * 3.6 << " km/h");

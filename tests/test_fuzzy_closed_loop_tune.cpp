@@ -15,6 +15,7 @@
 #include "fuzzy/learn/fit.hpp"
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
+#include "grid_fixture.hpp"
 #include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
@@ -58,19 +59,7 @@ fz::FitResult law_fit() {
   return fz::fit_controller(law_samples(), o);
 }
 
-Grid three_scenarios() {
-  return parse_grid(R"(name = "tune-test"
-[[cases]]
-speed_kmh = [60, 90]
-surface = "dry"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 50
-surface = "wet"
-gap_over_limit = 2.5
-)",
-                    "tune-test.toml");
-}
+Grid three_scenarios() { return swerve::test::fixture_grid("tune-test"); }
 
 }  // namespace
 
@@ -142,13 +131,7 @@ RuleBlock: rules
 
 TEST_CASE("the closed-loop cost ranks a partial swerve above braking straight into the obstacle", "[fuzzy][fit]") {
   // 100 km/h on dry at 1.3 x the combined limit: braking alone cannot stop in time.
-  const Grid grid = parse_grid(R"(name = "short"
-[[cases]]
-speed_kmh = 100
-surface = "dry"
-gap_over_limit = 1.3
-)",
-                               "short.toml");
+  const Grid grid = swerve::test::fixture_grid("short");
   const CaseSpec& c = grid.cases.at(0);
   const double horizon_s = estimate_horizon_s(c, grid.settings.vehicle);
   const auto drive = [&](const fz::Engine& e) {

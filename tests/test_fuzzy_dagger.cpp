@@ -11,33 +11,19 @@
 
 #include "fuzzy/learn/training_set.hpp"
 #include "generator/sweep/digest.hpp"
+#include "grid_fixture.hpp"
 #include "test_sweep_fixture.hpp"
 
 namespace fz = swerve::fuzzy;
 namespace fs = std::filesystem;
-using swerve::test::ScratchDir;
-using swerve::test::slurp;
-using swerve::test::write_text;
+using namespace swerve::test;
 
 namespace {
 
-using Run = swerve::test::CliRun;
-using swerve::test::swerve_cli;
+using Run = CliRun;
 
 // Three swerves on dry and wet at a small optimiser budget.
-const char* grid = R"(name = "dagger_test"
-[[cases]]
-speed_kmh = [70, 90]
-surface = "dry"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 80
-surface = "wet"
-gap_over_limit = 2.0
-[optimiser]
-population = 16
-generations = 20
-)";
+const std::string grid = slurp(fixture_grid_path("dagger_test"));
 
 }  // namespace
 

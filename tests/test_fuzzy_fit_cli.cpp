@@ -18,42 +18,22 @@
 #include "fuzzy/learn/training_set.hpp"
 #include "fuzzylite_check.hpp"
 #include "generator/io/h5.hpp"
+#include "grid_fixture.hpp"
 #include "test_sweep_fixture.hpp"
 
 namespace fz = swerve::fuzzy;
 namespace fs = std::filesystem;
-using swerve::test::ScratchDir;
-using swerve::test::slurp;
-using swerve::test::write_text;
+using namespace swerve::test;
 
 namespace {
 
-using Run = swerve::test::CliRun;
-using swerve::test::swerve_cli;
+using Run = CliRun;
 
 // 8 cases at a small optimiser budget (about 1 s of CPU); 5 succeed.
-const char* small_grid = R"(name = "fit_test"
-[[cases]]
-speed_kmh = [50, 70]
-surface = ["dry", "wet"]
-gap_over_limit = [2.0, 3.0]
-[optimiser]
-population = 16
-generations = 15
-[solve]
-output_interval_s = 0.05
-)";
+const std::string small_grid = slurp(fixture_grid_path("fit_test"));
 
 // Unavoidable: below the combined limit nothing can succeed.
-const char* hopeless_grid = R"(name = "hopeless"
-[[cases]]
-speed_kmh = 60
-surface = "dry"
-gap_over_limit = 0.6
-[optimiser]
-population = 6
-generations = 2
-)";
+const std::string hopeless_grid = slurp(fixture_grid_path("hopeless"));
 
 // Files in `dir` other than the test's own stdout/stderr and inputs.
 std::vector<std::string> outputs_in(const fs::path& dir, const std::vector<std::string>& inputs) {

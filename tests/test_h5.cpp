@@ -13,6 +13,7 @@
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/h5.hpp"
 #include "generator/util/error.hpp"
+#include "test_sweep_fixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace swerve;
@@ -20,23 +21,7 @@ using namespace swerve::h5;
 
 namespace {
 
-struct H5TempDir {
-  fs::path dir;
-  H5TempDir() : dir(fs::temp_directory_path() / ("swerve_test_h5_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~H5TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  fs::path operator/(const std::string& name) const { return dir / name; }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using swerve::test::slurp;
 
 template <class T>
 std::vector<T> ramp(std::size_t n, T step) {
@@ -66,7 +51,7 @@ void write_sample(const fs::path& path) {
 }  // namespace
 
 TEST_CASE("h5: 1-D and 2-D arrays of every type round-trip with unit and description", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "arrays.h5";
   const auto d = ramp<double>(1000, 0.125);
   const std::vector<std::int64_t> i64{std::numeric_limits<std::int64_t>::min(), -1, 0,
@@ -119,7 +104,7 @@ TEST_CASE("h5: 1-D and 2-D arrays of every type round-trip with unit and descrip
 }
 
 TEST_CASE("h5: reading with the wrong type, rank or name is an InputError", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "types.h5";
   {
     File f = File::create(p);
@@ -138,7 +123,7 @@ TEST_CASE("h5: reading with the wrong type, rank or name is an InputError", "[h5
 }
 
 TEST_CASE("h5: attributes on file, group and dataset round-trip", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "attrs.h5";
   const std::vector<double> arr{1.5, -2.25, 1e300};
   const std::vector<std::string> names{"speed_mps", "", "gap_m"};
@@ -181,7 +166,7 @@ TEST_CASE("h5: attributes on file, group and dataset round-trip", "[h5]") {
 }
 
 TEST_CASE("h5: nested groups are created, found and listed", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "groups.h5";
   {
     File f = File::create(p);
@@ -209,7 +194,7 @@ TEST_CASE("h5: nested groups are created, found and listed", "[h5]") {
 }
 
 TEST_CASE("h5: compound table round-trips, appends in batches and stores units", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "table.h5";
   const std::vector<Field> fields{{"case_id", Dtype::u64, "1"},  {"speed_mps", Dtype::f64, "m/s"},
                                   {"gap_m", Dtype::f64, "m"},    {"seed", Dtype::i64, "1"},
@@ -274,7 +259,7 @@ TEST_CASE("h5: compound table round-trips, appends in batches and stores units",
 }
 
 TEST_CASE("h5: write_table writes a Table in one call", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path p = tmp / "wt.h5";
   Table in;
   in.fields = {{"x_m", Dtype::f64, "m"}, {"name", Dtype::str, "", 3}};
@@ -293,7 +278,7 @@ TEST_CASE("h5: write_table writes a Table in one call", "[h5]") {
 }
 
 TEST_CASE("h5: the same content written twice gives byte-identical files", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   write_sample(tmp / "a.h5");
   write_sample(tmp / "b.h5");
   const std::string a = slurp(tmp / "a.h5"), b = slurp(tmp / "b.h5");
@@ -302,7 +287,7 @@ TEST_CASE("h5: the same content written twice gives byte-identical files", "[h5]
 }
 
 TEST_CASE("h5: deflate shrinks a smooth array", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   std::vector<double> v(100000);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.001 * static_cast<double>(i / 10);
   for (bool deflate : {false, true}) {
@@ -317,7 +302,7 @@ TEST_CASE("h5: deflate shrinks a smooth array", "[h5]") {
 }
 
 TEST_CASE("h5: missing, non-HDF5 and truncated files are InputErrors naming the file", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   REQUIRE_THROWS_WITH(File::open_read(tmp / "missing.h5"), Catch::Contains("missing.h5"));
   { std::ofstream(tmp / "text.h5") << "time,speed\n0,1\n"; }
   REQUIRE_THROWS_WITH(File::open_read(tmp / "text.h5"), Catch::Contains("text.h5") && Catch::Contains("not an HDF5"));
@@ -340,7 +325,7 @@ TEST_CASE("h5: missing, non-HDF5 and truncated files are InputErrors naming the 
 }
 
 TEST_CASE("h5: a file written through AtomicOutput appears only on commit", "[h5]") {
-  H5TempDir tmp;
+  swerve::test::ScratchDir tmp("h5");
   const fs::path final_path = tmp / "case.h5";
   {
     AtomicOutput out(final_path);

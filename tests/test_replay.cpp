@@ -16,6 +16,7 @@
 #include "generator/replay/replay_file.hpp"
 #include "generator/replay/replay_report.hpp"
 #include "generator/sweep/digest.hpp"
+#include "grid_fixture.hpp"
 #include "tests/test_sweep_fixture.hpp"
 
 using namespace swerve;
@@ -47,30 +48,7 @@ fz::Engine fitted_controller() {
 // Four scenarios (static, moving and offset obstacles, dry and wet), every
 // integration step stored so the file's trajectories carry all the metrics
 // saw, and a tiny optimiser budget.
-std::string test_grid() {
-  return R"(name = "replay-test"
-[[cases]]
-speed_kmh = [60, 85]
-surface = "dry"
-gap_over_limit = 1.6
-[[cases]]
-speed_kmh = 70
-surface = "wet"
-obstacle_speed_kmh = 20
-obstacle_offset_m = 0.4
-gap_over_limit = 2.0
-[[cases]]
-speed_kmh = 45
-surface = "dry"
-gap_m = 30
-[optimiser]
-population = 10
-generations = 6
-[solve]
-output_interval_s = 0.001
-reference_candidates = 2
-)";
-}
+std::string test_grid() { return swerve::test::slurp(swerve::test::fixture_grid_path("replay-test")); }
 
 struct Replayed {
   ReplayRun run;

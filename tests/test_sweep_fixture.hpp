@@ -27,9 +27,18 @@ struct ScratchDir {
   }
   ~ScratchDir() {
     std::error_code ec;
+    fs::permissions(dir, fs::perms::owner_all, ec);  // a test may have made it read-only
     fs::remove_all(dir, ec);
   }
   fs::path operator/(const std::string& name) const { return dir / name; }
+  // `text` as the file `name` here, and its path.
+  fs::path put(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  }
+  std::size_t entries() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
 };
 
 // A tiny optimiser budget: the point is the machinery, not the manoeuvres.

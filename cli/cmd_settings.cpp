@@ -1,7 +1,8 @@
-// swerve settings: every key of a grid's settings sections with its default.
+// swerve settings: every key of the settings and vehicle sections with its default.
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "generator/io/vehicle_toml.hpp"
 #include "generator/sweep/grid_settings.hpp"
 
 namespace swerve::cli {
@@ -9,9 +10,13 @@ namespace swerve::cli {
 void add_settings(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "settings",
-      "Print every key of a grid's [solve], [objective] and [optimiser] sections with its default, unit and "
-      "meaning, as TOML a grid file can take");
-  cmd->callback([] { fmt::print("{}", settings_sections_toml(SolveSettings{})); });
+      "Print every key of a grid's settings sections ([solve], [objective], [optimiser]) and of a vehicle file's "
+      "([vehicle], [tyres.*], [switches], [actuators]) with its default, unit and meaning, as TOML either file can "
+      "take");
+  cmd->callback([] {
+    const SolveSettings defaults;
+    fmt::print("{}{}", settings_sections_toml(defaults), vehicle_sections_toml(defaults.vehicle));
+  });
 }
 
 }  // namespace swerve::cli

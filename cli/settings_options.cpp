@@ -67,6 +67,6 @@ class OptionAdder {
 
 }  // namespace
 
-void add_settings_options(CLI::App& cmd, SolveSettings& s) { visit_settings(s, OptionAdder(cmd)); }
+void add_settings_options(CLI::App& cmd, SolveSettings& s) { visit_solve_settings(s, OptionAdder(cmd)); }
 
 }  // namespace swerve::cli

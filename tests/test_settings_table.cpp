@@ -12,8 +12,10 @@
 
 #include "generator/io/dataset.hpp"
 #include "generator/io/toml_reader.hpp"
+#include "generator/io/vehicle_toml.hpp"
 #include "generator/manoeuvre/settings_table.hpp"
 #include "generator/sweep/grid_settings.hpp"
+#include "generator/vehicle/vehicle_table.hpp"
 
 using namespace swerve;
 
@@ -25,7 +27,6 @@ struct Rows {
   std::size_t rows = 0;
   void add(const SettingInfo& i) {
     ++rows;
-    CHECK((i.section == "solve" || i.section == "objective" || i.section == "optimiser"));
     CHECK(keys.emplace(i.section, i.key).second);
     CHECK(stored.emplace(i.group, i.stored).second);
     CHECK(!i.doc.empty());
@@ -60,7 +61,7 @@ SolveSettings read_back(const std::string& text) {
 TEST_CASE("settings table: every row once, its choices named in its help", "[settings]") {
   SolveSettings s;
   Rows rows;
-  visit_settings(s, rows);
+  visit_solve_settings(s, rows);
   // As many rows as settings_json has values: nothing stored without a row.
   std::size_t values = 0;
   for (const nlohmann::json& value : nlohmann::json::parse(settings_json(s)))
@@ -133,6 +134,65 @@ TEST_CASE("settings table: settings that differ in every row read back the same"
   CHECK(back.objective.thesis_penalties == o.thesis_penalties);
   CHECK(back.seed == 12345);
   CHECK(!back.warm_start);
+}
+
+TEST_CASE("vehicle table: the defaults and a car that differs in every row read back the same", "[settings]") {
+  const auto back = [](const VehicleConfig& c) {
+    VehicleConfig read;
+    apply_vehicle_text(vehicle_sections_toml(c), "written.toml", read);
+    return read;
+  };
+  CHECK(vehicle_json(back(VehicleConfig{})) == vehicle_json(VehicleConfig{}));
+  VehicleConfig c;
+  VehicleParams& v = c.vehicle;
+  for (double* f : {&v.mass_kg,
+                    &v.gravity_mps2,
+                    &v.yaw_inertia_kgm2,
+                    &v.cg_to_front_axle_m,
+                    &v.cg_to_rear_axle_m,
+                    &v.cg_height_m,
+                    &v.cg_to_pressure_centre_m,
+                    &v.track_width_m,
+                    &v.roll_stiffness_front_share,
+                    &v.wheel_radius_m,
+                    &v.drag_coefficient,
+                    &v.air_density_kgpm3,
+                    &v.frontal_area_m2,
+                    &v.rolling_fr0,
+                    &v.rolling_fr1,
+                    &v.rolling_fr4,
+                    &v.brake_front_share,
+                    &v.front_overhang_m,
+                    &v.rear_overhang_m,
+                    &v.body_width_m})
+    *f *= 0.9;
+  v.tyre_load_sensitivity = -0.1;
+  for (TyreParams* t : {&c.surfaces.dry, &c.surfaces.wet, &c.surfaces.snow, &c.surfaces.ice}) {
+    t->B *= 1.1;
+    t->C *= 0.9;
+    t->D *= 0.95;
+    t->E -= 0.1;
+  }
+  c.surfaces.wet_thesis_c = 1.4;
+  c.switches = ModelSwitches::thesis();
+  c.switches.lateral_load_transfer = false;
+  c.actuators = {12.0 * rad_per_deg, 30.0 * rad_per_deg, 9000.0, 0.1, 0.05, 0.08};
+  REQUIRE(vehicle_json(c) != vehicle_json(VehicleConfig{}));
+  const VehicleConfig read = back(c);
+  CHECK(vehicle_json(read) == vehicle_json(c));
+  CHECK(read.actuators.steer_max_rad == Approx(c.actuators.steer_max_rad).epsilon(1e-14));
+  CHECK(read.surfaces.ice.E == c.surfaces.ice.E);
+}
+
+TEST_CASE("swerve settings: its whole output is a grid's settings that read back as the defaults", "[settings]") {
+  const SolveSettings d;
+  CHECK(settings_json(read_back(settings_sections_toml(d) + vehicle_sections_toml(d.vehicle))) == settings_json(d));
+  const toml::table t = parse_toml_text(settings_sections_toml(d) + vehicle_sections_toml(d.vehicle), "all.toml");
+  TomlSection root(t, "", "all.toml");
+  SolveSettings s;
+  read_settings_sections(root, s);
+  root.finish();
+  CHECK(vehicle_json(s.vehicle) == vehicle_json(d.vehicle));
 }
 
 TEST_CASE("settings table: an out-of-range value names its key", "[settings]") {

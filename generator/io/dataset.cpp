@@ -15,9 +15,11 @@
 
 #include "generator/io/file_origin.hpp"
 #include "generator/io/h5_digest.hpp"
+#include "generator/io/settings_io.hpp"
 #include "generator/io/trajectory_io.hpp"
 #include "generator/manoeuvre/settings_table.hpp"
 #include "generator/util/error.hpp"
+#include "generator/vehicle/vehicle_table.hpp"
 
 namespace swerve {
 
@@ -384,89 +386,18 @@ std::string case_digest(hid_t case_group) {
 std::string case_group_name(std::size_t case_index) { return fmt::format("{:06d}", case_index); }
 
 std::string vehicle_json(const VehicleConfig& c) {
-  const VehicleParams& v = c.vehicle;
-  auto tyre = [](const TyreParams& t) {
-    return nlohmann::ordered_json{{"B", t.B}, {"C", t.C}, {"D", t.D}, {"E", t.E}};
-  };
-  nlohmann::ordered_json j;
-  j["vehicle"] = {{"mass_kg", v.mass_kg},
-                  {"gravity_mps2", v.gravity_mps2},
-                  {"yaw_inertia_kgm2", v.yaw_inertia_kgm2},
-                  {"cg_to_front_axle_m", v.cg_to_front_axle_m},
-                  {"cg_to_rear_axle_m", v.cg_to_rear_axle_m},
-                  {"cg_height_m", v.cg_height_m},
-                  {"cg_to_pressure_centre_m", v.cg_to_pressure_centre_m},
-                  {"track_width_m", v.track_width_m},
-                  {"roll_stiffness_front_share", v.roll_stiffness_front_share},
-                  {"tyre_load_sensitivity", v.tyre_load_sensitivity},
-                  {"wheel_radius_m", v.wheel_radius_m},
-                  {"drag_coefficient", v.drag_coefficient},
-                  {"air_density_kgpm3", v.air_density_kgpm3},
-                  {"frontal_area_m2", v.frontal_area_m2},
-                  {"rolling_fr0", v.rolling_fr0},
-                  {"rolling_fr1", v.rolling_fr1},
-                  {"rolling_fr4", v.rolling_fr4},
-                  {"brake_front_share", v.brake_front_share},
-                  {"front_overhang_m", v.front_overhang_m},
-                  {"rear_overhang_m", v.rear_overhang_m},
-                  {"body_width_m", v.body_width_m}};
-  j["tyres"] = {{"dry", tyre(c.surfaces.dry)},
-                {"wet", tyre(c.surfaces.wet)},
-                {"snow", tyre(c.surfaces.snow)},
-                {"ice", tyre(c.surfaces.ice)},
-                {"wet_thesis_c", c.surfaces.wet_thesis_c}};
-  j["switches"] = {{"corrected_static_loads", c.switches.corrected_static_loads},
-                   {"load_transfer", c.switches.load_transfer},
-                   {"friction_ellipse", c.switches.friction_ellipse},
-                   {"drive_release", c.switches.drive_release},
-                   {"wet_published_c", c.switches.wet_published_c},
-                   {"lateral_load_transfer", c.switches.lateral_load_transfer}};
-  j["actuators"] = {{"steer_max_rad", c.actuators.steer_max_rad},
-                    {"steer_rate_max_radps", c.actuators.steer_rate_max_radps},
-                    {"brake_max_n", c.actuators.brake_max_n},
-                    {"delay_s", c.actuators.delay_s},
-                    {"brake_time_constant_s", c.actuators.brake_time_constant_s},
-                    {"steer_time_constant_s", c.actuators.steer_time_constant_s}};
-  return j.dump();
+  VehicleConfig copy = c;
+  SettingsJsonWriter out;
+  visit_vehicle_settings(copy, out);
+  return out.json.dump();
 }
-
-namespace {
-
-// Each row of the settings table (settings_table.hpp) into its group and key.
-struct SettingsJson {
-  nlohmann::ordered_json j;
-  const SolveSettings& s;
-
-  nlohmann::ordered_json& slot(const SettingInfo& i) {
-    nlohmann::ordered_json& group = i.group.empty() ? j : j[std::string(i.group)];
-    return group[std::string(i.stored)];
-  }
-  template <class T>
-  void operator()(const SettingInfo& i, const T& f) {
-    slot(i) = f;
-  }
-  void operator()(const SettingInfo& i, const std::optional<double>& f) {
-    if (f)
-      slot(i) = *f;
-    else if (i.resolved)
-      slot(i) = i.resolved(s);
-    else
-      slot(i) = std::string(i.absent);
-  }
-  template <class E>
-  void operator()(const SettingInfo& i, Choice<E> c) {
-    slot(i) = std::string(to_string(c.value));
-  }
-  void operator()(const SettingInfo& i, Penalties p) { slot(i) = p.value; }
-};
-
-}  // namespace
 
 std::string settings_json(const SolveSettings& s) {
   SolveSettings copy = s;
-  SettingsJson out{nlohmann::ordered_json::object(), s};
-  visit_settings(copy, out);
-  return out.j.dump();
+  copy.search_step_s = resolved_search_step_s(s);  // the step the search used, not "the model's default"
+  SettingsJsonWriter out;
+  visit_solve_settings(copy, out);
+  return out.json.dump();
 }
 
 DatasetRoot dataset_root(const SolveSettings& s, const DatasetHeader& h) {

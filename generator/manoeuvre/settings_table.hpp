@@ -1,17 +1,11 @@
 #pragma once
-// Every setting of a grid's [solve], [objective] and [optimiser] sections,
-// written once: its TOML key, where settings_json stores it, its range, unit
-// and meaning, and `swerve solve`'s option where it has one. The defaults are
-// SolveSettings{}'s. The TOML reader and writer (generator/sweep/grid_settings),
-// settings_json (generator/io/dataset), validate(SolveSettings), `swerve
-// solve`'s options and `swerve settings` all walk this table.
-//
-//   visit_settings(s, visitor);  // visitor(info, field) for each row, in the
-//                                // order settings_json stores them
-//
-// A field is a double, an integer, a bool, an optional double (absent: the
-// row's `absent` says what then), a choice (Choice<E>: an enum and its names),
-// or the thesis's three penalties.
+// Every setting of a grid's [solve], [objective] and [optimiser] sections
+// (rows as in generator/util/setting.hpp), in the order settings_json stores
+// them, with `swerve solve`'s option where it has one. The defaults are
+// SolveSettings{}'s. The grid reader and `swerve settings`
+// (generator/sweep/grid_settings), settings_json (generator/io/dataset),
+// validate(SolveSettings) and `swerve solve`'s options (cli/settings_options)
+// all walk it.
 #include <array>
 #include <optional>
 #include <string>
@@ -19,42 +13,14 @@
 #include <vector>
 
 #include "generator/manoeuvre/solve.hpp"
-#include "generator/util/number_check.hpp"
+#include "generator/util/setting.hpp"
 #include "generator/util/units.hpp"
 
 namespace swerve {
 
-struct SettingInfo {
-  std::string_view section;  // TOML section: solve, objective or optimiser
-  std::string_view key;      // TOML key
-  std::string_view group;    // settings_json object holding it ("": the top level)
-  std::string_view stored;   // its key there
-  std::string_view unit;     // "" for none
-  std::string_view doc;
-  NumberCheck check = {};
-  std::string_view flag = {};  // swerve solve's option ("!--no-x": a flag that sets false), if any
-  double scale = 1.0;          // the TOML value times this is the field's (degrees to radians)
-  // Optional fields: what absence means; settings_json stores these words, or
-  // `resolved`'s value where there is one.
-  std::string_view absent = {};
-  double (*resolved)(const SolveSettings&) = nullptr;
-};
-
-template <class E>
-struct Choice {
-  E& value;
-  std::vector<std::string_view> (*names)();
-  E (*parse)(std::string_view name, std::string_view where);
-};
-
-// The thesis's penalties of flags 1, 2 and 3 (a TOML list of three).
-struct Penalties {
-  std::array<double, 3>& value;
-};
-
 // A walk that only reads walks a copy.
 template <class V>
-void visit_settings(SolveSettings& m, V&& v) {
+void visit_solve_settings(SolveSettings& m, V&& v) {
   constexpr double deg = rad_per_deg;
   ObjectiveSettings& o = m.objective;
   DeSettings& d = m.de;
@@ -219,7 +185,7 @@ void visit_settings(SolveSettings& m, V&& v) {
     d.max_evaluations);
 
   v(SettingInfo{"solve", "search_step_s", "", "search_step_s", "s", "integration step of the search", in(1e-4, 0.01),
-                "--search-step-s", 1.0, "the model's default", resolved_search_step_s},
+                "--search-step-s", 1.0, "the model's default"},
     m.search_step_s);
   v(SettingInfo{"solve", "step_s", "", "step_s", "s", "integration step of the reference run that judges results",
                 in(1e-5, 0.01)},

@@ -19,35 +19,9 @@
 
 namespace swerve {
 
-namespace {
-
-// Every number of the settings table within its row's range.
-struct RangeCheck {
-  static void check(const SettingInfo& i, double v) {
-    if (const auto problem = i.check.problem(v / i.scale))
-      throw InputError(fmt::format("{}.{}: {}", i.section, i.key, *problem));
-  }
-  void operator()(const SettingInfo& i, const double& f) const { check(i, f); }
-  void operator()(const SettingInfo& i, const std::optional<double>& f) const {
-    if (f) check(i, *f);
-  }
-  void operator()(const SettingInfo& i, Penalties p) const {
-    for (double v : p.value) check(i, v);
-  }
-  void operator()(const SettingInfo&, const bool&) const {}
-  template <std::integral I>
-  void operator()(const SettingInfo& i, const I& f) const {
-    check(i, static_cast<double>(f));
-  }
-  template <class E>
-  void operator()(const SettingInfo&, Choice<E>) const {}
-};
-
-}  // namespace
-
 void validate(const SolveSettings& s) {
   SolveSettings copy = s;
-  visit_settings(copy, RangeCheck{});
+  visit_solve_settings(copy, RangeCheck{});
   validate(s.objective);
   validate(s.de);
   validate(s.search_margins);

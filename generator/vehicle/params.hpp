@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "generator/util/units.hpp"
+
 namespace swerve {
 
 struct VehicleParams {
@@ -91,8 +93,8 @@ struct SurfaceTable {
 };
 
 struct ActuatorLimits {
-  double steer_max_rad = 15.0 * 3.14159265358979323846 / 180.0;         // road-wheel angle
-  double steer_rate_max_radps = 40.0 * 3.14159265358979323846 / 180.0;  // road-wheel rate
+  double steer_max_rad = 15.0 * rad_per_deg;         // road-wheel angle
+  double steer_rate_max_radps = 40.0 * rad_per_deg;  // road-wheel rate
   // <= 0 means "ideal ABS": large enough for both axles to reach their friction caps
   // under the brake split (see resolved_brake_max_n).
   double brake_max_n = 0.0;

@@ -9,12 +9,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/settings_options.hpp"
 #include "fuzzy/controller/closed_loop.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/replay/replay_file.hpp"
 #include "generator/replay/replay_report.hpp"
+#include "generator/replay/sensing_table.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve::cli {
@@ -29,21 +31,18 @@ struct ReplayCliOptions {
   int threads = 0;
   bool json = false, quiet = false, no_cache = false;
   ClosedLoopSettings loop;
-  // The sensing options given on the command line (the rest come from the grid's [sensing]).
-  CLI::Option *obstacle_noise = nullptr, *obstacle_latency = nullptr, *friction_bias = nullptr;
-  CLI::Option *nominal_tyres = nullptr, *estimate_lead_decel = nullptr;
+  // The sensing options given on the command line, on top of the grid's [sensing].
+  std::optional<LateOptions<SensingSettings>> sensing;
 };
 
-// The grid's [sensing] with every option the command line gives on top.
-SensingSettings sensing_for(const ReplayCliOptions& o, const Grid& grid) {
-  SensingSettings s = grid.sensing;
-  const SensingSettings& cli = o.loop.sensing;
-  if (o.obstacle_noise->count()) s.obstacle_noise = cli.obstacle_noise;
-  if (o.obstacle_latency->count()) s.obstacle_latency_s = cli.obstacle_latency_s;
-  if (o.friction_bias->count()) s.friction_bias = cli.friction_bias;
-  if (o.nominal_tyres->count()) s.nominal_tyres = true;
-  if (o.estimate_lead_decel->count()) s.estimate_lead_decel = true;
-  return s;
+// The sensing table's numbers and flags (all its fields are one or the other).
+void sensing_fields(SensingSettings& s, const std::function<void(const SettingInfo&, double*, bool*)>& f) {
+  struct Fields {
+    const std::function<void(const SettingInfo&, double*, bool*)>& f;
+    void operator()(const SettingInfo& i, double& x) const { f(i, &x, nullptr); }
+    void operator()(const SettingInfo& i, bool& b) const { f(i, nullptr, &b); }
+  };
+  visit_sensing_settings(s, Fields{f});
 }
 
 void run(const ReplayCliOptions& o) {
@@ -61,7 +60,8 @@ void run(const ReplayCliOptions& o) {
   // The same scenarios on another model of the car: a controller met on a plant it was not trained on.
   o.model.apply(grid);
   ClosedLoopSettings loop = o.loop;
-  loop.sensing = sensing_for(o, grid);
+  loop.sensing = grid.sensing;
+  o.sensing->apply(loop.sensing);
   validate(loop, grid.settings.step_s);
 
   ReplayOptions ro;
@@ -122,24 +122,7 @@ void add_replay(CLI::App& app) {
   cmd->add_option("--sensor-noise", o->loop.sensor_noise,
                   "sensing noise as a multiple of the standard deviations in docs/usage.md (0: exact)")
       ->capture_default_str();
-  SensingSettings& sensing = o->loop.sensing;
-  o->obstacle_noise =
-      cmd->add_option("--obstacle-noise", sensing.obstacle_noise,
-                      "obstacle track noise as a multiple of its standard deviations in docs/usage.md (0: exact)")
-          ->capture_default_str();
-  o->obstacle_latency =
-      cmd->add_option("--obstacle-latency-s", sensing.obstacle_latency_s, "the obstacle track's latency [s]")
-          ->capture_default_str();
-  o->friction_bias =
-      cmd->add_option("--friction-bias", sensing.friction_bias,
-                      "the controller's friction estimate: (1 + bias) x the surface's peak mu, bias in (-1, 1)")
-          ->capture_default_str();
-  o->nominal_tyres =
-      cmd->add_flag("--nominal-tyres", sensing.nominal_tyres,
-                    "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's");
-  o->estimate_lead_decel =
-      cmd->add_flag("--estimate-lead-decel", sensing.estimate_lead_decel,
-                    "the controller estimates the lead's deceleration from the sensed speeds instead of being told");
+  o->sensing.emplace(*cmd, sensing_fields);
   cmd->add_option("--seed", o->loop.seed, "sensor-noise seed (each scenario derives its own)")->capture_default_str();
   cmd->add_option("--cache", o->cache,
                   "optimiser cache directory (default: OUTPUT's stem + .optimiser-cache beside it)");

@@ -122,16 +122,16 @@ TEST_CASE("sensing: the lead's deceleration estimated from its sensed speed", "[
   CHECK(at_5s == 0.0);  // stopped
 }
 
-TEST_CASE("sensing: bad settings name the option", "[sensing]") {
+TEST_CASE("sensing: bad settings name the setting", "[sensing]") {
   SensingSettings s;
   s.friction_bias = 1.0;
-  CHECK_THROWS_WITH(validate(s), "--friction-bias: must be in (-1, 1) (got 1)");
+  CHECK_THROWS_WITH(validate(s), "sensing.friction_bias: must be in (-1, 1) (got 1)");
   s = {};
   s.obstacle_latency_s = -0.1;
-  CHECK_THROWS_WITH(validate(s), "--obstacle-latency-s: must be between 0 and 2 s (got -0.1)");
+  CHECK_THROWS_WITH(validate(s), "sensing.obstacle_latency_s: must be between 0 and 2 (got -0.1)");
   s = {};
   s.obstacle_noise = -1.0;
-  CHECK_THROWS_WITH(validate(s), "--obstacle-noise: must be between 0 and 100 (got -1)");
+  CHECK_THROWS_WITH(validate(s), "sensing.obstacle_noise: must be between 0 and 100 (got -1)");
 }
 
 TEST_CASE("sensing: domain randomisation draws within its bounds, by seed", "[sensing]") {

@@ -14,6 +14,8 @@
 #include "generator/io/toml_reader.hpp"
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/manoeuvre/settings_table.hpp"
+#include "generator/replay/replay_file.hpp"
+#include "generator/replay/sensing_table.hpp"
 #include "generator/sweep/grid_settings.hpp"
 #include "generator/vehicle/vehicle_table.hpp"
 
@@ -56,18 +58,26 @@ SolveSettings read_back(const std::string& text) {
   return s;
 }
 
+// The values (leaves) of a stored JSON object.
+std::size_t leaves(const nlohmann::json& j) {
+  if (!j.is_object()) return 1;
+  std::size_t n = 0;
+  for (const nlohmann::json& value : j) n += leaves(value);
+  return n;
+}
+
 }  // namespace
 
 TEST_CASE("settings table: every row once, its choices named in its help", "[settings]") {
   SolveSettings s;
   Rows rows;
   visit_solve_settings(s, rows);
-  // As many rows as settings_json has values: nothing stored without a row.
-  std::size_t values = 0;
-  for (const nlohmann::json& value : nlohmann::json::parse(settings_json(s)))
-    values += value.is_object() ? value.size() : 1;
-  CHECK(rows.rows == values);
+  // As many rows as the stored JSON has values: nothing stored without a row.
+  CHECK(rows.rows == leaves(nlohmann::json::parse(settings_json(s))));
   CHECK_NOTHROW(validate(SolveSettings{}));
+  Rows vehicle_rows;
+  visit_vehicle_settings(s.vehicle, vehicle_rows);
+  CHECK(vehicle_rows.rows == leaves(nlohmann::json::parse(vehicle_json(s.vehicle))));
 }
 
 TEST_CASE("settings table: the defaults written as TOML read back the same", "[settings]") {
@@ -182,6 +192,27 @@ TEST_CASE("vehicle table: the defaults and a car that differs in every row read 
   CHECK(vehicle_json(read) == vehicle_json(c));
   CHECK(read.actuators.steer_max_rad == Approx(c.actuators.steer_max_rad).epsilon(1e-14));
   CHECK(read.surfaces.ice.E == c.surfaces.ice.E);
+}
+
+TEST_CASE("sensing table: settings that differ in every row read back the same", "[settings]") {
+  ClosedLoopSettings loop;
+  SensingSettings& k = loop.sensing;
+  k.obstacle_noise = 1.5;
+  k.obstacle_sigmas = {0.3, 0.2, 0.15};
+  k.obstacle_latency_s = 0.1;
+  k.friction_bias = -0.2;
+  k.nominal_tyres = true;
+  k.estimate_lead_decel = true;
+  k.decel_filter_time_constant_s = 0.5;
+  const toml::table t = parse_toml_text(sensing_section_toml(k), "sensing.toml");
+  TomlSection root(t, "", "sensing.toml");
+  ClosedLoopSettings back;
+  read_sensing_section(root, back.sensing);
+  root.finish();
+  CHECK(replay_settings_json(back) == replay_settings_json(loop));
+  Rows rows;
+  visit_sensing_settings(k, rows);
+  CHECK(rows.rows == leaves(nlohmann::json::parse(replay_settings_json(loop))["sensing"]));
 }
 
 TEST_CASE("swerve settings: its whole output is a grid's settings that read back as the defaults", "[settings]") {

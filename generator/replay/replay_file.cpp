@@ -7,7 +7,9 @@
 
 #include "generator/io/atomic_file.hpp"
 #include "generator/io/file_origin.hpp"
+#include "generator/io/settings_io.hpp"
 #include "generator/io/trajectory_io.hpp"
+#include "generator/replay/sensing_table.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/version.hpp"
 
@@ -200,16 +202,10 @@ std::string replay_settings_json(const ClosedLoopSettings& l) {
   j["sensor_noise"] = l.sensor_noise;
   j["sensor_noise_sigmas"] = {{"x_m", l.sigmas.x_m},       {"y_m", l.sigmas.y_m},       {"psi_rad", l.sigmas.psi_rad},
                               {"vx_mps", l.sigmas.vx_mps}, {"vy_mps", l.sigmas.vy_mps}, {"r_radps", l.sigmas.r_radps}};
-  const SensingSettings& k = l.sensing;
-  j["sensing"] = {
-      {"obstacle_noise", k.obstacle_noise},
-      {"obstacle_sigmas",
-       {{"x_m", k.obstacle_sigmas.x_m}, {"y_m", k.obstacle_sigmas.y_m}, {"speed_mps", k.obstacle_sigmas.speed_mps}}},
-      {"obstacle_latency_s", k.obstacle_latency_s},
-      {"friction_bias", k.friction_bias},
-      {"nominal_tyres", k.nominal_tyres},
-      {"estimate_lead_decel", k.estimate_lead_decel},
-      {"decel_filter_time_constant_s", k.decel_filter_time_constant_s}};
+  SensingSettings sensing = l.sensing;
+  SettingsJsonWriter stored;
+  visit_sensing_settings(sensing, stored);
+  j["sensing"] = stored.json["sensing"];
   j["seed"] = l.seed;
   return j.dump();
 }

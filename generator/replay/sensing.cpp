@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "generator/geometry/road.hpp"
+#include "generator/replay/sensing_table.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -20,15 +21,8 @@ SensedObstacle sense_obstacle(const Scenario& scenario, const VehicleParams& veh
 }
 
 void validate(const SensingSettings& s) {
-  if (!(s.obstacle_noise >= 0.0 && s.obstacle_noise <= 100.0))
-    throw InputError(fmt::format("--obstacle-noise: must be between 0 and 100 (got {:g})", s.obstacle_noise));
-  if (!(s.obstacle_latency_s >= 0.0 && s.obstacle_latency_s <= 2.0))
-    throw InputError(fmt::format("--obstacle-latency-s: must be between 0 and 2 s (got {:g})", s.obstacle_latency_s));
-  if (!(s.friction_bias > -1.0 && s.friction_bias < 1.0))
-    throw InputError(fmt::format("--friction-bias: must be in (-1, 1) (got {:g})", s.friction_bias));
-  if (!(s.decel_filter_time_constant_s > 0.0 && s.decel_filter_time_constant_s <= 10.0))
-    throw InputError(
-        fmt::format("decel_filter_time_constant_s: must be in (0, 10] s (got {:g})", s.decel_filter_time_constant_s));
+  SensingSettings copy = s;
+  visit_sensing_settings(copy, RangeCheck{});
 }
 
 void validate(const SensingRandomisation& r) {

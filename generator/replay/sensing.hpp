@@ -49,7 +49,7 @@ struct SensingSettings {
   double decel_filter_time_constant_s = 0.3;
 };
 
-// Throws InputError naming the option (--obstacle-noise, ...).
+// Throws InputError naming the setting (sensing.obstacle_noise, ...).
 void validate(const SensingSettings& s);
 
 // The vehicle configuration the controller is given: the truth with every

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "generator/io/settings_io.hpp"
 #include "generator/io/vehicle_toml.hpp"
 #include "generator/manoeuvre/settings_table.hpp"
+#include "generator/replay/sensing_table.hpp"
 #include "generator/util/error.hpp"
 
 namespace swerve {
@@ -46,16 +48,16 @@ std::string settings_sections_toml(const SolveSettings& s) {
 }
 
 void read_sensing_section(TomlSection& root, SensingSettings& s) {
-  auto sec = root.section("sensing");
-  if (!sec) return;
-  sec->read("obstacle_noise", s.obstacle_noise, NumberCheck::between(0.0, 100.0));
-  sec->read("obstacle_latency_s", s.obstacle_latency_s, NumberCheck::between(0.0, 2.0));
-  sec->read("friction_bias", s.friction_bias, NumberCheck::between(-1.0, 1.0));
-  if (std::abs(s.friction_bias) >= 1.0) sec->fail("friction_bias", "must be in (-1, 1)");
-  sec->read("nominal_tyres", s.nominal_tyres);
-  sec->read("estimate_lead_decel", s.estimate_lead_decel);
-  sec->read("decel_filter_time_constant_s", s.decel_filter_time_constant_s, NumberCheck{0.0, 10.0, true});
-  sec->finish();
+  SettingsTomlReader reader(root);
+  visit_sensing_settings(s, reader);
+  reader.finish();
+}
+
+std::string sensing_section_toml(const SensingSettings& s) {
+  SensingSettings copy = s;
+  SettingsTomlWriter writer;
+  visit_sensing_settings(copy, writer);
+  return writer.text();
 }
 
 }  // namespace swerve

@@ -6,8 +6,7 @@
 //                                     (generator/manoeuvre/settings_table.hpp;
 //                                     `swerve settings` lists them with their defaults)
 //   [vehicle] [tyres.*] [switches] [actuators]   as in vehicle files (generator/io/vehicle_toml.hpp)
-//   [sensing]    obstacle_noise, obstacle_latency_s, friction_bias, nominal_tyres,
-//                estimate_lead_decel, decel_filter_time_constant_s (replay only)
+//   [sensing]    every key in the sensing table (generator/replay/sensing_table.hpp; replay only)
 #include "generator/io/toml_reader.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/replay/sensing.hpp"
@@ -25,5 +24,7 @@ std::string settings_sections_toml(const SolveSettings& s);
 
 // The [sensing] section, if any, into `s`.
 void read_sensing_section(TomlSection& root, SensingSettings& s);
+// The [sensing] section of `s` as TOML, as settings_sections_toml writes the others.
+std::string sensing_section_toml(const SensingSettings& s);
 
 }  // namespace swerve

@@ -17,8 +17,7 @@
 // (0 when both are 0; infinite when only the reference succeeds).
 //
 //   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
-//             [--polish METHOD] [--polish-evaluations N] [--polish-initial-step X] [--population N] [--generations N]
-//             [--stall-generations N] [--restarts N] [--search-step-s S] [--polish-step-s S]
+//             [any of swerve solve's settings options: --polish METHOD, --population N, ...]
 //
 // --reference-cache keeps the reference results (one line per case) so that
 // variants of the default (another polish method or budget) are compared with
@@ -26,10 +25,10 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -40,6 +39,7 @@
 
 #include <unistd.h>
 
+#include "cli/settings_options.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/cpu_time.hpp"
 #include "generator/util/statistics.hpp"
@@ -148,44 +148,18 @@ int main(int argc, char** argv) {
   std::string cache_path;
   SolveSettings base;
   base.parallel = false;
+  CLI::App app{"bench_gap: the optimality gap of the default search against a reference with far more effort"};
+  app.add_option("--threads", threads, "worker threads")->capture_default_str();
+  app.add_flag("--per-case", per_case, "print every case's row");
+  app.add_option("--every", every, "only every K-th case")->capture_default_str();
+  app.add_option("--factor", factor, "the reference's budget over the default's")->capture_default_str();
+  app.add_option("--reference-cache", cache_path, "keep the reference results in this file (one line per case)");
+  swerve::cli::add_settings_options(app, base);  // the variant of the default the row measures
   try {
-    for (int i = 1; i < argc; ++i) {
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(fmt::format("{} needs a value", argv[i]));
-        return argv[++i];
-      };
-      if (!std::strcmp(argv[i], "--threads"))
-        threads = std::stoi(value());
-      else if (!std::strcmp(argv[i], "--per-case"))
-        per_case = true;
-      else if (!std::strcmp(argv[i], "--every"))
-        every = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--factor"))
-        factor = std::stod(value());
-      else if (!std::strcmp(argv[i], "--polish"))
-        base.polish.method = parse_polish_method(value(), "--polish");
-      else if (!std::strcmp(argv[i], "--polish-evaluations"))
-        base.polish.max_evaluations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--polish-initial-step"))
-        base.polish.initial_step = std::stod(value());
-      else if (!std::strcmp(argv[i], "--population"))
-        base.de.population = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--generations"))
-        base.de.generations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--stall-generations"))
-        base.de.stall_generations = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--restarts"))
-        base.restarts = std::stoi(value());
-      else if (!std::strcmp(argv[i], "--search-step-s"))
-        base.search_step_s = std::stod(value());
-      else if (!std::strcmp(argv[i], "--polish-step-s"))
-        base.polish.step_s = std::stod(value());
-      else if (!std::strcmp(argv[i], "--reference-cache"))
-        cache_path = value();
-      else
-        throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
-    }
-  } catch (const std::exception& e) {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const InputError& e) {  // a settings option out of its range
     fmt::print(stderr, "bench_gap: {}\n", e.what());
     return 2;
   }

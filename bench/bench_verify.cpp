@@ -17,10 +17,10 @@
 #include <hdf5.h>
 
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -103,22 +103,12 @@ int main(int argc, char** argv) {
   std::string file;
   std::size_t flips = 100;
   std::uint64_t seed = 1;
+  CLI::App app{"bench_verify: flips single bytes of a clean dataset and counts what verify_dataset catches"};
+  app.add_option("file", file, "a dataset that verifies clean")->required();
+  app.add_option("--flips", flips, "bytes to flip, one at a time")->capture_default_str();
+  app.add_option("--seed", seed, "which bytes")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   try {
-    for (int i = 1; i < argc; ++i) {
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(fmt::format("{} needs a value", argv[i]));
-        return argv[++i];
-      };
-      if (!std::strcmp(argv[i], "--flips"))
-        flips = std::stoul(value());
-      else if (!std::strcmp(argv[i], "--seed"))
-        seed = std::stoull(value());
-      else if (argv[i][0] != '-' && file.empty())
-        file = argv[i];
-      else
-        throw std::invalid_argument(fmt::format("unknown argument {}", argv[i]));
-    }
-    if (file.empty()) throw std::invalid_argument("give a dataset file");
     if (!verify_dataset(file).ok()) throw std::invalid_argument(file + " does not verify clean");
   } catch (const std::exception& e) {
     fmt::print(stderr, "bench_verify: {}\n", e.what());

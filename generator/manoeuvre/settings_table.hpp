@@ -219,7 +219,8 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
                 in(1, 1e6), "--polish-evaluations"},
     m.polish.max_evaluations);
   v(SettingInfo{"solve", "polish_initial_step", "polish", "initial_step", "",
-                "the polish's first step, as a fraction of each gene's range", NumberCheck{0.0, 0.5, true}},
+                "the polish's first step, as a fraction of each gene's range", NumberCheck{0.0, 0.5, true},
+                "--polish-initial-step"},
     m.polish.initial_step);
   v(SettingInfo{"solve", "polish_step_s", "polish", "step_s", "s",
                 "integration step of the polish, or the search's if that is finer", in(1e-4, 0.01), "--polish-step-s"},

@@ -37,13 +37,7 @@ int main() {
   };
   const double duration_s = 10.0, speed_mps = 30.0;
   auto end_of = [&](Model model, Surface surface, double dt) {
-    Scenario sc;
-    sc.speed_mps = speed_mps;
-    sc.surface = surface;
-    SimSettings st;
-    st.duration_s = duration_s;
-    st.step_s = dt;
-    return simulate(model, {}, sc, st, cmd).samples.back();
+    return simulate_open_road(model, {}, surface, speed_mps, duration_s, dt, cmd).samples.back();
   };
   auto batch_end_of = [&](Model model, Surface surface, double dt) {
     BatchRunner runner(model, VehicleConfig{}, surface, speed_mps, dt);

@@ -10,13 +10,7 @@ namespace swerve::test {
 inline Trajectory run(const std::function<Input(double)>& cmd, double speed_mps, double duration_s,
                       Surface surface = Surface::dry, const VehicleConfig& cfg = {}, Model model = Model::single_track,
                       double step_s = default_step_s) {
-  Scenario sc;
-  sc.speed_mps = speed_mps;
-  sc.surface = surface;
-  SimSettings st;
-  st.step_s = step_s;
-  st.duration_s = duration_s;
-  return simulate(model, cfg, sc, st, cmd);
+  return simulate_open_road(model, cfg, surface, speed_mps, duration_s, step_s, cmd);
 }
 
 }  // namespace swerve::test

@@ -18,15 +18,8 @@ namespace {
 swerve::TyreParams grip(double mu) { return {10.0, 1.9, mu, 0.97}; }
 
 Scenario moving_scenario(double offset_m) {
-  Scenario sc;
-  sc.speed_mps = 25.0;
-  Obstacle o;
-  o.gap_m = 40.0;
-  o.speed_mps = 12.0;
-  o.decel_mps2 = 2.0;
-  o.lateral_offset_m = offset_m;
-  sc.obstacle = o;
-  return sc;
+  return {.speed_mps = 25.0,
+          .obstacle = Obstacle{.gap_m = 40.0, .lateral_offset_m = offset_m, .speed_mps = 12.0, .decel_mps2 = 2.0}};
 }
 
 State some_state() {

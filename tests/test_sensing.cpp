@@ -15,14 +15,7 @@ using namespace swerve;
 
 namespace {
 Scenario braking_lead() {
-  Scenario sc;
-  sc.speed_mps = 25.0;
-  Obstacle o;
-  o.gap_m = 40.0;
-  o.speed_mps = 15.0;
-  o.decel_mps2 = 4.0;
-  sc.obstacle = o;
-  return sc;
+  return {.speed_mps = 25.0, .obstacle = Obstacle{.gap_m = 40.0, .speed_mps = 15.0, .decel_mps2 = 4.0}};
 }
 }  // namespace
 

@@ -65,4 +65,15 @@ Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, c
   return out;
 }
 
+Trajectory simulate_open_road(Model model, const VehicleConfig& cfg, Surface surface, double speed_mps,
+                              double duration_s, double step_s, const std::function<Input(double)>& command) {
+  Scenario sc;
+  sc.speed_mps = speed_mps;
+  sc.surface = surface;
+  SimSettings st;
+  st.step_s = step_s;
+  st.duration_s = duration_s;
+  return simulate(model, cfg, sc, st, command);
+}
+
 }  // namespace swerve

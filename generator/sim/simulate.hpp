@@ -23,4 +23,8 @@ Trajectory simulate(Model model, const VehicleConfig& cfg, const Scenario& sc, c
                     const std::function<Input(double)>& command,
                     const std::function<void(const Simulator&)>& each_step = {});
 
+// An open-loop run from `speed_mps` on a straight road with no obstacle.
+Trajectory simulate_open_road(Model model, const VehicleConfig& cfg, Surface surface, double speed_mps,
+                              double duration_s, double step_s, const std::function<Input(double)>& command);
+
 }  // namespace swerve

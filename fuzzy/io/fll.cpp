@@ -125,6 +125,19 @@ class FllReader {
     range_line_ = line_;
   }
 
+  // The keys inputs and outputs share; false for any other.
+  template <class Variable>
+  bool variable_key(const std::string& key, const std::string& value, Variable& v) {
+    if (key == "range")
+      range(value, v.minimum, v.maximum);
+    else if (key == "lock-range")
+      v.lock_range = boolean(value, key);
+    else if (key == "term")
+      term(value, v.terms);
+    else
+      return false;
+    return true;
+  }
   void term(const std::string& value, std::vector<Term>& terms) {
     const auto words = split_words(value);
     if (words.size() < 2) fail("'term': expected '<name> <Class> <parameters>'");
@@ -239,28 +252,16 @@ class FllReader {
       case Section::none: fail(fmt::format("unknown keyword '{}' outside a block", key));
       case Section::input: {
         InputVariable& v = inputs_.back();
-        if (key == "range")
-          range(value, v.minimum, v.maximum);
-        else if (key == "lock-range")
-          v.lock_range = boolean(value, key);
-        else if (key == "term")
-          term(value, v.terms);
-        else
-          fail(fmt::format("unknown keyword '{}' in InputVariable '{}'", key, v.name));
+        if (!variable_key(key, value, v)) fail(fmt::format("unknown keyword '{}' in InputVariable '{}'", key, v.name));
         return;
       }
       case Section::output: {
         OutputVariable& v = outputs_.back();
-        if (key == "range")
-          range(value, v.minimum, v.maximum);
-        else if (key == "lock-range")
-          v.lock_range = boolean(value, key);
-        else if (key == "lock-previous" || key == "lock-valid")
+        if (variable_key(key, value, v)) return;
+        if (key == "lock-previous" || key == "lock-valid")
           v.lock_previous = boolean(value, key);
         else if (key == "default")
           v.default_value = number(value, key);
-        else if (key == "term")
-          term(value, v.terms);
         else if (key == "aggregation" || key == "accumulation") {
           if (!parse_fll_name(value, v.aggregation)) fail(fmt::format("unsupported aggregation '{}'", value));
         } else if (key == "defuzzifier") {

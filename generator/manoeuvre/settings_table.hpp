@@ -194,13 +194,14 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
                 "interval of the stored trajectories (at least step_s)", in(1e-5, 1.0)},
     m.output_interval_s);
   v(SettingInfo{"solve", "search_clearance_margin_m", "search_margins", "search_clearance_margin_m", "m",
-                "the search's clearance margin beyond the objective's", in(0.0, 1.0)},
+                "the search's clearance margin beyond the objective's", in(0.0, 1.0), "--search-clearance-margin-m"},
     m.search_margins.clearance_m);
   v(SettingInfo{"solve", "search_road_margin_m", "search_margins", "search_road_margin_m", "m",
-                "how far from the road edges the search keeps the body", in(0.0, 1.0)},
+                "how far from the road edges the search keeps the body", in(0.0, 1.0), "--search-road-margin-m"},
     m.search_margins.road_m);
   v(SettingInfo{"solve", "search_settle_fraction", "search_margins", "search_settle_fraction", "",
-                "the share of each settle threshold the search takes off it", in(0.0, 0.99)},
+                "the share of each settle threshold the search takes off it", in(0.0, 0.99),
+                "--search-settle-fraction"},
     m.search_margins.settle_fraction);
   v(SettingInfo{"solve", "reference_candidates", "", "reference_candidates", "",
                 "how many of the search's best members are re-run at step_s (with the baselines) to pick the result",

@@ -1,7 +1,10 @@
 #pragma once
-// The command-line options of the settings table's rows that have one
-// (generator/manoeuvre/settings_table.hpp): each writes its field of `s` when
-// given, checked against the row's range and named by its option in errors.
+// Command-line options made from the settings tables' rows that have one
+// (generator/util/setting.hpp), each checked against its row's range and named
+// by its option in errors. Header-only, so that the benches take the same options.
+//   add_settings_options(cmd, s)   the solve table: each option writes its field of `s`
+//   LateOptions                    a table whose settings are read after the command
+//                                  line (a grid's [sensing]): the options go on top
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -19,9 +22,6 @@
 
 namespace swerve::cli {
 
-// `s` must outlive the parse (the options write into it); its values at the
-// call are the defaults the help shows. Header-only, so that the benches take
-// the same options.
 namespace settings_options_detail {
 
 class OptionAdder {
@@ -77,17 +77,16 @@ class OptionAdder {
 
 }  // namespace settings_options_detail
 
+// `s` must outlive the parse (the options write into it); its values at the
+// call are the defaults the help shows.
 inline void add_settings_options(CLI::App& cmd, SolveSettings& s) {
   visit_solve_settings(s, settings_options_detail::OptionAdder(cmd));
 }
 
-}  // namespace swerve::cli
-
-namespace swerve::cli {
-
 // The options of a table's rows for settings read only after the command line
 // (a grid's [sensing]): what the command line gives goes on top of them.
-//   LateOptions<SensingSettings> o(cmd, visit_sensing);  ...  o.apply(grid.sensing);
+// `visit` walks the table's fields as numbers or flags (cmd_replay's sensing_fields).
+//   LateOptions<SensingSettings> o(cmd, sensing_fields);  ...  o.apply(grid.sensing);
 template <class Settings>
 class LateOptions {
  public:

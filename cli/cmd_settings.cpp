@@ -12,8 +12,7 @@ void add_settings(CLI::App& app) {
       "settings",
       "Print every key of a grid's settings sections ([solve], [objective], [optimiser]) and of a vehicle file's "
       "([vehicle], [tyres.*], [switches], [actuators]) and the replay's [sensing] with its default, unit and meaning, "
-      "as TOML either file can "
-      "take");
+      "as TOML either file can take");
   cmd->callback([] {
     const SolveSettings defaults;
     fmt::print("{}{}{}", settings_sections_toml(defaults), vehicle_sections_toml(defaults.vehicle),

@@ -1,7 +1,6 @@
 // swerve solve: the optimal manoeuvre for one case.
 #include <fmt/format.h>
 
-#include <cstdint>
 #include <memory>
 
 #include "cli/options.hpp"

@@ -24,6 +24,20 @@ namespace swerve::cli {
 
 namespace settings_options_detail {
 
+// `v` as given for the row's option, or InputError "--option: must be ...".
+inline double checked(const SettingInfo& i, double v) {
+  if (const auto problem = i.check.problem(v)) throw InputError(fmt::format("{}: {}", i.flag, *problem));
+  return v;
+}
+inline std::string option_help(const SettingInfo& i, const std::string& default_text) {
+  return fmt::format("{} (default {}; [{}] {})", described(i), default_text, i.section, i.key);
+}
+inline std::string flag_help(const SettingInfo& i, bool default_value) {
+  const bool negated = i.flag.starts_with('!');
+  return fmt::format("[{}] {} = {} ({}; default {})", i.section, i.key, negated ? "false" : "true", i.doc,
+                     default_value);
+}
+
 class OptionAdder {
  public:
   explicit OptionAdder(CLI::App& cmd) : cmd_(cmd) {}
@@ -32,46 +46,35 @@ class OptionAdder {
     if (i.flag.empty()) return;
     cmd_.add_option_function<double>(
         std::string(i.flag), [&f, i](double v) { f = checked(i, v) * i.scale; },
-        help(i, fmt::format("{:g}", f / i.scale)));
+        option_help(i, fmt::format("{:g}", f / i.scale)));
   }
   void operator()(const SettingInfo& i, std::optional<double>& f) {
     if (i.flag.empty()) return;
     cmd_.add_option_function<double>(
         std::string(i.flag), [&f, i](double v) { f = checked(i, v) * i.scale; },
-        help(i, f ? fmt::format("{:g}", *f / i.scale) : std::string(i.absent)));
+        option_help(i, f ? fmt::format("{:g}", *f / i.scale) : std::string(i.absent)));
   }
   void operator()(const SettingInfo& i, bool& f) {
     if (i.flag.empty()) return;
-    const bool negated = i.flag.starts_with('!');
-    cmd_.add_flag(std::string(i.flag), f,
-                  fmt::format("[{}] {} = {} ({}; default {})", i.section, i.key, negated ? "false" : "true", i.doc, f));
+    cmd_.add_flag(std::string(i.flag), f, flag_help(i, f));
   }
   template <std::integral I>
   void operator()(const SettingInfo& i, I& f) {
     if (i.flag.empty()) return;
     cmd_.add_option_function<std::int64_t>(
         std::string(i.flag), [&f, i](std::int64_t v) { f = static_cast<I>(checked(i, static_cast<double>(v))); },
-        help(i, fmt::format("{}", f)));
+        option_help(i, fmt::format("{}", f)));
   }
   template <class E>
   void operator()(const SettingInfo& i, Choice<E> c) {
     if (i.flag.empty()) return;
     cmd_.add_option_function<std::string>(
         std::string(i.flag), [c, i](const std::string& v) { c.value = c.parse(v, i.flag); },
-        help(i, std::string(to_string(c.value))));
+        option_help(i, std::string(to_string(c.value))));
   }
   void operator()(const SettingInfo&, Penalties) {}  // files only
 
  private:
-  static double checked(const SettingInfo& i, double v) {
-    if (const auto problem = i.check.problem(v)) throw InputError(fmt::format("{}: {}", i.flag, *problem));
-    return v;
-  }
-  static std::string help(const SettingInfo& i, const std::string& default_text) {
-    std::string h(i.doc);
-    if (!i.unit.empty()) h += fmt::format(" [{}]", i.unit);
-    return h + fmt::format(" (default {}; [{}] {})", default_text, i.section, i.key);
-  }
   CLI::App& cmd_;
 };
 
@@ -96,14 +99,12 @@ class LateOptions {
     visit_(defaults, [&](const SettingInfo& i, double* number, bool* flag) {
       if (i.flag.empty()) return;
       Given& g = given_[std::string(i.flag)];
-      std::string help(i.doc);
-      if (!i.unit.empty()) help += fmt::format(" [{}]", i.unit);
+      using namespace settings_options_detail;
       if (number)
-        g.option = cmd.add_option(std::string(i.flag), g.number,
-                                  fmt::format("{} (default {:g}; [{}] {})", help, *number / i.scale, i.section, i.key));
-      else
         g.option =
-            cmd.add_flag(std::string(i.flag), g.flag, fmt::format("[{}] {} = true ({})", i.section, i.key, help));
+            cmd.add_option(std::string(i.flag), g.number, option_help(i, fmt::format("{:g}", *number / i.scale)));
+      else
+        g.option = cmd.add_flag(std::string(i.flag), g.flag, flag_help(i, *flag));
     });
   }
   // Every option given, checked against its row's range, into `s`.
@@ -112,9 +113,7 @@ class LateOptions {
       const auto it = given_.find(std::string(i.flag));
       if (i.flag.empty() || it == given_.end() || it->second.option->count() == 0) return;
       if (number) {
-        if (const auto problem = i.check.problem(it->second.number))
-          throw InputError(fmt::format("{}: {}", i.flag, *problem));
-        *number = it->second.number * i.scale;
+        *number = settings_options_detail::checked(i, it->second.number) * i.scale;
       } else {
         *flag = it->second.flag;
       }

@@ -129,11 +129,7 @@ class SettingsTomlWriter {
   static std::string number(double f, double scale) {
     return scale == 1.0 ? fmt::format("{}", f) : fmt::format("{:.15g}", f / scale);
   }
-  void comment(const SettingInfo& i) {
-    std::string c(i.doc);
-    if (!i.unit.empty()) c += fmt::format(" [{}]", i.unit);
-    text(i.section) += fmt::format("# {}\n", c);
-  }
+  void comment(const SettingInfo& i) { text(i.section) += fmt::format("# {}\n", described(i)); }
   void line(const SettingInfo& i, const std::string& value) {
     comment(i);
     text(i.section) += fmt::format("{} = {}\n", i.key, value);

@@ -1,13 +1,6 @@
 #include "generator/sweep/grid_settings.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-
-#include <algorithm>
-#include <cmath>
-#include <concepts>
-#include <utility>
-#include <vector>
 
 #include "generator/io/settings_io.hpp"
 #include "generator/io/vehicle_toml.hpp"

@@ -15,6 +15,7 @@
 #include <array>
 #include <concepts>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct SettingInfo {
   double scale = 1.0;            // the TOML value times this is the field's (degrees to radians)
   std::string_view absent = {};  // optional fields: what absence means (the stored JSON says so too)
 };
+
+// "road-wheel steer limit [deg]": the row's meaning with its unit, as help and comments show it.
+inline std::string described(const SettingInfo& i) {
+  return i.unit.empty() ? std::string(i.doc) : fmt::format("{} [{}]", i.doc, i.unit);
+}
 
 template <class E>
 struct Choice {

@@ -14,199 +14,108 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/setting.hpp"
-#include "generator/util/units.hpp"
 
 namespace swerve {
 
 // A walk that only reads walks a copy.
 template <class V>
 void visit_solve_settings(SolveSettings& m, V&& v) {
-  constexpr double deg = rad_per_deg;
   ObjectiveSettings& o = m.objective;
   DeSettings& d = m.de;
   const auto nonneg = NumberCheck::non_negative(), pos = NumberCheck::positive();
   const auto in = NumberCheck::between;
+  const auto encoding = rows_of(v, "solve", "encoding");
+  const auto objective = rows_of(v, "objective", "objective");
+  const auto optimiser = rows_of(v, "optimiser", "optimiser");
+  const auto search_margins = rows_of(v, "solve", "search_margins");
+  const auto solve = rows_of(v, "solve", "");
 
-  v(SettingInfo{"solve", "model", "", "model", "",
-                "the vehicle model the search and the reference run simulate: single-track, double-track or point"},
-    Choice<Model>{m.model, model_names, parse_model});
+  solve("model", "", "the vehicle model the search and the reference run simulate: single-track, double-track or point",
+        {}, Choice<Model>{m.model, model_names, parse_model});
 
-  v(SettingInfo{"objective",
-                "kind",
-                "objective",
-                "kind",
-                "",
-                "ranking: feasibility (the project's) or thesis (flags and penalties)",
-                {},
-                "--objective"},
-    Choice<ObjectiveKind>{o.kind, objective_kind_names, parse_objective});
-  v(SettingInfo{"objective", "weight_time", "objective", "weight_time", "", "weight of the time in the other lane",
-                nonneg},
-    o.weight_time);
-  v(SettingInfo{"objective", "weight_lateral", "objective", "weight_lateral", "", "weight of the lateral term", nonneg},
-    o.weight_lateral);
-  v(SettingInfo{"objective", "weight_position", "objective", "weight_position", "",
-                "weight of the distance from the lane centre at the end", nonneg},
-    o.weight_position);
-  v(SettingInfo{"objective",
-                "lateral_term",
-                "objective",
-                "lateral_term",
-                "",
-                "f_lat: acceleration (peak |a_y|/g) or body-slip (peak |beta| over its reference)",
-                {},
-                "--lateral-term"},
-    Choice<LateralTerm>{o.lateral_term, lateral_term_names, parse_lateral_term});
-  v(SettingInfo{"objective",
-                "body_slip_reference_deg",
-                "objective",
-                "body_slip_reference_rad",
-                "deg",
-                "the body slip that scores 1 in the body-slip lateral term",
-                NumberCheck{0.0, 45.0, true},
-                {},
-                deg},
+  objective("kind", "", "ranking: feasibility (the project's) or thesis (flags and penalties)", {},
+            Choice<ObjectiveKind>{o.kind, objective_kind_names, parse_objective}, "--objective");
+  objective("weight_time", "", "weight of the time in the other lane", nonneg, o.weight_time);
+  objective("weight_lateral", "", "weight of the lateral term", nonneg, o.weight_lateral);
+  objective("weight_position", "", "weight of the distance from the lane centre at the end", nonneg, o.weight_position);
+  objective("lateral_term", "", "f_lat: acceleration (peak |a_y|/g) or body-slip (peak |beta| over its reference)", {},
+            Choice<LateralTerm>{o.lateral_term, lateral_term_names, parse_lateral_term}, "--lateral-term");
+  v(in_degrees("objective", "body_slip_reference_deg", "body_slip_reference_rad", "deg",
+               "the body slip that scores 1 in the body-slip lateral term", NumberCheck{0.0, 45.0, true}),
     o.body_slip_reference_rad);
-  v(SettingInfo{"objective", "clearance_margin_m", "objective", "clearance_margin_m", "m",
-                "least clearance to the obstacle that counts as no collision", in(0.0, 2.0), "--clearance-margin-m"},
-    o.clearance_margin_m);
-  v(SettingInfo{"objective", "settle_offset_m", "objective", "settle_offset_m", "m",
-                "success: |y| from the lane centre at the end at most this", NumberCheck{0.0, 3.5, true}},
-    o.settle_offset_m);
-  v(SettingInfo{"objective", "settle_lateral_speed_mps", "objective", "settle_lateral_speed_mps", "m/s",
-                "success: |dY/dt| at the end at most this", NumberCheck{0.0, 10.0, true}},
-    o.settle_lateral_speed_mps);
-  v(SettingInfo{"objective",
-                "settle_heading_deg",
-                "objective",
-                "settle_heading_rad",
-                "deg",
-                "success: |heading| at the end at most this",
-                NumberCheck{0.0, 45.0, true},
-                {},
-                deg},
+  objective("clearance_margin_m", "m", "least clearance to the obstacle that counts as no collision", in(0.0, 2.0),
+            o.clearance_margin_m, "--clearance-margin-m");
+  objective("settle_offset_m", "m", "success: |y| from the lane centre at the end at most this",
+            NumberCheck{0.0, 3.5, true}, o.settle_offset_m);
+  objective("settle_lateral_speed_mps", "m/s", "success: |dY/dt| at the end at most this", NumberCheck{0.0, 10.0, true},
+            o.settle_lateral_speed_mps);
+  v(in_degrees("objective", "settle_heading_deg", "settle_heading_rad", "deg",
+               "success: |heading| at the end at most this", NumberCheck{0.0, 45.0, true}),
     o.settle_heading_rad);
-  v(SettingInfo{"objective", "thesis_small_overlap_m2", "objective", "thesis_small_overlap_m2", "m2",
-                "thesis ranking: a collision overlap up to this is flag 1 (small), beyond it flag 4", pos},
-    o.thesis_small_overlap_m2);
-  v(SettingInfo{"objective", "thesis_far_off_road_m", "objective", "thesis_far_off_road_m", "m",
-                "thesis ranking: off the road by up to this is flag 1 (small), beyond it flag 4", pos},
-    o.thesis_far_off_road_m);
-  v(SettingInfo{"objective", "thesis_penalties", "objective", "thesis_penalties", "",
-                "thesis ranking: the objective's multipliers for flags 1, 2 and 3", NumberCheck{1.0, 1e6}},
-    Penalties{o.thesis_penalties});
+  objective("thesis_small_overlap_m2", "m2",
+            "thesis ranking: a collision overlap up to this is flag 1 (small), beyond it flag 4", pos,
+            o.thesis_small_overlap_m2);
+  objective("thesis_far_off_road_m", "m",
+            "thesis ranking: off the road by up to this is flag 1 (small), beyond it flag 4", pos,
+            o.thesis_far_off_road_m);
+  objective("thesis_penalties", "", "thesis ranking: the objective's multipliers for flags 1, 2 and 3",
+            NumberCheck{1.0, 1e6}, Penalties{o.thesis_penalties});
 
   v(SettingInfo{"solve", "horizon_s", "", "horizon_s", "s", "simulated time", NumberCheck{0.5, 120.0, true},
                 "--horizon-s", 1.0, "estimated"},
     m.horizon_s);
-  v(SettingInfo{"solve", "steer_points", "encoding", "steer_points", "", "steer knots N (the thesis's steer order)",
-                in(1, 20), "--steer-points"},
-    m.steer_points);
-  v(SettingInfo{"solve",
-                "steer_shape",
-                "encoding",
-                "steer_shape",
-                "",
-                "the steer curve through the knots: spline (clamped cubic) or polynomial (the thesis's)",
-                {},
-                "--steer-shape"},
-    Choice<SteerShape>{m.steer_shape, steer_shape_names, parse_steer_shape});
-  v(SettingInfo{"solve",
-                "steer_balance",
-                "encoding",
-                "steer_balance",
-                "",
-                "project the steer knots so that the car ends straight and back in lane (lane), or not (none)",
-                {},
-                "--steer-balance"},
-    Choice<SteerBalance>{m.steer_balance, steer_balance_names, parse_steer_balance});
-  v(SettingInfo{"solve", "brake_release_s", "encoding", "brake_release_s", "s",
-                "duration of the brake's linear release", in(0.0, 10.0)},
-    m.brake_release_s);
-  v(SettingInfo{"solve", "steer_amplitude_factor", "encoding", "steer_amplitude_factor", "",
-                "steer genes span this times the friction-limit steer angle plus the 90%-force slip angle (0: the "
-                "actuator's full range)",
-                in(0.0, 100.0)},
-    m.steer_amplitude_factor);
-  v(SettingInfo{"solve",
-                "warm_start",
-                "encoding",
-                "warm_start",
-                "",
-                "start the search from the out-and-back seeds as well as the baselines and random members",
-                {},
-                "!--no-warm-start"},
-    m.warm_start);
-  v(SettingInfo{"solve", "restarts", "encoding", "restarts", "",
-                "search again from a fresh population while none found a feasible member, up to this often", in(0, 10),
-                "--restarts"},
-    m.restarts);
+  encoding("steer_points", "", "steer knots N (the thesis's steer order)", in(1, 20), m.steer_points, "--steer-points");
+  encoding("steer_shape", "", "the steer curve through the knots: spline (clamped cubic) or polynomial (the thesis's)",
+           {}, Choice<SteerShape>{m.steer_shape, steer_shape_names, parse_steer_shape}, "--steer-shape");
+  encoding("steer_balance", "",
+           "project the steer knots so that the car ends straight and back in lane (lane), or not (none)", {},
+           Choice<SteerBalance>{m.steer_balance, steer_balance_names, parse_steer_balance}, "--steer-balance");
+  encoding("brake_release_s", "s", "duration of the brake's linear release", in(0.0, 10.0), m.brake_release_s);
+  encoding("steer_amplitude_factor", "",
+           "steer genes span this times the friction-limit steer angle plus the 90%-force slip angle (0: the "
+           "actuator's full range)",
+           in(0.0, 100.0), m.steer_amplitude_factor);
+  encoding("warm_start", "", "start the search from the out-and-back seeds as well as the baselines and random members",
+           {}, m.warm_start, "!--no-warm-start");
+  encoding("restarts", "", "search again from a fresh population while none found a feasible member, up to this often",
+           in(0, 10), m.restarts, "--restarts");
 
-  v(SettingInfo{"optimiser", "population", "optimiser", "population", "", "DE population size", in(3, 100000),
-                "--population"},
-    d.population);
-  v(SettingInfo{"optimiser", "generations", "optimiser", "generations", "", "DE generation budget", in(0, 1e6),
-                "--generations"},
-    d.generations);
-  v(SettingInfo{"optimiser", "weight_f", "optimiser", "weight_f", "", "DE weighting factor F (without dither)",
-                NumberCheck{0.0, 2.0, true}},
-    d.weight_f);
-  v(SettingInfo{"optimiser", "dither", "optimiser", "dither", "",
-                "draw F per generation from [weight_f_lo, weight_f_hi]"},
-    d.dither);
-  v(SettingInfo{"optimiser", "weight_f_lo", "optimiser", "weight_f_lo", "", "dither: least F",
-                NumberCheck{0.0, 2.0, true}},
-    d.weight_f_lo);
-  v(SettingInfo{"optimiser", "weight_f_hi", "optimiser", "weight_f_hi", "", "dither: largest F",
-                NumberCheck{0.0, 2.0, true}},
-    d.weight_f_hi);
-  v(SettingInfo{"optimiser", "crossover_rate", "optimiser", "crossover_rate", "", "DE crossover rate CR", in(0.0, 1.0)},
-    d.crossover_rate);
-  v(SettingInfo{"optimiser", "mutation_rate", "optimiser", "mutation_rate", "",
-                "chance that a trial gene is redrawn at random", in(0.0, 1.0)},
-    d.mutation_rate);
-  v(SettingInfo{"optimiser", "death_replacement", "optimiser", "death_replacement", "",
-                "share of the worst members replaced at random each generation", in(0.0, 1.0)},
-    d.death_replacement);
-  v(SettingInfo{"optimiser", "stall_generations", "optimiser", "stall_generations", "",
-                "stop when the best has not improved for this many generations (0: never)", in(0, 1e6),
-                "--stall-generations"},
-    d.stall_generations);
-  v(SettingInfo{"optimiser", "stall_tolerance", "optimiser", "stall_tolerance", "",
-                "an improvement smaller than this does not count against the stall", nonneg},
-    d.stall_tolerance);
-  v(SettingInfo{"optimiser", "stall_violation_fraction", "optimiser", "stall_violation_fraction", "",
-                "while no member is feasible, an improvement of the least violation by less than this fraction "
-                "counts as a stall",
-                in(0.0, 0.99)},
-    d.stall_violation_fraction);
-  v(SettingInfo{"optimiser", "max_evaluations", "optimiser", "max_evaluations", "",
-                "evaluation budget (0: none; else at least the population)", in(0, 1099511627776.0)},
-    d.max_evaluations);
+  optimiser("population", "", "DE population size", in(3, 100000), d.population, "--population");
+  optimiser("generations", "", "DE generation budget", in(0, 1e6), d.generations, "--generations");
+  optimiser("weight_f", "", "DE weighting factor F (without dither)", NumberCheck{0.0, 2.0, true}, d.weight_f);
+  optimiser("dither", "", "draw F per generation from [weight_f_lo, weight_f_hi]", {}, d.dither);
+  optimiser("weight_f_lo", "", "dither: least F", NumberCheck{0.0, 2.0, true}, d.weight_f_lo);
+  optimiser("weight_f_hi", "", "dither: largest F", NumberCheck{0.0, 2.0, true}, d.weight_f_hi);
+  optimiser("crossover_rate", "", "DE crossover rate CR", in(0.0, 1.0), d.crossover_rate);
+  optimiser("mutation_rate", "", "chance that a trial gene is redrawn at random", in(0.0, 1.0), d.mutation_rate);
+  optimiser("death_replacement", "", "share of the worst members replaced at random each generation", in(0.0, 1.0),
+            d.death_replacement);
+  optimiser("stall_generations", "", "stop when the best has not improved for this many generations (0: never)",
+            in(0, 1e6), d.stall_generations, "--stall-generations");
+  optimiser("stall_tolerance", "", "an improvement smaller than this does not count against the stall", nonneg,
+            d.stall_tolerance);
+  optimiser("stall_violation_fraction", "",
+            "while no member is feasible, an improvement of the least violation by less than this fraction "
+            "counts as a stall",
+            in(0.0, 0.99), d.stall_violation_fraction);
+  optimiser("max_evaluations", "", "evaluation budget (0: none; else at least the population)", in(0, 1099511627776.0),
+            d.max_evaluations);
 
   v(SettingInfo{"solve", "search_step_s", "", "search_step_s", "s", "integration step of the search", in(1e-4, 0.01),
                 "--search-step-s", 1.0, "the model's default"},
     m.search_step_s);
-  v(SettingInfo{"solve", "step_s", "", "step_s", "s", "integration step of the reference run that judges results",
-                in(1e-5, 0.01)},
-    m.step_s);
-  v(SettingInfo{"solve", "output_interval_s", "", "output_interval_s", "s",
-                "interval of the stored trajectories (at least step_s)", in(1e-5, 1.0)},
-    m.output_interval_s);
-  v(SettingInfo{"solve", "search_clearance_margin_m", "search_margins", "search_clearance_margin_m", "m",
-                "the search's clearance margin beyond the objective's", in(0.0, 1.0), "--search-clearance-margin-m"},
-    m.search_margins.clearance_m);
-  v(SettingInfo{"solve", "search_road_margin_m", "search_margins", "search_road_margin_m", "m",
-                "how far from the road edges the search keeps the body", in(0.0, 1.0), "--search-road-margin-m"},
-    m.search_margins.road_m);
-  v(SettingInfo{"solve", "search_settle_fraction", "search_margins", "search_settle_fraction", "",
-                "the share of each settle threshold the search takes off it", in(0.0, 0.99),
-                "--search-settle-fraction"},
-    m.search_margins.settle_fraction);
-  v(SettingInfo{"solve", "reference_candidates", "", "reference_candidates", "",
-                "how many of the search's best members are re-run at step_s (with the baselines) to pick the result",
-                in(1, 100000)},
-    m.reference_candidates);
+  solve("step_s", "s", "integration step of the reference run that judges results", in(1e-5, 0.01), m.step_s);
+  solve("output_interval_s", "s", "interval of the stored trajectories (at least step_s)", in(1e-5, 1.0),
+        m.output_interval_s);
+  search_margins("search_clearance_margin_m", "m", "the search's clearance margin beyond the objective's", in(0.0, 1.0),
+                 m.search_margins.clearance_m, "--search-clearance-margin-m");
+  search_margins("search_road_margin_m", "m", "how far from the road edges the search keeps the body", in(0.0, 1.0),
+                 m.search_margins.road_m, "--search-road-margin-m");
+  search_margins("search_settle_fraction", "", "the share of each settle threshold the search takes off it",
+                 in(0.0, 0.99), m.search_margins.settle_fraction, "--search-settle-fraction");
+  solve("reference_candidates", "",
+        "how many of the search's best members are re-run at step_s (with the baselines) to pick the result",
+        in(1, 100000), m.reference_candidates);
   v(SettingInfo{"solve",
                 "polish",
                 "polish",
@@ -226,9 +135,7 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
   v(SettingInfo{"solve", "polish_step_s", "polish", "step_s", "s",
                 "integration step of the polish, or the search's if that is finer", in(1e-4, 0.01), "--polish-step-s"},
     m.polish.step_s);
-  v(SettingInfo{"solve", "seed", "", "seed", "", "base seed; each case derives its own from it", in(0, 9.2e18),
-                "--seed"},
-    m.seed);
+  solve("seed", "", "base seed; each case derives its own from it", in(0, 9.2e18), m.seed, "--seed");
 }
 
 }  // namespace swerve

@@ -21,6 +21,7 @@
 
 #include "generator/util/error.hpp"
 #include "generator/util/number_check.hpp"
+#include "generator/util/units.hpp"
 
 namespace swerve {
 
@@ -36,6 +37,24 @@ struct SettingInfo {
   double scale = 1.0;            // the TOML value times this is the field's (degrees to radians)
   std::string_view absent = {};  // optional fields: what absence means (the stored JSON says so too)
 };
+
+// The rows of one TOML section that a file stores in `group` under their own
+// key: row(key, unit, doc, check, field[, flag]) is visitor(SettingInfo{section,
+// key, group, key, unit, doc, check, flag}, field).
+template <class V>
+auto rows_of(V& visitor, std::string_view section, std::string_view group) {
+  return [&visitor, section, group](std::string_view key, std::string_view unit, std::string_view doc,
+                                    NumberCheck check, auto&& field, std::string_view flag = {}) {
+    visitor(SettingInfo{section, key, group, key, unit, doc, check, flag}, field);
+  };
+}
+
+// A row read in degrees (unit "deg" or "deg/s") and stored in radians in its
+// section's group under `stored`.
+inline SettingInfo in_degrees(std::string_view section, std::string_view key, std::string_view stored,
+                              std::string_view unit, std::string_view doc, NumberCheck check) {
+  return SettingInfo{section, key, section, stored, unit, doc, check, {}, rad_per_deg};
+}
 
 // "road-wheel steer limit [deg]": the row's meaning with its unit, as help and comments show it.
 inline std::string described(const SettingInfo& i) {

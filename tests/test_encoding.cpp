@@ -35,6 +35,20 @@ std::vector<double> random_genes(Rng& rng, const EncodingSettings& s) {
   return g;
 }
 
+// `count` random repaired gene vectors for s, drawn from one seed.
+std::vector<std::vector<double>> random_gene_sets(const EncodingSettings& s, std::uint64_t seed, int count) {
+  Rng rng(seed);
+  std::vector<std::vector<double>> sets;
+  for (int k = 0; k < count; ++k) sets.push_back(random_genes(rng, s));
+  return sets;
+}
+
+// g with every steer knot mirrored about the lane centre (gene x becomes 1 - x).
+std::vector<double> mirrored_steer(std::vector<double> g, const GeneLayout& L) {
+  for (std::size_t k = 0; k < L.sp_count; ++k) g[L.sp_begin + k] = 1.0 - g[L.sp_begin + k];
+  return g;
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -135,9 +149,7 @@ TEST_CASE("steer is zero outside [st1, st2] and passes through the genes' points
   for (SteerShape shape : kShapes) {
     const auto s = settings(shape, 5);
     const GeneLayout L = gene_layout(s);
-    Rng rng(3);
-    for (int trial = 0; trial < 200; ++trial) {
-      const auto g = random_genes(rng, s);
+    for (const auto& g : random_gene_sets(s, 3, 200)) {
       const Manoeuvre m = decode(g, s);
       const double t1 = g[L.st1] * s.horizon_s, t2 = g[L.st2] * s.horizon_s;
       CHECK(m.steer_start_s() == t1);
@@ -220,12 +232,8 @@ TEST_CASE("mirrored steer genes give an exactly mirrored steer", "[encoding]") {
   for (SteerShape shape : kShapes) {
     const auto s = settings(shape, 5);
     const GeneLayout L = gene_layout(s);
-    Rng rng(21);
-    for (int trial = 0; trial < 100; ++trial) {
-      const auto g = random_genes(rng, s);
-      auto mirrored = g;
-      for (std::size_t k = 0; k < L.sp_count; ++k) mirrored[L.sp_begin + k] = 1.0 - g[L.sp_begin + k];
-      const Manoeuvre a = decode(g, s), b = decode(mirrored, s);
+    for (const auto& g : random_gene_sets(s, 21, 100)) {
+      const Manoeuvre a = decode(g, s), b = decode(mirrored_steer(g, L), s);
       for (int i = 0; i <= 1000; ++i) {
         const double t = s.horizon_s * i / 1000.0;
         REQUIRE(b.steer_rad(t) == -a.steer_rad(t));
@@ -320,11 +328,9 @@ std::array<double, 2> sampled_moments(const Manoeuvre& m) {
 TEST_CASE("steer balance: lane zeroes the steer's integral and its first moment", "[encoding]") {
   for (SteerShape shape : kShapes) {
     auto s = settings(shape, 5);
-    Rng rng(11);
     int scaled = 0;
-    for (int trial = 0; trial < 100; ++trial) {
+    for (const auto& g : random_gene_sets(s, 11, 100)) {
       s.steer_balance = SteerBalance::none;
-      const auto g = random_genes(rng, s);
       const Manoeuvre free = decode(g, s);
       const auto [f0, f1] = sampled_moments(free);
       const double window = free.steer_end_s() - free.steer_start_s();
@@ -350,29 +356,22 @@ TEST_CASE("steer balance: lane zeroes the steer's integral and its first moment"
 }
 
 TEST_CASE("steer balance leaves balanced knots alone and mirrors exactly", "[encoding]") {
-  for (SteerBalance balance : {SteerBalance::lane}) {
-    auto s = settings();
-    s.steer_balance = balance;
-    const GeneLayout L = gene_layout(s);
-    Rng rng(5);
-    for (int trial = 0; trial < 50; ++trial) {
-      // Knots already balanced (one projection's output, written back as genes) come back unchanged.
-      auto g = random_genes(rng, s);
-      const Manoeuvre once = decode(g, s);
-      for (int k = 0; k < 5; ++k)
-        g[L.sp_begin + k] = 0.5 * (once.steer_knot_values_rad()[k + 1] / s.steer_max_rad + 1.0);
-      const Manoeuvre twice = decode(g, s);
-      for (int k = 1; k <= 5; ++k)
-        REQUIRE(twice.steer_knot_values_rad()[k] == Approx(once.steer_knot_values_rad()[k]).margin(1e-12));
-    }
-    const auto r = random_genes(rng, s);
-    auto mirrored = r;
-    for (int k = 0; k < 5; ++k) mirrored[L.sp_begin + k] = 1.0 - r[L.sp_begin + k];
-    const Manoeuvre a = decode(r, s), b = decode(mirrored, s);
-    for (int i = 0; i <= 200; ++i) {
-      const double t = s.horizon_s * i / 200.0;
-      REQUIRE(a.steer_rad(t) == Approx(-b.steer_rad(t)).margin(1e-12));
-    }
+  auto s = settings();
+  s.steer_balance = SteerBalance::lane;
+  const GeneLayout L = gene_layout(s);
+  for (auto g : random_gene_sets(s, 5, 50)) {
+    // Knots already balanced (one projection's output, written back as genes) come back unchanged.
+    const Manoeuvre once = decode(g, s);
+    for (int k = 0; k < 5; ++k) g[L.sp_begin + k] = 0.5 * (once.steer_knot_values_rad()[k + 1] / s.steer_max_rad + 1.0);
+    const Manoeuvre twice = decode(g, s);
+    for (int k = 1; k <= 5; ++k)
+      REQUIRE(twice.steer_knot_values_rad()[k] == Approx(once.steer_knot_values_rad()[k]).margin(1e-12));
+  }
+  const auto r = random_gene_sets(s, 6, 1).front();
+  const Manoeuvre a = decode(r, s), b = decode(mirrored_steer(r, L), s);
+  for (int i = 0; i <= 200; ++i) {
+    const double t = s.horizon_s * i / 200.0;
+    REQUIRE(a.steer_rad(t) == Approx(-b.steer_rad(t)).margin(1e-12));
   }
 }
 

@@ -44,15 +44,21 @@ void check_clean(const fuzz::Verdict& v, const fs::path& file) {
   CHECK((v.accepted || !v.error.empty()));
 }
 
+// A shipped file the fuzzer is seeded with must be accepted.
+template <class Input>
+void check_accepted(const std::vector<fs::path>& files, Input input) {
+  for (const fs::path& f : files) {
+    const fuzz::Verdict v = input(slurp(f));
+    INFO(f.string() << ": " << v.error);
+    CHECK(v.accepted);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("fuzz regressions: grid files", "[fuzz]") {
   for (const fs::path& f : regressions("grid")) check_clean(fuzz::grid_input(slurp(f)), f);
-  for (const fs::path& f : files_in(source_dir / "grids", ".toml")) {
-    const fuzz::Verdict v = fuzz::grid_input(slurp(f));
-    INFO(f.string() << ": " << v.error);
-    CHECK(v.accepted);
-  }
+  check_accepted(files_in(source_dir / "grids", ".toml"), fuzz::grid_input);
   CHECK_FALSE(fuzz::grid_input("[cases]\nspeed_kmh = 300\ngap_m = 20\n").accepted);
 }
 
@@ -69,20 +75,13 @@ TEST_CASE("fuzz regressions: simulate inputs CSV", "[fuzz]") {
   for (const fs::path& f : regressions("csv")) check_clean(fuzz::simulate_csv_input(slurp(f)), f);
   const std::vector<fs::path> examples = files_in(source_dir / "examples/validation", ".csv");
   REQUIRE_FALSE(examples.empty());
-  for (const fs::path& f : examples) {
-    const fuzz::Verdict v = fuzz::simulate_csv_input(slurp(f));
-    INFO(f.string() << ": " << v.error);
-    CHECK(v.accepted);
-  }
+  check_accepted(examples, fuzz::simulate_csv_input);
   CHECK_FALSE(fuzz::simulate_csv_input("t_s,steer_rad,brake_n\n0,0,-1\n").accepted);
 }
 
 TEST_CASE("fuzz regressions: FLL rulebases", "[fuzz]") {
   for (const fs::path& f : regressions("fll")) check_clean(fuzz::fll_input(slurp(f)), f);
-  const fs::path example = source_dir / "examples/replay/hand_lane_change.fll";
-  const fuzz::Verdict v = fuzz::fll_input(slurp(example));
-  INFO(v.error);
-  CHECK(v.accepted);
+  check_accepted({source_dir / "examples/replay/hand_lane_change.fll"}, fuzz::fll_input);
   CHECK_FALSE(fuzz::fll_input("Engine: e\nInputVariable: x\n  range: 1 0\n").accepted);
 }
 

@@ -5,22 +5,22 @@
 // and surface, the smallest multiple solved per speed and surface, and the
 // per-case time and evaluation rate.
 //
-//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M] [--seed K]
-//   [--per-case] [--threads N] [--population P] [--generations G] [--stall S] [--stall-tolerance X]
-//   [--steer-balance none|lane] [--polish none|bobyqa|cobyla|sbplx] [--polish-evaluations N]
-//   [--restarts R] [--search-step-s S] [--polish-step-s S]
+//   bench_band [--quick] [--model single-track|double-track|point] [--every K] [--min-multiple M]
+//   [--per-case] [--threads N] [any of swerve solve's search options: --population, --stall-generations, ...]
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "cli/settings_options.hpp"
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/util/cpu_time.hpp"
+#include "generator/util/error.hpp"
 #include "generator/util/statistics.hpp"
 
 using namespace swerve;
@@ -53,52 +53,26 @@ int main(int argc, char** argv) {
   bool per_case = false;
   SolveSettings base;
   base.parallel = false;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&] { return std::stod(argv[++i]); };
-    if (!std::strcmp(argv[i], "--quick"))
-      quick = true;
-    else if (!std::strcmp(argv[i], "--every"))
-      every = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--min-multiple"))
-      min_multiple = next();
-    else if (!std::strcmp(argv[i], "--seed"))
-      base.seed = static_cast<std::uint64_t>(next());
-    else if (!std::strcmp(argv[i], "--per-case"))
-      per_case = true;
-    else if (!std::strcmp(argv[i], "--threads"))
-      threads = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--population"))
-      base.de.population = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--generations"))
-      base.de.generations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--stall"))
-      base.de.stall_generations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--stall-tolerance"))
-      base.de.stall_tolerance = next();
-    else if (!std::strcmp(argv[i], "--stall-violation-fraction"))
-      base.de.stall_violation_fraction = next();
-    else if (!std::strcmp(argv[i], "--no-warm-start"))
-      base.warm_start = false;
-    else if (!std::strcmp(argv[i], "--restarts"))
-      base.restarts = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--search-step-s"))
-      base.search_step_s = next();
-    else if (!std::strcmp(argv[i], "--polish-step-s"))
-      base.polish.step_s = next();
-    else if (!std::strcmp(argv[i], "--polish") && i + 1 < argc)
-      base.polish.method = parse_polish_method(argv[++i], "--polish");
-    else if (!std::strcmp(argv[i], "--polish-evaluations"))
-      base.polish.max_evaluations = static_cast<std::size_t>(next());
-    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc)
-      base.model = parse_model(argv[++i], "--model");
-    else if (!std::strcmp(argv[i], "--steer-points"))
-      base.steer_points = static_cast<int>(next());
-    else if (!std::strcmp(argv[i], "--steer-balance") && i + 1 < argc)
-      base.steer_balance = parse_steer_balance(argv[++i], "--steer-balance");
-    else {
-      fmt::print(stderr, "unknown argument {}\n", argv[i]);
-      return 2;
-    }
+  std::string model = "single-track";
+  CLI::App app{
+      "bench_band: success rate, smallest multiple solved and time per case on the band beyond the braking "
+      "limit"};
+  app.add_flag("--quick", quick, "three speeds, stopped obstacles, every other multiple");
+  app.add_option("--every", every, "only every K-th case")->capture_default_str();
+  app.add_option("--min-multiple", min_multiple, "only gaps at least this multiple of the combined limit")
+      ->capture_default_str();
+  app.add_flag("--per-case", per_case, "print every case's row");
+  app.add_option("--threads", threads, "worker threads")->capture_default_str();
+  app.add_option("--model", model, "vehicle model: single-track, double-track or point")->capture_default_str();
+  swerve::cli::add_settings_options(app, base);  // the variant of the default the run measures
+  try {
+    app.parse(argc, argv);
+    base.model = parse_model(model, "--model");
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const InputError& e) {  // a settings option out of its range, an unknown model
+    fmt::print(stderr, "bench_band: {}\n", e.what());
+    return 2;
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 

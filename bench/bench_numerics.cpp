@@ -25,6 +25,7 @@
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -311,27 +312,18 @@ int main(int argc, char** argv) {
   std::uint64_t vectors = 1'000'000, seed = 1;
   int threads = 2;
   std::size_t check_every = 64, reference_every = 16;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) {
-      fmt::print(stderr, "bench_numerics: {} needs a value\n", a);
-      return 2;
-    }
-    const double v = std::stod(argv[++i]);
-    if (a == "--vectors")
-      vectors = static_cast<std::uint64_t>(v);
-    else if (a == "--seed")
-      seed = static_cast<std::uint64_t>(v);
-    else if (a == "--threads")
-      threads = static_cast<int>(v);
-    else if (a == "--check-every")
-      check_every = static_cast<std::size_t>(v);
-    else if (a == "--reference-every")
-      reference_every = static_cast<std::size_t>(v);
-    else {
-      fmt::print(stderr, "bench_numerics: unknown option {}\n", a);
-      return 2;
-    }
+  CLI::App app{"bench_numerics: random gene vectors through the solver's path, counting what is not physical"};
+  app.add_option("--vectors", vectors, "gene vectors in all")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the gene vectors")->capture_default_str();
+  app.add_option("--threads", threads, "worker threads")->capture_default_str();
+  app.add_option("--check-every", check_every, "every K-th batch also through the solver's entry point")
+      ->capture_default_str();
+  app.add_option("--reference-every", reference_every, "every K-th batch's first member also through the 1 ms run")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   }
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::max(1, threads));
   const std::uint64_t batches = (vectors + batch - 1) / batch;

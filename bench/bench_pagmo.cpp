@@ -22,6 +22,7 @@
 // Jobs (case x optimiser x budget) run in parallel across --threads cores,
 // each on one core. Wall time covers search + reference re-run.
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
@@ -35,7 +36,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -290,22 +290,16 @@ int main(int argc, char** argv) {
   bool quick = false;
   int threads = 2;
   std::vector<std::size_t> budgets{1, 10};
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick"))
-      quick = true;
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
-      threads = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--budgets") && i + 1 < argc) {
-      budgets.clear();
-      for (const char* p = argv[++i]; *p;) {
-        char* end = nullptr;
-        budgets.push_back(std::strtoul(p, &end, 10));
-        p = *end == ',' ? end + 1 : end;
-      }
-    } else {
-      fmt::print(stderr, "usage: bench_pagmo [--quick] [--threads N] [--budgets 1,10]\n");
-      return 2;
-    }
+  CLI::App app{"bench_pagmo: swerve's DE beside pagmo2's algorithms on the same problems and budgets"};
+  app.add_flag("--quick", quick, "the first three cases only");
+  app.add_option("--threads", threads, "worker threads")->capture_default_str();
+  app.add_option("--budgets", budgets, "budgets as multiples of the default generations (comma-separated)")
+      ->delimiter(',')
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   }
 
   SolveSettings base;

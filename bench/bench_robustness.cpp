@@ -14,9 +14,10 @@
 // robustness.optimiser-cache), so a rerun costs only the closed-loop runs.
 #include <fmt/core.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -101,35 +102,24 @@ std::string ratio(std::size_t a, std::size_t b) {
 
 int main(int argc, char** argv) {
   try {
-    std::string rules, scenarios, cache = "robustness.optimiser-cache", json_out, only;
+    std::string rules, scenarios, cache = "robustness.optimiser-cache", json_out;
     std::string vehicles = std::string(SWERVE_SOURCE_DIR) + "/examples/vehicles";
     int threads = 0;
     std::uint64_t seed = 1;
-    for (int i = 1; i < argc; ++i) {
-      const auto next = [&](const char* opt) -> std::string {
-        if (i + 1 >= argc) throw InputError(fmt::format("{}: needs a value", opt));
-        return argv[++i];
-      };
-      if (!std::strcmp(argv[i], "--threads"))
-        threads = std::stoi(next("--threads"));
-      else if (!std::strcmp(argv[i], "--cache"))
-        cache = next("--cache");
-      else if (!std::strcmp(argv[i], "--json"))
-        json_out = next("--json");
-      else if (!std::strcmp(argv[i], "--only"))
-        only = "," + next("--only") + ",";
-      else if (!std::strcmp(argv[i], "--seed"))
-        seed = std::stoull(next("--seed"));
-      else if (argv[i][0] == '-')
-        throw InputError(fmt::format("unknown option {}", argv[i]));
-      else if (rules.empty())
-        rules = argv[i];
-      else if (scenarios.empty())
-        scenarios = argv[i];
-      else
-        throw InputError(fmt::format("unexpected argument {}", argv[i]));
+    std::vector<std::string> only;
+    CLI::App app{"bench_robustness: a rulebase's successes under each perturbation of a real car, and all combined"};
+    app.add_option("rules", rules, "the rulebase (.fll)")->required();
+    app.add_option("scenarios", scenarios, "the scenario grid (.toml)")->required();
+    app.add_option("--threads", threads, "worker threads (0: every core)")->capture_default_str();
+    app.add_option("--cache", cache, "folder of the optimiser's references per car")->capture_default_str();
+    app.add_option("--json", json_out, "also write the rows as JSON to this file");
+    app.add_option("--only", only, "only these perturbations (comma-separated names)")->delimiter(',');
+    app.add_option("--seed", seed, "seed of the sensing noise")->capture_default_str();
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e);
     }
-    if (rules.empty() || scenarios.empty()) throw InputError("usage: bench_robustness RULES.fll SCENARIOS.toml [...]");
     const fuzzy::Engine engine = fuzzy::read_fll_file(rules);
     const fuzzy::FeatureBinding binding = fuzzy::bind_features(engine, rules);
     const Grid base = read_grid_file(scenarios);
@@ -140,7 +130,7 @@ int main(int argc, char** argv) {
         "| perturbation | controller among optimiser's successes | among brake-only's | swerve a_y ratio "
         "(median) | what it is |\n|---|---|---|---|---|\n");
     for (const Perturbation& p : perturbations(vehicles)) {
-      if (!only.empty() && only.find("," + p.name + ",") == std::string::npos) continue;
+      if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end()) continue;
       Grid grid = base;
       ReplayOptions ro;
       ro.threads = threads;

@@ -93,11 +93,11 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
   optimiser("stall_generations", "", "stop when the best has not improved for this many generations (0: never)",
             in(0, 1e6), d.stall_generations, "--stall-generations");
   optimiser("stall_tolerance", "", "an improvement smaller than this does not count against the stall", nonneg,
-            d.stall_tolerance);
+            d.stall_tolerance, "--stall-tolerance");
   optimiser("stall_violation_fraction", "",
             "while no member is feasible, an improvement of the least violation by less than this fraction "
             "counts as a stall",
-            in(0.0, 0.99), d.stall_violation_fraction);
+            in(0.0, 0.99), d.stall_violation_fraction, "--stall-violation-fraction");
   optimiser("max_evaluations", "", "evaluation budget (0: none; else at least the population)", in(0, 1099511627776.0),
             d.max_evaluations);
 

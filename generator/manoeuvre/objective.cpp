@@ -40,33 +40,6 @@ std::string_view to_string(Outcome o) {
   return "?";
 }
 
-void validate(const ObjectiveSettings& s) {
-  auto need = [](bool ok, std::string_view key, double v) {
-    if (!ok) throw InputError(fmt::format("objective.{}: out of range (got {})", key, v));
-  };
-  need(s.weight_time >= 0.0, "weight_time", s.weight_time);
-  need(s.weight_lateral >= 0.0, "weight_lateral", s.weight_lateral);
-  need(s.weight_position >= 0.0, "weight_position", s.weight_position);
-  need(s.weight_time + s.weight_lateral + s.weight_position > 0.0, "weight_position", s.weight_position);
-  need(s.body_slip_reference_rad > 0.0, "body_slip_reference_deg", s.body_slip_reference_rad);
-  need(s.clearance_margin_m >= 0.0 && s.clearance_margin_m <= 2.0, "clearance_margin_m", s.clearance_margin_m);
-  need(s.settle_offset_m > 0.0, "settle_offset_m", s.settle_offset_m);
-  need(s.settle_lateral_speed_mps > 0.0, "settle_lateral_speed_mps", s.settle_lateral_speed_mps);
-  need(s.settle_heading_rad > 0.0, "settle_heading_deg", s.settle_heading_rad);
-  need(s.thesis_small_overlap_m2 > 0.0, "thesis_small_overlap_m2", s.thesis_small_overlap_m2);
-  need(s.thesis_far_off_road_m > 0.0, "thesis_far_off_road_m", s.thesis_far_off_road_m);
-  need(s.road_margin_m >= 0.0 && s.road_margin_m <= 1.0, "road_margin_m", s.road_margin_m);
-}
-
-void validate(const SearchMargins& m) {
-  auto need = [](bool ok, std::string_view key, double v) {
-    if (!ok) throw InputError(fmt::format("solve.{}: out of range (got {})", key, v));
-  };
-  need(m.clearance_m >= 0.0 && m.clearance_m <= 1.0, "search_clearance_margin_m", m.clearance_m);
-  need(m.road_m >= 0.0 && m.road_m <= 1.0, "search_road_margin_m", m.road_m);
-  need(m.settle_fraction >= 0.0 && m.settle_fraction < 1.0, "search_settle_fraction", m.settle_fraction);
-}
-
 ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m) {
   s.clearance_margin_m += m.clearance_m;
   s.road_margin_m += m.road_m;

@@ -49,9 +49,6 @@ struct ObjectiveSettings {
   std::array<double, 3> thesis_penalties{5.0, 10.0, 20.0};  // of flags 1, 2 and 3
 };
 
-// Throws InputError naming the setting.
-void validate(const ObjectiveSettings& s);
-
 // How much more strictly a search at a coarser step than the reference's
 // judges success, so that what it finds feasible stays feasible when re-run at
 // the reference step: the search's trajectory differs from the reference's by
@@ -61,7 +58,6 @@ struct SearchMargins {
   double road_m = 0.0;           // kept from the road edges
   double settle_fraction = 0.0;  // of each settle threshold, taken off it
 };
-void validate(const SearchMargins& m);
 // `s` with the margins applied (the objective's weights are untouched, so
 // the ranking of feasible members is the same).
 ObjectiveSettings search_objective(ObjectiveSettings s, const SearchMargins& m);

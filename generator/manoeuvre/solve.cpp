@@ -21,14 +21,18 @@ namespace swerve {
 
 void validate(const SolveSettings& s) {
   SolveSettings copy = s;
-  visit_solve_settings(copy, RangeCheck{});
-  validate(s.objective);
-  validate(s.de);
-  validate(s.search_margins);
-  validate(s.polish);
+  visit_solve_settings(copy, RangeCheck{});  // every row within its range
+  // What no single row can check.
+  const ObjectiveSettings& o = s.objective;
+  if (!(o.weight_time + o.weight_lateral + o.weight_position > 0.0))
+    throw SettingError("objective", "weight_position",
+                       "weight_time, weight_lateral and weight_position must not all be 0");
   if (s.output_interval_s < s.step_s)
-    throw InputError(fmt::format("solve.output_interval_s: must not be below step_s ({:g}; got {:g})", s.step_s,
-                                 s.output_interval_s));
+    throw SettingError("solve", "output_interval_s",
+                       fmt::format("must not be below step_s ({:g}; got {:g})", s.step_s, s.output_interval_s));
+  // The optimiser's and the polish's own checks, which they also make when run alone.
+  validate(s.de);
+  validate(s.polish);
 }
 
 double default_search_step_s(Model m) { return m == Model::single_track ? 0.008 : 0.004; }

@@ -17,7 +17,7 @@ namespace {
 // The message is built only on failure.
 template <class Message>
 void require(bool ok, std::string_view key, Message&& problem) {
-  if (!ok) throw InputError(fmt::format("optimiser setting '{}': {}", key, problem()));
+  if (!ok) throw SettingError("optimiser", std::string(key), problem());
 }
 
 bool probability(double p) { return std::isfinite(p) && p >= 0.0 && p <= 1.0; }
@@ -218,12 +218,12 @@ void validate(const DeSettings& s) {
   require(s.population >= 3, "population", [&] { return fmt::format("must be at least 3 (got {})", s.population); });
   require(std::isfinite(s.weight_f) && s.weight_f > 0.0 && s.weight_f <= 2.0, "weight_f",
           [&] { return fmt::format("must be in (0, 2] (got {})", s.weight_f); });
-  if (s.dither) {
-    require(std::isfinite(s.weight_f_lo) && std::isfinite(s.weight_f_hi) && s.weight_f_lo > 0.0 &&
-                s.weight_f_lo <= s.weight_f_hi && s.weight_f_hi <= 2.0,
-            "weight_f_lo/weight_f_hi",
-            [&] { return fmt::format("need 0 < lo <= hi <= 2 (got {}, {})", s.weight_f_lo, s.weight_f_hi); });
-  }
+  require(std::isfinite(s.weight_f_lo) && s.weight_f_lo > 0.0 && s.weight_f_lo <= 2.0, "weight_f_lo",
+          [&] { return fmt::format("must be in (0, 2] (got {})", s.weight_f_lo); });
+  require(std::isfinite(s.weight_f_hi) && s.weight_f_hi > 0.0 && s.weight_f_hi <= 2.0, "weight_f_hi",
+          [&] { return fmt::format("must be in (0, 2] (got {})", s.weight_f_hi); });
+  require(s.weight_f_lo <= s.weight_f_hi, "weight_f_lo",
+          [&] { return fmt::format("must not exceed weight_f_hi (got {:g} > {:g})", s.weight_f_lo, s.weight_f_hi); });
   require(probability(s.crossover_rate), "crossover_rate",
           [&] { return fmt::format("must be in [0, 1] (got {})", s.crossover_rate); });
   require(probability(s.mutation_rate), "mutation_rate",

@@ -15,7 +15,10 @@ using namespace swerve;
 
 namespace {
 Scenario braking_lead() {
-  return {.speed_mps = 25.0, .obstacle = Obstacle{.gap_m = 40.0, .speed_mps = 15.0, .decel_mps2 = 4.0}};
+  Scenario s;
+  s.speed_mps = 25.0;
+  s.obstacle = Obstacle{.gap_m = 40.0, .speed_mps = 15.0, .decel_mps2 = 4.0};
+  return s;
 }
 }  // namespace
 

@@ -9,7 +9,7 @@
 // keeps the unrepaired vector it proposed (Baldwinian), swerve's DE keeps the
 // repaired one (Lamarckian). Either way the same repaired genes are simulated.
 // Same budget: population x (generations + 1) evaluations at most, from
-// DeSettings' defaults, and the same with generations x 10. Every optimiser
+// the search's defaults (SolveSettings{}.de), and the same with generations x 10. Every optimiser
 // keeps its own early stop (swerve: stall rule; pagmo: ftol/xtol 1e-6), so the
 // evaluations actually used are reported; "swerve DE full" turns the stall
 // rule off and spends the whole budget.

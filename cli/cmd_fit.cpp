@@ -419,7 +419,8 @@ void add_fit(CLI::App& app) {
     structure_help += fmt::format("{}{}: {}", structure_help.empty() ? "" : "; ", st.name, st.help);
   cmd->add_option("--structure", o->structure, structure_help)->capture_default_str();
   cmd->add_option("--label-min-weight", o->label_min_weight,
-                  "labels structure: a cell whose labels weigh less than this (in samples) takes the prior")
+                  "labels structure: a cell whose labels weigh less than this (in samples) takes the nearest "
+                  "labelled cell of its brake_ratio term, or the prior if that term has none")
       ->capture_default_str();
   cmd->add_option("--dagger", o->dagger_grid,
                   "DAgger on these scenarios (a grid file): replay, label the visited states by solving again from "

@@ -18,9 +18,10 @@ namespace {
 constexpr double ratio_low = 0.98, ratio_high = 1.02;
 
 // turn_ratio reaches beyond +-1 when the yaw outruns the tyres, the very
-// state the inner loop must answer: an axis ending at 1 saturates it there
-// (on snow the steer then stayed near 0 while the car yawed at 1.5 mu g / v
-// and slid off the road). Out to 1.5, at the same 0.5 spacing.
+// state the inner loop must answer: an axis ending at 1 saturates it there,
+// and on snow and ice the car yaws back with the wheels nearly straight and
+// slides off. The axis runs to 1.5, its terms 0.5 apart
+// (docs/studies/2026-12-22-controller-figures.md, "The cascade controller").
 constexpr double turn_span = 1.5;
 
 }  // namespace

@@ -12,10 +12,10 @@ namespace {
 // carries that point sideways ahead of its CG (l_f sin psi), and it meets the
 // obstacle's rear before the CG does; counting the CG alone over-clears by
 // about l_f psi and passes with more lateral speed than the road's width can
-// take out (issue 6's tight swerves went off the far edge so). The front axle
+// take out, so a tight swerve leaves the road on the far side. The front axle
 // and not the bumper, because the car keeps moving sideways while the rest of
-// its side passes the corner: in closed-loop trials on training scenarios the
-// bumper point collided, the axle point did best.
+// its side passes the corner: aimed at the bumper, the rear swings into the
+// obstacle (docs/studies/2026-12-22-controller-figures.md, "The cascade controller").
 double near_side_clearance_m(double clearance_needed_m, double heading_rad, const VehicleParams& v) {
   return clearance_needed_m - v.cg_to_front_axle_m * std::sin(heading_rad) +
          0.5 * v.body_width_m * (std::cos(heading_rad) - 1.0);

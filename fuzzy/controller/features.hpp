@@ -66,8 +66,7 @@ std::string_view to_string(Side side) noexcept;
 //    edge + margin by the time the front reaches the obstacle, given the
 //    lateral speed the car already has: 2 (c - u t) / (t^2 mu g), t the time
 //    to collision, c = clearance_needed_m - l_f sin(psi) + (w/2)(cos(psi) - 1)
-//    (the heading carries the axle's side out ahead of the CG's; schema 4
-//    on, before it c was clearance_needed_m). The sideways twin of
+//    (the heading carries the axle's side out ahead of the CG's). The sideways twin of
 //    brake_ratio, and signed: < 0 the car may even drift back that hard and
 //    still clear, so a controller knows how much of its swerve it may already
 //    take back. Before the obstacle only; alongside it brake_ratio_cap while not clear, and -brake_ratio_cap
@@ -115,8 +114,8 @@ constexpr std::size_t feature_index(std::string_view name) {
   return k;
 }
 
-// The eight raw features, the input set of rulebases fitted before the
-// physical features existed.
+// The eight raw features (the first eight of feature_names), without the
+// physical ones (the tests fit rulebases on them).
 inline constexpr std::size_t raw_feature_count = 8;
 
 // Success needs this clearance (ObjectiveSettings' default margin); the
@@ -141,11 +140,12 @@ inline constexpr std::array<std::string_view, output_count> output_units{"rad", 
 // surface (output_scales), so one rule means the same manoeuvre at 50 and at
 // 130 km/h, on dry and on snow. A steer fraction of 1 is the road-wheel angle
 // of a neutral-steer car cornering at the friction limit, L mu g / v^2, plus
-// the slip angle at which the tyre gives 90% of its peak force (the span the
-// optimiser searches with its default amplitude factor of 1; capped at
-// steer_scale_cap_rad, the default actuator's 15 degrees): on snow and ice
-// the slip angle is most of the steer. A brake fraction of 1 is the force
-// that decelerates the car at mu g.
+// the slip angle at which the tyre gives 90% of its peak force, capped at
+// steer_scale_cap_rad, the default actuator's 15 degrees: on snow and ice
+// the slip angle is most of the steer. That is the friction-limit angle
+// times 1, not the span the optimiser searches, which takes it times
+// SolveSettings::steer_amplitude_factor (1.5 by default). A brake fraction
+// of 1 is the force that decelerates the car at mu g.
 inline constexpr std::array<std::string_view, output_count> fraction_output_names{"steer_fraction", "brake_fraction"};
 inline constexpr double steer_scale_cap_rad = 15.0 * 3.14159265358979323846 / 180.0;
 

@@ -24,11 +24,9 @@
 // Why the heading: without it a car that is past the obstacle and slow has
 // nothing to turn its heading out by (its lateral speed, which
 // stopping_error_m reads, is small), and the plans it learns from brake to a
-// stop from such states; on grids/learn.toml 13 of the 29 scenarios the
-// four-input surface failed where the optimiser succeeds ended not settled,
-// every one by its heading. With three heading terms over +-0.1 rad the
-// open-loop fit drives 83 of the optimiser's 95 successes there against 47
-// (docs/studies/2026-12-22-dagger-labels.md).
+// stop from such states, so without the heading such cars end not settled. With
+// three heading terms over +-0.1 rad the fit drives far more of the scenarios
+// the optimiser solves (docs/studies/2026-12-22-dagger-labels.md).
 //
 // Why not the steer itself: a cell's mean steer has no yaw feedback, and
 // the plan's first commands are gentle where the plan relies on what
@@ -41,9 +39,9 @@
 // stopping_error_m and heading_rad. Only where a brake_ratio term has no
 // labelled cell at all do its rules take the cascade law's answer at their
 // centres, the prior (which does not read the heading).
-// The report counts rules of the three kinds. (Filling from the neighbour
-// instead of the prior scored the same training success, 44 of 112 on
-// grids/learn.toml: docs/studies/2026-12-18-next-push.md.)
+// The report counts rules of the three kinds. (The neighbour rather than the
+// prior: as many training scenarios succeed, and far more rules come from
+// labels: docs/studies/2026-12-18-next-push.md.)
 #include <array>
 #include <cstddef>
 #include <span>
@@ -71,10 +69,10 @@ std::vector<Axis> label_input_axes();
 // and a car that brakes less than fully there needs more deceleration the
 // next instant: from a blend it is soon swerving. brake_ratio leaves out drag
 // and rolling resistance and keeps a 0.2 m margin, so full braking still
-// succeeds a little above 1. With the cascade's terms (crossing at 1, over
-// [0.98, 1.02]) three training scenarios that full braking solves, from
-// brake_ratio 0.997-1.004, were swerved and did not settle; over [1, 1.04]
-// the one from 0.999 is kept (docs/studies/2026-12-22-low-friction.md).
+// succeeds a little above 1. Hence terms over [1, 1.04] rather than the
+// cascade's [0.98, 1.02]: a case that full braking solves from just below 1
+// is less often blended into a swerve that does not settle
+// (docs/studies/2026-12-22-low-friction.md).
 inline constexpr double brake_ratio_full = 1.0;
 
 struct LabelCells {

@@ -66,7 +66,7 @@ class Engine {
 
   Workspace make_workspace() const;
 
-  // inputs[input_count], outputs[output_count], in declared order. The
+  // inputs[inputs().size()], outputs[outputs().size()], in declared order. The
   // workspace must come from this engine's make_workspace() (or a copy's).
   void process(const double* inputs, double* outputs, Workspace& workspace) const;
 

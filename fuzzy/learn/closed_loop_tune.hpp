@@ -16,7 +16,7 @@
 // teaches the swerve: by the violation alone (the clearance shortfall, i.e.
 // the penetration depth) braking straight into the obstacle and stopping a
 // little way into it outranks a swerve that misses by half a car width, so a
-// tuning started from a braking controller had no slope towards steering.
+// tuning started from a braking controller has no slope towards steering.
 //
 // With `consequents`, the genes also choose every rule's conclusions.
 // The starting genes are a seeded member and DE's replacement is greedy: the

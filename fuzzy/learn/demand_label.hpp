@@ -5,10 +5,10 @@
 // An optimal manoeuvre is an open-loop plan. It often brakes first and
 // steers later, and its steer rises over a few tenths of a second; its
 // command at an instant is only the start of what it is about to do. A state
-// feedback that copies those first commands steers too little, too late
-// (docs/studies/2026-12-18-demand.md: 35 of 112 training scenarios against
-// the prior's 73). What the plan is about to do is better said by what it
-// achieves over its next push.
+// feedback that copies those first commands steers too little, too late, and
+// drives fewer training scenarios than the prior (docs/studies/2026-12-18-demand.md).
+// What the plan is about to do is better said by what it achieves over its
+// next push.
 //
 // The next push of instant i runs from i to the end of the first stretch,
 // at or after i, over which turn_ratio (v r / mu g, side-normalised: the
@@ -23,8 +23,8 @@
 //
 // Why the brake over the push and not at i: a plan re-solved from a state
 // off its course brakes hard at first and less after; its brake at the
-// instant, beside its demand over the push, made a car that half-braked
-// through its return and did not settle (docs/studies/2026-12-18-next-push.md).
+// instant, beside its demand over the push, makes a car that half-brakes
+// through its return and does not settle (docs/studies/2026-12-18-next-push.md).
 #include <span>
 #include <vector>
 
@@ -34,15 +34,13 @@ namespace swerve::fuzzy {
 inline constexpr double push_threshold = 0.1;
 
 // How far a demand label may go. On dry and wet the optimiser's swerves peak
-// at a turn_ratio near 1 (medians 1.12 and 1.03 on grids/learn.toml's
-// dataset), the friction limit. On snow and ice they peak at 2.3 and 3.6
-// while their lateral acceleration stays under 0.7 mu g: the car is yawed
-// beyond its path so that the rear tyres slide to the large slip angles
-// these surfaces need for their force. Labels held to 1 there left the
-// rulebase yawing too little on ice (11 of the optimiser's 19 training
-// successes); up to 1.25 it drives 15, and beyond 1.3 the yaw loop
-// overshoots and dry and wet suffer through the cells they share
-// (docs/studies/2026-12-22-low-friction.md).
+// at a turn_ratio near 1, the friction limit. On snow and ice they peak far
+// beyond it while their lateral acceleration stays well under mu g: the car
+// is yawed beyond its path so that the rear tyres slide to the large slip
+// angles these surfaces need for their force. Labels held to 1 there leave
+// the rulebase yawing too little on ice; up to 1.25 it drives more ice
+// scenarios, and further out the yaw loop overshoots and dry and wet suffer
+// through the cells they share (docs/studies/2026-12-22-low-friction.md).
 inline constexpr double low_friction_below = 0.5;  // snow (0.3) and ice (0.1) lie below it
 inline constexpr double demand_limit_high_friction = 1.0;
 inline constexpr double demand_limit_low_friction = 1.25;

@@ -52,7 +52,8 @@ struct FitOptions {
   // fractions; the cascade law (labels: the prior) given, otherwise the
   // defaults with track_limit fitted.
   std::optional<CascadeLaw> cascade_law;
-  // labels: a cell whose labels weigh less than this (in samples) takes the prior.
+  // labels: a cell whose labels weigh less than this (in samples) takes the nearest labelled cell of its
+  // brake_ratio term, and the prior only where that term has none (fuzzy/controller/label_surface.hpp).
   double label_min_weight = 2.0;
   std::size_t terms = 5;              // per variable, >= 2
   double range_quantile = 0.01;       // inputs' partitions span [q, 1 - q] of the training values

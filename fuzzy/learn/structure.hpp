@@ -12,9 +12,9 @@
 //                partitions of the data: the data-driven baseline;
 //   cascade      every cell says the hand-written cascade law
 //                (fuzzy/controller/cascade_law.hpp): the hand-made baseline.
-// (A PD tracking law fitted to the samples, with and without the heading,
-// lost to the cascade in closed loop and was removed on 2026-12-22:
-// docs/studies/2026-12-22-controller-figures.md, "Closed-loop attempts".)
+// No PD tracking law: fitted to the samples, with or without the heading, it
+// drives worse in closed loop than the cascade
+// (docs/studies/2026-12-22-controller-figures.md, "Closed-loop attempts").
 #include <nlohmann/json.hpp>
 
 #include <span>

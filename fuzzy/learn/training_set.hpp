@@ -24,10 +24,9 @@
 namespace swerve::fuzzy {
 
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
-// 2: thirteen features (the physical five added); 3: sixteen (clear_ratio, stopping_error_m, turn_ratio);
-// 4: clear_ratio measured at the near side's front axle (the heading counted);
-// 5: /iteration, /source and /weight per sample (DAgger's labels beside the trajectories');
-// 6: /demand and /push_brake_n per sample (fuzzy/learn/demand_label.hpp)
+// The version written; read_training_set reads only this one and refuses any
+// other (refit from the dataset). The layout: fuzzy/README.md; what each
+// version changed: CHANGELOG.md.
 inline constexpr std::int64_t training_set_schema_version = 6;
 
 // Where a sample's label came from.

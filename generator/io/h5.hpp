@@ -184,7 +184,7 @@ class File {
 // are chunked, each chunk with a Fletcher-32 checksum, in chunks of chunk_rows
 // rows (0: about 64 KiB per chunk). deflate adds shuffle + gzip level 4: worth
 // it above ~10^4 values. (Small arrays are not chunked because each chunked
-// dataset has a chunk index node of about 2 KiB: a sweep's file 39% larger.)
+// dataset has a chunk index node of about 2 KiB: a sweep's file much larger.)
 struct Storage {
   bool deflate = false;
   std::size_t chunk_rows = 0;

@@ -17,11 +17,10 @@
 // linear conditions. For a linear single-track car at constant speed the
 // heading change is the yaw-rate gain times ∫δ dt, and once ∫δ dt = 0 the
 // sideways shift is the gain times −∫ t δ dt (moments of an LTI response), so
-//   lane: the knots are projected (least change) onto ∫δ dt = 0 and ∫ t δ dt = 0;
+//   lane: the knots are projected (least change) onto ∫δ dt = 0 and ∫ t δ dt = 0
+//         (both conditions rather than the heading's alone: they settle far
+//         more band cases, docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures");
 //   none: the thesis's encoding, the knots as the genes say;
-// (the heading's condition alone, ∫δ dt = 0, solved 31 of 61 band cases
-// against both conditions' 51 and was removed:
-// docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures")
 // then scaled down together if a knot exceeds steer_max (scaling keeps both
 // moments zero). Tyres near saturation and braking break the linear argument,
 // so the search still refines; what it no longer has to find is the thin set
@@ -45,9 +44,8 @@ enum class SteerShape { clamped_spline, thesis_polynomial };
 enum class SteerBalance { none, lane };
 
 // The encoding's defaults, which SolveSettings takes: 6 knots (balanced, 4
-// free) solved 55 of the 61-case band subset against 51 with 5 and 52 with 7;
-// the lane balance 51 against 40 unbalanced
-// (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
+// free) solve more band cases than 5 or 7, and the lane balance more than
+// none (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
 inline constexpr int default_steer_points = 6;
 inline constexpr SteerBalance default_steer_balance = SteerBalance::lane;
 inline constexpr double default_brake_release_s = 0.2;

@@ -131,10 +131,10 @@ double road_violation_m(const RunMetrics& m, const ObjectiveSettings& s) {
   return std::max(0.0, m.max_road_excess_m + s.road_margin_m);
 }
 
-// Leaving the road weighs as much as a collision. At one weight a swerve to
-// the wrong side, 1.5 m off the road but clear of the obstacle, outranked a
-// swerve to the right side that still touched it, and the search settled in
-// that hopeless basin; off-road failures vanished from the band study at ten.
+// Leaving the road weighs as much as a collision. Weighed less, a swerve to
+// the wrong side, well off the road but clear of the obstacle, outranks a
+// swerve to the right side that still touches it, and the search settles in
+// that hopeless basin (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
 constexpr double kCollisionWeight = 10.0, kRoadWeight = 10.0;
 
 }  // namespace

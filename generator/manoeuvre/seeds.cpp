@@ -20,10 +20,9 @@ std::vector<double> manoeuvre_seeds(const EncodingSettings& e, double friction_s
   // Window ends (multiples of the collision time), steer amplitudes (of the
   // friction-limited angle) and brake levels (of the brake cap): the search
   // learns which suits the case; these only give it the right shape to start.
-  // Longer windows (2.5/3.5/5 x P, a gentler return) solved fewer band cases
+  // Longer windows throughout (a gentler return) solve fewer band cases; a
+  // fourth at 4.4 x P, for the long return on snow at speed, solves more
   // (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures").
-  // 4.4 x P, added with lane-balanced steer, for the long return on snow at
-  // speed: 114 of the 122 band cases against 112 without it.
   const double window_multiples[] = {1.8, 2.4, 3.2, 4.4};
   const double amplitudes[] = {0.7, 1.0};
   const double brake_levels[] = {0.0, 0.6};

@@ -58,9 +58,9 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
 // members 1e6 above any violation of a member that clears; with the stall
 // rule's violation fraction (0.01) no change of shortfall then counts as
 // progress, so a restart that clears nothing stops after stall_generations.
-// Where the first search came within 0.1 m, the restarts rank as it did: on the
-// band study two snow cases (130 km/h, 1.6-1.7x, first searches 0.05 m short)
-// were rescued only that way (docs/studies/2026-12-18-decided-shortfalls.md).
+// Where the first search came within 0.1 m, the restarts rank as it did: on
+// the band study some near misses are rescued only that way
+// (docs/studies/2026-12-18-decided-shortfalls.md).
 constexpr double kDeepShortfall_m = 0.1;
 constexpr double kShortfallFloor = 1e6;
 

@@ -16,15 +16,14 @@ namespace swerve {
 
 // The optimiser budget and operators swerve uses by default, from the
 // convergence study (docs/studies/2026-12-22-optimiser-figures.md): the thesis's operators, but per-gene
-// mutation 0.02 instead of 0.1 (at 0.1, 7 of 10 trials of an 11-gene member
-// have a gene redrawn at random, which stops the search from refining), F
+// mutation 0.02 instead of 0.1 (at 0.1 most trials of an 11-gene member have
+// a gene redrawn at random, which stops the search from refining), F
 // dithered in [0.5, 0.9]. Budget: 240 generations and a stall rule of 60, with
 // restarts (SolveSettings::restarts) for a search that holds no feasible
-// member. Against 120 and 30, in float lanes: 119 of 122 band cases against
-// 117 at a 3.5% lower objective sum, and on the gap study the swerves' median
-// gap to a 10x reference 3.5% against 5.8%, its 90th percentile 16% against
-// 80%, for 1.7x the CPU (docs/studies/2026-12-18-float-lanes.md). Longer
-// single searches without restarts lost (111 of 122 with 200 and 50, docs/studies/2026-12-22-optimiser-figures.md).
+// member. Against 120 and 30 it solves more band cases at a lower objective
+// and brings the swerves nearer a 10x reference, for more CPU
+// (docs/studies/2026-12-18-float-lanes.md); longer single searches without
+// restarts solve fewer (docs/studies/2026-12-22-optimiser-figures.md).
 inline DeSettings default_de_settings() {
   DeSettings d;
   d.population = 40;
@@ -32,9 +31,8 @@ inline DeSettings default_de_settings() {
   d.mutation_rate = 0.02;
   d.dither = true;
   d.stall_generations = 60;
-  // A search that only creeps along a plateau of misses stalls: 23% fewer
-  // evaluations on band.toml's 20-case slice and 15% on a 61-case one, every
-  // result the same there and on the 122-case band study
+  // A search that only creeps along a plateau of misses stalls: fewer
+  // evaluations, and the same results on the band study
   // (docs/studies/2026-12-18-restarts.md).
   d.stall_violation_fraction = 0.01;
   return d;
@@ -63,9 +61,9 @@ struct SolveSettings {
   bool warm_start = true;
   // Searches run again from a fresh population (another seed derived from the
   // case's) while none has found a feasible member, at most this many times.
-  // With the default budget 4 restarts solve 117 of the 122 band cases against
-  // 112 with 2 (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures"); they cost only where a search
-  // failed, which most no longer do.
+  // With the default budget 4 restarts solve more band cases than 2
+  // (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures"); they
+  // cost only where a search fails, which most do not.
   int restarts = 4;
   // The search integrates at search_step_s, unset: the model's
   // default_search_step_s(); the best members are then re-simulated at step_s
@@ -90,10 +88,11 @@ struct SolveSettings {
 void validate(const SolveSettings& s);
 
 // The search's step where none is set: 8 ms for the single-track model (in
-// float lanes at most 11 mm from the reference on any surface, inside the
-// search's 0.02 m margins; the band study's labels are as good as at 4 ms for
-// 59% less CPU, docs/studies/2026-12-21-search-step.md), 4 ms for the
-// double-track model (34 mm at 8 ms on dry) and the point model.
+// float lanes its end point stays within the search's 0.02 m margins of the
+// reference on every surface, and the band study's labels are as good as at
+// 4 ms for much less CPU: docs/studies/2026-12-21-search-step.md), 4 ms for
+// the double-track model (at 8 ms it strays beyond those margins) and the
+// point model.
 double default_search_step_s(Model m);
 // s.search_step_s, or the model's default.
 double resolved_search_step_s(const SolveSettings& s);

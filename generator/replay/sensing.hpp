@@ -8,7 +8,7 @@
 //    relative bias (mu_hat = (1 + bias) mu), and the tyre shape (Pacejka B,
 //    C, E) from a nominal table (swerve's default car) instead of the
 //    simulated car's own.
-// The defaults are exact sensing, as every replay before had.
+// The defaults are exact sensing.
 #include <cstdint>
 
 #include "generator/sim/scenario.hpp"

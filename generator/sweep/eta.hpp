@@ -4,8 +4,8 @@
 //
 // A case's expected cost (case_cost(), in integration steps) ranks like cases
 // well but not unlike ones: an ice case's long horizon is mostly settling time
-// that a member which collides never simulates, so an ice case takes a third
-// of the seconds per step of a dry one. So cases are grouped into classes
+// that a member which collides never simulates, so an ice case takes far
+// fewer seconds per step than a dry one (docs/studies/2026-12-21-eta.md). So cases are grouped into classes
 // (surface, and whether a search is expected), and each class's expected cost
 // is priced at the seconds per unit its finished cases took, shrunk towards
 // the whole run's price by two mean cases' worth of evidence: a class with few

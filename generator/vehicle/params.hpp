@@ -1,7 +1,7 @@
 #pragma once
 // Vehicle, tyre and model-switch parameters: plain data. Defaults are the
 // Audi TT of the thesis (tables 2.1-2.4) with the corrections of docs/method.md §3.3; a TOML
-// file can override any field (generator/vehicle/vehicle_toml.hpp).
+// file can override any field (generator/io/vehicle_toml.hpp).
 #include <array>
 #include <string>
 #include <string_view>

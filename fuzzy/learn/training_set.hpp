@@ -25,8 +25,7 @@ namespace swerve::fuzzy {
 
 inline constexpr const char* training_set_schema_name = "swerve-training-set";
 // The version written; read_training_set reads only this one and refuses any
-// other (refit from the dataset). The layout: fuzzy/README.md; what each
-// version changed: CHANGELOG.md.
+// other (refit from the dataset). The layout: fuzzy/README.md.
 inline constexpr std::int64_t training_set_schema_version = 6;
 
 // Where a sample's label came from.

@@ -77,7 +77,7 @@ struct Penalties {
 struct RangeCheck {
   static void check(const SettingInfo& i, double v) {
     if (const auto problem = i.check.problem(v / i.scale))
-      throw InputError(fmt::format("{}.{}: {}", i.section, i.key, *problem));
+      throw SettingError(std::string(i.section), std::string(i.key), *problem);
   }
   void operator()(const SettingInfo& i, const double& f) const { check(i, f); }
   void operator()(const SettingInfo& i, const std::optional<double>& f) const {

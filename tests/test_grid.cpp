@@ -233,14 +233,14 @@ TEST_CASE("grid: the shipped grids are valid and of their documented sizes", "[g
   }
 }
 
-TEST_CASE("grid: the closed-loop training grids share no scenario with the held-out one", "[grid]") {
+TEST_CASE("grid: the training grids share no scenario with the held-out one", "[grid]") {
   const std::string dir = std::string(SWERVE_SOURCE_DIR) + "/grids/";
   const Grid heldout = read_grid_file(dir + "heldout.toml");
   CHECK(heldout.cases.size() == 62);
   const Grid tune = read_grid_file(dir + "train_tune.toml");
   CHECK(tune.cases.size() == 217);
   CHECK(read_grid_file(dir + "train.toml").cases.size() == 169);
-  for (const char* f : {"train.toml", "train_swerve.toml", "train_tune.toml"}) {
+  for (const char* f : {"train.toml", "train_swerve.toml", "train_tune.toml", "learn.toml", "band.toml"}) {
     INFO(f);
     for (const CaseSpec& t : read_grid_file(dir + f).cases)
       for (const CaseSpec& h : heldout.cases)

@@ -57,13 +57,14 @@ def print_counts(s):
 def success_map(s):
     """surfaces x multiples: solved and total counts."""
     surface = np.array([text(v) for v in s["surface"]])
-    cols = np.unique(multiples(s))
+    multiple = multiples(s)
+    cols = np.unique(multiple)
     rows = [x for x in SURFACES if (surface == x).any()]
     solved = np.zeros((len(rows), len(cols)), int)
     total = np.zeros_like(solved)
     for i, r in enumerate(rows):
         for j, c in enumerate(cols):
-            m = (surface == r) & (multiples(s) == c)
+            m = (surface == r) & (multiple == c)
             solved[i, j], total[i, j] = int(s["success"][m].sum()), int(m.sum())
     return rows, cols, solved, total
 

@@ -1,10 +1,11 @@
-// The sweep's start order and its ETA (generator/sweep/run_order.hpp, eta.hpp).
+// The sweep's start order and its ETA (generator/sweep/run_order.hpp, eta.hpp, active_clock.hpp).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <numeric>
 #include <random>
 
+#include "generator/sweep/active_clock.hpp"
 #include "generator/sweep/eta.hpp"
 #include "generator/sweep/run_order.hpp"
 
@@ -60,30 +61,57 @@ TEST_CASE("run order: the cases started first are a fair sample; the last fifth 
   CHECK(six[4].first >= six[5].first);
 }
 
-TEST_CASE("remaining time: each class is priced at the seconds per unit its finished cases took", "[sweep]") {
+TEST_CASE("remaining time: each class is priced at the CPU seconds per unit its finished cases took", "[sweep]") {
   // Ice cases take 0.25 s per unit of expected cost, dry ones 1 s: a single
   // price would put the 300 dry cases left at the run's mixed price.
-  RemainingTime t;
+  RemainingTime t(1e9);  // a window that holds the whole run
   const std::size_t ice = 0, dry = 1;
   for (int i = 0; i < 400; ++i) t.expect(ice, 40.0), t.expect(dry, 10.0);
-  CHECK(t.seconds().left == 0.0);  // nothing to learn from yet
-  CHECK(t.seconds().done == 0.0);
-  for (int i = 0; i < 400; ++i) t.finish(ice, 40.0, 10.0);
-  for (int i = 0; i < 100; ++i) t.finish(dry, 10.0, 10.0);
-  const RemainingTime::Seconds s = t.seconds();
-  CHECK(s.done == Approx(5000.0));
-  // 300 dry cases at 10 s: 3,000 s, but for the shrink of 2 mean cases
-  // (cost 2 x 17,000 / 500 = 68 units) towards the run's 5,000 / 17,000 s a unit.
-  const double prior = 68.0, price = 5000.0 / 17000.0;
-  CHECK(s.left == Approx(3000.0 * (1000.0 + prior * price) / (1000.0 + prior)));
-  CHECK(s.left == Approx(3000.0).epsilon(0.05));
+  CHECK(t.eta_s(1.0) < 0.0);  // nothing to learn from yet
+  // 5,000 CPU seconds in 2,500 s: two threads busy.
+  for (int i = 0; i < 400; ++i) t.finish(ice, 40.0, 10.0, 5.0 * i);
+  for (int i = 0; i < 100; ++i) t.finish(dry, 10.0, 10.0, 2000.0 + 5.0 * i);
+  // The shrink of 2 mean cases (cost 2 x 17,000 / 500 = 68 units) towards the
+  // run's 5,000 / 17,000 s a unit.
+  const double prior = 68.0, run = 5000.0 / 17000.0;
+  const double p_ice = (4000.0 + prior * run) / (16000.0 + prior), p_dry = (1000.0 + prior * run) / (1000.0 + prior);
+  const double left = 3000.0 * p_dry, work = 16000.0 * p_ice + 1000.0 * p_dry;
+  CHECK(t.eta_s(2500.0) == Approx(2500.0 * left / work));
+  // 3,000 s of CPU left at two threads' pace.
+  CHECK(t.eta_s(2500.0) == Approx(1500.0).epsilon(0.05));
 }
 
 TEST_CASE("remaining time: a class with no finished case borrows the run's price", "[sweep]") {
-  RemainingTime t;
+  RemainingTime t(1e9);
   t.expect(0, 10.0), t.expect(0, 10.0), t.expect(3, 50.0);
-  t.finish(0, 10.0, 4.0);
-  // Class 0: (4 + 20 x 0.4) / (10 + 20) = 0.4 s a unit; class 3 the run's 0.4.
-  CHECK(t.seconds().left == Approx(10.0 * 0.4 + 50.0 * 0.4));
-  CHECK(t.seconds().done == Approx(4.0));
+  t.finish(0, 10.0, 4.0, 4.0);
+  // Class 0: (4 + 20 x 0.4) / (10 + 20) = 0.4 s a unit; class 3 the run's 0.4;
+  // one thread's pace, 4 CPU seconds in 4 s.
+  CHECK(t.eta_s(4.0) == Approx(10.0 * 0.4 + 50.0 * 0.4));
+}
+
+TEST_CASE("remaining time: the pace is that of the last window, not the whole run's", "[sweep]") {
+  // 3,000 like cases of 1 CPU second: 2,000 done at 2 a second (two free
+  // cores), then 500 at 1 a second (the machine got busy). The window: the
+  // last 300 s, or the last quarter of the run once that is longer.
+  RemainingTime t(300.0);
+  for (int i = 0; i < 3000; ++i) t.expect(0, 1.0);
+  for (int i = 1; i <= 2000; ++i) t.finish(0, 1.0, 1.0, 0.5 * i);
+  for (int i = 1; i <= 500; ++i) t.finish(0, 1.0, 1.0, 1000.0 + i);
+  // The 500 left at the pace of the last 375 s (376 cases); the whole run's
+  // pace would say 300 s.
+  CHECK(t.eta_s(1500.0) == Approx(375.0 / 376.0 * 500.0));
+  // 20 s later, with no case finished since: 361 cases in the last 380 s.
+  CHECK(t.eta_s(1520.0) == Approx(380.0 / 361.0 * 500.0));
+  // No case finished in the last window (two long cases in flight): the whole run's pace.
+  CHECK(t.eta_s(3000.0) == Approx(3000.0 * 500.0 / 2500.0));
+}
+
+TEST_CASE("active clock: a stop of the process is not run time", "[sweep]") {
+  ActiveClock c(100.0, 5.0);
+  CHECK(c.at(100.5) == Approx(0.5));
+  CHECK(c.at(101.0) == Approx(1.0));
+  CHECK(c.at(713.0) == Approx(1.0));  // 12 minutes stopped (kill -STOP)
+  CHECK(c.at(714.5) == Approx(2.5));  // readings 1.5 s apart: running
+  CHECK(c.at(714.0) == Approx(2.5));  // a reading from another thread, a little late
 }

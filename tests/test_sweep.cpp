@@ -192,13 +192,12 @@ TEST_CASE("merge: the result does not depend on how the cases were split into fi
 }
 
 TEST_CASE("progress: the ETA goes by the expected seconds left when they are known", "[sweep]") {
-  // Half the cases done in 100 s (150 thread-seconds), but the half left is
-  // expected to take 30 thread-seconds: 20 s to go, not another 100 s.
-  ProgressCounts c{10, 5, 0, 5, 100.0, 30.0, 150.0};
+  // Half the cases done in 100 s, but the half left is expected to take 20 s.
+  ProgressCounts c{10, 5, 0, 5, 100.0, 20.0};
   CHECK_THAT(progress_line(c), Catch::Contains("ETA 20s"));
-  c.work_left_s = c.work_done_s = 0.0;  // nothing known: by count
+  c.eta_s = -1.0;  // nothing known: by count
   CHECK_THAT(progress_line(c), Catch::Contains("ETA 1m40s"));
   // Resumed cases count as done but not towards this run's rate.
-  const ProgressCounts resumed{10, 6, 2, 6, 100.0, 0.0, 0.0};
+  const ProgressCounts resumed{10, 6, 2, 6, 100.0};
   CHECK_THAT(progress_line(resumed), Catch::Contains("ETA 1m40s"));
 }

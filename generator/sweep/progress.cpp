@@ -25,8 +25,7 @@ std::string progress_line(const ProgressCounts& c) {
     const double rate = static_cast<double>(computed) / c.elapsed_s;
     s += rate >= 1.0 ? fmt::format(", {:.2f} cases/s", rate) : fmt::format(", {:.0f} cases/h", rate * 3600.0);
     if (c.done < c.total) {
-      const double eta_s = c.work_done_s > 0.0 ? c.elapsed_s * c.work_left_s / c.work_done_s
-                                               : static_cast<double>(c.total - c.done) / rate;
+      const double eta_s = c.eta_s >= 0.0 ? c.eta_s : static_cast<double>(c.total - c.done) / rate;
       s += ", ETA " + format_duration(eta_s);
     }
   }

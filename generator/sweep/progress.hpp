@@ -18,10 +18,9 @@ struct ProgressCounts {
   std::size_t resumed = 0;  // finished by earlier runs
   std::size_t success = 0;  // successes among the finished
   double elapsed_s = 0.0;   // of this run
-  // One thread's seconds expected for the unfinished cases, and taken by the
-  // finished ones (RemainingTime, eta.hpp): when given, ETA = elapsed x
-  // left / done; otherwise the ETA goes by the count of cases.
-  double work_left_s = 0.0, work_done_s = 0.0;
+  // The wall seconds left when known (RemainingTime, eta.hpp); when negative
+  // the ETA goes by the count of cases.
+  double eta_s = -1.0;
 };
 
 // "45s", "12m05s", "3h07m".

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "generator/io/atomic_file.hpp"
+#include "generator/sweep/active_clock.hpp"
 #include "generator/sweep/eta.hpp"
 #include "generator/sweep/merge.hpp"
 #include "generator/sweep/parts.hpp"
@@ -208,16 +209,12 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
   std::atomic<std::size_t> finished{report.resumed}, successes{report.success};
   std::mutex outcome_m;
   std::map<std::string, std::size_t> new_outcomes;
+  // The ETA's clock: a stop of the process is not time the run took.
+  ActiveClock active(wall_clock_s());
   if (opt.on_start)
     opt.on_start([&, total = report.total, resumed = report.resumed] {
-      const RemainingTime::Seconds s = remaining.seconds();
-      return ProgressCounts{total,
-                            finished.load(),
-                            resumed,
-                            successes.load(),
-                            std::chrono::duration<double>(clock_type::now() - t0).count(),
-                            s.left,
-                            s.done};
+      const double now_s = active.at(wall_clock_s());
+      return ProgressCounts{total, finished.load(), resumed, successes.load(), now_s, remaining.eta_s(now_s)};
     });
 
   Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
@@ -243,14 +240,16 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
               const Continuation* planned = grid.continuations.empty() || grid.continuations.at(index).genes.empty()
                                                 ? nullptr
                                                 : &grid.continuations[index];
+              const double cpu0 = thread_cpu_s();
               auto r = std::make_unique<SolveResult>(solve(grid.cases[index], settings, planned));
+              const double cpu_s = thread_cpu_s() - cpu0;
               const std::string outcome(to_string(r->assessment.outcome));
               if (r->assessment.outcome == Outcome::success) ++successes;
               {
                 std::lock_guard g(outcome_m);
                 ++new_outcomes[outcome];
               }
-              remaining.finish(eta_class[index], static_cast<double>(cost), r->wall_time_s);
+              remaining.finish(eta_class[index], static_cast<double>(cost), cpu_s, active.at(wall_clock_s()));
               committer.add({index, std::move(r)});
               ++finished;
             }

@@ -29,13 +29,13 @@ struct Shipped {
 };
 constexpr Shipped shipped[] = {{"learned.fll", Model::single_track}, {"learned_double_track.fll", Model::double_track}};
 
-Runs drive(const CaseSpec& c, SolveSettings settings, const Shipped& rules) {
+Runs drive(const CaseSpec& c, SolveSettings settings, const Shipped& rules, const ClosedLoopSettings& loop = {}) {
   settings.model = rules.model;
   const std::filesystem::path file = std::filesystem::path(SWERVE_SOURCE_DIR) / "examples/replay" / rules.file;
   const fz::Engine engine = fz::read_fll_file(file.string());
   fz::FuzzyController controller(engine, fz::bind_features(engine, file.string()));
   const double horizon_s = estimate_horizon_s(c, settings.vehicle);
-  return {run_closed_loop(c, settings, horizon_s, controller, {}), run_brake_only(c, settings, horizon_s)};
+  return {run_closed_loop(c, settings, horizon_s, controller, loop), run_brake_only(c, settings, horizon_s)};
 }
 
 }  // namespace
@@ -63,6 +63,27 @@ TEST_CASE("the shipped learned rulebases swerve where braking fails and brake wh
       REQUIRE(r.brake_only.assessment.outcome == Outcome::success);
       CHECK(r.fuzzy.assessment.outcome == Outcome::success);
       CHECK(r.fuzzy.metrics.peak_ay_mps2 < 0.1);  // no swerve
+    }
+  }
+}
+
+TEST_CASE("the shipped learned rulebase brakes straight under sensor noise where braking suffices", "[fuzzy][replay]") {
+  // Braking at the friction limit, a steer turns the front tyres' braking
+  // force sideways and yaws the car the other way: a yaw loop there turns the
+  // sensed yaw rate's noise into a growing yaw. (Only learned.fll:
+  // learned_double_track.fll was fitted before the fit dropped that loop.)
+  const Grid brakes = swerve::test::fixture_grid("learned-brakes-noisy");
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    ClosedLoopSettings noisy;
+    noisy.sensor_noise = 1.0;
+    noisy.seed = seed;
+    for (const CaseSpec& c : brakes.cases) {
+      INFO(c.speed_mps * 3.6 << " km/h on " << to_string(c.surface) << ", gap " << c.obstacle.gap_m << " m, seed "
+                             << seed);
+      const Runs r = drive(c, brakes.settings, shipped[0], noisy);
+      REQUIRE(r.brake_only.assessment.outcome == Outcome::success);
+      CHECK(r.fuzzy.assessment.outcome == Outcome::success);
+      CHECK(r.fuzzy.metrics.peak_ay_mps2 < 0.5);  // no swerve
     }
   }
 }

@@ -1,11 +1,12 @@
 // The rule surface learned from labels (swerve fit --structure labels): each
 // cell's lateral-acceleration demand is the firing-strength-weighted mean of
 // its samples' demand labels, its rules steer for it through the prior's yaw
-// loop, an unlabelled cell its nearest labelled cell's (the cascade law only
+// loop (where braking does not suffice), an unlabelled cell its nearest labelled cell's (the cascade law only
 // where a brake_ratio term has no label), and the fitted rulebase
 // says those conclusions at the cells' centres.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fuzzy/controller/label_surface.hpp"
@@ -106,6 +107,26 @@ TEST_CASE("label surface: a cell's demand is its labels' weighted mean, the prio
   CHECK(d.values[cell_at(d, {1.04, 0.5, 0.0, 0.0, 0.75}) * 2] == Approx(0.1 + (0.1 - 0.75)));
   // Inconsistent columns are refused.
   CHECK_THROWS_AS(fz::label_cells(axes, x, std::vector<double>{0.1}, brake, {}, prior, 0.5), InputError);
+}
+
+TEST_CASE("label surface: where braking suffices the rules steer the demand, without the yaw loop", "[fuzzy][fit]") {
+  // Two samples where braking suffices (brake_ratio 0.5: wholly the lower
+  // term) and two where it does not, at the same other inputs, demand 0.1.
+  const std::vector<fz::Axis> axes = fz::label_input_axes();
+  const std::vector<double> x = {0.5, 0.5, 0.0, 0.0, 0.0,  //
+                                 0.5, 0.5, 0.0, 0.0, 0.0,  //
+                                 2.0, 0.5, 0.0, 0.0, 0.0,  //
+                                 2.0, 0.5, 0.0, 0.0, 0.0};
+  const std::vector<double> demand = {0.1, 0.1, 0.1, 0.1}, brake = {1.0, 1.0, 0.0, 0.0};
+  const fz::CascadeLaw prior;
+  const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, {}, prior, 0.5);
+  for (const double turn : {-1.5, -0.75, 0.0, 0.75, 1.5}) {
+    INFO("turn_ratio " << turn);
+    const std::size_t brakes = cell_at(c, {1.0, 0.5, 0.0, 0.0, turn}), swerves = cell_at(c, {1.04, 0.5, 0.0, 0.0, turn});
+    CHECK(c.values[brakes * 2] == Approx(0.1));
+    CHECK(c.values[brakes * 2 + 1] == Approx(1.0));
+    CHECK(c.values[swerves * 2] == Approx(std::clamp(0.1 + prior.yaw_gain * (0.1 - turn), -1.0, 1.0)));
+  }
 }
 
 TEST_CASE("label surface: the heading separates cells the other inputs share", "[fuzzy][fit]") {

@@ -99,7 +99,8 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
     out.weight[c] = weight[own];
     if (d < demand_cells) {
       const double a = sum[d * 2] / weight[d];
-      out.values[c * 2] = std::clamp(a + g * (a - m[nd]), -1.0, 1.0);
+      const double yaw_gain = m[0] <= axes[0].lo ? 0.0 : g;  // no yaw loop where braking suffices (the header says why)
+      out.values[c * 2] = std::clamp(a + yaw_gain * (a - m[nd]), -1.0, 1.0);
       out.values[c * 2 + 1] = sum[d * 2 + 1] / weight[d];
       ++(d == own ? out.from_labels : out.from_nearest);
     } else {

@@ -7,7 +7,15 @@
 //
 // What is learned is the cascade's outer loop, the lateral-acceleration
 // demand; the inner yaw loop stays the prior's (fuzzy/controller/cascade_law.hpp):
-// steer = demand + yaw_gain (demand - turn_ratio). Each sample's label is
+// steer = demand + yaw_gain (demand - turn_ratio), except in the cells where
+// braking suffices, which steer the demand alone. There the car brakes at
+// the friction limit and its front tyres have no side force to spare: a steer
+// turns their braking force sideways, which yaws the car the other way, so
+// the loop's answer to a little sensed yaw (sensor noise) feeds the yaw and
+// the car ends its stop askew or with a corner off the road. Without the
+// loop there, noisy sensing keeps 27 of the 29 brake-only successes of
+// grids/learn.toml instead of 15, and costs nothing with exact sensing
+// (docs/studies/2026-12-24-braking-yaw.md). Each sample's label is
 // the demand its plan says (fuzzy/learn/demand_label.hpp: the lateral
 // acceleration the plan's next push reaches) and its brake fraction. A cell
 // of the first four inputs (brake_ratio, clear_ratio, stopping_error_m,
@@ -18,8 +26,9 @@
 // at most 2^4 cells, its weights summing to 1): Wang–Mendel with the
 // winner-takes-all replaced by a weighted mean, the least-squares answer for
 // a lone firing rule. The rules of that cell, one per turn_ratio term, then
-// conclude the inner loop at their turn_ratio centre on that demand, and the
-// mean brake; the engine quantises both to the nearest output term.
+// conclude the inner loop at their turn_ratio centre on that demand (the
+// demand itself where braking suffices), and the mean brake; the engine
+// quantises both to the nearest output term.
 //
 // Why the heading: without it a car that is past the obstacle and slow has
 // nothing to turn its heading out by (its lateral speed, which

@@ -87,10 +87,12 @@ std::string cascade_text(const FitReport& r) { return law_text(r, "cascade law")
 const std::array<Structure, 3> registry{{
     {FitStructure::labels, "labels",
      "each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in the nearest labelled "
-     "cell), the demand steered for through the cascade's yaw loop (inputs brake_ratio,clear_ratio,stopping_error_m,"
+     "cell), the demand steered for through the cascade's yaw loop where braking does not suffice (inputs "
+     "brake_ratio,clear_ratio,stopping_error_m,"
      "heading_rad,turn_ratio; the cascade law only where a brake_ratio term has no label)",
      "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's plans achieve "
-     "over their next push there, or in the nearest labelled cell; the demand steered for by a yaw loop); inputs "
+     "over their next push there, or in the nearest labelled cell; the demand steered for by a yaw loop where braking "
+     "does not suffice); inputs "
      "side-normalised to a left evasion",
      label_inputs, label_grid, labels_text, labels_json},
     {FitStructure::wang_mendel,

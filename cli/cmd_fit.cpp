@@ -41,6 +41,7 @@ namespace {
 
 struct FitCliOptions {
   std::string input;
+  std::vector<std::string> also;  // more datasets whose successful cases add samples
   std::string output;
   std::string formats = "fll";
   std::string c_real = "double";
@@ -125,6 +126,15 @@ void run(const FitCliOptions& o) {
   } else if (o.closed_loop_cases != "all") {
     throw InputError("--closed-loop-cases: needs --closed-loop-tune SCENARIOS.toml");
   }
+  for (const std::string& f : o.also) {
+    if (!std::filesystem::exists(f)) throw InputError(fmt::format("--also: {}: no such file", f));
+    if (fuzzy::is_training_set_file(o.input))
+      throw InputError(fmt::format("--also: {} is a training set, which holds its datasets' samples already; give "
+                                   "the datasets",
+                                   o.input));
+    if (fuzzy::is_training_set_file(f))
+      throw InputError(fmt::format("--also: {} is a training set; give the dataset it came from", f));
+  }
   std::optional<Grid> dagger_grid;
   fuzzy::DaggerOptions d;
   if (!o.dagger_grid.empty()) {
@@ -163,16 +173,20 @@ void run(const FitCliOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   fuzzy::TrainingSet set;
   const bool from_training_set = fuzzy::is_training_set_file(o.input);
+  fuzzy::TrainingOptions to;
+  to.heldout_fraction = o.heldout_fraction;
+  to.seed = o.seed;
+  to.sample_interval_s = o.sample_interval_s;
   if (from_training_set) {
     note("reading the training set " + o.input + " (its stored split is used)");
     set = fuzzy::read_training_set(o.input);
   } else {
     note("extracting training samples from " + o.input);
-    fuzzy::TrainingOptions to;
-    to.heldout_fraction = o.heldout_fraction;
-    to.seed = o.seed;
-    to.sample_interval_s = o.sample_interval_s;
     set = fuzzy::extract_training_set(o.input, to);
+  }
+  for (std::size_t k = 0; k < o.also.size(); ++k) {
+    note("extracting training samples from " + o.also[k]);
+    fuzzy::append_training_set(set, fuzzy::extract_training_set(o.also[k], to), k + 1);
   }
   fuzzy::FitOptions fo;
   fo.structure = fuzzy::parse_fit_structure(o.structure, "--structure");
@@ -277,6 +291,7 @@ void run(const FitCliOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["input"] = o.input;
+    j["also"] = o.also;
     j["from_training_set"] = from_training_set;
     j["source_case_count"] = set.source_case_count;
     j["successful_cases"] = set.cases.size();
@@ -403,6 +418,9 @@ void add_fit(CLI::App& app) {
                          "the rulebase and OUTPUT.train.h5 (the training set; give it as input to repeat the fit)");
   cmd->add_option("data", o->input, "dataset from swerve generate/solve, or a .train.h5 written by an earlier fit")
       ->required();
+  cmd->add_option("--also", o->also,
+                  "another dataset whose successful cases add training samples (repeatable): e.g. the same grid "
+                  "solved with other actuators, so that the rules learn the states those lead to");
   cmd->add_option("-o,--output", o->output, "rulebase to write (.fll; other formats beside it)")->required();
   cmd->add_option("--formats", o->formats, "comma-separated: fll, fis, fcl, c (OUTPUT.c and OUTPUT.h)")
       ->capture_default_str();

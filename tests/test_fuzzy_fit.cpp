@@ -185,6 +185,37 @@ TEST_CASE("fit: the held-back split is by case and deterministic", "[fuzzy][fit]
   CHECK_THROWS_AS(fz::heldout_split(cases, 1.0, 1), swerve::InputError);
 }
 
+TEST_CASE("fit: a second dataset's samples append under case indices of their own", "[fuzzy][fit]") {
+  // Two sets with the same case indices (one grid solved twice, e.g. with
+  // other actuators): appended, every sample and case kept, none confused.
+  fz::TrainingSet a, b;
+  swerve::test::add_cases(a, 2);
+  swerve::test::add_cases(b, 3);
+  fz::Features f{};
+  swerve::test::add_sample(a, f, 0.1, 0.0, 0, 0.0);
+  swerve::test::add_sample(a, f, 0.2, 0.0, 1, 0.0);
+  for (std::uint64_t c = 0; c < 3; ++c) swerve::test::add_sample(b, f, 0.3, 100.0, c, 0.05);
+  b.heldout[2] = 1;
+  b.case_heldout[2] = 1;
+  a.source_file = "learn.h5", b.source_file = "learn-actuators.h5";
+  a.source_case_count = 112, b.source_case_count = 112;
+  fz::append_training_set(a, b, 1);
+  REQUIRE(a.count() == 5);
+  const std::uint64_t k = fz::appended_case_stride;
+  CHECK(a.case_index == std::vector<std::uint64_t>{0, 1, k, k + 1, k + 2});
+  CHECK(a.cases == std::vector<std::uint64_t>{0, 1, k, k + 1, k + 2});
+  CHECK(a.heldout == std::vector<std::uint8_t>{0, 0, 0, 0, 1});
+  CHECK(a.case_heldout == std::vector<std::uint8_t>{0, 0, 0, 0, 1});
+  CHECK(a.outputs[2 * 4] == 0.3);
+  CHECK(a.outputs[2 * 4 + 1] == 100.0);
+  CHECK(a.features.size() == 5 * fz::feature_count);
+  CHECK(a.source_file == "learn.h5 + learn-actuators.h5");
+  CHECK(a.source_case_count == 224);
+  std::set<std::uint64_t> distinct(a.cases.begin(), a.cases.end());
+  CHECK(distinct.size() == a.cases.size());
+  CHECK_THROWS_AS(fz::append_training_set(a, b, 0), swerve::InputError);
+}
+
 TEST_CASE("fit: a solution's side is the sign of its largest excursion", "[fuzzy][fit]") {
   const std::vector<double> left{0.0, 0.5, 2.9, 1.0, -0.3, 0.0};
   std::vector<double> right(left.size());

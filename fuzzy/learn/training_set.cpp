@@ -101,6 +101,33 @@ void TrainingSet::add(const TrainingSample& s) {
   weight.push_back(s.weight);
 }
 
+void append_training_set(TrainingSet& set, const TrainingSet& more, std::size_t k) {
+  if (k == 0) throw InputError("append_training_set: the sets appended count from 1");
+  const std::uint64_t offset = k * appended_case_stride;
+  const auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  append(set.features, more.features);
+  append(set.outputs, more.outputs);
+  append(set.output_scales, more.output_scales);
+  append(set.demand, more.demand);
+  append(set.push_brake_n, more.push_brake_n);
+  for (std::uint64_t c : more.case_index) set.case_index.push_back(offset + c);
+  append(set.heldout, more.heldout);
+  append(set.time_s, more.time_s);
+  append(set.iteration, more.iteration);
+  append(set.source, more.source);
+  append(set.weight, more.weight);
+  for (std::uint64_t c : more.cases) set.cases.push_back(offset + c);
+  append(set.case_side, more.case_side);
+  append(set.case_heldout, more.case_heldout);
+  const auto join = [](std::string& a, const std::string& b) {
+    if (a != b) a += " + " + b;
+  };
+  join(set.source_file, more.source_file);
+  join(set.source_grid_name, more.source_grid_name);
+  join(set.source_swerve_commit, more.source_swerve_commit);
+  set.source_case_count += more.source_case_count;
+}
+
 std::vector<std::uint8_t> heldout_split(std::span<const std::uint64_t> cases, double fraction, std::uint64_t seed) {
   if (!(fraction >= 0.0 && fraction < 1.0))
     throw InputError(fmt::format("held-out fraction {} is not in [0, 1)", fraction));

@@ -101,6 +101,17 @@ Side solution_side(std::span<const double> y_m, double lane_centre_y_m);
 // HDF5, not a swerve dataset, lacks a table or column, or has no successful case.
 TrainingSet extract_training_set(const std::filesystem::path& dataset, const TrainingOptions& options);
 
+// The case indices of the k-th set appended by append_training_set start at
+// k x this (a grid has far fewer cases).
+inline constexpr std::uint64_t appended_case_stride = std::uint64_t{1} << 40;
+
+// `more`'s samples and cases appended to `set` as the k-th (k >= 1) set
+// appended, its case indices moved up by k x appended_case_stride so that no
+// case of one is taken for a case of the other (`swerve fit --also`: the same
+// grid solved with other actuators labels the states those lead to). The
+// provenance of `set` names both sources; its options stay `set`'s.
+void append_training_set(TrainingSet& set, const TrainingSet& more, std::size_t k);
+
 // True if the file's root says it is a training set (else it should be a dataset).
 bool is_training_set_file(const std::filesystem::path& file);
 

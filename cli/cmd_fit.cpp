@@ -128,13 +128,12 @@ void run(const FitCliOptions& o) {
   }
   for (const std::string& f : o.also) {
     if (!std::filesystem::exists(f)) throw InputError(fmt::format("--also: {}: no such file", f));
-    if (fuzzy::is_training_set_file(o.input))
-      throw InputError(fmt::format("--also: {} is a training set, which holds its datasets' samples already; give "
-                                   "the datasets",
-                                   o.input));
     if (fuzzy::is_training_set_file(f))
       throw InputError(fmt::format("--also: {} is a training set; give the dataset it came from", f));
   }
+  if (!o.also.empty() && fuzzy::is_training_set_file(o.input))
+    throw InputError(fmt::format(
+        "--also: {} is a training set, which holds its datasets' samples already; give the datasets", o.input));
   std::optional<Grid> dagger_grid;
   fuzzy::DaggerOptions d;
   if (!o.dagger_grid.empty()) {

@@ -126,12 +126,13 @@ void run(const FitCliOptions& o) {
   } else if (o.closed_loop_cases != "all") {
     throw InputError("--closed-loop-cases: needs --closed-loop-tune SCENARIOS.toml");
   }
+  const bool from_training_set = fuzzy::is_training_set_file(o.input);
   for (const std::string& f : o.also) {
     if (!std::filesystem::exists(f)) throw InputError(fmt::format("--also: {}: no such file", f));
     if (fuzzy::is_training_set_file(f))
       throw InputError(fmt::format("--also: {} is a training set; give the dataset it came from", f));
   }
-  if (!o.also.empty() && fuzzy::is_training_set_file(o.input))
+  if (!o.also.empty() && from_training_set)
     throw InputError(fmt::format(
         "--also: {} is a training set, which holds its datasets' samples already; give the datasets", o.input));
   std::optional<Grid> dagger_grid;
@@ -146,7 +147,7 @@ void run(const FitCliOptions& o) {
     d.trajectory_weight = o.dagger_trajectory_weight;
     d.randomise = o.dagger_randomise;
     fuzzy::validate(d);
-    if (fuzzy::is_training_set_file(o.input))
+    if (from_training_set)
       throw InputError(
           fmt::format("--dagger: {} is a training set; DAgger needs the dataset (its optimal manoeuvres "
                       "warm-start the labels)",
@@ -171,7 +172,6 @@ void run(const FitCliOptions& o) {
   const double cpu0 = process_cpu_s();
   const auto wall0 = std::chrono::steady_clock::now();
   fuzzy::TrainingSet set;
-  const bool from_training_set = fuzzy::is_training_set_file(o.input);
   fuzzy::TrainingOptions to;
   to.heldout_fraction = o.heldout_fraction;
   to.seed = o.seed;

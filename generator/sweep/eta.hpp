@@ -19,6 +19,7 @@
 // mid-run shows in the ETA within the window, and a long run's window holds
 // enough cases for a steady rate (docs/studies/2026-12-24-eta-window.md). A
 // case in flight counts as left, in full.
+#include <algorithm>
 #include <cstddef>
 #include <deque>
 #include <map>
@@ -48,7 +49,7 @@ class RemainingTime {
     double at_s, cost;
     std::size_t cls;
   };
-  double window_s(double now_s) const { return now_s / 4.0 > min_window_s_ ? now_s / 4.0 : min_window_s_; }
+  double window_s(double now_s) const { return std::max(min_window_s_, now_s / 4.0); }
   double min_window_s_;
   mutable std::mutex m_;
   std::map<std::size_t, Sums> classes_;

@@ -78,7 +78,7 @@ TEST_CASE("swerve fit --dagger: labels the visited states, deterministic, resuma
   REQUIRE(p.exit_code == 0);
   const auto pj = nlohmann::json::parse(p.out)["dagger"]["iterations"];
   CHECK(pj[0]["rules_from_labels"].get<int>() == 0);
-  CHECK(pj[0]["rules_from_prior"].get<int>() == 750);
+  CHECK(pj[0]["rules_from_prior"].get<int>() == 1500);
 
   // Bad settings: one line, exit 2, nothing written.
   for (const char* bad : {"--dagger grid.toml --iterations 0", "--dagger grid.toml --dagger-states 0",

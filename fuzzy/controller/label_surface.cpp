@@ -9,7 +9,8 @@ namespace swerve::fuzzy {
 
 std::vector<Axis> label_input_axes() {
   return {
-      {brake_ratio_full, brake_ratio_full + 0.04, 2}, {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {-1.5, 1.5, 5}};
+      {brake_ratio_full, brake_ratio_full + 0.04, 2}, {-1.0, 2.0, 5}, {-3.0, 3.0, 5}, {-0.1, 0.1, 3}, {0.3, 0.82, 2},
+      {-1.5, 1.5, 5}};
 }
 
 namespace {
@@ -66,10 +67,28 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       sum[cell * 2 + 1] += w * brake[s];
     }
   }
+  // The friction terms of a cell share its labels, the brake past the
+  // obstacle (clear_ratio's lowest term) excepted (the header says why).
+  // friction is the last demand input: its terms are neighbours (stride 1).
+  {
+    constexpr std::size_t friction = nd - 1;
+    const std::size_t terms = axes[friction].n;
+    for (std::size_t d = 0; d < demand_cells; d += terms) {
+      const bool past = (d / stride[1]) % axes[1].n == 0;
+      double w = 0.0, demand_sum = 0.0, brake_sum = 0.0;
+      for (std::size_t k = d; k < d + terms; ++k) w += weight[k], demand_sum += sum[k * 2], brake_sum += sum[k * 2 + 1];
+      for (std::size_t k = d; k < d + terms; ++k) {
+        // The pooled weight with the cell's own mean brake (the pooled mean where the cell has none).
+        sum[k * 2 + 1] = past && weight[k] > 0.0 ? sum[k * 2 + 1] / weight[k] * w : brake_sum;
+        sum[k * 2] = demand_sum;
+        weight[k] = w;
+      }
+    }
+  }
   // Where a demand cell's labels weigh too little, the nearest cell that has
   // enough, among those of its brake_ratio term (whether braking suffices is
   // the one decision no neighbour may cross), by grid distance over
-  // clear_ratio, stopping_error_m and heading_rad; the first such cell on a tie; none if
+  // clear_ratio, stopping_error_m, heading_rad and friction; the first such cell on a tie; none if
   // the term has no labelled cell.
   const auto labelled = [&](std::size_t d) { return weight[d] >= min_weight; };
   std::vector<std::size_t> source(demand_cells);

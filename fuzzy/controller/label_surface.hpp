@@ -1,9 +1,9 @@
 #pragma once
 // The rule surface learned from the optimiser's labels (`swerve fit
 // --structure labels`, the default): the cascade's physical inputs
-// (brake_ratio, clear_ratio, stopping_error_m, turn_ratio) and the heading
-// on a fixed grid, and every rule's conclusion taken from the labels in its
-// cell, or in the nearest cell that has them.
+// (brake_ratio, clear_ratio, stopping_error_m, turn_ratio), the heading and
+// the friction estimate on a fixed grid, and every rule's conclusion taken
+// from the labels in its cell, or in the nearest cell that has them.
 //
 // What is learned is the cascade's outer loop, the lateral-acceleration
 // demand; the inner yaw loop stays the prior's (fuzzy/controller/cascade_law.hpp):
@@ -18,12 +18,12 @@
 // (docs/studies/2026-12-24-braking-yaw.md). Each sample's label is
 // the demand its plan says (fuzzy/learn/demand_label.hpp: the lateral
 // acceleration the plan's next push reaches) and its brake fraction. A cell
-// of the first four inputs (brake_ratio, clear_ratio, stopping_error_m,
-// heading_rad: 150 cells) takes the firing-strength-weighted mean of the
+// of the first five inputs (brake_ratio, clear_ratio, stopping_error_m,
+// heading_rad, friction: 300 cells) takes the firing-strength-weighted mean of the
 // demands and of the brakes over the samples that fire it: each sample
 // weighs in every cell by its own weight times the product of its
 // memberships (the grid's triangles cross at 0.5, so a sample spreads over
-// at most 2^4 cells, its weights summing to 1): Wang–Mendel with the
+// at most 2^5 cells, its weights summing to 1): Wang–Mendel with the
 // winner-takes-all replaced by a weighted mean, the least-squares answer for
 // a lone firing rule. The rules of that cell, one per turn_ratio term, then
 // conclude the inner loop at their turn_ratio centre on that demand (the
@@ -37,6 +37,19 @@
 // three heading terms over +-0.1 rad the fit drives far more of the scenarios
 // the optimiser solves (docs/studies/2026-12-22-dagger-labels.md).
 //
+// Why the friction, and only for the brake past the obstacle: the plans
+// brake on through the return on snow and ice, where a slower return is one
+// that stays on the road, and not on dry and wet roads. Pooled, the cells past
+// the obstacle (clear_ratio's lowest term) braked dry and wet returns to a
+// stop short of the lane centre, and a friction estimate 20% high made the
+// car brake less on snow and ice. So the cells past the obstacle take the brake
+// of their own friction term (snow and ice below 0.3, dry and wet above 0.82:
+// the surfaces' peak friction); everywhere else, and for the demand, both
+// friction terms take the labels of both, so the friction splits no other
+// cell's data. It drives 159 of the 162 scenarios that the optimiser solves on
+// grids/train.toml (153 pooled), and under a friction estimate 20% high 89 of
+// grids/learn.toml's 95 (69) (docs/studies/2026-12-24-friction-brake.md).
+//
 // Why not the steer itself: a cell's mean steer has no yaw feedback, and
 // the plan's first commands are gentle where the plan relies on what
 // follows (docs/studies/2026-12-17-dagger.md, 2026-12-18-demand.md).
@@ -45,7 +58,7 @@
 // to speak of: its rules take the demand and brake of the nearest cell that
 // has, among the cells of its brake_ratio term (braking suffices or not: no
 // neighbour crosses that decision), by grid distance over clear_ratio,
-// stopping_error_m and heading_rad. Only where a brake_ratio term has no
+// stopping_error_m, heading_rad and friction. Only where a brake_ratio term has no
 // labelled cell at all do its rules take the cascade law's answer at their
 // centres, the prior (which does not read the heading).
 // The report counts rules of the three kinds. (The neighbour rather than the
@@ -64,13 +77,14 @@ namespace swerve::fuzzy {
 
 // The structure's inputs, in the rulebase's order: turn_ratio, the inner
 // loop's, last.
-inline constexpr std::array<std::string_view, 5> label_inputs{"brake_ratio", "clear_ratio", "stopping_error_m",
-                                                              "heading_rad", "turn_ratio"};
+inline constexpr std::array<std::string_view, 6> label_inputs{"brake_ratio", "clear_ratio", "stopping_error_m",
+                                                              "heading_rad", "friction",  "turn_ratio"};
 
 // The grid, in label_inputs' order: brake_ratio's two terms over
 // [brake_ratio_full, brake_ratio_full + 0.04], then 5 terms each on
 // clear_ratio [-1, 2] and stopping_error_m [-3, 3], 3 on heading_rad
-// [-0.1, 0.1] and 5 on turn_ratio [-1.5, 1.5]: 750 cells.
+// [-0.1, 0.1], 2 on friction [0.3, 0.82] and 5 on turn_ratio [-1.5, 1.5]:
+// 1,500 cells.
 std::vector<Axis> label_input_axes();
 
 // Up to this brake_ratio the surface is wholly in its "braking suffices"

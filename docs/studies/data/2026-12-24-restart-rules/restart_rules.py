@@ -101,3 +101,22 @@ for R in (1, 2, 3, 4):
     for frac in (0.01, 0.03, 0.05, 0.1):
         l, sv, by = replay(stall(frac, 60) if frac != 0.01 else none, R)
         print(f"restarts {R}, stall fraction {frac}: loses {l} rescues {by}, saves {sv:.0f} CPU s ({100*sv/all_cpu:.1f}% of the grid's search CPU)")
+
+# What the polish and the 1 ms re-ranking rescue where no search found a feasible member.
+timing_by_case = {int(t["case_index"]): t for t in timing}
+never = by_polish = by_reference = 0
+other_s = 0.0
+for r in summ:
+    ci = int(r["case_index"])
+    h = f["cases"]["%06d" % ci]["history"]
+    if r["polish_evaluations"] == 0 or h["best_feasible"][()].any():
+        continue
+    never += 1
+    t = timing_by_case[ci]
+    other_s += float(t["wall_time_s"] - t["search_time_s"])
+    if r["success"]:
+        by_polish += bool(r["polished"])
+        by_reference += not bool(r["polished"])
+print(f"{never} polished cases in which no search found a feasible member: successes {by_polish} through the "
+      f"polish, {by_reference} through the 1 ms re-ranking; their time outside the search {other_s:.0f} s of "
+      f"{float(timing['wall_time_s'].sum()):.0f} s")

@@ -177,6 +177,11 @@ TEST_CASE("label surface: past the obstacle the brake is its friction term's, th
     CHECK(c.values[before * 2 + 1] == Approx(0.4));
     CHECK(c.values[before * 2] == Approx(0.0).margin(1e-12));
   }
+  // A friction term whose own labels weigh less than the minimum takes the pooled brake.
+  const std::vector<double> w = {1.0, 0.2, 1.0, 1.0};
+  const fz::LabelCells thin = fz::label_cells(axes, x, demand, brake, w, fz::CascadeLaw{}, 0.5);
+  CHECK(thin.values[past_high * 2 + 1] == Approx(0.0));
+  CHECK(thin.values[past_low * 2 + 1] == Approx(0.8 * 0.2 / 1.2));
 }
 
 TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {

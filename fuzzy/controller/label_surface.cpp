@@ -78,8 +78,8 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       double w = 0.0, demand_sum = 0.0, brake_sum = 0.0;
       for (std::size_t k = d; k < d + terms; ++k) w += weight[k], demand_sum += sum[k * 2], brake_sum += sum[k * 2 + 1];
       for (std::size_t k = d; k < d + terms; ++k) {
-        // The pooled weight with the cell's own mean brake (the pooled mean where the cell has none).
-        sum[k * 2 + 1] = past && weight[k] > 0.0 ? sum[k * 2 + 1] / weight[k] * w : brake_sum;
+        // The pooled weight with the cell's own mean brake (the pooled mean where its own labels weigh too little).
+        sum[k * 2 + 1] = past && weight[k] >= min_weight ? sum[k * 2 + 1] / weight[k] * w : brake_sum;
         sum[k * 2] = demand_sum;
         weight[k] = w;
       }

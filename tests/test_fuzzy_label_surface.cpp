@@ -184,30 +184,6 @@ TEST_CASE("label surface: past the obstacle the brake is its friction term's, th
   CHECK(thin.values[past_low * 2 + 1] == Approx(0.8 * 0.2 / 1.2));
 }
 
-TEST_CASE("label surface: before the obstacle the high-friction term's demand is its own", "[fuzzy][fit]") {
-  // Before the obstacle (clear_ratio 0.5), a dry plan pushes gently (0.2) and
-  // an icy one hard (1.0), each with labels of 30 samples' weight.
-  const std::vector<fz::Axis> axes = fz::label_input_axes();
-  const std::vector<double> x = {2.0, 0.5, 0.0, 0.0, 1.0, 0.0,  //
-                                 2.0, 0.5, 0.0, 0.0, 0.1, 0.0};
-  const std::vector<double> demand = {0.2, 1.0}, brake = {0.0, 0.0};
-  const fz::CascadeLaw prior;
-  const auto rule = [&](double a) { return std::clamp(a + prior.yaw_gain * a, -1.0, 1.0); };  // at turn_ratio 0
-  const std::vector<double> w = {fz::own_demand_min_weight, fz::own_demand_min_weight};
-  const fz::LabelCells c = fz::label_cells(axes, x, demand, brake, w, prior, 0.5);
-  const std::size_t high = cell_at(c, {1.04, 0.5, 0.0, 0.0, 0.82, 0.0});
-  const std::size_t low = cell_at(c, {1.04, 0.5, 0.0, 0.0, 0.3, 0.0});
-  CHECK(c.values[high * 2] == Approx(rule(0.2)));  // its own
-  CHECK(c.values[low * 2] == Approx(rule(0.6)));   // both terms' mean
-  CHECK(c.weight[high] == Approx(2.0 * fz::own_demand_min_weight));
-  // Below the minimum weight the high term takes the pooled demand too.
-  const std::vector<double> thin_w = {0.9 * fz::own_demand_min_weight, fz::own_demand_min_weight};
-  const fz::LabelCells thin = fz::label_cells(axes, x, demand, brake, thin_w, prior, 0.5);
-  const double pooled = (0.9 * 0.2 + 1.0) / 1.9;
-  CHECK(thin.values[high * 2] == Approx(rule(pooled)));
-  CHECK(thin.values[low * 2] == Approx(rule(pooled)));
-}
-
 TEST_CASE("label surface: the fitted rulebase answers each labelled cell's mean at its centre", "[fuzzy][fit]") {
   fz::TrainingSet set;
   test::add_cases(set, 1);

@@ -67,10 +67,9 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       sum[cell * 2 + 1] += w * brake[s];
     }
   }
-  // The friction terms of a cell share its labels, except the brake past the
-  // obstacle (clear_ratio's lowest term) and the high-friction term's demand
-  // before it (the header says why). friction is the last demand input: its
-  // terms are neighbours (stride 1), the highest last.
+  // The friction terms of a cell share its labels, the brake past the
+  // obstacle (clear_ratio's lowest term) excepted (the header says why).
+  // friction is the last demand input: its terms are neighbours (stride 1).
   {
     constexpr std::size_t friction = nd - 1;
     const std::size_t terms = axes[friction].n;
@@ -79,11 +78,9 @@ LabelCells label_cells(const std::vector<Axis>& axes, std::span<const double> x,
       double w = 0.0, demand_sum = 0.0, brake_sum = 0.0;
       for (std::size_t k = d; k < d + terms; ++k) w += weight[k], demand_sum += sum[k * 2], brake_sum += sum[k * 2 + 1];
       for (std::size_t k = d; k < d + terms; ++k) {
-        // The pooled weight with the cell's own mean (the pooled mean where its own labels weigh too little).
-        const bool own_brake = past && weight[k] >= min_weight;
-        const bool own_demand = !past && k == d + terms - 1 && weight[k] >= own_demand_min_weight;
-        sum[k * 2 + 1] = own_brake ? sum[k * 2 + 1] / weight[k] * w : brake_sum;
-        sum[k * 2] = own_demand ? sum[k * 2] / weight[k] * w : demand_sum;
+        // The pooled weight with the cell's own mean brake (the pooled mean where its own labels weigh too little).
+        sum[k * 2 + 1] = past && weight[k] >= min_weight ? sum[k * 2 + 1] / weight[k] * w : brake_sum;
+        sum[k * 2] = demand_sum;
         weight[k] = w;
       }
     }

@@ -44,22 +44,11 @@
 // stop short of the lane centre, and a friction estimate 20% high made the
 // car brake less on snow and ice. So the cells past the obstacle take the brake
 // of their own friction term (snow and ice below 0.3, dry and wet above 0.82:
-// the surfaces' peak friction). It drives 159 of the 162 scenarios that the
-// optimiser solves on grids/train.toml (153 pooled), and under a friction
-// estimate 20% high 89 of grids/learn.toml's 95 (69)
-// (docs/studies/2026-12-24-friction-brake.md).
-//
-// Why the high-friction term's own demand before the obstacle: snow and ice
-// plans push to the label limit of 1.25 from far out, because a car on them
-// needs yaw beyond its path; pooled with them, a dry or wet car swerved near
-// the friction limit at once whatever its gap, where its own plans swerve
-// gently when they have room (the swerve peak-a_y ratio to the optimiser
-// 1.135 on grids/train.toml; 1.045 with the term's own demand, no success
-// lost). The low-friction term keeps the pooled demand: with its own, a car
-// whose actuators lag 100 ms yaws off the road on snow. The term's own demand
-// only where its labels weigh at least own_demand_min_weight, the pooled one
-// otherwise (docs/studies/2026-12-24-dry-demand.md). Elsewhere both friction
-// terms take the labels of both, so the friction splits no other cell's data.
+// the surfaces' peak friction); everywhere else, and for the demand, both
+// friction terms take the labels of both, so the friction splits no other
+// cell's data. It drives 159 of the 162 scenarios that the optimiser solves on
+// grids/train.toml (153 pooled), and under a friction estimate 20% high 89 of
+// grids/learn.toml's 95 (69) (docs/studies/2026-12-24-friction-brake.md).
 //
 // Why not the steer itself: a cell's mean steer has no yaw feedback, and
 // the plan's first commands are gentle where the plan relies on what
@@ -108,13 +97,6 @@ std::vector<Axis> label_input_axes();
 // is less often blended into a swerve that does not settle
 // (docs/studies/2026-12-22-low-friction.md).
 inline constexpr double brake_ratio_full = 1.0;
-
-// The weight (in samples: 30 are 1.5 s of trajectory) of its own labels from
-// which the high-friction term takes its own demand before the obstacle.
-// 10 to 40 drive the same training scenarios; at 2 (the cells' min_weight)
-// one fewer of grids/learn.toml's and two of grids/train.toml's
-// (docs/studies/2026-12-24-dry-demand.md).
-inline constexpr double own_demand_min_weight = 30.0;
 
 struct LabelCells {
   std::vector<double> centres;   // cells x inputs, row-major (cell_centres order)

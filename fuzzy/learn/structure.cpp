@@ -89,8 +89,8 @@ const std::array<Structure, 3> registry{{
      "each cell's lateral-acceleration demand and brake from the optimiser's labels there (or in the nearest labelled "
      "cell), the demand steered for through the cascade's yaw loop where braking does not suffice (inputs "
      "brake_ratio,clear_ratio,stopping_error_m,"
-     "heading_rad,friction,turn_ratio; the friction terms apart only for the brake past the obstacle and the "
-     "high-friction term's demand before it; the cascade law only where a brake_ratio term has no label)",
+     "heading_rad,friction,turn_ratio; the friction terms apart only for the brake past the obstacle; the cascade "
+     "law only where a brake_ratio term has no label)",
      "Mamdani controller fitted by swerve fit (each cell's lateral demand and brake what the optimiser's plans achieve "
      "over their next push there, or in the nearest labelled cell; the demand steered for by a yaw loop where braking "
      "does not suffice); inputs "

@@ -240,8 +240,8 @@ TEST_CASE("grid: the training grids share no scenario with the held-out one", "[
   const Grid tune = read_grid_file(dir + "train_tune.toml");
   CHECK(tune.cases.size() == 217);
   CHECK(read_grid_file(dir + "train.toml").cases.size() == 169);
-  for (const char* f :
-       {"train.toml", "train_swerve.toml", "train_tune.toml", "learn.toml", "learn_actuators.toml", "band.toml"}) {
+  for (const char* f : {"train.toml", "train_swerve.toml", "train_tune.toml", "learn.toml", "learn_actuators.toml",
+                        "learn_tight.toml", "learn_tight_actuators.toml", "band.toml"}) {
     INFO(f);
     for (const CaseSpec& t : read_grid_file(dir + f).cases)
       for (const CaseSpec& h : heldout.cases)

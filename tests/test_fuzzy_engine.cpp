@@ -135,6 +135,27 @@ TEST_CASE("weighted average of Constant consequents is the activation-weighted m
   CHECK(e.process(std::vector<double>{a})[0] == Approx((0.75 * 1.0 + 0.125 * 9.0) / (0.75 + 0.125)));
 }
 
+TEST_CASE("a term of membership 0 skips only the conjunctions that read it unnegated", "[fuzzy]") {
+  // At a = 0 the term high has membership exactly 0: the rule that reads it
+  // alone cannot fire, and process() skips it unread; the rule that reads
+  // it negated (1) and the disjunction (max(0, 1)) still fire.
+  fz::OutputVariable w;
+  w.name = "w";
+  w.minimum = 0.0;
+  w.maximum = 10.0;
+  w.terms = {{"one", fz::Constant{1.0}}, {"five", fz::Constant{5.0}}, {"nine", fz::Constant{9.0}}};
+  w.defuzzifier = fz::Defuzzifier::weighted_average;
+  fz::RuleBlock block;
+  block.rules = {fz::conjunction_rule({{0, 0}, {0, 1, true}}, {{0, 0}}),  // low and not high: 1
+                 fz::conjunction_rule({{0, 1}}, {{0, 1}}),                // high: 0, skipped
+                 fz::disjunction_rule({{0, 1}, {0, 0}}, {{0, 2}})};       // high or low: 1
+  fz::Engine e("skips", {unit_input()}, {w}, {block});
+  CHECK(e.process(std::vector<double>{0.0})[0] == Approx((1.0 + 9.0) / 2.0));
+  // Where high is not 0 the second rule fires too.
+  const double a = 0.5;  // low 0.5, high 0.5
+  CHECK(e.process(std::vector<double>{a})[0] == Approx((0.5 * 1.0 + 0.5 * 5.0 + 0.5 * 9.0) / 1.5));
+}
+
 TEST_CASE("a rule activated below fuzzylite's 1e-6 tolerance does not fire", "[fuzzy]") {
   fz::Engine e = two_rule_engine(100, 5e-7);
   CHECK(e.process(std::vector<double>{0.5})[0] == -1.0);

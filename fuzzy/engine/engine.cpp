@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -214,6 +215,16 @@ void Engine::compile() {
       rules_.push_back(c);
     }
   }
+  rule_words_ = (rules_.size() + 63) / 64;
+  term_rules_.assign(input_shapes_.size() * rule_words_, 0);
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    if (!rules_[r].min_chain) continue;
+    for (std::uint32_t k = rules_[r].op_begin; k < rules_[r].op_end; ++k) {
+      const std::uint32_t op = ops_[k];
+      if (op == op_and || (op & negated_bit)) continue;
+      term_rules_[op * rule_words_ + r / 64] |= std::uint64_t{1} << (r % 64);
+    }
+  }
 
   // Outputs: term folding and centroid tables.
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
@@ -259,6 +270,7 @@ Workspace Engine::make_workspace() const {
   ws.degree_.assign(output_shapes_.size(), -1.0);
   ws.entries_.assign(entry_capacity_, {});
   ws.fired_.assign(outputs_.size(), 0);
+  ws.ruled_out_.assign(rule_words_, 0);
   ws.sum_.assign(outputs_.size(), 0.0);
   ws.weights_.assign(outputs_.size(), 0.0);
   ws.y_.assign(max_resolution_, 0.0);
@@ -279,7 +291,7 @@ std::span<const double> Engine::process(std::span<const double> inputs) {
 void Engine::process(const double* inputs, double* outputs, Workspace& ws) const {
   if (ws.mu_.size() != input_shapes_.size() || ws.degree_.size() != output_shapes_.size() ||
       ws.entries_.size() != entry_capacity_ || ws.y_.size() < max_resolution_ || ws.stack_.size() < stack_depth_ ||
-      ws.last_.size() != outputs_.size()) {
+      ws.last_.size() != outputs_.size() || ws.ruled_out_.size() != rule_words_) {
     throw std::invalid_argument(fmt::format("engine '{}': workspace was made by another engine", name_));
   }
   // Fuzzify: every input term once.
@@ -289,6 +301,12 @@ void Engine::process(const double* inputs, double* outputs, Workspace& ws) const
     for (std::uint32_t t = in.term_begin; t < in.term_end; ++t) {
       ws.mu_[t] = membership(input_shapes_[t], x);
     }
+  }
+  std::fill(ws.ruled_out_.begin(), ws.ruled_out_.end(), 0);
+  for (std::size_t t = 0; t < ws.mu_.size(); ++t) {
+    if (ws.mu_[t] != 0.0) continue;
+    const std::uint64_t* bits = term_rules_.data() + t * rule_words_;
+    for (std::size_t w = 0; w < rule_words_; ++w) ws.ruled_out_[w] |= bits[w];
   }
   std::fill(ws.degree_.begin(), ws.degree_.end(), -1.0);
   std::fill(ws.fired_.begin(), ws.fired_.end(), 0u);
@@ -300,56 +318,61 @@ void Engine::process(const double* inputs, double* outputs, Workspace& ws) const
     return (op & negated_bit) ? 1.0 - mu : mu;
   };
 
-  for (const CompiledRule& rule : rules_) {
-    double activation;
-    const std::uint32_t* op = ops_.data() + rule.op_begin;
-    const std::uint32_t* const end = ops_.data() + rule.op_end;
-    if (rule.min_chain) {
-      double m = value(*op++);
-      bool dead = false;
-      for (; op != end; ++op) {
-        if (*op == op_and) continue;
-        m = fl_min(m, value(*op));
-        // The minimum only falls, so once weight * m cannot fire it never will.
-        if (m == m && !fires(rule.weight * m)) {
-          dead = true;
-          break;
+  for (std::size_t w = 0; w < rule_words_; ++w) {
+    for (std::uint64_t live = ~ws.ruled_out_[w]; live != 0; live &= live - 1) {
+      const std::size_t r = w * 64 + static_cast<std::size_t>(std::countr_zero(live));
+      if (r >= rules_.size()) break;
+      const CompiledRule& rule = rules_[r];
+      double activation;
+      const std::uint32_t* op = ops_.data() + rule.op_begin;
+      const std::uint32_t* const end = ops_.data() + rule.op_end;
+      if (rule.min_chain) {
+        double m = value(*op++);
+        bool dead = false;
+        for (; op != end; ++op) {
+          if (*op == op_and) continue;
+          m = fl_min(m, value(*op));
+          // The minimum only falls, so once weight * m cannot fire it never will.
+          if (m == m && !fires(rule.weight * m)) {
+            dead = true;
+            break;
+          }
         }
-      }
-      if (dead) continue;
-      activation = rule.weight * m;
-    } else {
-      std::size_t top = 0;
-      for (; op != end; ++op) {
-        if (*op == op_and) {
-          --top;
-          ws.stack_[top - 1] = compute(rule.conjunction, ws.stack_[top - 1], ws.stack_[top]);
-        } else if (*op == op_or) {
-          --top;
-          ws.stack_[top - 1] = compute(rule.disjunction, ws.stack_[top - 1], ws.stack_[top]);
-        } else {
-          ws.stack_[top++] = value(*op);
-        }
-      }
-      activation = rule.weight * ws.stack_[0];
-    }
-    if (!fires(activation)) continue;
-
-    for (std::uint32_t k = rule.conclusion_begin; k < rule.conclusion_end; ++k) {
-      const CompiledConclusion& c = conclusions_[k];
-      const CompiledOutput& out = c_outputs_[c.output];
-      if (outputs_[c.output].defuzzifier == Defuzzifier::weighted_average) {
-        // fuzzylite: z = term->tsukamoto(w) = the Constant's value.
-        const double z = std::get<Constant>(output_shapes_[c.term]).value;
-        ws.sum_[c.output] += activation * z;
-        ws.weights_[c.output] += activation;
-      } else if (out.fold_terms) {
-        double& d = ws.degree_[c.term];
-        d = std::max(d, activation);
+        if (dead) continue;
+        activation = rule.weight * m;
       } else {
-        ws.entries_[out.entry_begin + ws.fired_[c.output]] = {c.term, rule.implication, activation};
+        std::size_t top = 0;
+        for (; op != end; ++op) {
+          if (*op == op_and) {
+            --top;
+            ws.stack_[top - 1] = compute(rule.conjunction, ws.stack_[top - 1], ws.stack_[top]);
+          } else if (*op == op_or) {
+            --top;
+            ws.stack_[top - 1] = compute(rule.disjunction, ws.stack_[top - 1], ws.stack_[top]);
+          } else {
+            ws.stack_[top++] = value(*op);
+          }
+        }
+        activation = rule.weight * ws.stack_[0];
       }
-      ++ws.fired_[c.output];
+      if (!fires(activation)) continue;
+
+      for (std::uint32_t k = rule.conclusion_begin; k < rule.conclusion_end; ++k) {
+        const CompiledConclusion& c = conclusions_[k];
+        const CompiledOutput& out = c_outputs_[c.output];
+        if (outputs_[c.output].defuzzifier == Defuzzifier::weighted_average) {
+          // fuzzylite: z = term->tsukamoto(w) = the Constant's value.
+          const double z = std::get<Constant>(output_shapes_[c.term]).value;
+          ws.sum_[c.output] += activation * z;
+          ws.weights_[c.output] += activation;
+        } else if (out.fold_terms) {
+          double& d = ws.degree_[c.term];
+          d = std::max(d, activation);
+        } else {
+          ws.entries_[out.entry_begin + ws.fired_[c.output]] = {c.term, rule.implication, activation};
+        }
+        ++ws.fired_[c.output];
+      }
     }
   }
 

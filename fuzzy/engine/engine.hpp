@@ -46,7 +46,8 @@ class Workspace {
   };
   std::vector<Entry> entries_;  // per output, in firing order (non-max aggregation)
   std::vector<std::uint32_t> fired_;
-  std::vector<double> sum_, weights_;  // weighted average
+  std::vector<std::uint64_t> ruled_out_;  // per rule, set when a zero term rules it out
+  std::vector<double> sum_, weights_;     // weighted average
   std::vector<double> y_;
   std::vector<double> last_, previous_;
   std::vector<double> out_;
@@ -122,6 +123,12 @@ class Engine {
   static constexpr std::uint32_t op_or = 0xFFFFFFFFu;
   std::vector<std::uint32_t> ops_;
   std::vector<CompiledRule> rules_;
+  // Per input term, a bitset over rules_ (rule_words_ words): the min-chain
+  // rules that read the term unnegated. Where its membership is exactly 0
+  // their minimum is 0 and they cannot fire, so process() visits only the
+  // rules no zero term rules out (in rule order: every sum stays the same).
+  std::vector<std::uint64_t> term_rules_;
+  std::size_t rule_words_ = 0;
   std::vector<CompiledConclusion> conclusions_;
   std::vector<CompiledOutput> c_outputs_;
   std::vector<Shape> output_shapes_;

@@ -238,6 +238,13 @@ void @restart(@state* state) {
   for (o = 0; o < @OUTPUTS; ++o) state->last[o] = state->previous[o] = NAN;
 }
 
+/* The index of the lowest set bit of a nonzero 32-bit word (de Bruijn). */
+static unsigned lowest_bit(unsigned long x) {
+  static const unsigned char position[32] = {0,  1,  28, 2,  29, 14, 24, 3, 30, 22, 20, 15, 25, 17, 4,  8,
+                                             31, 27, 13, 23, 21, 19, 16, 7, 26, 12, 18, 6,  11, 5,  10, 9};
+  return position[(((x & (0ul - x)) * 0x077CB531ul) & 0xFFFFFFFFul) >> 27];
+}
+
 static real value(const real* mu, unsigned op) {
   return (op & NEGATED) ? 1 - mu[op & ~NEGATED] : mu[op & ~NEGATED];
 }
@@ -290,19 +297,30 @@ void @process(const @real in[@INPUTS], @real out[@OUTPUTS], @state* state) {
   real sum[@OUTPUTS], weights[@OUTPUTS];
   real y[RESOLUTION];
   real stack[STACK] = {0};
+  /* A term whose membership is exactly 0 rules out the min-chain rules that
+     read it unnegated (term_rules): their minimum is 0, so they cannot fire.
+     The others are visited in rule order, so every sum is the engine's. */
+  unsigned long ruled_out[RULE_WORDS], live;
   int i, o;
-  unsigned t, r, k;
+  unsigned t, r, k, w;
+  for (w = 0; w < RULE_WORDS; ++w) ruled_out[w] = 0;
   for (i = 0; i < @INPUTS; ++i) {
     const real x = inputs[i].lock_range ? bound(in[i], inputs[i].minimum, inputs[i].maximum) : in[i];
     for (t = inputs[i].term_begin; t < inputs[i].term_end; ++t) {
       mu[t] = membership(input_terms[t].kind, input_parameters + input_terms[t].first, input_terms[t].count, x);
+      if (mu[t] == 0)
+        for (w = 0; w < RULE_WORDS; ++w) ruled_out[w] |= term_rules[t * RULE_WORDS + w];
     }
   }
   for (t = 0; t < OUTPUT_TERMS; ++t) degree[t] = -1;
   for (o = 0; o < @OUTPUTS; ++o) fired[o] = 0, sum[o] = 0, weights[o] = 0;
 
-  for (r = 0; r < RULES; ++r) {
-    const struct rule* rule = &rules[r];
+  for (w = 0; w < RULE_WORDS; ++w)
+  for (live = ~ruled_out[w] & 0xFFFFFFFFul; live != 0; live &= live - 1) {
+    const struct rule* rule;
+    r = w * 32 + lowest_bit(live);
+    if (r >= RULES) break;
+    rule = &rules[r];
     const unsigned* op = ops + rule->op_begin;
     const unsigned* const end = ops + rule->op_end;
     real activation;
@@ -416,6 +434,7 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
   // Rules as Engine::compile builds them.
   std::vector<unsigned> ops, conclusion_output, conclusion_term;
   std::vector<std::string> rules;
+  std::vector<std::pair<unsigned, std::size_t>> rule_terms;  // (input term, rule) of every unnegated min-chain read
   std::vector<std::size_t> conclusions_per_output(e.outputs().size(), 0);
   std::vector<int> implication_of(e.outputs().size(), -1);
   std::vector<unsigned> output_term_begin;
@@ -455,10 +474,14 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
         conclusion_output.push_back(static_cast<unsigned>(c.output));
         conclusion_term.push_back(output_term_begin[c.output] + static_cast<unsigned>(c.term));
       }
+      const bool min_chain = chain && block.conjunction == TNorm::minimum;
+      if (min_chain)
+        for (std::size_t k = op_begin; k < ops.size(); ++k)
+          if (ops[k] != op_and && !(ops[k] & negated_bit)) rule_terms.push_back({ops[k], rules.size()});
       rules.push_back(fmt::format("{{{}u, {}u, {}u, {}u, {}, {}, {}, {}, {}}}", op_begin, ops.size(), conclusion_begin,
                                   conclusion_output.size(), lit(rule.weight), static_cast<int>(block.conjunction),
                                   static_cast<int>(block.disjunction), static_cast<int>(block.implication),
-                                  chain && block.conjunction == TNorm::minimum ? 1 : 0));
+                                  min_chain ? 1 : 0));
     }
   }
 
@@ -510,6 +533,11 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
         lit(v.maximum), lit(v.default_value), v.lock_range ? 1 : 0, v.lock_previous ? 1 : 0, v.name));
   }
 
+  // term_rules: per input term, a 32-bit-word bitset over the rules.
+  const std::size_t rule_words = std::max<std::size_t>((rules.size() + 31) / 32, 1);
+  std::vector<unsigned long> term_rules(std::max<std::size_t>(input_terms.size(), 1) * rule_words, 0);
+  for (const auto& [term, rule] : rule_terms) term_rules[term * rule_words + rule / 32] |= 1ul << (rule % 32);
+
   const std::string p(prefix);
   const std::string real_type(to_string(real));
   std::string upper = p;
@@ -551,9 +579,10 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
   }
   s += fmt::format(
       "\n#define INPUT_TERMS {}\n#define OUTPUT_TERMS {}\n#define RULES {}\n#define ENTRIES {}\n"
-      "#define RESOLUTION {}\n#define STACK {}\n#define AND {}u\n#define OR {}u\n#define NEGATED {}u\n\n",
+      "#define RESOLUTION {}\n#define STACK {}\n#define AND {}u\n#define OR {}u\n#define NEGATED {}u\n"
+      "#define RULE_WORDS {}\n\n",
       std::max<std::size_t>(input_terms.size(), 1), std::max<unsigned>(output_terms, 1), rules.size(),
-      std::max<std::size_t>(entries, 1), resolution, stack_depth, op_and, op_or, negated_bit);
+      std::max<std::size_t>(entries, 1), resolution, stack_depth, op_and, op_or, negated_bit, rule_words);
   s += fmt::format("const char* const {}_input_names[{}] = {{{}}};\n", p, e.inputs().size(), quoted_names(e.inputs()));
   s += fmt::format("const char* const {}_output_names[{}] = {{{}}};\n\n", p, e.outputs().size(),
                    quoted_names(e.outputs()));
@@ -577,6 +606,7 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
   s += table("real", "input_parameters", input_parameters, lit);
   s += table("unsigned", "ops", ops, uint);
   s += table("struct rule", "rules", rules, [](const std::string& x) { return x; });
+  s += table("unsigned long", "term_rules", term_rules, [](unsigned long v) { return fmt::format("0x{:x}ul", v); });
   s += table("unsigned", "conclusion_output", conclusion_output, uint);
   s += table("unsigned", "conclusion_term", conclusion_term, uint);
   s += table("struct output", "outputs", outputs, [](const std::string& x) { return x; });

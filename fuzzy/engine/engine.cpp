@@ -288,73 +288,69 @@ std::span<const double> Engine::process(std::span<const double> inputs) {
   return own_.out_;
 }
 
+// The rule's activation, weight x antecedent degree; 0 once a Minimum
+// conjunction can no longer fire.
+double Engine::rule_activation(const CompiledRule& rule, Workspace& ws) const {
+  const auto value = [&](std::uint32_t op) {
+    const double mu = ws.mu_[op & ~negated_bit];
+    return (op & negated_bit) ? 1.0 - mu : mu;
+  };
+  const std::uint32_t* op = ops_.data() + rule.op_begin;
+  const std::uint32_t* const end = ops_.data() + rule.op_end;
+  if (rule.min_chain) {
+    double m = value(*op++);
+    for (; op != end; ++op) {
+      if (*op == op_and) continue;
+      m = fl_min(m, value(*op));
+      // The minimum only falls, so once weight * m cannot fire it never will.
+      if (m == m && !fires(rule.weight * m)) return 0.0;
+    }
+    return rule.weight * m;
+  }
+  std::size_t top = 0;
+  for (; op != end; ++op) {
+    if (*op == op_and) {
+      --top;
+      ws.stack_[top - 1] = compute(rule.conjunction, ws.stack_[top - 1], ws.stack_[top]);
+    } else if (*op == op_or) {
+      --top;
+      ws.stack_[top - 1] = compute(rule.disjunction, ws.stack_[top - 1], ws.stack_[top]);
+    } else {
+      ws.stack_[top++] = value(*op);
+    }
+  }
+  return rule.weight * ws.stack_[0];
+}
+
 void Engine::process(const double* inputs, double* outputs, Workspace& ws) const {
   if (ws.mu_.size() != input_shapes_.size() || ws.degree_.size() != output_shapes_.size() ||
       ws.entries_.size() != entry_capacity_ || ws.y_.size() < max_resolution_ || ws.stack_.size() < stack_depth_ ||
       ws.last_.size() != outputs_.size() || ws.ruled_out_.size() != rule_words_) {
     throw std::invalid_argument(fmt::format("engine '{}': workspace was made by another engine", name_));
   }
-  // Fuzzify: every input term once.
+  // Fuzzify: every input term once; a term of membership 0 rules out its rules.
+  std::fill(ws.ruled_out_.begin(), ws.ruled_out_.end(), 0);
   for (std::size_t i = 0; i < c_inputs_.size(); ++i) {
     const CompiledInput& in = c_inputs_[i];
     const double x = in.lock_range ? bound(inputs[i], in.minimum, in.maximum) : inputs[i];
     for (std::uint32_t t = in.term_begin; t < in.term_end; ++t) {
       ws.mu_[t] = membership(input_shapes_[t], x);
+      if (ws.mu_[t] != 0.0) continue;
+      const std::uint64_t* bits = term_rules_.data() + t * rule_words_;
+      for (std::size_t w = 0; w < rule_words_; ++w) ws.ruled_out_[w] |= bits[w];
     }
-  }
-  std::fill(ws.ruled_out_.begin(), ws.ruled_out_.end(), 0);
-  for (std::size_t t = 0; t < ws.mu_.size(); ++t) {
-    if (ws.mu_[t] != 0.0) continue;
-    const std::uint64_t* bits = term_rules_.data() + t * rule_words_;
-    for (std::size_t w = 0; w < rule_words_; ++w) ws.ruled_out_[w] |= bits[w];
   }
   std::fill(ws.degree_.begin(), ws.degree_.end(), -1.0);
   std::fill(ws.fired_.begin(), ws.fired_.end(), 0u);
   std::fill(ws.sum_.begin(), ws.sum_.end(), 0.0);
   std::fill(ws.weights_.begin(), ws.weights_.end(), 0.0);
 
-  const auto value = [&](std::uint32_t op) {
-    const double mu = ws.mu_[op & ~negated_bit];
-    return (op & negated_bit) ? 1.0 - mu : mu;
-  };
-
   for (std::size_t w = 0; w < rule_words_; ++w) {
     for (std::uint64_t live = ~ws.ruled_out_[w]; live != 0; live &= live - 1) {
       const std::size_t r = w * 64 + static_cast<std::size_t>(std::countr_zero(live));
       if (r >= rules_.size()) break;
       const CompiledRule& rule = rules_[r];
-      double activation;
-      const std::uint32_t* op = ops_.data() + rule.op_begin;
-      const std::uint32_t* const end = ops_.data() + rule.op_end;
-      if (rule.min_chain) {
-        double m = value(*op++);
-        bool dead = false;
-        for (; op != end; ++op) {
-          if (*op == op_and) continue;
-          m = fl_min(m, value(*op));
-          // The minimum only falls, so once weight * m cannot fire it never will.
-          if (m == m && !fires(rule.weight * m)) {
-            dead = true;
-            break;
-          }
-        }
-        if (dead) continue;
-        activation = rule.weight * m;
-      } else {
-        std::size_t top = 0;
-        for (; op != end; ++op) {
-          if (*op == op_and) {
-            --top;
-            ws.stack_[top - 1] = compute(rule.conjunction, ws.stack_[top - 1], ws.stack_[top]);
-          } else if (*op == op_or) {
-            --top;
-            ws.stack_[top - 1] = compute(rule.disjunction, ws.stack_[top - 1], ws.stack_[top]);
-          } else {
-            ws.stack_[top++] = value(*op);
-          }
-        }
-        activation = rule.weight * ws.stack_[0];
-      }
+      const double activation = rule_activation(rule, ws);
       if (!fires(activation)) continue;
 
       for (std::uint32_t k = rule.conclusion_begin; k < rule.conclusion_end; ++k) {

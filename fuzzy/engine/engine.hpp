@@ -106,6 +106,7 @@ class Engine {
   };
 
   void compile();
+  double rule_activation(const CompiledRule& rule, Workspace& ws) const;
   double defuzzify(std::size_t o, Workspace& ws) const;
   double centroid(std::size_t o, Workspace& ws) const;
 

@@ -69,9 +69,15 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   slip_90_rad_ = slip_at_force_fraction_rad(tyre_, 0.9);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
+  predictor_.reset();
+  if (cfg.actuators.delay_s > 0.0) predictor_.emplace(sc, cfg);
+  held_ = {};
 }
 
-Input FuzzyController::command(double, const State& sensed, const SensedObstacle& obstacle, double* log) {
+Input FuzzyController::command(double t_s, const State& sensed_now, const SensedObstacle& obstacle_now, double* log) {
+  // With a dead time, the features of the state the command will meet (dead_time.hpp).
+  const State sensed = predictor_ ? predictor_->predict(t_s, sensed_now, held_) : sensed_now;
+  const SensedObstacle obstacle = predictor_ ? obstacle_ahead(obstacle_now, predictor_->horizon_s()) : obstacle_now;
   const Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
   for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
   engine_.process(in_.data(), out_.data(), ws_);
@@ -84,7 +90,8 @@ Input FuzzyController::command(double, const State& sensed, const SensedObstacle
   const OutputScales k =
       binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
   const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
-  return to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
+  held_ = to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
+  return held_;
 }
 
 std::vector<std::string> FuzzyController::log_names() const {

@@ -11,12 +11,14 @@
 // brake_fraction (fractions of output_scales at the sensed speed and surface). Anything else is an
 // InputError naming the file and the variable.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fuzzy/controller/features.hpp"
 #include "fuzzy/engine/engine.hpp"
 #include "generator/replay/controller.hpp"
+#include "generator/replay/dead_time.hpp"
 
 namespace swerve::fuzzy {
 
@@ -49,6 +51,8 @@ class FuzzyController final : public Controller {
   TyreParams tyre_;
   double slip_90_rad_ = 0.0;
   Side side_ = Side::left;
+  std::optional<DeadTimePredictor> predictor_;  // the believed car's, when it has a dead time
+  Input held_{};                                // the last command given
 };
 
 // One FuzzyController per call, all sharing `engine` (which must outlive them).

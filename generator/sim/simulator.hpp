@@ -36,6 +36,9 @@ class Simulator {
 
   // Advance one step; `command` is the driver's wish for the end of the step.
   void step(const Input& command);
+  // Put the body where an observer says it is, the actuators as they are (a
+  // predictor's model corrected by what is sensed).
+  void set_state(const State& s) { state_ = s; }
 
   double time_s() const { return static_cast<double>(steps_) * step_s_; }
   double step_s() const { return step_s_; }

@@ -1,0 +1,35 @@
+#include "generator/replay/dead_time.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swerve {
+
+DeadTimePredictor::DeadTimePredictor(const Scenario& sc, const VehicleConfig& believed)
+    : horizon_s_(believed.actuators.delay_s),
+      horizon_steps_(static_cast<std::size_t>(std::lround(believed.actuators.delay_s / default_step_s))),
+      shadow_(Model::single_track, believed, sc.surface, sc.speed_mps, default_step_s, sc.start) {}
+
+State DeadTimePredictor::predict(double t_s, const State& sensed, const Input& held) {
+  if (horizon_steps_ == 0) return sensed;
+  // Bring the shadow's actuators to t_s under the command held since the last call.
+  while (shadow_.time_s() < t_s - 0.5 * default_step_s) shadow_.step(held);
+  shadow_.set_state(sensed);
+  Simulator ahead = shadow_;
+  // What reaches the wheels over the horizon left the controller before t_s:
+  // the wish fed here only enters the delay line.
+  for (std::size_t i = 0; i < horizon_steps_; ++i) ahead.step(held);
+  return ahead.state();
+}
+
+SensedObstacle obstacle_ahead(const SensedObstacle& o, double dt_s) {
+  if (!o.present || !(dt_s > 0.0)) return o;
+  SensedObstacle a = o;
+  const double t = o.decel_mps2 > 0.0 ? std::min(dt_s, o.speed_mps / o.decel_mps2) : dt_s;
+  a.rear_x_m += o.speed_mps * t - 0.5 * o.decel_mps2 * t * t;
+  a.speed_mps -= o.decel_mps2 * t;
+  if (t < dt_s) a.decel_mps2 = 0.0;
+  return a;
+}
+
+}  // namespace swerve

@@ -1,0 +1,44 @@
+#pragma once
+// The model half of a Smith predictor: what a controller with a known
+// actuator dead time sees instead of the sensed state. A command given now
+// reaches the wheels only after the dead time, so a state feedback that reads
+// the state of now answers a car that will have moved on; with the stiff
+// tyres of dry and wet roads and 100 ms of dead time, an inner yaw loop that
+// reads the yaw rate of now swings at about 2 Hz
+// (docs/studies/2026-12-24-dead-time.md). The predictor runs the car as the
+// controller believes it (its single-track model, its friction estimate, its
+// nominal tyre shape, its actuators) from the sensed state over the dead time,
+// under the commands already given and not yet at the wheels, which the
+// controller knows because it gave them; the controller then decides for the
+// state its command will meet. With no dead time it is the identity.
+#include <optional>
+
+#include "generator/replay/sensing.hpp"
+#include "generator/sim/scenario.hpp"
+#include "generator/sim/simulator.hpp"
+#include "generator/vehicle/params.hpp"
+
+namespace swerve {
+
+class DeadTimePredictor {
+ public:
+  // `believed`: the car as the controller believes it; `sc`: the scenario as
+  // sensed at t = 0 (its speed, surface and start).
+  DeadTimePredictor(const Scenario& sc, const VehicleConfig& believed);
+  double horizon_s() const { return horizon_s_; }
+  // The state the car will be in when a command given at t_s reaches the
+  // wheels. `held`: the command given at the previous call and held since
+  // (what the actuators were fed up to t_s). Calls come in time order.
+  State predict(double t_s, const State& sensed, const Input& held);
+
+ private:
+  double horizon_s_;
+  std::size_t horizon_steps_;
+  Simulator shadow_;  // fed the same commands as the car; its state reset to what is sensed at each call
+};
+
+// The obstacle after `dt_s` more at its sensed speed and deceleration (it
+// stops and stays stopped).
+SensedObstacle obstacle_ahead(const SensedObstacle& o, double dt_s);
+
+}  // namespace swerve

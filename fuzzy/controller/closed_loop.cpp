@@ -67,6 +67,7 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   vehicle_ = cfg.vehicle;
   tyre_ = cfg.surfaces.tyre(sc.surface, cfg.switches);
   slip_90_rad_ = slip_at_force_fraction_rad(tyre_, 0.9);
+  brake_max_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, tyre_.D);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
@@ -89,7 +90,17 @@ Input FuzzyController::command(double t_s, const State& sensed_now, const Sensed
   // then (no steer, no brake) rather than a NaN that would poison the model.
   const OutputScales k =
       binding_.fractions ? output_scales(sensed.vx_mps, tyre_.D, slip_90_rad_, vehicle_) : OutputScales{};
-  const double steer = k.steer_rad * out_[binding_.steer_output], brake = k.brake_n * out_[binding_.brake_output];
+  const double steer = k.steer_rad * out_[binding_.steer_output];
+  // A brake fraction of 1 or more asks at least the force that decelerates
+  // the car at mu g, which no brake exceeds: that is full braking, the
+  // actuator's maximum, with each axle held at its limit (ideal ABS), as
+  // brake-only brakes. The force mu m g alone brakes less than that where the
+  // brake split does not match the axle loads, and with a brake that builds
+  // up over 150 ms it reaches the limit later than brake-only does
+  // (docs/studies/2026-12-24-dead-time.md).
+  const double fraction = out_[binding_.brake_output];
+  const double brake =
+      binding_.fractions && fraction >= 1.0 ? std::max(brake_max_n_, k.brake_n * fraction) : k.brake_n * fraction;
   held_ = to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
   return held_;
 }

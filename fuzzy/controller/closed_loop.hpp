@@ -50,6 +50,7 @@ class FuzzyController final : public Controller {
   VehicleParams vehicle_;
   TyreParams tyre_;
   double slip_90_rad_ = 0.0;
+  double brake_max_n_ = 0.0;  // the actuator's full braking at the believed friction
   Side side_ = Side::left;
   std::optional<DeadTimePredictor> predictor_;  // the believed car's, when it has a dead time
   Input held_{};                                // the last command given

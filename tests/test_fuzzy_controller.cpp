@@ -1,0 +1,95 @@
+// The fuzzy controller as a driver: what its brake fractions command, and
+// that with a dead time it reads the state its command will meet.
+#include <fmt/format.h>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "fuzzy/controller/closed_loop.hpp"
+#include "fuzzy/io/fll.hpp"
+#include "generator/replay/sensing.hpp"
+
+using namespace swerve;
+namespace fz = swerve::fuzzy;
+
+namespace {
+
+// A one-rule controller: no steer and the same brake fraction whatever it senses.
+fz::Engine constant_brake(double brake_fraction) {
+  return fz::read_fll(fmt::format(R"(Engine: constant
+InputVariable: brake_ratio
+  range: 0 3
+  term: always Trapezoid -inf -inf inf inf
+OutputVariable: steer_fraction
+  range: -1 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  term: s Triangle -0.1 0 0.1
+OutputVariable: brake_fraction
+  range: -1 2
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0
+  term: b Triangle {} {} {}
+RuleBlock: rules
+  conjunction: Minimum
+  implication: Minimum
+  rule: if brake_ratio is always then steer_fraction is s and brake_fraction is b
+)",
+                                  brake_fraction - 0.1, brake_fraction, brake_fraction + 0.1),
+                      "constant.fll");
+}
+
+Scenario stopped_car_ahead(double gap_m) {
+  Scenario sc;
+  sc.speed_mps = 20.0;
+  sc.surface = Surface::dry;
+  Obstacle o;
+  o.gap_m = gap_m;
+  sc.obstacle = o;
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("fuzzy controller: a brake fraction of 1 or more is the actuator's full braking", "[fuzzy][controller]") {
+  const VehicleConfig cfg;
+  const Scenario sc = stopped_car_ahead(40.0);
+  const double mu = cfg.surfaces.tyre(sc.surface, cfg.switches).D;
+  const double mu_m_g = mu * cfg.vehicle.mass_kg * cfg.vehicle.gravity_mps2;
+  const double full_n = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, mu);
+  REQUIRE(full_n > mu_m_g);  // the brake split needs more than mu m g for both axles to reach their limit
+  const State s{0.0, 0.0, 0.0, sc.speed_mps, 0.0, 0.0};
+  for (const double fraction : {0.5, 0.98, 1.0, 1.25}) {
+    INFO(fraction);
+    const fz::Engine e = constant_brake(fraction);
+    fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
+    c.start(sc, cfg);
+    const Input u = c.command(0.0, s, sense_obstacle(sc, cfg.vehicle, 0.0), nullptr);
+    const double expected = fraction >= 1.0 ? std::max(full_n, fraction * mu_m_g) : fraction * mu_m_g;
+    CHECK(u.brake_n == Approx(expected).epsilon(1e-3));
+    CHECK(u.steer_rad == Approx(0.0).margin(1e-12));
+  }
+}
+
+TEST_CASE("fuzzy controller: with a dead time its features are those of the state one dead time on",
+          "[fuzzy][controller][dead_time]") {
+  VehicleConfig cfg;
+  const Scenario sc = stopped_car_ahead(40.0);
+  const fz::Engine e = constant_brake(0.5);
+  const State s{0.0, 0.0, 0.0, sc.speed_mps, 0.0, 0.0};
+  const SensedObstacle o = sense_obstacle(sc, cfg.vehicle, 0.0);
+  const auto gap_seen = [&](const VehicleConfig& believed) {
+    fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
+    std::vector<double> log(c.log_names().size());
+    c.start(sc, believed);
+    c.command(0.0, s, o, log.data());
+    return log[fz::feature_index("gap_m")];
+  };
+  const double now = gap_seen(cfg);
+  cfg.actuators.delay_s = 0.1;
+  // Nothing commanded before t = 0 reaches the wheels in the next 0.1 s: the car cruises on.
+  CHECK(gap_seen(cfg) == Approx(now - 0.1 * sc.speed_mps).margin(0.01));
+}

@@ -16,6 +16,7 @@
 #include "fuzzy/learn/wang_mendel.hpp"
 #include "generator/util/error.hpp"
 #include "grid_fixture.hpp"
+#include "tests/constant_controller.hpp"
 #include "tests/training_set_fixture.hpp"
 
 using namespace swerve;
@@ -97,37 +98,7 @@ TEST_CASE("closed-loop tuning lowers the closed-loop cost and is the same on 1 a
   CHECK(rules.tuned.cost <= rules.start.cost);
 }
 
-namespace {
-
-// A one-rule controller: the same steer and brake fractions whatever it senses.
-fz::Engine constant_controller(double steer_fraction, double brake_fraction) {
-  return fz::read_fll(fmt::format(R"(Engine: constant
-InputVariable: brake_ratio
-  range: 0 3
-  term: always Trapezoid -inf -inf inf inf
-OutputVariable: steer_fraction
-  range: -1 1
-  aggregation: Maximum
-  defuzzifier: Centroid 100
-  default: 0
-  term: s Triangle {0} {1} {2}
-OutputVariable: brake_fraction
-  range: -1 2
-  aggregation: Maximum
-  defuzzifier: Centroid 100
-  default: 0
-  term: b Triangle {3} {4} {5}
-RuleBlock: rules
-  conjunction: Minimum
-  implication: Minimum
-  rule: if brake_ratio is always then steer_fraction is s and brake_fraction is b
-)",
-                                  steer_fraction - 0.1, steer_fraction, steer_fraction + 0.1, brake_fraction - 0.1,
-                                  brake_fraction, brake_fraction + 0.1),
-                      "constant.fll");
-}
-
-}  // namespace
+using test::constant_controller;
 
 TEST_CASE("the closed-loop cost ranks a partial swerve above braking straight into the obstacle", "[fuzzy][fit]") {
   // 100 km/h on dry at 1.3 x the combined limit: braking alone cannot stop in time.

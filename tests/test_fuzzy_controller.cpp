@@ -1,46 +1,20 @@
 // The fuzzy controller as a driver: what its brake fractions command, and
 // that with a dead time it reads the state its command will meet.
-#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
 #include "fuzzy/controller/closed_loop.hpp"
-#include "fuzzy/io/fll.hpp"
 #include "generator/replay/sensing.hpp"
+#include "tests/constant_controller.hpp"
 
 using namespace swerve;
 namespace fz = swerve::fuzzy;
 
 namespace {
 
-// A one-rule controller: no steer and the same brake fraction whatever it senses.
-fz::Engine constant_brake(double brake_fraction) {
-  return fz::read_fll(fmt::format(R"(Engine: constant
-InputVariable: brake_ratio
-  range: 0 3
-  term: always Trapezoid -inf -inf inf inf
-OutputVariable: steer_fraction
-  range: -1 1
-  aggregation: Maximum
-  defuzzifier: Centroid 100
-  default: 0
-  term: s Triangle -0.1 0 0.1
-OutputVariable: brake_fraction
-  range: -1 2
-  aggregation: Maximum
-  defuzzifier: Centroid 100
-  default: 0
-  term: b Triangle {} {} {}
-RuleBlock: rules
-  conjunction: Minimum
-  implication: Minimum
-  rule: if brake_ratio is always then steer_fraction is s and brake_fraction is b
-)",
-                                  brake_fraction - 0.1, brake_fraction, brake_fraction + 0.1),
-                      "constant.fll");
-}
+fz::Engine constant_brake(double brake_fraction) { return test::constant_controller(0.0, brake_fraction); }
 
 Scenario stopped_car_ahead(double gap_m) {
   Scenario sc;

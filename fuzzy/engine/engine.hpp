@@ -77,7 +77,8 @@ class Engine {
   std::span<const double> process(std::span<const double> inputs);
   void restart() { own_.restart(); }
 
- private:
+  // The compiled program, for an exporter that writes the same evaluation out
+  // (fuzzy/io/c_export.cpp), so that it is built once, here.
   struct CompiledInput {
     std::uint32_t term_begin, term_end;
     double minimum, maximum;
@@ -105,6 +106,20 @@ class Engine {
     bool tabulated;
   };
 
+  // Postfix program: a proposition is its input-term index (| negated_bit);
+  // operators are op_and / op_or.
+  static constexpr std::uint32_t negated_bit = 1u << 30;
+  static constexpr std::uint32_t op_and = 0xFFFFFFFEu;
+  static constexpr std::uint32_t op_or = 0xFFFFFFFFu;
+  const std::vector<std::uint32_t>& program() const { return ops_; }
+  const std::vector<CompiledRule>& compiled_rules() const { return rules_; }
+  const std::vector<CompiledConclusion>& compiled_conclusions() const { return conclusions_; }
+  const std::vector<CompiledOutput>& compiled_outputs() const { return c_outputs_; }
+  const std::vector<double>& centroid_grid() const { return grid_x_; }  // per output from its grid_begin
+  std::size_t stack_depth() const { return stack_depth_; }
+  std::size_t entry_capacity() const { return entry_capacity_; }
+
+ private:
   void compile();
   double rule_activation(const CompiledRule& rule, Workspace& ws) const;
   double defuzzify(std::size_t o, Workspace& ws) const;
@@ -117,11 +132,6 @@ class Engine {
 
   std::vector<CompiledInput> c_inputs_;
   std::vector<Shape> input_shapes_;
-  // Postfix program: a proposition is its input-term index (| negated_bit);
-  // operators are op_and / op_or.
-  static constexpr std::uint32_t negated_bit = 1u << 30;
-  static constexpr std::uint32_t op_and = 0xFFFFFFFEu;
-  static constexpr std::uint32_t op_or = 0xFFFFFFFFu;
   std::vector<std::uint32_t> ops_;
   std::vector<CompiledRule> rules_;
   // Per input term, a bitset over rules_ (rule_words_ words): the min-chain

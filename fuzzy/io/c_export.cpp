@@ -30,7 +30,7 @@ namespace {
 
 constexpr std::size_t max_table_values = std::size_t{1} << 18;
 // Postfix operator codes; a proposition is its input-term index, | negated_bit.
-constexpr unsigned op_and = 0xFFFFFFFEu, op_or = 0xFFFFFFFFu, negated_bit = 1u << 30;
+constexpr unsigned op_and = Engine::op_and, op_or = Engine::op_or, negated_bit = Engine::negated_bit;
 
 // A literal of the chosen type that reads back as the same value (a float
 // table holds the double rounded to float).
@@ -431,72 +431,37 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
   }
   term_begin.push_back(static_cast<unsigned>(input_terms.size()));
 
-  // Rules as Engine::compile builds them.
-  std::vector<unsigned> ops, conclusion_output, conclusion_term;
+  // The engine's compiled rules, written out as they are.
+  const std::vector<unsigned> ops(e.program().begin(), e.program().end());
+  std::vector<unsigned> conclusion_output, conclusion_term;
+  for (const Engine::CompiledConclusion& c : e.compiled_conclusions()) {
+    conclusion_output.push_back(c.output);
+    conclusion_term.push_back(c.term);
+  }
   std::vector<std::string> rules;
   std::vector<std::pair<unsigned, std::size_t>> rule_terms;  // (input term, rule) of every unnegated min-chain read
-  std::vector<std::size_t> conclusions_per_output(e.outputs().size(), 0);
-  std::vector<int> implication_of(e.outputs().size(), -1);
-  std::vector<unsigned> output_term_begin;
-  unsigned output_terms = 0;
-  for (const OutputVariable& v : e.outputs()) {
-    output_term_begin.push_back(output_terms);
-    output_terms += static_cast<unsigned>(v.terms.size());
+  for (const Engine::CompiledRule& r : e.compiled_rules()) {
+    if (r.min_chain)
+      for (std::uint32_t k = r.op_begin; k < r.op_end; ++k)
+        if (ops[k] != op_and && !(ops[k] & negated_bit)) rule_terms.push_back({ops[k], rules.size()});
+    rules.push_back(fmt::format("{{{}u, {}u, {}u, {}u, {}, {}, {}, {}, {}}}", r.op_begin, r.op_end, r.conclusion_begin,
+                                r.conclusion_end, lit(r.weight), static_cast<int>(r.conjunction),
+                                static_cast<int>(r.disjunction), static_cast<int>(r.implication), r.min_chain ? 1 : 0));
   }
-  std::size_t stack_depth = 1;
-  for (const RuleBlock& block : e.rule_blocks()) {
-    for (const Rule& rule : block.rules) {
-      stack_depth = std::max(stack_depth, antecedent_depth(rule.antecedent));
-      const unsigned op_begin = static_cast<unsigned>(ops.size());
-      bool chain = rule.antecedent.size() % 2 == 1;
-      for (std::size_t k = 0; k < rule.antecedent.size(); ++k) {
-        const Token& token = rule.antecedent[k];
-        const bool want_proposition = k == 0 || k % 2 == 1;
-        chain = chain &&
-                (want_proposition ? token.kind == Token::Kind::proposition : token.kind == Token::Kind::conjunction);
-        if (token.kind == Token::Kind::conjunction)
-          ops.push_back(op_and);
-        else if (token.kind == Token::Kind::disjunction)
-          ops.push_back(op_or);
-        else {
-          const Proposition& p = token.proposition;
-          ops.push_back((term_begin[p.input] + static_cast<unsigned>(p.term)) | (p.negated ? negated_bit : 0u));
-        }
-      }
-      const unsigned conclusion_begin = static_cast<unsigned>(conclusion_output.size());
-      for (const Conclusion& c : rule.consequent) {
-        if (e.outputs()[c.output].defuzzifier == Defuzzifier::centroid) {
-          int& imp = implication_of[c.output];
-          const int this_imp = static_cast<int>(block.implication);
-          imp = imp == -1 ? this_imp : (imp == this_imp ? imp : -2);
-        }
-        ++conclusions_per_output[c.output];
-        conclusion_output.push_back(static_cast<unsigned>(c.output));
-        conclusion_term.push_back(output_term_begin[c.output] + static_cast<unsigned>(c.term));
-      }
-      const bool min_chain = chain && block.conjunction == TNorm::minimum;
-      if (min_chain)
-        for (std::size_t k = op_begin; k < ops.size(); ++k)
-          if (ops[k] != op_and && !(ops[k] & negated_bit)) rule_terms.push_back({ops[k], rules.size()});
-      rules.push_back(fmt::format("{{{}u, {}u, {}u, {}u, {}, {}, {}, {}, {}}}", op_begin, ops.size(), conclusion_begin,
-                                  conclusion_output.size(), lit(rule.weight), static_cast<int>(block.conjunction),
-                                  static_cast<int>(block.disjunction), static_cast<int>(block.implication),
-                                  min_chain ? 1 : 0));
-    }
-  }
+  const std::size_t stack_depth = std::max<std::size_t>(e.stack_depth(), 1);
 
   // Outputs, their centroid grids and tabulated terms, and Constant values.
   std::vector<std::string> outputs;
+  const unsigned output_terms = e.compiled_outputs().back().term_end;
   std::vector<double> grid_x, grid_mu, output_constant(output_terms, 0.0);
   std::vector<unsigned> grid_mu_begin(output_terms, 0);
   std::vector<int> support_begin(output_terms, 0), support_end(output_terms, 0);  // where each term's mu != 0
-  std::size_t entries = 0, resolution = 1;
+  std::size_t resolution = 1;
   for (std::size_t o = 0; o < e.outputs().size(); ++o) {
     const OutputVariable& v = e.outputs()[o];
+    const Engine::CompiledOutput& c = e.compiled_outputs()[o];
     const bool weighted = v.defuzzifier == Defuzzifier::weighted_average;
-    const bool fold = v.aggregation == SNorm::maximum && implication_of[o] >= 0;
-    const std::size_t entry_begin = entries;
-    if (!fold) entries += conclusions_per_output[o];
+    const bool fold = c.fold_terms;
     const std::size_t grid_begin = grid_x.size();
     if (!weighted) {
       const std::size_t res = static_cast<std::size_t>(v.resolution);
@@ -507,11 +472,10 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
                         v.name, res * (v.terms.size() + 1), res, v.terms.size(), max_table_values));
       }
       resolution = std::max(resolution, res);
-      const double dx = (v.maximum - v.minimum) / v.resolution;
-      for (int i = 0; i < v.resolution; ++i) grid_x.push_back(v.minimum + (i + 0.5) * dx);
+      for (int i = 0; i < v.resolution; ++i) grid_x.push_back(e.centroid_grid()[c.grid_begin + i]);
     }
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
-      const unsigned global = output_term_begin[o] + static_cast<unsigned>(t);
+      const unsigned global = c.term_begin + static_cast<unsigned>(t);
       if (weighted) {
         output_constant[global] = std::get<Constant>(v.terms[t].shape).value;
         continue;
@@ -527,10 +491,10 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
       support_end[global] = first < last ? last : 0;
     }
     outputs.push_back(fmt::format(
-        "{{{}u, {}u, {}u, {}, {}, {}, {}, {}u, {}, {}, {}, {}, {}, {}}} /* {} */", output_term_begin[o],
-        output_term_begin[o] + v.terms.size(), entry_begin, fold ? 1 : 0, fold ? implication_of[o] : 1,
-        static_cast<int>(v.aggregation), weighted ? 1 : 0, grid_begin, weighted ? 0 : v.resolution, lit(v.minimum),
-        lit(v.maximum), lit(v.default_value), v.lock_range ? 1 : 0, v.lock_previous ? 1 : 0, v.name));
+        "{{{}u, {}u, {}u, {}, {}, {}, {}, {}u, {}, {}, {}, {}, {}, {}}} /* {} */", c.term_begin, c.term_end,
+        c.entry_begin, fold ? 1 : 0, fold ? static_cast<int>(c.implication) : 1, static_cast<int>(v.aggregation),
+        weighted ? 1 : 0, grid_begin, weighted ? 0 : v.resolution, lit(v.minimum), lit(v.maximum), lit(v.default_value),
+        v.lock_range ? 1 : 0, v.lock_previous ? 1 : 0, v.name));
   }
 
   // term_rules: per input term, a 32-bit-word bitset over the rules.
@@ -582,7 +546,7 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
       "#define RESOLUTION {}\n#define STACK {}\n#define AND {}u\n#define OR {}u\n#define NEGATED {}u\n"
       "#define RULE_WORDS {}\n\n",
       std::max<std::size_t>(input_terms.size(), 1), std::max<unsigned>(output_terms, 1), rules.size(),
-      std::max<std::size_t>(entries, 1), resolution, stack_depth, op_and, op_or, negated_bit, rule_words);
+      std::max<std::size_t>(e.entry_capacity(), 1), resolution, stack_depth, op_and, op_or, negated_bit, rule_words);
   s += fmt::format("const char* const {}_input_names[{}] = {{{}}};\n", p, e.inputs().size(), quoted_names(e.inputs()));
   s += fmt::format("const char* const {}_output_names[{}] = {{{}}};\n\n", p, e.outputs().size(),
                    quoted_names(e.outputs()));

@@ -1,6 +1,5 @@
 #include "generator/replay/dead_time.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace swerve {
@@ -24,11 +23,13 @@ State DeadTimePredictor::predict(double t_s, const State& sensed, const Input& h
 
 SensedObstacle obstacle_ahead(const SensedObstacle& o, double dt_s) {
   if (!o.present || !(dt_s > 0.0)) return o;
+  Obstacle motion;  // the scenario's own law of motion, from what is sensed
+  motion.speed_mps = o.speed_mps;
+  motion.decel_mps2 = o.decel_mps2;
   SensedObstacle a = o;
-  const double t = o.decel_mps2 > 0.0 ? std::min(dt_s, o.speed_mps / o.decel_mps2) : dt_s;
-  a.rear_x_m += o.speed_mps * t - 0.5 * o.decel_mps2 * t * t;
-  a.speed_mps -= o.decel_mps2 * t;
-  if (t < dt_s) a.decel_mps2 = 0.0;
+  a.rear_x_m += obstacle_travel_m(motion, dt_s);
+  a.speed_mps = obstacle_speed_mps(motion, dt_s);
+  if (!(a.speed_mps > 0.0)) a.decel_mps2 = 0.0;
   return a;
 }
 

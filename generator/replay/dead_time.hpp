@@ -11,8 +11,6 @@
 // under the commands already given and not yet at the wheels, which the
 // controller knows because it gave them; the controller then decides for the
 // state its command will meet. With no dead time it is the identity.
-#include <optional>
-
 #include "generator/replay/sensing.hpp"
 #include "generator/sim/scenario.hpp"
 #include "generator/sim/simulator.hpp"

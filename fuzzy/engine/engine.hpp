@@ -116,6 +116,10 @@ class Engine {
   const std::vector<CompiledConclusion>& compiled_conclusions() const { return conclusions_; }
   const std::vector<CompiledOutput>& compiled_outputs() const { return c_outputs_; }
   const std::vector<double>& centroid_grid() const { return grid_x_; }  // per output from its grid_begin
+  // Per input term, rule_words() 64-bit words: bit r set where min-chain rule
+  // r reads the term unnegated (a membership of 0 rules it out).
+  const std::vector<std::uint64_t>& term_rules() const { return term_rules_; }
+  std::size_t rule_words() const { return rule_words_; }
   std::size_t stack_depth() const { return stack_depth_; }
   std::size_t entry_capacity() const { return entry_capacity_; }
 

@@ -439,11 +439,7 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
     conclusion_term.push_back(c.term);
   }
   std::vector<std::string> rules;
-  std::vector<std::pair<unsigned, std::size_t>> rule_terms;  // (input term, rule) of every unnegated min-chain read
   for (const Engine::CompiledRule& r : e.compiled_rules()) {
-    if (r.min_chain)
-      for (std::uint32_t k = r.op_begin; k < r.op_end; ++k)
-        if (ops[k] != op_and && !(ops[k] & negated_bit)) rule_terms.push_back({ops[k], rules.size()});
     rules.push_back(fmt::format("{{{}u, {}u, {}u, {}u, {}, {}, {}, {}, {}}}", r.op_begin, r.op_end, r.conclusion_begin,
                                 r.conclusion_end, lit(r.weight), static_cast<int>(r.conjunction),
                                 static_cast<int>(r.disjunction), static_cast<int>(r.implication), r.min_chain ? 1 : 0));
@@ -497,10 +493,13 @@ CSource to_c(const Engine& e, std::string_view prefix, CReal real) {
         v.lock_range ? 1 : 0, v.lock_previous ? 1 : 0, v.name));
   }
 
-  // term_rules: per input term, a 32-bit-word bitset over the rules.
+  // term_rules: the engine's per-term bitsets over the rules, in 32-bit words
+  // (C99's unsigned long holds at least 32 bits).
   const std::size_t rule_words = std::max<std::size_t>((rules.size() + 31) / 32, 1);
   std::vector<unsigned long> term_rules(std::max<std::size_t>(input_terms.size(), 1) * rule_words, 0);
-  for (const auto& [term, rule] : rule_terms) term_rules[term * rule_words + rule / 32] |= 1ul << (rule % 32);
+  for (std::size_t t = 0; t < input_terms.size(); ++t)
+    for (std::size_t w = 0; w < rule_words && w / 2 < e.rule_words(); ++w)
+      term_rules[t * rule_words + w] = (e.term_rules()[t * e.rule_words() + w / 2] >> (32 * (w % 2))) & 0xFFFFFFFFul;
 
   const std::string p(prefix);
   const std::string real_type(to_string(real));

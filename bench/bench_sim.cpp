@@ -114,6 +114,37 @@ void run_batch(benchmark::State& st, StepLanesFn kernel, const char* name) {
   st.SetLabel(std::string(to_string(model_of(st))) + " " + name);
 }
 
+// The search's case: members cut at scattered steps (member i after
+// ((17 i) mod 40 + 1) / 40 of the 10 s), so a lane that idled until its
+// register's longest-lived member ended would waste about half its steps.
+// steps_per_s counts the steps the members take.
+struct StaggeredCutClient {
+  std::vector<std::size_t> life, taken;
+  explicit StaggeredCutClient(std::size_t members) : taken(members, 0) {
+    for (std::size_t i = 0; i < members; ++i) life.push_back(10000 * ((17 * i) % members + 1) / members);
+  }
+  Input command(std::size_t i, double t) { return lane_change(t - 0.001 * static_cast<double>(i)); }
+  bool observe(std::size_t i, const LaneSample& s) {
+    benchmark::DoNotOptimize(s.ay_mps2);
+    return ++taken[i] < life[i];
+  }
+  void finish(std::size_t, const LaneSample& s) { benchmark::DoNotOptimize(s.state.y_m); }
+};
+
+void BM_BatchStaggeredCut(benchmark::State& st) {
+  const auto members = static_cast<std::size_t>(st.range(1));
+  BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s);
+  StaggeredCutClient client(members);
+  double steps = 0.0;
+  for (auto _ : st) {
+    std::fill(client.taken.begin(), client.taken.end(), 0);
+    runner.run(members, 10000, client);
+    for (std::size_t n : client.taken) steps += static_cast<double>(n);
+  }
+  st.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  st.SetLabel(std::string(to_string(model_of(st))) + " " + step_lanes_kernel_name());
+}
+
 void BM_BatchLaneChange10s(benchmark::State& st) { run_batch(st, step_lanes_kernel(), step_lanes_kernel_name()); }
 void BM_BatchLaneChange10sSse2(benchmark::State& st) { run_batch(st, step_lanes_sse2(), "sse2"); }
 }  // namespace
@@ -162,6 +193,7 @@ BENCHMARK(BM_AnchorRk4Step);
 BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_LaneChange10s)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchLaneChange10s)->Args({0, 40})->Args({1, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchStaggeredCut)->Args({0, 40})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchLaneChange10sSse2)->Args({0, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

@@ -132,6 +132,67 @@ TEST_CASE("batch: a member that reports done stops being observed", "[batch]") {
   }
 }
 
+// More members than lanes, cut at different steps: each member that is done
+// hands its lane to the next (batch_runner.hpp). Every member must see the
+// same bits as when it runs alone, whatever lane it ran in and beside whom.
+TEST_CASE("batch: members streamed through the lanes see what they see alone", "[batch]") {
+  struct CutAt {
+    const std::vector<Profile>& profiles;
+    std::vector<std::size_t> cut;  // steps observed before the member is done (0: never)
+    std::size_t offset = 0;        // member index of the first profile (a member alone)
+    std::vector<std::vector<LaneSample>> seen;
+    std::vector<LaneSample> last;
+    Input command(std::size_t i, double t) { return profiles[i + offset](t); }
+    bool observe(std::size_t i, const LaneSample& s) {
+      seen[i].push_back(s);
+      return cut[i + offset] == 0 || seen[i].size() < cut[i + offset];
+    }
+    void finish(std::size_t i, const LaneSample& s) { last[i] = s; }
+  };
+  Rng rng(19);
+  std::vector<Profile> profiles;
+  std::vector<std::size_t> cut;
+  for (int i = 0; i < 29; ++i) {
+    profiles.push_back(random_profile(rng));
+    cut.push_back(i % 4 == 0 ? 0 : static_cast<std::size_t>(rng.uniform(1.0, 900.0)));
+  }
+  const std::size_t steps = 800, n = profiles.size();
+  BatchRunner runner(Model::single_track, VehicleConfig{}, Surface::snow, 22.0, 0.008);
+  CutAt all{profiles, cut, 0, std::vector<std::vector<LaneSample>>(n), std::vector<LaneSample>(n)};
+  runner.run(n, steps, all);
+  for (std::size_t i = 0; i < n; ++i) {
+    CutAt one{profiles, cut, i, std::vector<std::vector<LaneSample>>(1), std::vector<LaneSample>(1)};
+    runner.run(1, steps, one);
+    const std::size_t expected = cut[i] == 0 ? steps : std::min(cut[i], steps);
+    REQUIRE(all.seen[i].size() == expected);
+    REQUIRE(one.seen[0].size() == expected);
+    for (std::size_t k = 0; k < expected; ++k) {
+      REQUIRE(all.seen[i][k].t_s == one.seen[0][k].t_s);
+      REQUIRE(all.seen[i][k].state.y_m == one.seen[0][k].state.y_m);
+      REQUIRE(all.seen[i][k].state.vx_mps == one.seen[0][k].state.vx_mps);
+      REQUIRE(all.seen[i][k].applied.brake_n == one.seen[0][k].applied.brake_n);
+      REQUIRE(all.seen[i][k].ay_mps2 == one.seen[0][k].ay_mps2);
+    }
+    REQUIRE(all.last[i].t_s == one.last[0].t_s);
+    REQUIRE(all.last[i].state.x_m == one.last[0].state.x_m);
+    REQUIRE(all.last[i].state.psi_rad == one.last[0].state.psi_rad);
+    REQUIRE(all.last[i].applied.steer_rad == one.last[0].applied.steer_rad);
+    REQUIRE(all.last[i].stopped == one.last[0].stopped);
+  }
+}
+
+TEST_CASE("batch: with no steps every member ends where it starts", "[batch]") {
+  struct Count {
+    std::vector<double> finished_x = std::vector<double>(11, -1.0);
+    Input command(std::size_t, double) { return {}; }
+    bool observe(std::size_t, const LaneSample&) { return true; }
+    void finish(std::size_t i, const LaneSample& s) { finished_x[i] = s.state.x_m; }
+  } client;
+  BatchRunner runner(Model::single_track, VehicleConfig{}, Surface::dry, 20.0, 0.01);
+  runner.run(11, 0, client);
+  for (double x : client.finished_x) CHECK(x == 0.0);
+}
+
 TEST_CASE("float lanes' sin, cos and tan are within a few float ulps of the double ones", "[batch]") {
   using B = xsimd::batch<float, xsimd::sse2>;
   Rng rng(3);

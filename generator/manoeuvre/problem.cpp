@@ -4,15 +4,16 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <optional>
 
 #include "generator/sim/batch_runner.hpp"
 
 namespace swerve {
 
 namespace {
-// Members per task: one padded lane block, so no lane is wasted.
-constexpr std::size_t chunk_members = lane_padding;
+// Members per task where a generation is spread over the cores; a serial
+// evaluation streams all its members through one runner (batch_runner.hpp),
+// so that a member cut early hands its lane to the next.
+constexpr std::size_t parallel_chunk_members = 2 * lane_padding;
 
 struct SearchClient {
   std::span<const Manoeuvre> manoeuvres;
@@ -25,8 +26,9 @@ struct SearchClient {
   // own; decided[i] then holds that bound, which is its evaluation.
   std::span<const Evaluation> incumbents{};
   // With a shortfall floor (ManoeuvreProblem::deciding_shortfalls), a member
-  // short of the clearance margin is decided once its shortfall ends.
-  std::optional<double> shortfall_floor{};
+  // short of the clearance margin is decided once its shortfall ends (null:
+  // a shortfall is judged as any other violation).
+  const double* shortfall_floor = nullptr;
   std::vector<unsigned char> short_of_margin{};
   std::vector<std::optional<Evaluation>> decided{};
 
@@ -87,13 +89,15 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
     metrics.emplace_back(scenario_, cfg_.vehicle, duration, accrued_);
   }
   BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_, scenario_.start);
-  SearchClient client{manoeuvres, metrics, step_s_};
-  if (objective_.kind == ObjectiveKind::feasibility) {
-    client.objective = &objective_;
-    client.gravity_mps2 = cfg_.vehicle.gravity_mps2;
-    client.shortfall_floor = shortfall_floor_;
-    if (!incumbents.empty()) client.incumbents = incumbents.subspan(first, count);
-  }
+  const bool feasibility = objective_.kind == ObjectiveKind::feasibility;
+  SearchClient client{.manoeuvres = manoeuvres,
+                      .metrics = metrics,
+                      .step_s = step_s_,
+                      .objective = feasibility ? &objective_ : nullptr,
+                      .gravity_mps2 = cfg_.vehicle.gravity_mps2,
+                      .incumbents = feasibility && !incumbents.empty() ? incumbents.subspan(first, count)
+                                                                       : std::span<const Evaluation>{},
+                      .shortfall_floor = feasibility && shortfall_floor_ ? &*shortfall_floor_ : nullptr};
   client.short_of_margin.assign(count, 0);
   client.decided.resize(count);
   runner.run(count, steps_, client);
@@ -116,6 +120,8 @@ std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const dou
 std::vector<MemberResult> ManoeuvreProblem::simulate_members(std::span<const double> members, std::size_t count,
                                                              std::span<const Evaluation> incumbents) const {
   std::vector<MemberResult> out(count);
+  if (count == 0) return out;
+  const std::size_t chunk_members = parallel_ ? parallel_chunk_members : count;
   const std::size_t chunks = (count + chunk_members - 1) / chunk_members;
   auto run_chunk = [&](std::size_t c) {
     const std::size_t first = c * chunk_members;

@@ -11,22 +11,23 @@ BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface,
       actuator_model_(actuator_model(cfg, params_.tyre.D, step_s)),
       kernel_(kernel) {}
 
-void BatchRunner::reset(std::size_t count) {
-  const std::size_t n = (count + lane_padding - 1) / lane_padding * lane_padding;
-  // Padding lanes start like real ones, so they never produce NaN.
+void BatchRunner::reset(std::size_t lanes) {
+  for (auto* v : {&x_, &y_, &psi_, &vx_, &vy_, &r_, &steer0_, &brake0_, &steer1_, &brake1_, &ay_})
+    v->assign(lanes, 0.0);
+  actuators_.assign(lanes, Actuator(actuator_model_, start_.applied));
+  stopped_.assign(lanes, 0);
+}
+
+// An empty lane starts like a real one, so it never produces NaN.
+void BatchRunner::start_lane(std::size_t l) {
   const State& s = start_.state;
-  x_.assign(n, s.x_m);
-  y_.assign(n, s.y_m);
-  psi_.assign(n, s.psi_rad);
-  vx_.assign(n, s.vx_mps);
-  vy_.assign(n, s.vy_mps);
-  r_.assign(n, s.r_radps);
-  steer0_.assign(n, start_.applied.steer_rad);
-  brake0_.assign(n, start_.applied.brake_n);
-  for (auto* v : {&steer1_, &brake1_, &ay_}) v->assign(n, 0.0);
-  actuators_.assign(count, Actuator(actuator_model_, start_.applied));
-  stopped_.assign(count, 0);
-  active_.assign(count, 1);
+  x_[l] = s.x_m, y_[l] = s.y_m, psi_[l] = s.psi_rad;
+  vx_[l] = s.vx_mps, vy_[l] = s.vy_mps, r_[l] = s.r_radps;
+  steer0_[l] = start_.applied.steer_rad;
+  brake0_[l] = start_.applied.brake_n;
+  steer1_[l] = brake1_[l] = ay_[l] = 0.0;
+  actuators_[l] = Actuator(actuator_model_, start_.applied);
+  stopped_[l] = 0;
 }
 
 LaneSample BatchRunner::sample(std::size_t i, double t_s, double ay) const {

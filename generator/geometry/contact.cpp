@@ -93,6 +93,11 @@ double clearance_lower_bound_m(const Rect& a, const Rect& b) {
 }
 
 Contact contact(const Rect& a, const Rect& b, double exact_within_m) {
+  return contact(a, heading_trig(a.heading_rad), b, heading_trig(b.heading_rad), exact_within_m);
+}
+
+Contact contact(const Rect& a, const HeadingTrig& heading_a, const Rect& b, const HeadingTrig& heading_b,
+                double exact_within_m) {
   const double dx = b.centre_x_m - a.centre_x_m, dy = b.centre_y_m - a.centre_y_m;
   const double d2 = dx * dx + dy * dy;
   const double radii_m = bounding_radius_m(a) + bounding_radius_m(b);
@@ -101,8 +106,8 @@ Contact contact(const Rect& a, const Rect& b, double exact_within_m) {
     return {false, 0.0, std::sqrt(d2) - radii_m};
   }
 
-  const double ca = std::cos(a.heading_rad), sa = std::sin(a.heading_rad);
-  const double cb = std::cos(b.heading_rad), sb = std::sin(b.heading_rad);
+  const double ca = heading_a.cos, sa = heading_a.sin;
+  const double cb = heading_b.cos, sb = heading_b.sin;
   // |cos| and |sin| of the relative heading give every cross-projection.
   const double cr = std::abs(ca * cb + sa * sb), sr = std::abs(sa * cb - ca * sb);
   const Point d{dx, dy};

@@ -33,5 +33,8 @@ double clearance_lower_bound_m(const Rect& a, const Rect& b);
 // is exactly min(true clearance, E), hence continuous; only clearances above E
 // can jump by the looseness of the circles. Far pairs cost ~15 flops + 3 sqrt.
 Contact contact(const Rect& a, const Rect& b, double exact_within_m = kExactClearanceWithin_m);
+// The same, with each rectangle's heading's cosine and sine already known.
+Contact contact(const Rect& a, const HeadingTrig& heading_a, const Rect& b, const HeadingTrig& heading_b,
+                double exact_within_m = kExactClearanceWithin_m);
 
 }  // namespace swerve

@@ -15,6 +15,13 @@ struct Rect {
   double heading_rad = 0.0;    // 0 = long side along +x, counter-clockwise positive
 };
 
+// A heading's cosine and sine, computed once where several measures of one
+// rectangle (its placement, corners and axes) need them.
+struct HeadingTrig {
+  double cos = 1.0, sin = 0.0;  // heading 0
+};
+inline HeadingTrig heading_trig(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
+
 // Corners in counter-clockwise order, starting at the front-right corner.
 // The clipping in contact() relies on this order. This overload takes the
 // heading's cosine and sine so a caller that already has them skips the trig.
@@ -31,11 +38,16 @@ inline std::array<Point, 4> corners(const Rect& r) {
 // The car body is placed from its centre of gravity: the body centre sits
 // (front − rear)/2 ahead of the CG along the yaw direction, since a car's CG
 // is rarely at the middle of its length.
+// `yaw` holds yaw_rad's cosine and sine.
+inline Rect body_rect(double cg_x_m, double cg_y_m, double yaw_rad, const HeadingTrig& yaw, double cg_to_front_m,
+                      double cg_to_rear_m, double width_m) {
+  const double ahead_m = 0.5 * (cg_to_front_m - cg_to_rear_m);
+  return {cg_x_m + ahead_m * yaw.cos, cg_y_m + ahead_m * yaw.sin, 0.5 * (cg_to_front_m + cg_to_rear_m), 0.5 * width_m,
+          yaw_rad};
+}
 inline Rect body_rect(double cg_x_m, double cg_y_m, double yaw_rad, double cg_to_front_m, double cg_to_rear_m,
                       double width_m) {
-  const double ahead_m = 0.5 * (cg_to_front_m - cg_to_rear_m);
-  return {cg_x_m + ahead_m * std::cos(yaw_rad), cg_y_m + ahead_m * std::sin(yaw_rad),
-          0.5 * (cg_to_front_m + cg_to_rear_m), 0.5 * width_m, yaw_rad};
+  return body_rect(cg_x_m, cg_y_m, yaw_rad, heading_trig(yaw_rad), cg_to_front_m, cg_to_rear_m, width_m);
 }
 
 // Radius of the circle around the centre that contains the rectangle.

@@ -33,12 +33,16 @@ constexpr Lane lane_of(const Road& r, double y_m) {
 // largest distance a corner lies beyond either edge, < 0 is minus the smallest
 // margin of any corner to its nearer edge, 0 is a corner exactly on an edge.
 // Both cases are the same expression, so it is continuous for an optimiser.
-inline double road_excess_m(const Rect& car, const Road& road) {
+// `heading` holds the car's heading's cosine and sine.
+inline double road_excess_m(const Rect& car, const HeadingTrig& heading, const Road& road) {
   double worst_m = -1e300;
-  for (const Point& p : corners(car)) {
+  for (const Point& p : corners(car, heading.cos, heading.sin)) {
     worst_m = std::max({worst_m, p.y_m - road.left_edge_y_m, road.right_edge_y_m - p.y_m});
   }
   return worst_m;
+}
+inline double road_excess_m(const Rect& car, const Road& road) {
+  return road_excess_m(car, heading_trig(car.heading_rad), road);
 }
 
 }  // namespace swerve

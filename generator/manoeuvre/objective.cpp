@@ -68,17 +68,28 @@ MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& 
 }
 
 void MetricsAccumulator::add(double t_s, const State& s, double ay_mps2, double dt_s) {
-  const Rect car = car_rect(s, *v_);
-  m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, sc_->road));
+  const HeadingTrig yaw = heading_trig(s.psi_rad);  // once for the placement, the road and the contact
+  const Rect car = car_rect(s, yaw, *v_);
+  m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, yaw, sc_->road));
   if (sc_->obstacle) {
-    const Contact c = contact(car, obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s));
+    const Rect obstacle = obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s);
+    const Contact c = contact(car, yaw, obstacle, heading_trig(obstacle.heading_rad));
     last_clearance_m_ = c.clearance_m;
     m_.min_clearance_m = std::min(m_.min_clearance_m, c.clearance_m);
     m_.max_overlap_area_m2 = std::max(m_.max_overlap_area_m2, c.overlap_area_m2);
     if (c.overlap && std::isnan(m_.first_contact_s)) m_.first_contact_s = t_s;
   }
   m_.peak_ay_mps2 = std::max(m_.peak_ay_mps2, std::fabs(ay_mps2));
-  if (s.vx_mps > 0.0) m_.peak_beta_rad = std::max(m_.peak_beta_rad, std::fabs(std::atan2(s.vy_mps, s.vx_mps)));
+  if (s.vx_mps > 0.0) {
+    // The slip angle grows with |vy| / vx, so a step whose ratio is clearly
+    // below one already measured cannot raise the peak: atan2 is skipped
+    // there (the 1e-9 keeps far clear of atan2's last-bit rounding).
+    const double ratio = std::fabs(s.vy_mps) / s.vx_mps;
+    if (!(ratio < peak_beta_ratio_ * (1.0 - 1e-9))) {
+      m_.peak_beta_rad = std::max(m_.peak_beta_rad, std::fabs(std::atan2(s.vy_mps, s.vx_mps)));
+      peak_beta_ratio_ = std::max(peak_beta_ratio_, ratio);
+    }
+  }
   if (s.y_m > divider_y_m_) m_.time_other_lane_s += dt_s;
 }
 

@@ -121,6 +121,7 @@ class MetricsAccumulator {
   double divider_y_m_ = 0.0;
   double end_s_ = 0.0;  // this run's end on its own clock
   double last_clearance_m_ = RunMetrics::inf;
+  double peak_beta_ratio_ = 0.0;  // the largest |vy| / vx measured, whose slip angle is in the peak
   RunMetrics m_;
 };
 

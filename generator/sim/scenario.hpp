@@ -39,9 +39,11 @@ inline Rect obstacle_rect(const Obstacle& o, const VehicleParams& v, const Road&
           0.0};
 }
 
-inline Rect car_rect(const State& s, const VehicleParams& v) {
-  return body_rect(s.x_m, s.y_m, s.psi_rad, v.cg_to_front_bumper_m(), v.cg_to_rear_bumper_m(), v.body_width_m);
+// `yaw` holds the heading's cosine and sine.
+inline Rect car_rect(const State& s, const HeadingTrig& yaw, const VehicleParams& v) {
+  return body_rect(s.x_m, s.y_m, s.psi_rad, yaw, v.cg_to_front_bumper_m(), v.cg_to_rear_bumper_m(), v.body_width_m);
 }
+inline Rect car_rect(const State& s, const VehicleParams& v) { return car_rect(s, heading_trig(s.psi_rad), v); }
 
 // A car that does not start straight in the middle of its lane at the
 // scenario's speed: mid-manoeuvre, with what its actuators hold at the road

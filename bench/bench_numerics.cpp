@@ -260,7 +260,8 @@ void run_batch(std::uint64_t b, std::uint64_t seed, std::size_t members, std::si
       const std::size_t steps = static_cast<std::size_t>(std::ceil(horizon / step_s - 1e-9));
       for (std::size_t i = 0; i < members; ++i) {
         manoeuvres.push_back(decode(std::span<const double>(x).subspan(i * genes, genes), enc));
-        metrics.emplace_back(sc, s.vehicle.vehicle, static_cast<double>(steps) * step_s);
+        metrics.emplace_back(sc, s.vehicle.vehicle, static_cast<double>(steps) * step_s, AccruedMetrics{},
+                             decisive_range(s.objective));
       }
       BatchRunner runner(model, s.vehicle, c.surface, c.speed_mps, step_s);
       const StepChecker checker{model,

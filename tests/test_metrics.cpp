@@ -41,3 +41,44 @@ TEST_CASE("metrics: the running peaks are the plain step-by-step ones", "[metric
     REQUIRE(acc.metrics().min_clearance_m == min_clearance);
   }
 }
+
+// A search member's accumulator (DecisiveRange) skips placing the car where a
+// bound shows the step beyond the range its objective reads: inside that
+// range its clearance and road excess are the exact ones, outside it bounds.
+TEST_CASE("metrics: a decisive range keeps the clearance and the road excess exact where they decide", "[metrics]") {
+  Rng rng(29);
+  const VehicleParams v{};
+  const DecisiveRange range{0.22, -0.02};
+  int clearance_inside = 0, excess_inside = 0;
+  for (int run = 0; run < 400; ++run) {
+    Scenario sc;
+    sc.obstacle = Obstacle{};
+    sc.obstacle->gap_m = rng.uniform(5.0, 40.0);
+    sc.obstacle->lateral_offset_m = rng.uniform(-1.0, 1.0);
+    MetricsAccumulator decisive(sc, v, 4.0, {}, range), exact(sc, v, 4.0);
+    const double lateral = rng.uniform(0.0, 5.0), yaw = rng.uniform(0.0, 0.4), phase = rng.uniform(0.0, 6.3);
+    for (int k = 0; k < 400; ++k) {
+      const double t = 0.01 * k;
+      const State s{15.0 * t, lateral * std::sin(0.8 * t + phase), yaw * std::sin(1.1 * t + phase), 15.0, 0.0, 0.0};
+      decisive.add(t, s, 0.0, 0.01);
+      exact.add(t, s, 0.0, 0.01);
+      const bool short_decisive = decisive.last_clearance_m() < range.clearance_m;
+      REQUIRE(short_decisive == (exact.last_clearance_m() < range.clearance_m));
+      if (short_decisive) REQUIRE(decisive.last_clearance_m() == exact.last_clearance_m());
+    }
+    const RunMetrics& d = decisive.metrics();
+    const RunMetrics& e = exact.metrics();
+    REQUIRE(d.min_clearance_m <= e.min_clearance_m);
+    REQUIRE(std::min(d.min_clearance_m, range.clearance_m) == std::min(e.min_clearance_m, range.clearance_m));
+    REQUIRE(d.max_road_excess_m >= e.max_road_excess_m);
+    REQUIRE(std::max(d.max_road_excess_m, range.road_excess_m) == std::max(e.max_road_excess_m, range.road_excess_m));
+    REQUIRE(d.max_overlap_area_m2 == e.max_overlap_area_m2);
+    clearance_inside += e.min_clearance_m < range.clearance_m;
+    excess_inside += e.max_road_excess_m > range.road_excess_m;
+  }
+  // Both sides of both ranges were drawn.
+  CHECK(clearance_inside > 40);
+  CHECK(clearance_inside < 360);
+  CHECK(excess_inside > 40);
+  CHECK(excess_inside < 360);
+}

@@ -56,8 +56,16 @@ AccruedMetrics accrued_metrics(const RunMetrics& m, double elapsed_s) {
 }
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s,
-                                       const AccruedMetrics& carried)
-    : sc_(&sc), v_(&v), divider_y_m_(lane_divider_y_m(sc.road)), end_s_(duration_s) {
+                                       const AccruedMetrics& carried, const std::optional<DecisiveRange>& decisive)
+    : sc_(&sc), v_(&v), divider_y_m_(lane_divider_y_m(sc.road)), end_s_(duration_s), decisive_(decisive) {
+  // The body centre lies within `ahead` of the CG, so |sin psi| <= min(|psi|,
+  // 1) and |cos psi| <= 1 bound the body's reach across the road, and a circle
+  // about the CG holds it. The slack covers the exact measures' rounding.
+  constexpr double slack_m = 1e-9;
+  const double ahead_m = 0.5 * std::fabs(v.cg_to_front_bumper_m() - v.cg_to_rear_bumper_m());
+  const double half_length_m = 0.5 * (v.cg_to_front_bumper_m() + v.cg_to_rear_bumper_m());
+  reach_ = {ahead_m + half_length_m, 0.5 * v.body_width_m + slack_m,
+            ahead_m + std::hypot(half_length_m, 0.5 * v.body_width_m) + slack_m};
   m_.duration_s = carried.elapsed_s + duration_s;
   m_.min_clearance_m = carried.min_clearance_m;
   m_.max_overlap_area_m2 = carried.max_overlap_area_m2;
@@ -68,16 +76,40 @@ MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const VehicleParams& 
 }
 
 void MetricsAccumulator::add(double t_s, const State& s, double ay_mps2, double dt_s) {
-  const HeadingTrig yaw = heading_trig(s.psi_rad);  // once for the placement, the road and the contact
-  const Rect car = car_rect(s, yaw, *v_);
-  m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, yaw, sc_->road));
-  if (sc_->obstacle) {
-    const Rect obstacle = obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s);
-    const Contact c = contact(car, yaw, obstacle, heading_trig(obstacle.heading_rad));
-    last_clearance_m_ = c.clearance_m;
-    m_.min_clearance_m = std::min(m_.min_clearance_m, c.clearance_m);
-    m_.max_overlap_area_m2 = std::max(m_.max_overlap_area_m2, c.overlap_area_m2);
-    if (c.overlap && std::isnan(m_.first_contact_s)) m_.first_contact_s = t_s;
+  std::optional<Rect> obstacle;
+  if (sc_->obstacle) obstacle = obstacle_rect(*sc_->obstacle, *v_, sc_->road, t_s);
+  bool road_known = false, obstacle_known = !obstacle;
+  if (decisive_) {
+    // Bounds from the CG without trigonometry (the reach, above).
+    const double reach_y_m = reach_.along_m * std::min(std::fabs(s.psi_rad), 1.0) + reach_.across_m;
+    const double excess_bound_m =
+        std::max(s.y_m + reach_y_m - sc_->road.left_edge_y_m, sc_->road.right_edge_y_m - (s.y_m - reach_y_m));
+    if (excess_bound_m < decisive_->road_excess_m) {
+      m_.max_road_excess_m = std::max(m_.max_road_excess_m, excess_bound_m);
+      road_known = true;
+    }
+    if (obstacle) {
+      const double dx = obstacle->centre_x_m - s.x_m, dy = obstacle->centre_y_m - s.y_m;
+      const double radii_m = reach_.radius_m + bounding_radius_m(*obstacle);
+      const double far_m = radii_m + decisive_->clearance_m;
+      if (dx * dx + dy * dy > far_m * far_m) {
+        last_clearance_m_ = std::sqrt(dx * dx + dy * dy) - radii_m;
+        m_.min_clearance_m = std::min(m_.min_clearance_m, last_clearance_m_);
+        obstacle_known = true;
+      }
+    }
+  }
+  if (!road_known || !obstacle_known) {
+    const HeadingTrig yaw = heading_trig(s.psi_rad);  // once for the placement, the road and the contact
+    const Rect car = car_rect(s, yaw, *v_);
+    if (!road_known) m_.max_road_excess_m = std::max(m_.max_road_excess_m, road_excess_m(car, yaw, sc_->road));
+    if (!obstacle_known) {
+      const Contact c = contact(car, yaw, *obstacle, heading_trig(obstacle->heading_rad));
+      last_clearance_m_ = c.clearance_m;
+      m_.min_clearance_m = std::min(m_.min_clearance_m, c.clearance_m);
+      m_.max_overlap_area_m2 = std::max(m_.max_overlap_area_m2, c.overlap_area_m2);
+      if (c.overlap && std::isnan(m_.first_contact_s)) m_.first_contact_s = t_s;
+    }
   }
   m_.peak_ay_mps2 = std::max(m_.peak_ay_mps2, std::fabs(ay_mps2));
   if (s.vx_mps > 0.0) {

@@ -95,6 +95,19 @@ struct AccruedMetrics {
 // The running terms of a run measured so far, `elapsed_s` into it.
 AccruedMetrics accrued_metrics(const RunMetrics& so_far, double elapsed_s);
 
+// A run that is only ranked (a search member) needs its clearance only up to
+// its objective's clearance margin and its road excess only from minus its
+// road margin: nothing the objective reads depends on the rest. Where a cheap
+// bound shows a step to be beyond both, the accumulator records the bound and
+// does not place the car. min(min_clearance_m, clearance_m) and
+// max(max_road_excess_m, road_excess_m) are then exact; beyond them the
+// metrics are bounds (the clearance a lower one, the excess an upper one).
+struct DecisiveRange {
+  double clearance_m = 0.0;    // exact up to this
+  double road_excess_m = 0.0;  // exact from this
+};
+inline DecisiveRange decisive_range(const ObjectiveSettings& s) { return {s.clearance_margin_m, -s.road_margin_m}; }
+
 // Feeds on the state at every integration step, the same way for the SIMD
 // search and for the final reference run.
 class MetricsAccumulator {
@@ -102,8 +115,9 @@ class MetricsAccumulator {
   MetricsAccumulator() = default;
   // A run of `duration_s` that goes on from `carried`: its metrics cover
   // both (duration_s in RunMetrics is then elapsed + duration; first_contact_s
-  // is on this run's clock).
-  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s, const AccruedMetrics& carried = {});
+  // is on this run's clock). With `decisive`, only that range is exact (above).
+  MetricsAccumulator(const Scenario& sc, const VehicleParams& v, double duration_s, const AccruedMetrics& carried = {},
+                     const std::optional<DecisiveRange>& decisive = {});
   // The state at time t, held for dt.
   void add(double t_s, const State& s, double ay_mps2, double dt_s);
   // The state at the end of the run (t_s <= duration: a stopped car stays put till the end).
@@ -121,7 +135,13 @@ class MetricsAccumulator {
   double divider_y_m_ = 0.0;
   double end_s_ = 0.0;  // this run's end on its own clock
   double last_clearance_m_ = RunMetrics::inf;
-  double peak_beta_ratio_ = 0.0;  // the largest |vy| / vx measured, whose slip angle is in the peak
+  double peak_beta_ratio_ = 0.0;
+  std::optional<DecisiveRange> decisive_;
+  // The body's reach from the CG: across the road, along_m |sin psi| +
+  // across_m at most; in any direction, radius_m.
+  struct {
+    double along_m = 0.0, across_m = 0.0, radius_m = 0.0;
+  } reach_;  // the largest |vy| / vx measured, whose slip angle is in the peak
   RunMetrics m_;
 };
 

@@ -86,7 +86,7 @@ void ManoeuvreProblem::simulate_chunk(std::span<const double> members, std::size
   const double duration = static_cast<double>(steps_) * step_s_;
   for (std::size_t i = 0; i < count; ++i) {
     manoeuvres.push_back(decode(members.subspan((first + i) * n, n), encoding_));
-    metrics.emplace_back(scenario_, cfg_.vehicle, duration, accrued_);
+    metrics.emplace_back(scenario_, cfg_.vehicle, duration, accrued_, decisive_range(objective_));
   }
   BatchRunner runner(model_, cfg_, scenario_.surface, scenario_.speed_mps, step_s_, scenario_.start);
   const bool feasibility = objective_.kind == ObjectiveKind::feasibility;

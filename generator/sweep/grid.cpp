@@ -97,13 +97,15 @@ void expand(const Block& b, const TomlSection& s, const SolveSettings& settings,
         for (double decel : b.decels_mps2)
           for (double length : b.lengths_m)
             for (double width : b.widths_m)
-              for (double offset : b.offsets_m)
+              for (double offset : b.offsets_m) {
+                CaseSpec base;
+                base.speed_mps = v_kmh / 3.6;
+                base.surface = surface;
+                base.obstacle = Obstacle{1.0, length, width, offset, vo_kmh / 3.6, decel};
+                // The limits do not depend on the gap: once for all of them.
+                const double combined = case_limits(base, settings.vehicle, margin).combined_gap_m;
                 for (double gap : b.gaps) {
-                  CaseSpec c;
-                  c.speed_mps = v_kmh / 3.6;
-                  c.surface = surface;
-                  c.obstacle = Obstacle{1.0, length, width, offset, vo_kmh / 3.6, decel};
-                  const double combined = case_limits(c, settings.vehicle, margin).combined_gap_m;
+                  CaseSpec c = base;
                   if (b.gap_kind == GapKind::over_limit) {
                     if (!(combined > 0.0 && std::isfinite(combined)))
                       s.fail(gap_key, fmt::format("{:g} km/h on {}: the combined limit is {:g} m (no gap is too "
@@ -138,6 +140,7 @@ void expand(const Block& b, const TomlSection& s, const SolveSettings& settings,
                            fmt::format("case {} is already in the grid (each case may appear once)", describe(c)));
                   out.cases.push_back(c);
                 }
+              }
 }
 
 }  // namespace

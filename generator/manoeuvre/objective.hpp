@@ -3,9 +3,11 @@
 // how it ranks (docs/method.md §5): the default feasibility ranking, and the thesis's
 // flags with multiplicative penalties, both computed for every run so the two
 // schemes can be compared on the same results.
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -106,7 +108,11 @@ struct DecisiveRange {
   double clearance_m = 0.0;    // exact up to this
   double road_excess_m = 0.0;  // exact from this
 };
-inline DecisiveRange decisive_range(const ObjectiveSettings& s) { return {s.clearance_margin_m, -s.road_margin_m}; }
+// The objective's margins, and always 0 (where the thesis ranking reads a touch
+// and an excursion).
+inline DecisiveRange decisive_range(const ObjectiveSettings& s) {
+  return {std::max(0.0, s.clearance_margin_m), std::min(0.0, -s.road_margin_m)};
+}
 
 // Feeds on the state at every integration step, the same way for the SIMD
 // search and for the final reference run.

@@ -46,7 +46,7 @@ using namespace swerve;
 
 namespace {
 
-constexpr std::size_t batch = lane_padding;  // members per batch: one case, one surface
+constexpr std::size_t batch = 8;  // members per batch: one case, one surface
 
 // Counts of one kind of finding, with the first (lowest) batch it happened in.
 struct Finding {

@@ -104,14 +104,14 @@ struct LaneChangeClient {
   void finish(std::size_t, const LaneSample& s) { benchmark::DoNotOptimize(s.state.y_m); }
 };
 
-void run_batch(benchmark::State& st, StepLanesFn kernel, const char* name) {
+void BM_BatchLaneChange10s(benchmark::State& st, LaneKernel kernel) {
   const auto members = static_cast<std::size_t>(st.range(1));
   BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s, {}, kernel);
   LaneChangeClient client;
   for (auto _ : st) runner.run(members, 10000, client);
   st.counters["steps_per_s"] = benchmark::Counter(
       static_cast<double>(st.iterations()) * 10000.0 * static_cast<double>(members), benchmark::Counter::kIsRate);
-  st.SetLabel(std::string(to_string(model_of(st))) + " " + name);
+  st.SetLabel(std::string(to_string(model_of(st))) + " " + std::string(kernel.name));
 }
 
 // The search's case: members cut at scattered steps (member i after
@@ -131,9 +131,9 @@ struct StaggeredCutClient {
   void finish(std::size_t, const LaneSample& s) { benchmark::DoNotOptimize(s.state.y_m); }
 };
 
-void BM_BatchStaggeredCut(benchmark::State& st) {
+void BM_BatchStaggeredCut(benchmark::State& st, LaneKernel kernel) {
   const auto members = static_cast<std::size_t>(st.range(1));
-  BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s);
+  BatchRunner runner(model_of(st), VehicleConfig{}, Surface::dry, 25.0, default_step_s, {}, kernel);
   StaggeredCutClient client(members);
   double steps = 0.0;
   for (auto _ : st) {
@@ -142,11 +142,8 @@ void BM_BatchStaggeredCut(benchmark::State& st) {
     for (std::size_t n : client.taken) steps += static_cast<double>(n);
   }
   st.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
-  st.SetLabel(std::string(to_string(model_of(st))) + " " + step_lanes_kernel_name());
+  st.SetLabel(std::string(to_string(model_of(st))) + " " + std::string(kernel.name));
 }
-
-void BM_BatchLaneChange10s(benchmark::State& st) { run_batch(st, step_lanes_kernel(), step_lanes_kernel_name()); }
-void BM_BatchLaneChange10sSse2(benchmark::State& st) { run_batch(st, step_lanes_sse2(), "sse2"); }
 }  // namespace
 
 // Prints the console report, then each single-track benchmark's steps per
@@ -192,10 +189,19 @@ BENCHMARK(BM_Derivative)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_AnchorRk4Step);
 BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(BM_LaneChange10s)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BatchLaneChange10s)->Args({0, 40})->Args({1, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BatchStaggeredCut)->Args({0, 40})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BatchLaneChange10sSse2)->Args({0, 40})->Args({2, 40})->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
+  // The batch benchmarks, once per kernel this CPU runs (widest first).
+  for (const LaneKernel& k : lane_kernels()) {
+    const std::string arch(k.name);
+    benchmark::RegisterBenchmark(("BM_BatchLaneChange10s_" + arch).c_str(), BM_BatchLaneChange10s, k)
+        ->Args({0, 40})
+        ->Args({1, 40})
+        ->Args({2, 40})
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_BatchStaggeredCut_" + arch).c_str(), BM_BatchStaggeredCut, k)
+        ->Args({0, 40})
+        ->Unit(benchmark::kMillisecond);
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   AnchorRatioReporter reporter;

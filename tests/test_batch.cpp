@@ -1,8 +1,10 @@
 // The SIMD batch path (float lanes) must follow the scalar double reference, lane for lane.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "generator/sim/batch_runner.hpp"
 #include "generator/sim/simulate.hpp"
@@ -51,7 +53,7 @@ struct Recorder {
 };
 
 Recorder run_batch(const std::vector<Profile>& profiles, Model model, Surface surface, double speed, double step,
-                   std::size_t steps, StepLanesFn kernel) {
+                   std::size_t steps, LaneKernel kernel) {
   Recorder rec{profiles, std::vector<std::vector<LaneSample>>(profiles.size()),
                std::vector<LaneSample>(profiles.size())};
   BatchRunner runner(model, VehicleConfig{}, surface, speed, step, {}, kernel);
@@ -73,7 +75,7 @@ TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
       for (int i = 0; i < 11; ++i) profiles.push_back(random_profile(rng));  // not a multiple of the width
       const double speed = rng.uniform(5.0, 40.0), step = 0.002;
       const std::size_t steps = 2000;
-      const Recorder rec = run_batch(profiles, model, surface, speed, step, steps, step_lanes_kernel());
+      const Recorder rec = run_batch(profiles, model, surface, speed, step, steps, lane_kernel());
       for (std::size_t i = 0; i < profiles.size(); ++i) {
         Simulator sim(model, VehicleConfig{}, surface, speed, step);
         for (std::size_t k = 0; k < steps; ++k) {
@@ -97,21 +99,33 @@ TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
   CHECK(worst_ay < 1e-2);
 }
 
-TEST_CASE("the AVX2 and SSE2 kernels give identical bits", "[batch]") {
-  if (std::string(step_lanes_kernel_name()) != "avx2") {
-    WARN("no AVX2 on this CPU: the kernels cannot be compared here");  // not a pass by comparing SSE2 with itself
-    return;
-  }
+// Every kernel this CPU runs against SSE2, the baseline, on the same members:
+// on another CPU a kernel it lacks is not compared, and says so.
+TEST_CASE("the AVX-512, AVX2 and SSE2 kernels give identical bits", "[batch]") {
+  const std::vector<LaneKernel> kernels = lane_kernels();
+  if (kernels.size() == 1) WARN("only SSE2 on this CPU: no kernel to compare with it");
+  for (std::string_view arch : {"avx512", "avx2"})
+    if (std::none_of(kernels.begin(), kernels.end(), [&](const LaneKernel& k) { return k.name == arch; }))
+      WARN("no " << arch << " on this CPU: its kernel is not compared");
   Rng rng(11);
   std::vector<Profile> profiles;
-  for (int i = 0; i < 16; ++i) profiles.push_back(random_profile(rng));
-  for (Model model : {Model::single_track, Model::double_track}) {
-    const Recorder a = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, step_lanes_kernel());
-    const Recorder b = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, step_lanes_sse2());
-    for (std::size_t i = 0; i < profiles.size(); ++i) {
-      REQUIRE(a.last[i].state.x_m == b.last[i].state.x_m);
-      REQUIRE(a.last[i].state.y_m == b.last[i].state.y_m);
-      REQUIRE(a.last[i].state.r_radps == b.last[i].state.r_radps);
+  for (int i = 0; i < 37; ++i) profiles.push_back(random_profile(rng));  // streams through every width
+  for (Model model : {Model::single_track, Model::double_track, Model::point}) {
+    const Recorder base = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, kernels.back());
+    for (const LaneKernel& k : kernels) {
+      INFO(k.name);
+      const Recorder a = run_batch(profiles, model, Surface::wet, 25.0, 0.004, 1500, k);
+      for (std::size_t i = 0; i < profiles.size(); ++i) {
+        const State &x = a.last[i].state, &y = base.last[i].state;
+        REQUIRE(a.seen[i].size() == base.seen[i].size());
+        REQUIRE(x.x_m == y.x_m);
+        REQUIRE(x.y_m == y.y_m);
+        REQUIRE(x.psi_rad == y.psi_rad);
+        REQUIRE(x.vx_mps == y.vx_mps);
+        REQUIRE(x.vy_mps == y.vy_mps);
+        REQUIRE(x.r_radps == y.r_radps);
+        for (std::size_t k2 = 0; k2 < a.seen[i].size(); k2 += 97) REQUIRE(a.seen[i][k2].ay_mps2 == base.seen[i][k2].ay_mps2);
+      }
     }
   }
 }

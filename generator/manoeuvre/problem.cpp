@@ -13,7 +13,7 @@ namespace {
 // Members per task where a generation is spread over the cores; a serial
 // evaluation streams all its members through one runner (batch_runner.hpp),
 // so that a member cut early hands its lane to the next.
-constexpr std::size_t parallel_chunk_members = 2 * lane_padding;
+constexpr std::size_t parallel_chunk_members = 16;
 
 struct SearchClient {
   std::span<const Manoeuvre> manoeuvres;

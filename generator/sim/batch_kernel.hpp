@@ -1,7 +1,9 @@
 #pragma once
 // One RK4 step for many vehicles at once, SIMD across vehicles: the same
 // derivative template as the scalar path, instantiated for an xsimd batch of
-// float. Included only by the per-architecture translation units batch_<arch>.cpp.
+// float. Included only by the per-architecture translation units batch_<arch>.cpp,
+// which are compiled without FMA contraction: the kernels then differ in
+// width alone and give a lane the same bits (tests/test_batch.cpp).
 //
 // The lanes compute in float, twice as many per register as double: the
 // derivatives and RK4 stages run in float, and each step's increment is added
@@ -22,7 +24,6 @@ void step_lanes_impl(Model model, const ModelParams& p, double dt, std::size_t n
                      const LaneInputs& u, double* ay_begin_mps2) {
   using B = xsimd::batch<float, Arch>;
   constexpr std::size_t W = B::size;
-  static_assert(lane_padding % W == 0);
   auto f = [&](const BasicState<B>& st, const BasicInput<B>& in, BasicForces<B>* forces) {
     return model_derivative(model, st, in, p, forces);
   };

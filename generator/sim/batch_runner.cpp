@@ -3,7 +3,7 @@
 namespace swerve {
 
 BatchRunner::BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
-                         const std::optional<VehicleStart>& start, StepLanesFn kernel)
+                         const std::optional<VehicleStart>& start, LaneKernel kernel)
     : model_(model),
       params_(resolve_model_params(cfg, surface, cruise_speed_mps)),
       step_s_(step_s),

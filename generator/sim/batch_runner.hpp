@@ -26,25 +26,22 @@ struct LaneSample {
   bool stopped;
 };
 
-// Registers of lanes a runner streams its members through: one beat two and
-// three on grids/band.toml's slice (docs/studies/2026-12-24-lane-streaming.md).
-inline constexpr std::size_t stream_blocks = 1;
-
 class BatchRunner {
  public:
   // Every member starts as Simulator's does (simulator.hpp).
   BatchRunner(Model model, const VehicleConfig& cfg, Surface surface, double cruise_speed_mps, double step_s,
-              const std::optional<VehicleStart>& start = {}, StepLanesFn kernel = step_lanes_kernel());
+              const std::optional<VehicleStart>& start = {}, LaneKernel kernel = lane_kernel());
 
   double step_s() const { return step_s_; }
   const ModelParams& params() const { return params_; }
   double brake_max_n() const { return actuator_model_.brake_max_n; }
 
   // Simulates members [0, count) for up to `steps` steps each, or until the
-  // client says a member is done. The members stream through at most
-  // stream_blocks registers of lanes: when one is done, the next member takes
-  // its lane, so a member cut early frees its lane for another instead of
-  // idling beside the longest-lived one. A member's results depend only on
+  // client says a member is done. The members stream through one register
+  // of lanes (the kernel's width; one beat two and three on grids/band.toml's
+  // slice, docs/studies/2026-12-24-lane-streaming.md): when one is done, the
+  // next member takes its lane, so a member cut early frees its lane for
+  // another instead of idling beside the longest-lived one. A member's results depend only on
   // its own commands, never on which lane it ran in or beside whom.
   template <class Client>
   void run(std::size_t count, std::size_t steps, Client& client);
@@ -61,7 +58,7 @@ class BatchRunner {
   double step_s_;
   VehicleStart start_;
   ActuatorModel actuator_model_;
-  StepLanesFn kernel_;
+  LaneKernel kernel_;
   std::vector<double> x_, y_, psi_, vx_, vy_, r_, steer0_, brake0_, steer1_, brake1_, ay_;
   std::vector<Actuator> actuators_;
   std::vector<unsigned char> stopped_;
@@ -69,7 +66,7 @@ class BatchRunner {
 
 template <class Client>
 void BatchRunner::run(std::size_t count, std::size_t steps, Client& client) {
-  const std::size_t lanes = std::min((count + lane_padding - 1) / lane_padding, stream_blocks) * lane_padding;
+  const std::size_t lanes = kernel_.width;
   reset(lanes);
   std::vector<State> before(lanes);
   // Each lane's member (count: none) and the steps it has taken.
@@ -101,7 +98,7 @@ void BatchRunner::run(std::size_t count, std::size_t steps, Client& client) {
       steer1_[l] = next_input.steer_rad;
       brake1_[l] = next_input.brake_n;
     }
-    kernel_(model_, params_, step_s_, lanes, block, inputs, ay_.data());
+    kernel_.step(model_, params_, step_s_, lanes, block, inputs, ay_.data());
     for (std::size_t l = 0; l < lanes; ++l) {
       if (stopped_[l]) {  // a car at rest stays where it stopped
         x_[l] = before[l].x_m, y_[l] = before[l].y_m, psi_[l] = before[l].psi_rad;

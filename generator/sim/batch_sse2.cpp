@@ -1,14 +1,11 @@
+// x86-64's baseline: every CPU that runs swerve has SSE2.
 #include "generator/sim/batch_kernel.hpp"
 
 namespace swerve {
 
-namespace {
-void step_sse2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s, const LaneInputs& u,
-               double* ay) {
+void step_lanes_sse2(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s, const LaneInputs& u,
+                     double* ay) {
   detail::step_lanes_impl<xsimd::sse2>(m, p, dt, n, s, u, ay);
 }
-}  // namespace
-
-StepLanesFn step_lanes_sse2() { return &step_sse2; }
 
 }  // namespace swerve

@@ -15,6 +15,9 @@ catch_discover_tests(swerve_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERT
 # The plot scripts on real `swerve solve`/`generate` outputs (Debian's python3 with h5py and matplotlib).
 add_test(NAME analysis_plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py $<TARGET_FILE:swerve>)
 set_tests_properties(analysis_plots PROPERTIES LABELS unit)
+# scripts/same_content.py on small files: whole-file and per-case comparisons.
+add_test(NAME same_content COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_same_content.py)
+set_tests_properties(same_content PROPERTIES LABELS unit)
 # The bad-input catalogue (tests/bad_input.toml): every entry run against the real binary, its exit
 # code and exact message checked, and docs/bad-input.md checked to be its rendering.
 add_test(NAME bad_input_catalogue COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py $<TARGET_FILE:swerve>)

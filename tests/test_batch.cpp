@@ -103,7 +103,6 @@ TEST_CASE("batch lanes follow the scalar simulator", "[batch]") {
 // on another CPU a kernel it lacks is not compared, and says so.
 TEST_CASE("the AVX-512, AVX2 and SSE2 kernels give identical bits", "[batch]") {
   const std::vector<LaneKernel> kernels = lane_kernels();
-  if (kernels.size() == 1) WARN("only SSE2 on this CPU: no kernel to compare with it");
   for (std::string_view arch : {"avx512", "avx2"})
     if (std::none_of(kernels.begin(), kernels.end(), [&](const LaneKernel& k) { return k.name == arch; }))
       WARN("no " << arch << " on this CPU: its kernel is not compared");
@@ -124,7 +123,8 @@ TEST_CASE("the AVX-512, AVX2 and SSE2 kernels give identical bits", "[batch]") {
         REQUIRE(x.vx_mps == y.vx_mps);
         REQUIRE(x.vy_mps == y.vy_mps);
         REQUIRE(x.r_radps == y.r_radps);
-        for (std::size_t k2 = 0; k2 < a.seen[i].size(); k2 += 97) REQUIRE(a.seen[i][k2].ay_mps2 == base.seen[i][k2].ay_mps2);
+        for (std::size_t step = 0; step < a.seen[i].size(); step += 97)
+          REQUIRE(a.seen[i][step].ay_mps2 == base.seen[i][step].ay_mps2);
       }
     }
   }

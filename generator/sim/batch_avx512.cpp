@@ -7,8 +7,8 @@
 
 namespace swerve {
 
-void step_lanes_avx512(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s,
-                       const LaneInputs& u, double* ay) {
+void step_lanes_avx512(Model m, const ModelParams& p, double dt, std::size_t n, const LaneBlock& s, const LaneInputs& u,
+                       double* ay) {
   detail::step_lanes_impl<xsimd::avx512f>(m, p, dt, n, s, u, ay);
 }
 

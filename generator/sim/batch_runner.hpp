@@ -41,8 +41,9 @@ class BatchRunner {
   // of lanes (the kernel's width; one beat two and three on grids/band.toml's
   // slice, docs/studies/2026-12-24-lane-streaming.md): when one is done, the
   // next member takes its lane, so a member cut early frees its lane for
-  // another instead of idling beside the longest-lived one. A member's results depend only on
-  // its own commands, never on which lane it ran in or beside whom.
+  // another instead of idling beside the longest-lived one. A member's
+  // results depend only on its own commands, never on which lane it ran in,
+  // beside whom, or on the kernel.
   template <class Client>
   void run(std::size_t count, std::size_t steps, Client& client);
 

@@ -24,9 +24,9 @@ for line in open(sys.argv[1]):
     parts = line.split(None, 1)
     if len(parts) < 2:
         continue
-    m = re.search(r"(\d+)/(\d+) cases.*ETA (?:(\d+)h)?(\d+)m(?:(\d+)s)?", parts[1])
-    if m:
-        eta = int(m[3] or 0) * 3600 + int(m[4]) * 60 + int(m[5] or 0)
+    m = re.search(r"(\d+)/(\d+) cases.*ETA (?:(\d+)h)?(?:(\d+)m)?(?:(\d+)s)?$", parts[1].strip())
+    if m:  # format_duration(): 1h07m, 12m05s, 45s
+        eta = int(m[3] or 0) * 3600 + int(m[4] or 0) * 60 + int(m[5] or 0)
         rows.append((int(parts[0]), int(m[1]) / int(m[2]), eta))
 end = int(sys.argv[2])
 for lo, hi in ((0.05, 0.95), (0.95, 1.0)):

@@ -77,6 +77,9 @@ void run(const GenerateOptions& o) {
     so.on_finish = [&] {
       if (progress) progress->stop();
     };
+    so.on_output = [&](double expected_s) {
+      fmt::print(stderr, "writing {} from the parts (about {})\n", o.output, format_duration(expected_s));
+    };
   }
   const SweepReport r = [&] {
     const StopSignals signals;

@@ -115,3 +115,10 @@ TEST_CASE("active clock: a stop of the process is not run time", "[sweep]") {
   CHECK(c.at(714.5) == Approx(2.5));  // readings 1.5 s apart: running
   CHECK(c.at(714.0) == Approx(2.5));  // a reading from another thread, a little late
 }
+
+TEST_CASE("output time: priced at the parts' writing, scaled to every case of the output", "[sweep]") {
+  CHECK(output_eta_s(0.0, 0, 100) == 0.0);  // no part written yet: nothing to price it by
+  // 2 s for 40 cases into parts: the output's 100 cases cost 5 s of part writing.
+  CHECK(output_eta_s(2.0, 40, 100) == Approx(5.0 * output_over_parts));
+  CHECK(output_eta_s(2.0, 40, 200) == Approx(2.0 * output_eta_s(2.0, 40, 100)));
+}

@@ -94,13 +94,21 @@ class Committer {
   }
 
   std::size_t parts() const { return parts_; }
+  // Wall seconds spent writing parts, and the cases they hold.
+  std::pair<double, std::size_t> writes() const {
+    std::lock_guard lock(write_m_);
+    return {write_s_, written_};
+  }
 
  private:
   void write(const std::vector<Finished>& batch) {
     std::vector<std::pair<std::size_t, const SolveResult*>> cases;
     for (const Finished& f : batch) cases.emplace_back(f.index, f.result.get());
     std::lock_guard lock(write_m_);  // HDF5 serialises anyway; one writer keeps part names simple
+    const auto t0 = clock_type::now();
     write_part(dir_, root_, cases);
+    write_s_ += std::chrono::duration<double>(clock_type::now() - t0).count();
+    written_ += cases.size();
     ++parts_;
   }
 
@@ -108,7 +116,10 @@ class Committer {
   const DatasetRoot& root_;
   std::size_t batch_;
   double interval_s_;
-  std::mutex pending_m_, write_m_;
+  std::mutex pending_m_;
+  mutable std::mutex write_m_;
+  double write_s_ = 0.0;
+  std::size_t written_ = 0;
   std::vector<Finished> pending_;
   clock_type::time_point oldest_;
   std::atomic<std::size_t> parts_{0};
@@ -211,13 +222,18 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
   std::map<std::string, std::size_t> new_outcomes;
   // The ETA's clock: a stop of the process is not time the run took.
   ActiveClock active(wall_clock_s());
+  Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
   if (opt.on_start)
     opt.on_start([&, total = report.total, resumed = report.resumed] {
       const double now_s = active.at(wall_clock_s());
-      return ProgressCounts{total, finished.load(), resumed, successes.load(), now_s, remaining.eta_s(now_s)};
+      // The cases, then the output written from the parts.
+      double eta_s = remaining.eta_s(now_s);
+      if (eta_s >= 0.0) {
+        const auto [write_s, written] = committer.writes();
+        eta_s += output_eta_s(write_s, written, total);
+      }
+      return ProgressCounts{total, finished.load(), resumed, successes.load(), now_s, eta_s};
     });
-
-  Committer committer(parts, root, opt.commit_cases, opt.commit_interval_s);
   bool stopped = false;
   {
     const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
@@ -283,6 +299,10 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     MergeOptions mo;
     mo.created_utc = opt.created_utc;
     try {
+      if (opt.on_output) {
+        const auto [write_s, written] = committer.writes();
+        opt.on_output(output_eta_s(write_s, written, report.total));
+      }
       merge_datasets(list_part_files(parts), output, mo);
     } catch (const InputError& e) {
       throw InputError(

@@ -35,6 +35,9 @@ struct SweepOptions {
   // Called once with the counters' source when the work starts (for a ProgressPrinter).
   std::function<void(std::function<ProgressCounts()>)> on_start;
   std::function<void()> on_finish;
+  // Called after on_finish when every case is done, before the output is
+  // written from the parts, with the seconds that is expected to take.
+  std::function<void(double expected_s)> on_output;
   std::string created_utc;  // "" = now or $SOURCE_DATE_EPOCH
 };
 

@@ -11,8 +11,9 @@ not a terminal, gets a plain progress line every 10 s):
       echo "$(date +%s) $(tail -1 run.log)" >> eta_samples.txt; sleep 60
     done
 
-END_EPOCH is when the run ended (the output file's modification time,
-`stat -c %Y band.h5`). Prints, for the samples from 5% to 95% of the cases and
+END_EPOCH is when the run ended: the exit, i.e. the log's last line
+(`stat -c %Y run.log`; 1798144829 for band-eta-samples.txt), or the end of the
+cases (the log's "100.0%" line; 1798144682). Prints, for the samples from 5% to 95% of the cases and
 for those after 95%, how many had an ETA within 20% of the time really left,
 and the worst error; -v lists every sample.
 """

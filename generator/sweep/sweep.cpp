@@ -94,10 +94,11 @@ class Committer {
   }
 
   std::size_t parts() const { return parts_; }
-  // Wall seconds spent writing parts, and the cases they hold.
-  std::pair<double, std::size_t> writes() const {
-    std::lock_guard lock(write_m_);
-    return {write_s_, written_};
+  // The seconds expected for writing the output of `total` cases from the
+  // parts, priced at this run's part writes (output_eta_s, eta.hpp).
+  double output_s(std::size_t total) const {
+    std::lock_guard lock(timing_m_);
+    return output_eta_s(write_s_, written_, total);
   }
 
  private:
@@ -107,8 +108,12 @@ class Committer {
     std::lock_guard lock(write_m_);  // HDF5 serialises anyway; one writer keeps part names simple
     const auto t0 = clock_type::now();
     write_part(dir_, root_, cases);
-    write_s_ += std::chrono::duration<double>(clock_type::now() - t0).count();
-    written_ += cases.size();
+    {
+      // Its own lock: the progress line reads these while the next part is written.
+      std::lock_guard timing(timing_m_);
+      write_s_ += std::chrono::duration<double>(clock_type::now() - t0).count();
+      written_ += cases.size();
+    }
     ++parts_;
   }
 
@@ -116,8 +121,8 @@ class Committer {
   const DatasetRoot& root_;
   std::size_t batch_;
   double interval_s_;
-  std::mutex pending_m_;
-  mutable std::mutex write_m_;
+  std::mutex pending_m_, write_m_;
+  mutable std::mutex timing_m_;
   double write_s_ = 0.0;
   std::size_t written_ = 0;
   std::vector<Finished> pending_;
@@ -228,10 +233,7 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
       const double now_s = active.at(wall_clock_s());
       // The cases, then the output written from the parts.
       double eta_s = remaining.eta_s(now_s);
-      if (eta_s >= 0.0) {
-        const auto [write_s, written] = committer.writes();
-        eta_s += output_eta_s(write_s, written, total);
-      }
+      if (eta_s >= 0.0) eta_s += committer.output_s(total);
       return ProgressCounts{total, finished.load(), resumed, successes.load(), now_s, eta_s};
     });
   bool stopped = false;
@@ -299,10 +301,7 @@ SweepReport run_sweep(const Grid& grid, const fs::path& output, const SweepOptio
     MergeOptions mo;
     mo.created_utc = opt.created_utc;
     try {
-      if (opt.on_output) {
-        const auto [write_s, written] = committer.writes();
-        opt.on_output(output_eta_s(write_s, written, report.total));
-      }
+      if (opt.on_output) opt.on_output(committer.output_s(report.total));
       merge_datasets(list_part_files(parts), output, mo);
     } catch (const InputError& e) {
       throw InputError(

@@ -46,7 +46,10 @@ using namespace swerve;
 
 namespace {
 
-constexpr std::size_t batch = 8;  // members per batch: one case, one surface
+// Members per batch: one case, one surface. 8 (one AVX2 register, as the bench
+// was written) keeps each batch's random case and its findings what they were;
+// the kernel streams them whatever its width.
+constexpr std::size_t batch = 8;
 
 // Counts of one kind of finding, with the first (lowest) batch it happened in.
 struct Finding {

@@ -116,9 +116,11 @@ TEST_CASE("active clock: a stop of the process is not run time", "[sweep]") {
   CHECK(c.at(714.0) == Approx(2.5));  // a reading from another thread, a little late
 }
 
-TEST_CASE("output time: priced at the parts' writing, scaled to every case of the output", "[sweep]") {
+TEST_CASE("output time: priced by the parts' bytes, scaled to every case of the output", "[sweep]") {
   CHECK(output_eta_s(0.0, 0, 100) == 0.0);  // no part written yet: nothing to price it by
-  // 2 s for 40 cases into parts: the output's 100 cases cost 5 s of part writing.
-  CHECK(output_eta_s(2.0, 40, 100) == Approx(5.0 * output_over_parts));
-  CHECK(output_eta_s(2.0, 40, 200) == Approx(2.0 * output_eta_s(2.0, 40, 100)));
+  // 46 MB of parts for 40 cases: the output's 100 cases are 115 MB to copy.
+  CHECK(output_eta_s(46e6, 40, 100) == Approx(115e6 / output_bytes_per_s));
+  CHECK(output_eta_s(46e6, 40, 200) == Approx(2.0 * output_eta_s(46e6, 40, 100)));
+  // grids/band.toml: 3.40 GB, about two and a half minutes (147 s and 148 s measured).
+  CHECK(output_eta_s(3.396e9, 10692, 10692) == Approx(147.0).epsilon(0.02));
 }

@@ -30,14 +30,17 @@ namespace swerve {
 // After its last case a run writes its output from its parts (verifying each,
 // then copying its cases) and generate computes the output's digest: for
 // grids/band.toml, 3.4 GB in about two and a half minutes, which an ETA of the
-// cases alone leaves out. It costs about output_over_parts times what writing
-// the same cases into parts did (docs/studies/2026-12-24-avx512.md).
-inline constexpr double output_over_parts = 1.9;
+// cases alone leaves out. Its time follows the bytes to copy, at about
+// output_bytes_per_s on the development machine (147 s and 148 s for band.toml's
+// 3.40 GB in two runs), where the time the parts took to write did not (it
+// halved from one run to the next; docs/studies/2026-12-24-output-eta.md).
+inline constexpr double output_bytes_per_s = 23.0e6;
 
-// The wall seconds expected for writing the output of `total` cases, when
-// writing `written` of them into parts took `write_s`; 0 before any part.
-inline double output_eta_s(double write_s, std::size_t written, std::size_t total) {
-  return written == 0 ? 0.0 : output_over_parts * write_s * static_cast<double>(total) / static_cast<double>(written);
+// The wall seconds expected for writing the output of `total` cases, when the
+// parts of `written` of them hold `part_bytes`; 0 before any part.
+inline double output_eta_s(double part_bytes, std::size_t written, std::size_t total) {
+  return written == 0 ? 0.0
+                      : part_bytes / output_bytes_per_s * static_cast<double>(total) / static_cast<double>(written);
 }
 
 class RemainingTime {

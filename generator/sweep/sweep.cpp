@@ -95,10 +95,10 @@ class Committer {
 
   std::size_t parts() const { return parts_; }
   // The seconds expected for writing the output of `total` cases from the
-  // parts, priced at this run's part writes (output_eta_s, eta.hpp).
+  // parts, priced by the bytes of this run's parts (output_eta_s, eta.hpp).
   double output_s(std::size_t total) const {
-    std::lock_guard lock(timing_m_);
-    return output_eta_s(write_s_, written_, total);
+    std::lock_guard lock(size_m_);
+    return output_eta_s(part_bytes_, written_, total);
   }
 
  private:
@@ -106,12 +106,11 @@ class Committer {
     std::vector<std::pair<std::size_t, const SolveResult*>> cases;
     for (const Finished& f : batch) cases.emplace_back(f.index, f.result.get());
     std::lock_guard lock(write_m_);  // HDF5 serialises anyway; one writer keeps part names simple
-    const auto t0 = clock_type::now();
-    write_part(dir_, root_, cases);
+    const double bytes = static_cast<double>(fs::file_size(write_part(dir_, root_, cases)));
     {
       // Its own lock: the progress line reads these while the next part is written.
-      std::lock_guard timing(timing_m_);
-      write_s_ += std::chrono::duration<double>(clock_type::now() - t0).count();
+      std::lock_guard size(size_m_);
+      part_bytes_ += bytes;
       written_ += cases.size();
     }
     ++parts_;
@@ -122,8 +121,8 @@ class Committer {
   std::size_t batch_;
   double interval_s_;
   std::mutex pending_m_, write_m_;
-  mutable std::mutex timing_m_;
-  double write_s_ = 0.0;
+  mutable std::mutex size_m_;
+  double part_bytes_ = 0.0;
   std::size_t written_ = 0;
   std::vector<Finished> pending_;
   clock_type::time_point oldest_;

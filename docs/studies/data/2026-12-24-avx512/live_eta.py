@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The live ETA of a `swerve generate` run against the time it really took.
 
-    /usr/bin/python3 live_eta.py SAMPLES END_EPOCH [-v]
+    /usr/bin/python3 live_eta.py SAMPLES END_EPOCH [--add S] [-v]
 
 SAMPLES holds the run's progress line sampled once a minute, each line prefixed
 with the Unix time of the sample, as this loop wrote it beside the run (its log,
@@ -15,11 +15,13 @@ END_EPOCH is when the run ended: the exit, i.e. the log's last line
 (`stat -c %Y run.log`; 1798144829 for band-eta-samples.txt), or the end of the
 cases (the log's "100.0%" line; 1798144682). Prints, for the samples from 5% to 95% of the cases and
 for those after 95%, how many had an ETA within 20% of the time really left,
-and the worst error; -v lists every sample.
+and the worst error; -v lists every sample. --add S adds S seconds to every ETA
+printed (a projection: what a changed price of a fixed step would have printed).
 """
 import re
 import sys
 
+add = float(sys.argv[sys.argv.index("--add") + 1]) if "--add" in sys.argv else 0.0
 rows = []
 for line in open(sys.argv[1]):
     parts = line.split(None, 1)
@@ -28,7 +30,7 @@ for line in open(sys.argv[1]):
     m = re.search(r"(\d+)/(\d+) cases.*ETA (?:(\d+)h)?(?:(\d+)m)?(?:(\d+)s)?$", parts[1].strip())
     if m:  # format_duration(): 1h07m, 12m05s, 45s
         eta = int(m[3] or 0) * 3600 + int(m[4] or 0) * 60 + int(m[5] or 0)
-        rows.append((int(parts[0]), int(m[1]) / int(m[2]), eta))
+        rows.append((int(parts[0]), int(m[1]) / int(m[2]), round(eta + add)))
 end = int(sys.argv[2])
 for lo, hi in ((0.05, 0.95), (0.95, 1.0)):
     errs = [(f, (eta - (end - t)) / (end - t), eta, end - t) for t, f, eta in rows if lo <= f < hi and end > t]

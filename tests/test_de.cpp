@@ -102,6 +102,15 @@ struct Flat {
   }
 };
 
+// No member is ever feasible, and none improves.
+struct Missing {
+  std::size_t dimension() const { return 2; }
+  std::pair<std::vector<double>, std::vector<double>> get_bounds() const { return {{0.0, 0.0}, {1.0, 1.0}}; }
+  void evaluate(std::span<const double>, std::size_t count, std::span<Evaluation> out) const {
+    for (std::size_t i = 0; i < count; ++i) out[i] = {1.0, 1.0, false};
+  }
+};
+
 // A repair that snaps gene 0 onto a 0.25 grid: everything evaluated must be on it.
 struct Snapped : Sphere {
   Snapped() {
@@ -354,6 +363,27 @@ TEST_CASE("stopping rules: stall, generation and evaluation budgets", "[de]") {
     s.generations = 100;
     const DeResult r = differential_evolution(Sphere{}, s, 1);
     CHECK(r.stop == StopReason::generation_budget);
+  }
+  SECTION("a feasible best gets the feasible budget and stall rule") {
+    s.stall_generations = 0;
+    s.generations = 50;
+    s.feasible_generations = 80;
+    CHECK(differential_evolution(Sphere{}, s, 1).generations == 80);
+    s.stall_generations = 10;
+    s.feasible_stall_generations = 25;
+    const DeResult flat = differential_evolution(Flat{}, s, 1);  // feasible, never improving
+    CHECK(flat.stop == StopReason::stalled);
+    CHECK(flat.generations == 25);
+  }
+  SECTION("while no member is feasible, the ordinary budget and stall rule") {
+    s.feasible_generations = 500;
+    s.feasible_stall_generations = 400;
+    const DeResult stalled = differential_evolution(Missing{}, s, 1);
+    CHECK(stalled.stop == StopReason::stalled);
+    CHECK(stalled.generations == s.stall_generations);
+    s.stall_generations = 0;
+    s.generations = 35;
+    CHECK(differential_evolution(Missing{}, s, 1).generations == 35);
   }
 }
 

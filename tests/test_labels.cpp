@@ -47,6 +47,17 @@ TEST_CASE("labels: where full braking succeeds, solve returns it (objective 0, n
   for (const Sample& p : r.trajectory.samples) REQUIRE(p.y_m == 0.0);
 }
 
+TEST_CASE("labels: a longer budget once feasible runs no search where full braking is optimal", "[labels]") {
+  CaseSpec c = static_case(77, 18);
+  c.obstacle.speed_mps = 45.0 / 3.6;
+  c.obstacle.decel_mps2 = 4.9;
+  SolveSettings s;
+  s.de.feasible_generations = 4 * s.de.generations;
+  const SolveResult r = solve(c, s);
+  CHECK(r.label_source == LabelSource::full_brake);
+  CHECK(r.search.generations == 0);  // the baseline is feasible from the start: no budget of either kind
+}
+
 TEST_CASE("labels: where braking fails, the result is never worse than any baseline", "[labels]") {
   for (const CaseSpec& c : {at_multiple(static_case(90, 1), 1.6), at_multiple(static_case(100, 1, Surface::wet), 1.7),
                             at_multiple(static_case(100, 1, Surface::snow), 1.8)}) {

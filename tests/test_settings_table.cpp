@@ -125,6 +125,8 @@ TEST_CASE("settings table: settings that differ in every row read back the same"
   d.stall_generations = 25;
   d.stall_tolerance = 1e-5;
   d.stall_violation_fraction = 0.02;
+  d.feasible_generations = 180;
+  d.feasible_stall_generations = 45;
   d.max_evaluations = 5000;
   s.search_step_s = 0.002;
   s.step_s = 0.0005;

@@ -98,6 +98,10 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
             "while no member is feasible, an improvement of the least violation by less than this fraction "
             "counts as a stall",
             in(0.0, 0.99), d.stall_violation_fraction, "--stall-violation-fraction");
+  optimiser("feasible_generations", "", "DE generation budget once a member is feasible (0: generations)", in(0, 1e6),
+            d.feasible_generations, "--feasible-generations");
+  optimiser("feasible_stall_generations", "", "the stall rule once a member is feasible (0: stall_generations)",
+            in(0, 1e6), d.feasible_stall_generations, "--feasible-stall-generations");
   optimiser("max_evaluations", "", "evaluation budget (0: none; else at least the population)", in(0, 1099511627776.0),
             d.max_evaluations);
 

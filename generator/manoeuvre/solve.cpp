@@ -201,7 +201,7 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
     return feasible(b.search_evaluation) && b.search_evaluation.objective <= 0.0;
   });
   DeSettings de = s.de;
-  if (optimal) de.generations = 0;
+  if (optimal) de.generations = de.feasible_generations = 0;
   r.search = differential_evolution(problem, de, r.seed, seeds);
   // A search that found no feasible member has usually converged on the wrong
   // side of a constraint; a fresh population from another seed often does not.

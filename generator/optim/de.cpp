@@ -75,11 +75,15 @@ class Run {
     Evaluation reference = evals_[best_index(evals_)];
     std::size_t since_improvement = 0;
     for (;;) {
-      if (result_.generations >= s_.generations) {
+      const bool found = feasible(reference);
+      const std::size_t budget = found && s_.feasible_generations > 0 ? s_.feasible_generations : s_.generations;
+      const std::size_t stall =
+          found && s_.feasible_stall_generations > 0 ? s_.feasible_stall_generations : s_.stall_generations;
+      if (result_.generations >= budget) {
         result_.stop = StopReason::generation_budget;
         break;
       }
-      if (s_.stall_generations > 0 && since_improvement >= s_.stall_generations) {
+      if (stall > 0 && since_improvement >= stall) {
         result_.stop = StopReason::stalled;
         break;
       }

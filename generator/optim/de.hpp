@@ -53,6 +53,11 @@ struct DeSettings {
   // also at least this fraction of the violation: a search creeping along a
   // plateau of misses stalls instead of spending its budget there.
   double stall_violation_fraction = 0.0;
+  // Once the best member is feasible, the generation budget and the stall
+  // rule may be longer than while none is (0: the same): more search pays
+  // where there is an optimum to refine, not where nothing is feasible yet.
+  std::size_t feasible_generations = 0;
+  std::size_t feasible_stall_generations = 0;
   std::size_t max_evaluations = 0;  // evaluation budget incl. the initial population; 0 = none
 };
 

@@ -12,7 +12,7 @@
 namespace swerve {
 
 std::size_t evaluation_budget(const DeSettings& de) {
-  const std::size_t full = de.population * (de.generations + 1);
+  const std::size_t full = de.population * (std::max(de.generations, de.feasible_generations) + 1);
   return de.max_evaluations > 0 ? std::min(full, de.max_evaluations) : full;
 }
 

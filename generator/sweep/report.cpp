@@ -10,13 +10,15 @@ namespace {
 
 std::string settings_line(const SolveSettings& s) {
   return fmt::format(
-      "{} model, {} objective, horizon {}, {} steer points, population {}, up to {} generations{}, "
+      "{} model, {} objective, horizon {}, {} steer points, population {}, up to {} generations{}{}, "
       "search step {:g} ms, seed {}",
       to_string(s.model), to_string(s.objective.kind),
       s.horizon_s ? fmt::format("{:g} s", *s.horizon_s) : std::string("estimated per case"), s.steer_points,
       s.de.population, s.de.generations,
       s.de.stall_generations ? fmt::format(" (stop after {} without improvement)", s.de.stall_generations)
                              : std::string(),
+      s.de.feasible_generations ? fmt::format(", {} once a member is feasible", s.de.feasible_generations)
+                                : std::string(),
       resolved_search_step_s(s) * 1000.0, s.seed);
 }
 

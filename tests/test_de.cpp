@@ -94,20 +94,13 @@ struct Deadly {
   }
 };
 
+// Every member the same: nothing ever improves; with a violation, nothing is feasible.
 struct Flat {
+  double violation = 0.0;
   std::size_t dimension() const { return 2; }
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const { return {{0.0, 0.0}, {1.0, 1.0}}; }
   void evaluate(std::span<const double>, std::size_t count, std::span<Evaluation> out) const {
-    for (std::size_t i = 0; i < count; ++i) out[i] = {1.0, 0.0, false};
-  }
-};
-
-// No member is ever feasible, and none improves.
-struct Missing {
-  std::size_t dimension() const { return 2; }
-  std::pair<std::vector<double>, std::vector<double>> get_bounds() const { return {{0.0, 0.0}, {1.0, 1.0}}; }
-  void evaluate(std::span<const double>, std::size_t count, std::span<Evaluation> out) const {
-    for (std::size_t i = 0; i < count; ++i) out[i] = {1.0, 1.0, false};
+    for (std::size_t i = 0; i < count; ++i) out[i] = {1.0, violation, false};
   }
 };
 
@@ -378,12 +371,12 @@ TEST_CASE("stopping rules: stall, generation and evaluation budgets", "[de]") {
   SECTION("while no member is feasible, the ordinary budget and stall rule") {
     s.feasible_generations = 500;
     s.feasible_stall_generations = 400;
-    const DeResult stalled = differential_evolution(Missing{}, s, 1);
+    const DeResult stalled = differential_evolution(Flat{1.0}, s, 1);
     CHECK(stalled.stop == StopReason::stalled);
     CHECK(stalled.generations == s.stall_generations);
     s.stall_generations = 0;
     s.generations = 35;
-    CHECK(differential_evolution(Missing{}, s, 1).generations == 35);
+    CHECK(differential_evolution(Flat{1.0}, s, 1).generations == 35);
   }
 }
 

@@ -2,8 +2,10 @@
 // margins that keep its successes true at the reference step, and the polish.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "case_fixture.hpp"
 #include "generator/manoeuvre/solve.hpp"
@@ -185,7 +187,8 @@ TEST_CASE("labels: the polish never returns worse than it started and keeps to i
                                  resolved_search_step_s(s), false);
   Evaluation start;
   problem.evaluate(unpolished.best_genes, 1, std::span<Evaluation>(&start, 1));
-  for (PolishMethod m : {PolishMethod::bobyqa, PolishMethod::cobyla, PolishMethod::sbplx}) {
+  for (PolishMethod m :
+       {PolishMethod::bobyqa, PolishMethod::cobyla, PolishMethod::sbplx, PolishMethod::cobyla_constraints}) {
     PolishSettings p;
     p.method = m;
     p.max_evaluations = 60;
@@ -204,6 +207,37 @@ TEST_CASE("labels: the polish never returns worse than it started and keeps to i
   CHECK_FALSE(better(unpolished.assessment.evaluation, polished.assessment.evaluation));
   CHECK(polished.polish_evaluations > 0);
   CHECK(polished.polish_evaluations <= s.polish.max_evaluations);
+}
+
+TEST_CASE("labels: the success constraints are all <= 0 exactly where assess() finds a success", "[labels]") {
+  // Metrics drawn around every threshold, so that each criterion is met and
+  // missed many times, alone and together.
+  ObjectiveSettings s;
+  s.road_margin_m = 0.02;
+  std::mt19937_64 rng(7);
+  auto around = [&](double centre, double spread) {
+    return std::uniform_real_distribution<double>(centre - spread, centre + spread)(rng);
+  };
+  int successes = 0;
+  for (int i = 0; i < 20000; ++i) {
+    RunMetrics m;
+    m.min_clearance_m = around(s.clearance_margin_m, 0.3);
+    m.max_road_excess_m = around(-s.road_margin_m, 0.3);
+    m.final_y_m = around(0.0, 2.0 * s.settle_offset_m);
+    m.final_lateral_speed_mps = around(0.0, 2.0 * s.settle_lateral_speed_mps);
+    m.final_psi_rad = around(0.0, 2.0 * s.settle_heading_rad);
+    m.unresolved_m = i % 4 == 0 ? around(0.5, 0.5) : 0.0;
+    m.peak_ay_mps2 = around(4.0, 3.0);
+    const Assessment a = assess(m, s, 9.81, 3.5);
+    const auto c = success_constraints(m, s);
+    const bool all_met = std::all_of(c.begin(), c.end(), [](double v) { return v <= 0.0; });
+    INFO("case " << i);
+    REQUIRE(all_met == (a.outcome == Outcome::success));
+    REQUIRE(all_met == (a.violation == 0.0));
+    successes += all_met;
+  }
+  CHECK(successes > 200);
+  CHECK(successes < 19800);
 }
 
 TEST_CASE("labels: bad polish settings are one line naming the option, exit 2, no file", "[labels][cli]") {

@@ -239,4 +239,13 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   return a;
 }
 
+std::array<double, success_constraint_count> success_constraints(const RunMetrics& m, const ObjectiveSettings& s) {
+  return {s.clearance_margin_m - m.min_clearance_m,
+          m.max_road_excess_m + s.road_margin_m,
+          std::fabs(m.final_y_m) - s.settle_offset_m,
+          std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps,
+          10.0 * (std::fabs(m.final_psi_rad) - s.settle_heading_rad),
+          m.unresolved_m};
+}
+
 }  // namespace swerve

@@ -166,6 +166,14 @@ struct Assessment {
 
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m);
 
+// The success criteria of assess() as signed constraints, each <= 0 exactly
+// where that part of success holds (clearance, road, end offset, end lateral
+// speed, end heading, resolution), in the units of its violation term: a
+// constrained local optimiser can follow the boundary that the violation,
+// zero on the whole feasible side, hides.
+inline constexpr std::size_t success_constraint_count = 6;
+std::array<double, success_constraint_count> success_constraints(const RunMetrics& m, const ObjectiveSettings& s);
+
 // For a run still in progress, an evaluation that the finished run's
 // feasibility evaluation (assess(...).evaluation) can only equal or exceed, in
 // objective and in violation: the terms that only grow during a run (time in

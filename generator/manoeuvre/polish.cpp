@@ -4,6 +4,7 @@
 #include <nlopt.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -23,7 +24,8 @@ double scalar(const Evaluation& e) {
 
 nlopt_algorithm algorithm(PolishMethod m) {
   switch (m) {
-    case PolishMethod::cobyla: return NLOPT_LN_COBYLA;
+    case PolishMethod::cobyla:
+    case PolishMethod::cobyla_constraints: return NLOPT_LN_COBYLA;
     case PolishMethod::sbplx: return NLOPT_LN_SBPLX;
     default: return NLOPT_LN_BOBYQA;
   }
@@ -51,6 +53,46 @@ struct Objective {
   }
 };
 
+// The objective and the signed success constraints of one member, simulated
+// once for both: NLopt asks for them one after the other at the same point.
+struct Constrained {
+  const ManoeuvreProblem& problem;
+  PolishResult& best;
+  std::vector<double> at, repaired;
+  double objective = 0.0;
+  std::array<double, success_constraint_count> constraints{};
+
+  void simulate(const double* x) {
+    const std::size_t n = problem.dimension();
+    if (at.size() == n && std::equal(at.begin(), at.end(), x)) return;
+    at.assign(x, x + n);
+    repaired = at;
+    problem.repair(repaired);
+    const MemberResult r = problem.simulate_members(repaired, 1).front();
+    ++best.evaluations;
+    if (better(r.assessment.evaluation, best.evaluation)) {
+      best.evaluation = r.assessment.evaluation;
+      best.genes = repaired;
+    }
+    objective = std::isfinite(r.assessment.objective) ? r.assessment.objective : 2.0 * kInfeasibleFloor;
+    constraints = success_constraints(r.metrics, problem.objective());
+    for (double& c : constraints)
+      if (!std::isfinite(c)) c = kInfeasibleFloor;
+  }
+};
+
+double constrained_objective(unsigned, const double* x, double*, void* data) {
+  auto& c = *static_cast<Constrained*>(data);
+  c.simulate(x);
+  return c.objective;
+}
+
+void constrained_constraints(unsigned m, double* result, unsigned, const double* x, double*, void* data) {
+  auto& c = *static_cast<Constrained*>(data);
+  c.simulate(x);
+  std::copy_n(c.constraints.begin(), m, result);
+}
+
 double call(unsigned n, const double* x, double* grad, void* data) {
   (void)n;
   (void)grad;  // derivative-free methods only
@@ -63,7 +105,8 @@ namespace {
 constexpr Named<PolishMethod> polish_methods[] = {{PolishMethod::none, "none"},
                                                   {PolishMethod::bobyqa, "bobyqa"},
                                                   {PolishMethod::cobyla, "cobyla"},
-                                                  {PolishMethod::sbplx, "sbplx"}};
+                                                  {PolishMethod::sbplx, "sbplx"},
+                                                  {PolishMethod::cobyla_constraints, "cobyla_constraints"}};
 }  // namespace
 
 std::string_view to_string(PolishMethod m) { return name_of(polish_methods, m); }
@@ -98,7 +141,15 @@ PolishResult polish(const ManoeuvreProblem& problem, std::span<const double> sta
   nlopt_set_maxeval(opt.get(), static_cast<int>(s.max_evaluations));
   nlopt_set_xtol_abs1(opt.get(), 1e-7);
   Objective objective{problem, best, {}};
-  nlopt_set_min_objective(opt.get(), call, &objective);
+  Constrained constrained{problem, best, {}, {}};
+  if (s.method == PolishMethod::cobyla_constraints) {
+    nlopt_set_min_objective(opt.get(), constrained_objective, &constrained);
+    const std::vector<double> tolerances(success_constraint_count, 0.0);
+    nlopt_add_inequality_mconstraint(opt.get(), success_constraint_count, constrained_constraints, &constrained,
+                                     tolerances.data());
+  } else {
+    nlopt_set_min_objective(opt.get(), call, &objective);
+  }
   double value = 0.0;
   // Any NLopt status is fine: the best member seen is kept by the objective.
   nlopt_optimize(opt.get(), x.data(), &value);

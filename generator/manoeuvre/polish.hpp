@@ -16,11 +16,13 @@
 
 namespace swerve {
 
-// none: no polish. The others are NLopt's LN_BOBYQA, LN_COBYLA, LN_SBPLX.
-enum class PolishMethod { none, bobyqa, cobyla, sbplx };
-std::vector<std::string_view> polish_method_names();  // none, bobyqa, cobyla, sbplx
+// none: no polish. The others are NLopt's LN_BOBYQA, LN_COBYLA, LN_SBPLX;
+// cobyla_constraints is LN_COBYLA given success_constraints() as inequality
+// constraints and the objective alone, not the walled scalar.
+enum class PolishMethod { none, bobyqa, cobyla, sbplx, cobyla_constraints };
+std::vector<std::string_view> polish_method_names();  // none, bobyqa, cobyla, sbplx, cobyla_constraints
 std::string_view to_string(PolishMethod m);
-// InputError naming `where` for anything but none, bobyqa, cobyla or sbplx.
+// InputError naming `where` for a name not in polish_method_names().
 PolishMethod parse_polish_method(std::string_view name, std::string_view where);
 
 struct PolishSettings {

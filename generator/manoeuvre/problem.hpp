@@ -46,6 +46,7 @@ class ManoeuvreProblem {
   }
 
   const EncodingSettings& encoding() const { return encoding_; }
+  const ObjectiveSettings& objective() const { return objective_; }
   std::size_t steps() const { return steps_; }
 
  private:

@@ -125,7 +125,7 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
                 "polish",
                 "method",
                 "",
-                "local polish of the result (NLopt): none, bobyqa, cobyla or sbplx",
+                "local polish of the result (NLopt): none, bobyqa, cobyla, sbplx or cobyla_constraints",
                 {},
                 "--polish"},
     Choice<PolishMethod>{m.polish.method, polish_method_names, parse_polish_method});

@@ -194,6 +194,15 @@ Evaluation shortfall_evaluation(const RunMetrics& m, const ObjectiveSettings& s,
   return e;
 }
 
+std::array<double, success_constraint_count> success_constraints(const RunMetrics& m, const ObjectiveSettings& s) {
+  return {s.clearance_margin_m - m.min_clearance_m,
+          m.max_road_excess_m + s.road_margin_m,
+          std::fabs(m.final_y_m) - s.settle_offset_m,
+          std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps,
+          10.0 * (std::fabs(m.final_psi_rad) - s.settle_heading_rad),  // 10 m/rad
+          m.unresolved_m};
+}
+
 Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravity_mps2, double lane_width_m) {
   Assessment a;
   a.f_time = f_time(m);
@@ -202,12 +211,13 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   a.objective = s.weight_time * a.f_time + s.weight_lateral * a.f_lateral + s.weight_position * a.f_position;
 
   // Violations, each in metres (or metres per second): zero exactly on success.
-  const double clearance_short = clearance_shortfall_m(m, s);
-  const double road = road_violation_m(m, s);
-  const double offset = std::max(0.0, std::fabs(m.final_y_m) - s.settle_offset_m);
-  const double lateral_speed = std::max(0.0, std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps);
-  const double heading = 10.0 * std::max(0.0, std::fabs(m.final_psi_rad) - s.settle_heading_rad);  // 10 m/rad
-  const double unresolved = std::max(0.0, m.unresolved_m);
+  const auto [clearance_c, road_c, offset_c, lateral_speed_c, heading_c, unresolved_c] = success_constraints(m, s);
+  const double clearance_short = std::max(0.0, clearance_c);
+  const double road = std::max(0.0, road_c);
+  const double offset = std::max(0.0, offset_c);
+  const double lateral_speed = std::max(0.0, lateral_speed_c);
+  const double heading = std::max(0.0, heading_c);
+  const double unresolved = std::max(0.0, unresolved_c);
   a.violation = kCollisionWeight * clearance_short + kRoadWeight * road + offset + lateral_speed + heading + unresolved;
 
   if (clearance_short > 0.0)
@@ -237,15 +247,6 @@ Assessment assess(const RunMetrics& m, const ObjectiveSettings& s, double gravit
   else
     a.evaluation = {a.thesis_objective, 0.0, a.thesis_flag == 4};
   return a;
-}
-
-std::array<double, success_constraint_count> success_constraints(const RunMetrics& m, const ObjectiveSettings& s) {
-  return {s.clearance_margin_m - m.min_clearance_m,
-          m.max_road_excess_m + s.road_margin_m,
-          std::fabs(m.final_y_m) - s.settle_offset_m,
-          std::fabs(m.final_lateral_speed_mps) - s.settle_lateral_speed_mps,
-          10.0 * (std::fabs(m.final_psi_rad) - s.settle_heading_rad),
-          m.unresolved_m};
 }
 
 }  // namespace swerve

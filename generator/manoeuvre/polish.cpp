@@ -31,6 +31,15 @@ nlopt_algorithm algorithm(PolishMethod m) {
   }
 }
 
+// Every evaluation counts against the budget; the best member seen is the result.
+void record(PolishResult& best, const Evaluation& e, const std::vector<double>& genes) {
+  ++best.evaluations;
+  if (better(e, best.evaluation)) {
+    best.evaluation = e;
+    best.genes = genes;
+  }
+}
+
 struct Objective {
   const ManoeuvreProblem& problem;
   PolishResult& best;
@@ -44,11 +53,7 @@ struct Objective {
     Evaluation e;
     problem.evaluate_against(repaired, 1, std::span<const Evaluation>(&best.evaluation, 1),
                              std::span<Evaluation>(&e, 1));
-    ++best.evaluations;
-    if (better(e, best.evaluation)) {
-      best.evaluation = e;
-      best.genes = repaired;
-    }
+    record(best, e, repaired);
     return scalar(e);
   }
 };
@@ -69,11 +74,7 @@ struct Constrained {
     repaired = at;
     problem.repair(repaired);
     const MemberResult r = problem.simulate_members(repaired, 1).front();
-    ++best.evaluations;
-    if (better(r.assessment.evaluation, best.evaluation)) {
-      best.evaluation = r.assessment.evaluation;
-      best.genes = repaired;
-    }
+    record(best, r.assessment.evaluation, repaired);
     objective = std::isfinite(r.assessment.objective) ? r.assessment.objective : 2.0 * kInfeasibleFloor;
     constraints = success_constraints(r.metrics, problem.objective());
     for (double& c : constraints)

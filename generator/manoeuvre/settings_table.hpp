@@ -84,10 +84,11 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
   optimiser("generations", "", "DE generation budget", in(0, 1e6), d.generations, "--generations");
   optimiser("weight_f", "", "DE weighting factor F (without dither)", NumberCheck{0.0, 2.0, true}, d.weight_f);
   optimiser("dither", "", "draw F per generation from [weight_f_lo, weight_f_hi]", {}, d.dither);
-  optimiser("weight_f_lo", "", "dither: least F", NumberCheck{0.0, 2.0, true}, d.weight_f_lo);
-  optimiser("weight_f_hi", "", "dither: largest F", NumberCheck{0.0, 2.0, true}, d.weight_f_hi);
-  optimiser("crossover_rate", "", "DE crossover rate CR", in(0.0, 1.0), d.crossover_rate);
-  optimiser("mutation_rate", "", "chance that a trial gene is redrawn at random", in(0.0, 1.0), d.mutation_rate);
+  optimiser("weight_f_lo", "", "dither: least F", NumberCheck{0.0, 2.0, true}, d.weight_f_lo, "--weight-f-lo");
+  optimiser("weight_f_hi", "", "dither: largest F", NumberCheck{0.0, 2.0, true}, d.weight_f_hi, "--weight-f-hi");
+  optimiser("crossover_rate", "", "DE crossover rate CR", in(0.0, 1.0), d.crossover_rate, "--crossover-rate");
+  optimiser("mutation_rate", "", "chance that a trial gene is redrawn at random", in(0.0, 1.0), d.mutation_rate,
+            "--mutation-rate");
   optimiser("death_replacement", "", "share of the worst members replaced at random each generation", in(0.0, 1.0),
             d.death_replacement);
   optimiser("stall_generations", "", "stop when the best has not improved for this many generations (0: never)",
@@ -129,6 +130,21 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
                 {},
                 "--polish"},
     Choice<PolishMethod>{m.polish.method, polish_method_names, parse_polish_method});
+  v(SettingInfo{"solve", "refine_generations", "refine", "generations", "",
+                "CMA-ES generations refining a feasible search result before the re-ranking (0: none)", in(0, 1e6),
+                "--refine-generations"},
+    m.refine.generations);
+  v(SettingInfo{"solve", "refine_lambda", "refine", "lambda", "", "CMA-ES samples a generation", in(4, 100000),
+                "--refine-lambda"},
+    m.refine.lambda);
+  v(SettingInfo{"solve", "refine_stall_generations", "refine", "stall_generations", "",
+                "CMA-ES stops after this many generations without improvement (0: never)", in(0, 1e6),
+                "--refine-stall-generations"},
+    m.refine.stall_generations);
+  v(SettingInfo{"solve", "refine_spread", "refine", "spread", "",
+                "CMA-ES starts with this times the search population's spread", NumberCheck{0.0, 100.0, true},
+                "--refine-spread"},
+    m.refine.spread);
   v(SettingInfo{"solve", "polish_evaluations", "polish", "max_evaluations", "", "evaluation budget of the polish",
                 in(1, 1e6), "--polish-evaluations"},
     m.polish.max_evaluations);

@@ -33,6 +33,7 @@ void validate(const SolveSettings& s) {
   // The optimiser's and the polish's own checks, which they also make when run alone.
   validate(s.de);
   validate(s.polish);
+  validate(s.refine);
 }
 
 double default_search_step_s(Model m) { return m == Model::single_track ? 0.008 : 0.004; }
@@ -216,13 +217,33 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
     append_record(r.search, again);
     if (improved) take_outcome(r.search, std::move(again));
   }
+  // The optional CMA-ES refinement (cmaes.hpp) of a feasible result; what it
+  // finds is judged at the reference step with the rest of the population.
+  if (s.refine.generations > 0 && !optimal && feasible(r.search.best)) {
+    const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{-1.0});
+    const CmaesResult refined =
+        cmaes_refine(problem, s.refine, seed, r.search.best_x, r.search.best, r.search.population);
+    r.search.evaluations += refined.evaluations;
+    if (better(refined.best, r.search.best)) {
+      // The refined member takes the place of the population's worst.
+      auto& evals = r.search.population_evaluations;
+      std::size_t worst = 0;
+      for (std::size_t i = 1; i < evals.size(); ++i)
+        if (better(evals[worst], evals[i])) worst = i;
+      std::copy(refined.best_x.begin(), refined.best_x.end(),
+                r.search.population.begin() + static_cast<std::ptrdiff_t>(worst * dim));
+      evals[worst] = refined.best;
+      r.search.best = refined.best;
+      r.search.best_x = refined.best_x;
+    }
+  }
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
   // The search ranks at the coarse step; the baselines and the few best
   // members of the final population are ranked again at the reference step,
   // and the winner there is the result. Baselines come first, so a search
   // member must beat them strictly to become the label.
-  std::vector<std::size_t> order(s.de.population);
+  std::vector<std::size_t> order(r.search.population_evaluations.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return better(r.search.population_evaluations[a], r.search.population_evaluations[b]);

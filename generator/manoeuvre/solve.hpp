@@ -9,6 +9,7 @@
 #include "generator/manoeuvre/encoding.hpp"
 #include "generator/manoeuvre/objective.hpp"
 #include "generator/manoeuvre/polish.hpp"
+#include "generator/optim/cmaes.hpp"
 #include "generator/optim/de.hpp"
 #include "generator/sim/simulate.hpp"
 
@@ -80,6 +81,8 @@ struct SolveSettings {
   // result; the baselines (baselines.hpp) are re-run with them.
   std::size_t reference_candidates = 8;
   // The local polish of the result (polish.hpp), kept only if the reference step says it is better.
+  // A CMA-ES refinement of a feasible search result (cmaes.hpp), before the re-ranking.
+  CmaesSettings refine;
   PolishSettings polish;
   std::uint64_t seed = 1;  // the base seed; each case derives its own from it
   bool parallel = true;    // evaluate a generation's members on all cores

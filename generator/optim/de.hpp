@@ -105,16 +105,11 @@ struct DeProblemView {
 };
 DeResult run_differential_evolution(const DeProblemView& problem, const DeSettings& settings, std::uint64_t seed,
                                     std::span<const double> initial_members);
-}  // namespace detail
 
-// Minimise `problem`. `initial_members` (row-major, k x dimension, k <= population)
-// seed the first k members of the initial population, e.g. for warm starts;
-// they are clipped and repaired like any other member. The rest are uniform
-// random in the box. Throws InputError on invalid settings, bounds or seeds.
+// The type-erased view of a problem that the optimisers' compiled code runs on.
 template <OptimisationProblem P>
-DeResult differential_evolution(const P& problem, const DeSettings& settings, std::uint64_t seed,
-                                std::span<const double> initial_members = {}) {
-  detail::DeProblemView view;
+DeProblemView view_of(const P& problem) {
+  DeProblemView view;
   view.dimension = static_cast<std::size_t>(problem.dimension());
   auto bounds = problem.get_bounds();
   view.lower = std::move(bounds.first);
@@ -129,7 +124,18 @@ DeResult differential_evolution(const P& problem, const DeSettings& settings, st
   if constexpr (RepairableProblem<P>) {
     view.repair = [&problem](std::span<double> x) { problem.repair(x); };
   }
-  return detail::run_differential_evolution(view, settings, seed, initial_members);
+  return view;
+}
+}  // namespace detail
+
+// Minimise `problem`. `initial_members` (row-major, k x dimension, k <= population)
+// seed the first k members of the initial population, e.g. for warm starts;
+// they are clipped and repaired like any other member. The rest are uniform
+// random in the box. Throws InputError on invalid settings, bounds or seeds.
+template <OptimisationProblem P>
+DeResult differential_evolution(const P& problem, const DeSettings& settings, std::uint64_t seed,
+                                std::span<const double> initial_members = {}) {
+  return detail::run_differential_evolution(detail::view_of(problem), settings, seed, initial_members);
 }
 
 }  // namespace swerve

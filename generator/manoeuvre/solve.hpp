@@ -80,9 +80,9 @@ struct SolveSettings {
   // How many of the search's best members are re-run at step_s to pick the
   // result; the baselines (baselines.hpp) are re-run with them.
   std::size_t reference_candidates = 8;
-  // The local polish of the result (polish.hpp), kept only if the reference step says it is better.
   // A CMA-ES refinement of a feasible search result (cmaes.hpp), before the re-ranking.
   CmaesSettings refine;
+  // The local polish of the result (polish.hpp), kept only if the reference step says it is better.
   PolishSettings polish;
   std::uint64_t seed = 1;  // the base seed; each case derives its own from it
   bool parallel = true;    // evaluate a generation's members on all cores

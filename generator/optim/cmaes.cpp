@@ -29,7 +29,7 @@ void validate(const CmaesSettings& s) {
 
 namespace detail {
 
-CmaesResult run_cmaes(const DeProblemView& p, const CmaesSettings& s, std::uint64_t seed, std::span<const double> start,
+CmaesResult run_cmaes(const ProblemView& p, const CmaesSettings& s, std::uint64_t seed, std::span<const double> start,
                       const Evaluation& start_evaluation, std::span<const double> population) {
   validate(s);
   using Eigen::MatrixXd;

@@ -47,7 +47,7 @@ struct CmaesResult {
 };
 
 namespace detail {
-CmaesResult run_cmaes(const DeProblemView& problem, const CmaesSettings& settings, std::uint64_t seed,
+CmaesResult run_cmaes(const ProblemView& problem, const CmaesSettings& settings, std::uint64_t seed,
                       std::span<const double> start, const Evaluation& start_evaluation,
                       std::span<const double> population);
 }  // namespace detail

@@ -22,7 +22,7 @@ void require(bool ok, std::string_view key, Message&& problem) {
 
 bool probability(double p) { return std::isfinite(p) && p >= 0.0 && p <= 1.0; }
 
-void check_problem(const detail::DeProblemView& p) {
+void check_problem(const detail::ProblemView& p) {
   // The problem is code, not user input: a bad one is a programming error.
   if (p.dimension == 0) throw std::invalid_argument("differential_evolution: problem dimension is 0");
   if (p.lower.size() != p.dimension || p.upper.size() != p.dimension)
@@ -43,7 +43,7 @@ std::size_t best_index(std::span<const Evaluation> evals) {
 
 class Run {
  public:
-  Run(const detail::DeProblemView& problem, const DeSettings& s, std::uint64_t seed)
+  Run(const detail::ProblemView& problem, const DeSettings& s, std::uint64_t seed)
       : p_(problem),
         s_(s),
         rng_(seed),
@@ -206,7 +206,7 @@ class Run {
     result_.history.push_back(g);
   }
 
-  const detail::DeProblemView& p_;
+  const detail::ProblemView& p_;
   const DeSettings& s_;
   Rng rng_;
   std::size_t n_, d_;
@@ -254,7 +254,7 @@ std::string_view to_string(StopReason reason) noexcept {
 
 namespace detail {
 
-DeResult run_differential_evolution(const DeProblemView& problem, const DeSettings& settings, std::uint64_t seed,
+DeResult run_differential_evolution(const ProblemView& problem, const DeSettings& settings, std::uint64_t seed,
                                     std::span<const double> initial_members) {
   validate(settings);
   check_problem(problem);

@@ -27,13 +27,14 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
+
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "generator/optim/evaluation.hpp"
 #include "generator/optim/problem.hpp"
+#include "generator/optim/problem_view.hpp"
 
 namespace swerve {
 
@@ -94,38 +95,8 @@ struct DeResult {
 };
 
 namespace detail {
-struct DeProblemView {
-  std::size_t dimension = 0;
-  std::vector<double> lower, upper;
-  std::function<void(std::span<const double>, std::size_t, std::span<Evaluation>)> evaluate;
-  // may be empty; see IncumbentAwareProblem
-  std::function<void(std::span<const double>, std::size_t, std::span<const Evaluation>, std::span<Evaluation>)>
-      evaluate_against;
-  std::function<void(std::span<double>)> repair;  // may be empty
-};
-DeResult run_differential_evolution(const DeProblemView& problem, const DeSettings& settings, std::uint64_t seed,
+DeResult run_differential_evolution(const ProblemView& problem, const DeSettings& settings, std::uint64_t seed,
                                     std::span<const double> initial_members);
-
-// The type-erased view of a problem that the optimisers' compiled code runs on.
-template <OptimisationProblem P>
-DeProblemView view_of(const P& problem) {
-  DeProblemView view;
-  view.dimension = static_cast<std::size_t>(problem.dimension());
-  auto bounds = problem.get_bounds();
-  view.lower = std::move(bounds.first);
-  view.upper = std::move(bounds.second);
-  view.evaluate = [&problem](std::span<const double> m, std::size_t n, std::span<Evaluation> out) {
-    problem.evaluate(m, n, out);
-  };
-  if constexpr (IncumbentAwareProblem<P>) {
-    view.evaluate_against = [&problem](std::span<const double> m, std::size_t n, std::span<const Evaluation> inc,
-                                       std::span<Evaluation> out) { problem.evaluate_against(m, n, inc, out); };
-  }
-  if constexpr (RepairableProblem<P>) {
-    view.repair = [&problem](std::span<double> x) { problem.repair(x); };
-  }
-  return view;
-}
 }  // namespace detail
 
 // Minimise `problem`. `initial_members` (row-major, k x dimension, k <= population)

@@ -8,18 +8,25 @@
 //   default:    the shipped settings, or the variant the options below name;
 //   reference:  the shipped settings with --factor x the generations and the
 //               stall rule (10 by default), the same restarts, then a polish
-//               of --factor x the budget. It never takes the variant's options,
-//               so that every variant meets the same (cached) reference.
+//               of --factor x the budget; with --reference-seeds K the best
+//               (success first, then the objective) of K such runs with the
+//               base seeds 1..K, since one 10x run is itself several percent
+//               from the best known in many cases (docs/studies/
+//               2026-12-25-strong-reference.md). It never takes the variant's
+//               options or seed, so that every variant meets the same (cached)
+//               reference.
 // For each the outcome and objective of the reference-step run, its label
 // source, and how many of the search-feasible candidates re-run at the
 // reference step stayed feasible there. The gap of a case is
 // (f_default - f_best) / f_best, f_best the smaller of the two objectives
 // (0 when both are 0; infinite when only the reference succeeds).
 //
-//   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-cache FILE]
+//   bench_gap [--threads N] [--per-case] [--every K] [--factor F] [--reference-seeds K]
+//             [--reference-cache FILE]
 //             [any of swerve solve's settings options: --polish METHOD, --population N, ...]
 //
-// --reference-cache keeps the reference results (one line per case) so that
+// --reference-cache keeps the reference results (one line per case and seed;
+// a seed-1 line's key has no seed, so older caches still serve) so that
 // variants of the default (another polish method or budget) are compared with
 // the same reference without searching it again.
 #include <fmt/core.h>
@@ -63,8 +70,35 @@ struct Row {
   CaseSpec spec;
   double multiple = 0.0;
   std::string kind;
-  Run def, ref;
+  Run def, ref;           // ref: the best of the reference runs
+  std::vector<Run> refs;  // one a reference seed
 };
+
+// The better of two runs by their reference-step judgement: a success, then the
+// lower objective.
+bool better_run(const Run& a, const Run& b) {
+  if (a.success != b.success) return a.success;
+  return a.objective < b.objective;
+}
+
+// The reference of several seeds: the best run, with the runs' costs and
+// candidate counts summed.
+Run best_of(const std::vector<Run>& runs) {
+  Run best = runs.front();
+  for (const Run& r : runs)
+    if (better_run(r, best)) best = r;
+  best.cpu_s = best.evaluations = 0;
+  best.search_feasible = best.stayed_feasible = 0;
+  best.worse_than_baseline = false;
+  for (const Run& r : runs) {
+    best.cpu_s += r.cpu_s;
+    best.evaluations += r.evaluations;
+    best.search_feasible += r.search_feasible;
+    best.stayed_feasible += r.stayed_feasible;
+    best.worse_than_baseline = best.worse_than_baseline || r.worse_than_baseline;
+  }
+  return best;
+}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -96,9 +130,11 @@ Run measure(const CaseSpec& c, const SolveSettings& s) {
   return out;
 }
 
-std::string key(const CaseSpec& c) {
-  return fmt::format("{} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}", to_string(c.surface), c.speed_mps, c.obstacle.gap_m,
-                     c.obstacle.speed_mps, c.obstacle.decel_mps2, c.obstacle.lateral_offset_m);
+std::string key(const CaseSpec& c, std::uint64_t seed) {
+  std::string k = fmt::format("{} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}", to_string(c.surface), c.speed_mps,
+                              c.obstacle.gap_m, c.obstacle.speed_mps, c.obstacle.decel_mps2, c.obstacle.lateral_offset_m);
+  if (seed != 1) k += fmt::format(" seed {}", seed);
+  return k;
 }
 
 std::vector<Row> study_cases(const SolveSettings& s) {
@@ -145,6 +181,7 @@ int main(int argc, char** argv) {
   std::size_t every = 1;
   bool per_case = false;
   double factor = 10.0;
+  std::size_t reference_seeds = 1;
   std::string cache_path;
   SolveSettings base;
   base.parallel = false;
@@ -153,6 +190,10 @@ int main(int argc, char** argv) {
   app.add_flag("--per-case", per_case, "print every case's row");
   app.add_option("--every", every, "only every K-th case")->capture_default_str();
   app.add_option("--factor", factor, "the reference's budget over the default's")->capture_default_str();
+  app.add_option("--reference-seeds", reference_seeds,
+                 "the reference is the best of this many runs, with the base seeds 1..K")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--reference-cache", cache_path, "keep the reference results in this file (one line per case)");
   swerve::cli::add_settings_options(app, base);  // the variant of the default the row measures
   try {
@@ -199,23 +240,28 @@ int main(int argc, char** argv) {
   if (!cache_path.empty()) cache_out.open(cache_path, std::ios::app);
   std::mutex io;
   std::size_t done = 0;
+  // A job is (case, run): run 0 the default, run k the reference with seed k.
+  const std::size_t runs_per_case = 1 + reference_seeds;
+  for (Row& row : rows) row.refs.resize(reference_seeds);
   std::vector<std::size_t> jobs;
-  for (std::size_t k = 0; k < rows.size(); ++k) jobs.push_back(2 * k + 1);
-  for (std::size_t k = 0; k < rows.size(); ++k) jobs.push_back(2 * k);
+  for (std::size_t k = 1; k <= reference_seeds; ++k)
+    for (std::size_t i = 0; i < rows.size(); ++i) jobs.push_back(i * runs_per_case + k);
+  for (std::size_t i = 0; i < rows.size(); ++i) jobs.push_back(i * runs_per_case);
   tbb::parallel_for(std::size_t{0}, jobs.size(), std::size_t{1}, [&](std::size_t j) {
-    const std::size_t k = jobs[j];
-    Row& row = rows[k / 2];
-    const bool is_reference = k % 2 == 1;
-    if (!is_reference) {
+    Row& row = rows[jobs[j] / runs_per_case];
+    const std::size_t run = jobs[j] % runs_per_case;
+    if (run == 0) {
       row.def = measure(row.spec, base);
-    } else if (auto it = cached.find(key(row.spec)); it != cached.end()) {
-      row.ref = it->second;
+    } else if (auto it = cached.find(key(row.spec, run)); it != cached.end()) {
+      row.refs[run - 1] = it->second;
     } else {
-      row.ref = measure(row.spec, reference);
-      const Run& r = row.ref;
+      SolveSettings seeded = reference;
+      seeded.seed = run;
+      const Run r = measure(row.spec, seeded);
+      row.refs[run - 1] = r;
       const std::lock_guard<std::mutex> lock(io);
       if (cache_out)
-        cache_out << key(row.spec) << '|'
+        cache_out << key(row.spec, run) << '|'
                   << fmt::format("{} {:.17g} {} {} {} {} {} {} {:.4f} {}", int(r.success), r.objective, r.outcome,
                                  r.source, int(r.polished), r.search_feasible, r.stayed_feasible,
                                  int(r.worse_than_baseline), r.cpu_s, r.evaluations)
@@ -225,6 +271,7 @@ int main(int argc, char** argv) {
     ++done;
     if (isatty(2)) fmt::print(stderr, "\r{}/{} runs", done, jobs.size());
   });
+  for (Row& row : rows) row.ref = best_of(row.refs);
   if (isatty(2)) fmt::print(stderr, "\n");
 
   std::vector<double> gaps, swerve_gaps, def_cpu, ref_cpu;
@@ -282,7 +329,9 @@ int main(int argc, char** argv) {
       }
     return fmt::format("{}/{} ({:.0f}%)", ok, n, n ? 100.0 * ok / n : 0.0);
   };
-  fmt::print("\n| gap / combined limit | default | reference ({:g}x) |\n|---|---|---|\n", factor);
+  const std::string reference_name =
+      reference_seeds == 1 ? fmt::format("{:g}x", factor) : fmt::format("{:g}x, best of {} seeds", factor, reference_seeds);
+  fmt::print("\n| gap / combined limit | default | reference ({}) |\n|---|---|---|\n", reference_name);
   fmt::print("| 1.2-1.5 | {} | {} |\n", band(1.2, 1.5, false), band(1.2, 1.5, true));
   fmt::print("| 1.5-2.0 | {} | {} |\n", band(1.5, 2.0, false), band(1.5, 2.0, true));
   fmt::print("| 2.0-3.0 | {} | {} |\n", band(2.0, 3.01, false), band(2.0, 3.01, true));
@@ -296,7 +345,7 @@ int main(int argc, char** argv) {
       swerve_gaps.size(), 100.0 * median(swerve_gaps), 100.0 * percentile(swerve_gaps, 0.9), swerve_over_1pct);
   fmt::print("search-feasible candidates still feasible at the reference step: default {}/{}, reference {}/{}\n",
              def_stayed, def_feasible, ref_stayed, ref_feasible);
-  fmt::print("successes of the default lost by the {:g}x budget: {}\n", factor, lost_by_more);
+  fmt::print("successes of the default lost by the reference ({}): {}\n", reference_name, lost_by_more);
   fmt::print("results worse than a baseline (default and reference runs): {}\n", worse_than_baseline);
   fmt::print("label sources of the default:");
   for (const auto& [name, n] : sources) fmt::print(" {} {}", name, n);

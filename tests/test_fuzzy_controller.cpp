@@ -42,10 +42,43 @@ TEST_CASE("fuzzy controller: a brake fraction of 1 or more is the actuator's ful
     fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
     c.start(sc, cfg);
     const Input u = c.command(0.0, s, sense_obstacle(sc, cfg.vehicle, 0.0), nullptr);
-    const double expected = fraction >= 1.0 ? std::max(full_n, fraction * mu_m_g) : fraction * mu_m_g;
-    CHECK(u.brake_n == Approx(expected).epsilon(1e-3));
+    if (fraction < 1.0) {
+      CHECK(u.brake_n == Approx(fraction * mu_m_g).epsilon(1e-3));
+    } else {
+      // Full pressure: at least the ABS cap, which the actuator then clamps to.
+      CHECK(u.brake_n >= full_n);
+      CHECK(u.brake_n >= fraction * mu_m_g);
+    }
     CHECK(u.steer_rad == Approx(0.0).margin(1e-12));
   }
+}
+
+TEST_CASE("fuzzy controller: full braking does not depend on its friction estimate", "[fuzzy][controller]") {
+  // The car's ABS clamps a full-pressure command at the true friction's cap,
+  // so a controller that believes the road slipperier still brakes fully.
+  const VehicleConfig truth;
+  const Scenario sc = stopped_car_ahead(40.0);
+  const double full_n =
+      resolved_brake_max_n(truth.actuators, truth.vehicle, truth.switches, truth.surfaces.tyre(sc.surface, truth.switches).D);
+  const State s{0.0, 0.0, 0.0, sc.speed_mps, 0.0, 0.0};
+  const fz::Engine e = constant_brake(1.0);
+  for (const double bias : {-0.5, -0.2, 0.0, 0.2}) {
+    INFO(bias);
+    SensingSettings sensing;
+    sensing.friction_bias = bias;
+    fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
+    c.start(sc, believed_vehicle(truth, sensing));
+    const Input u = c.command(0.0, s, sense_obstacle(sc, truth.vehicle, 0.0), nullptr);
+    CHECK(u.brake_n >= full_n);
+  }
+  // A configured cap (here above mu m g) is the command, whatever the estimate.
+  VehicleConfig capped = truth;
+  capped.actuators.brake_max_n = 20000.0;
+  SensingSettings low;
+  low.friction_bias = -0.2;
+  fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
+  c.start(sc, believed_vehicle(capped, low));
+  CHECK(c.command(0.0, s, sense_obstacle(sc, capped.vehicle, 0.0), nullptr).brake_n == Approx(20000.0));
 }
 
 TEST_CASE("fuzzy controller: with a dead time its features are those of the state one dead time on",

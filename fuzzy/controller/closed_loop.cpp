@@ -67,7 +67,12 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   vehicle_ = cfg.vehicle;
   tyre_ = cfg.surfaces.tyre(sc.surface, cfg.switches);
   slip_90_rad_ = slip_at_force_fraction_rad(tyre_, 0.9);
-  brake_max_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, tyre_.D);
+  // Full braking is full pressure: with an ideal-ABS brake (no configured
+  // cap) the cap at twice the believed friction, so that the car's ABS, which
+  // clamps at the true friction's cap, and not the estimate sets the force:
+  // an estimate down to half the true friction still brakes fully. A
+  // configured cap is the cap.
+  brake_full_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, kFullPressureFriction * tyre_.D);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
@@ -100,7 +105,7 @@ Input FuzzyController::command(double t_s, const State& sensed_now, const Sensed
   // (docs/studies/2026-12-24-dead-time.md).
   const double fraction = out_[binding_.brake_output];
   const double brake =
-      binding_.fractions && fraction >= 1.0 ? std::max(brake_max_n_, k.brake_n * fraction) : k.brake_n * fraction;
+      binding_.fractions && fraction >= 1.0 ? std::max(brake_full_n_, k.brake_n * fraction) : k.brake_n * fraction;
   held_ = to_input(std::isfinite(steer) ? steer : 0.0, std::isfinite(brake) ? brake : 0.0, side_);
   return held_;
 }

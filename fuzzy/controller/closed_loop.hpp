@@ -50,7 +50,8 @@ class FuzzyController final : public Controller {
   VehicleParams vehicle_;
   TyreParams tyre_;
   double slip_90_rad_ = 0.0;
-  double brake_max_n_ = 0.0;  // the actuator's full braking at the believed friction
+  static constexpr double kFullPressureFriction = 2.0;  // of the believed friction; see start()
+  double brake_full_n_ = 0.0;                           // the command for full braking
   Side side_ = Side::left;
   std::optional<DeadTimePredictor> predictor_;  // the believed car's, when it has a dead time
   Input held_{};                                // the last command given

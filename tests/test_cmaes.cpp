@@ -1,7 +1,10 @@
 // The CMA-ES refinement (generator/optim/cmaes.hpp) and its stage in solve().
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <vector>
 
 #include "generator/manoeuvre/solve.hpp"
@@ -145,4 +148,27 @@ TEST_CASE("cmaes: in solve, the refined search is never worse than the search al
   CHECK(b.search.evaluations > a.search.evaluations);
   CHECK(b.search.evaluations <= a.search.evaluations + refined.refine.lambda * refined.refine.generations);
   CHECK(b.assessment.outcome == Outcome::success);
+  // The refinement's generations go on the record, as one more search.
+  CHECK(!a.refinement_search);
+  REQUIRE(b.refinement_search);
+  const std::vector<DeGeneration>& h = b.search.history;
+  const auto first = std::find_if(h.begin(), h.end(), [&](const DeGeneration& g) { return g.search == *b.refinement_search; });
+  REQUIRE(first != h.begin());
+  REQUIRE(first != h.end());
+  CHECK(std::prev(first)->search + 1 == *b.refinement_search);
+  CHECK(first->generation == std::prev(first)->generation + 1);
+  for (auto g = first; g != h.end(); ++g) {
+    CHECK(g->search == *b.refinement_search);
+    if (g != first) CHECK(g->generation == std::prev(g)->generation + 1);
+    CHECK(g->evaluations > std::prev(g)->evaluations);
+    CHECK(g->best_objective <= std::prev(g)->best_objective);  // its best only improves
+  }
+  CHECK(h.back().evaluations == b.search.evaluations);
+  CHECK(h.back().best_objective == b.search.best.objective);
+  // The DE part of the record is the search alone's.
+  REQUIRE(static_cast<std::size_t>(first - h.begin()) == a.search.history.size());
+  for (std::size_t k = 0; k < a.search.history.size(); ++k) {
+    CHECK(h[k].generation == a.search.history[k].generation);
+    CHECK(h[k].best_objective == a.search.history[k].best_objective);
+  }
 }

@@ -15,6 +15,7 @@
 #include "generator/sweep/digest.hpp"
 #include "generator/sweep/inspect.hpp"
 #include "generator/util/error.hpp"
+#include "tests/case_fixture.hpp"
 #include "test_sweep_fixture.hpp"
 
 using namespace swerve;
@@ -156,6 +157,27 @@ TEST_CASE("dataset: a one-case file of swerve solve follows the same schema", "[
   INFO((rep.problems.empty() ? std::string() : rep.problems.front()));
   CHECK(rep.ok());
   CHECK(rep.cases_checked == 1);
+}
+
+TEST_CASE("dataset: a refined case names its refinement's search in the history group", "[dataset]") {
+  ScratchDir tmp("dataset_refined");
+  const CaseSpec c = test::at_multiple(test::static_case(90, 1), 1.6);  // a swerve: the refinement runs
+  SolveSettings refined;
+  refined.de.generations = 40;
+  refined.refine.generations = 10;
+  const SolveResult plain = solve(c, SolveSettings{}), r = solve(c, refined);
+  REQUIRE(r.refinement_search);
+  {
+    h5::File f = h5::File::create(tmp / "case.h5");
+    begin_dataset(f, refined, "");
+    append_cases(f, {{0, &plain}, {1, &r}});
+    f.close();
+  }
+  const h5::File f = h5::File::open_read(tmp / "case.h5");
+  CHECK(check_dataset(f).ok());
+  CHECK(!f.root().open_group("cases/" + case_group_name(0) + "/history").has_attr("refinement_search"));
+  const h5::Group h = f.root().open_group("cases/" + case_group_name(1) + "/history");
+  CHECK(h.attr<std::int64_t>("refinement_search") == static_cast<std::int64_t>(*r.refinement_search));
 }
 
 TEST_CASE("dataset: schema/dataset.md describes every attribute, field and dataset of the layout", "[dataset]") {

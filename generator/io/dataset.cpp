@@ -33,6 +33,10 @@ constexpr std::string_view kBestViolationDoc =
     "search that fell 0.1 m or more short of the clearance margin, a member still short of it ranks at 1e6 plus "
     "its shortfall and road terms)";
 
+constexpr std::string_view kHistorySearchDoc =
+    "which search of the case: 0 the first, k the k-th restart; the CMA-ES refinement's generations, where it ran, "
+    "are the search that the history group's refinement_search attribute names";
+
 using Value = std::variant<double, std::uint64_t, std::int32_t, std::uint8_t, std::string>;
 
 // One column of /summary: its field, meaning, and where its value comes from.
@@ -372,7 +376,7 @@ std::vector<LayoutItem> case_dataset_layout() {
                                {"best_feasible", "u8", "1", "1 if the best member is feasible"},
                                {"dead", "u64", "1", "dead members (thesis flag 4) in the population"},
                                {"evaluations", "u64", "1", "cumulative fitness evaluations"},
-                               {"search", "u64", "1", "which search of the case: 0 the first, k the k-th restart"}})
+                               {"search", "u64", "1", std::string(kHistorySearchDoc)}})
     out.push_back({"history/" + h.name, h.type, h.unit, h.description});
   return out;
 }
@@ -596,7 +600,8 @@ void write_case_group(const h5::Group& g, std::size_t index, const SolveResult& 
   h5::write_column(h, "best_feasible", feas, "1", "1 if the best member is feasible");
   h5::write_column(h, "dead", dead, "1", "dead members (thesis flag 4) in the population");
   h5::write_column(h, "evaluations", evals, "1", "cumulative fitness evaluations");
-  h5::write_column(h, "search", search, "1", "which search of the case: 0 the first, k the k-th restart");
+  h5::write_column(h, "search", search, "1", kHistorySearchDoc);
+  if (r.refinement_search) h.set_attr("refinement_search", static_cast<std::int64_t>(*r.refinement_search));
   g.set_attr(case_digest_attribute, case_digest(g.id()));
 }
 

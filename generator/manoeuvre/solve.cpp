@@ -87,6 +87,22 @@ void append_record(DeResult& into, const DeResult& next) {
   into.death_replacements += next.death_replacements;
 }
 
+// `into`'s history goes on with the refinement's generations (not its entry
+// 0, the search's best it started from) as one more search; returns that
+// search's index. Its evaluations are counted; `generations` stays the DE's.
+std::size_t append_refinement(DeResult& into, const CmaesResult& refined) {
+  const std::size_t search = into.history.empty() ? 0 : into.history.back().search + 1;
+  for (std::size_t k = 1; k < refined.history.size(); ++k) {
+    DeGeneration g = refined.history[k];
+    g.generation += into.generations;
+    g.evaluations += into.evaluations;
+    g.search = search;
+    into.history.push_back(g);
+  }
+  into.evaluations += refined.evaluations;
+  return search;
+}
+
 // `into` takes what `next` ended with: its best member, why it stopped, its final population.
 void take_outcome(DeResult& into, DeResult&& next) {
   into.best_x = std::move(next.best_x);
@@ -223,7 +239,7 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
     const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{-1.0});
     const CmaesResult refined =
         cmaes_refine(problem, s.refine, seed, r.search.best_x, r.search.best, r.search.population);
-    r.search.evaluations += refined.evaluations;
+    r.refinement_search = append_refinement(r.search, refined);
     if (better(refined.best, r.search.best)) {
       // The refined member takes the place of the population's worst.
       auto& evals = r.search.population_evaluations;

@@ -132,7 +132,10 @@ struct SolveResult {
   double collision_time_s = 0.0;
   std::uint64_t seed = 0;
   Limits limits;
+  // The search, its restarts and the CMA-ES refinement (if it ran): its
+  // history's entries of `refinement_search` are the refinement's generations.
   DeResult search;
+  std::optional<std::size_t> refinement_search;
   std::vector<double> best_genes;  // the result's genes (re-ranked at the reference step)
   // 0, or for a continuation's label, where its genes' clock is ahead of the case's.
   double genes_offset_s = 0.0;

@@ -131,8 +131,9 @@ Run measure(const CaseSpec& c, const SolveSettings& s) {
 }
 
 std::string key(const CaseSpec& c, std::uint64_t seed) {
-  std::string k = fmt::format("{} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}", to_string(c.surface), c.speed_mps,
-                              c.obstacle.gap_m, c.obstacle.speed_mps, c.obstacle.decel_mps2, c.obstacle.lateral_offset_m);
+  std::string k =
+      fmt::format("{} {:.6f} {:.6f} {:.6f} {:.6f} {:.6f}", to_string(c.surface), c.speed_mps, c.obstacle.gap_m,
+                  c.obstacle.speed_mps, c.obstacle.decel_mps2, c.obstacle.lateral_offset_m);
   if (seed != 1) k += fmt::format(" seed {}", seed);
   return k;
 }
@@ -194,7 +195,8 @@ int main(int argc, char** argv) {
                  "the reference is the best of this many runs, with the base seeds 1..K")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--reference-cache", cache_path, "keep the reference results in this file (one line per case)");
+  app.add_option("--reference-cache", cache_path,
+                 "keep the reference results in this file (one line per case and seed)");
   swerve::cli::add_settings_options(app, base);  // the variant of the default the row measures
   try {
     app.parse(argc, argv);
@@ -329,8 +331,9 @@ int main(int argc, char** argv) {
       }
     return fmt::format("{}/{} ({:.0f}%)", ok, n, n ? 100.0 * ok / n : 0.0);
   };
-  const std::string reference_name =
-      reference_seeds == 1 ? fmt::format("{:g}x", factor) : fmt::format("{:g}x, best of {} seeds", factor, reference_seeds);
+  const std::string reference_name = reference_seeds == 1
+                                         ? fmt::format("{:g}x", factor)
+                                         : fmt::format("{:g}x, best of {} seeds", factor, reference_seeds);
   fmt::print("\n| gap / combined limit | default | reference ({}) |\n|---|---|---|\n", reference_name);
   fmt::print("| 1.2-1.5 | {} | {} |\n", band(1.2, 1.5, false), band(1.2, 1.5, true));
   fmt::print("| 1.5-2.0 | {} | {} |\n", band(1.5, 2.0, false), band(1.5, 2.0, true));

@@ -152,7 +152,8 @@ TEST_CASE("cmaes: in solve, the refined search is never worse than the search al
   CHECK(!a.refinement_search);
   REQUIRE(b.refinement_search);
   const std::vector<DeGeneration>& h = b.search.history;
-  const auto first = std::find_if(h.begin(), h.end(), [&](const DeGeneration& g) { return g.search == *b.refinement_search; });
+  const auto first =
+      std::find_if(h.begin(), h.end(), [&](const DeGeneration& g) { return g.search == *b.refinement_search; });
   REQUIRE(first != h.begin());
   REQUIRE(first != h.end());
   CHECK(std::prev(first)->search + 1 == *b.refinement_search);

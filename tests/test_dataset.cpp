@@ -15,8 +15,8 @@
 #include "generator/sweep/digest.hpp"
 #include "generator/sweep/inspect.hpp"
 #include "generator/util/error.hpp"
-#include "tests/case_fixture.hpp"
 #include "test_sweep_fixture.hpp"
+#include "tests/case_fixture.hpp"
 
 using namespace swerve;
 namespace fs = std::filesystem;

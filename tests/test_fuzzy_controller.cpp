@@ -58,8 +58,8 @@ TEST_CASE("fuzzy controller: full braking does not depend on its friction estima
   // so a controller that believes the road slipperier still brakes fully.
   const VehicleConfig truth;
   const Scenario sc = stopped_car_ahead(40.0);
-  const double full_n =
-      resolved_brake_max_n(truth.actuators, truth.vehicle, truth.switches, truth.surfaces.tyre(sc.surface, truth.switches).D);
+  const double full_n = resolved_brake_max_n(truth.actuators, truth.vehicle, truth.switches,
+                                             truth.surfaces.tyre(sc.surface, truth.switches).D);
   const State s{0.0, 0.0, 0.0, sc.speed_mps, 0.0, 0.0};
   const fz::Engine e = constant_brake(1.0);
   for (const double bias : {-0.5, -0.2, 0.0, 0.2}) {

@@ -71,11 +71,16 @@ bool fell_far_short(const ManoeuvreProblem& problem, const DeResult& search, con
   return objective.clearance_margin_m - best.front().metrics.min_clearance_m >= kDeepShortfall_m;
 }
 
+// The index the next search appended to `record` gets (the first search is 0).
+std::size_t next_search_index(const DeResult& record) {
+  return record.history.empty() ? 1 : record.history.back().search + 1;
+}
+
 // `into` becomes the record of both searches, one after the other: its
 // history goes on with `next`'s generations, and its counters count both.
 void append_record(DeResult& into, const DeResult& next) {
   const std::size_t generations = into.generations + 1, evaluations = into.evaluations;
-  const std::size_t search = into.history.empty() ? 1 : into.history.back().search + 1;
+  const std::size_t search = next_search_index(into);
   for (DeGeneration g : next.history) {
     g.generation += generations;
     g.evaluations += evaluations;
@@ -91,7 +96,7 @@ void append_record(DeResult& into, const DeResult& next) {
 // 0, the search's best it started from) as one more search; returns that
 // search's index. Its evaluations are counted; `generations` stays the DE's.
 std::size_t append_refinement(DeResult& into, const CmaesResult& refined) {
-  const std::size_t search = into.history.empty() ? 0 : into.history.back().search + 1;
+  const std::size_t search = next_search_index(into);
   for (std::size_t k = 1; k < refined.history.size(); ++k) {
     DeGeneration g = refined.history[k];
     g.generation += into.generations;

@@ -27,7 +27,6 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-
 #include <span>
 #include <string_view>
 #include <vector>

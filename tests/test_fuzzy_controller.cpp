@@ -41,7 +41,7 @@ TEST_CASE("fuzzy controller: a brake fraction of 1 or more is the actuator's ful
     const fz::Engine e = constant_brake(fraction);
     fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
     c.start(sc, cfg);
-    const Input u = c.command(0.0, s, sense_obstacle(sc, cfg.vehicle, 0.0), nullptr);
+    const Input u = c.command(0.0, s, {}, sense_obstacle(sc, cfg.vehicle, 0.0), nullptr);
     if (fraction < 1.0) {
       CHECK(u.brake_n == Approx(fraction * mu_m_g).epsilon(1e-3));
     } else {
@@ -68,7 +68,7 @@ TEST_CASE("fuzzy controller: full braking does not depend on its friction estima
     sensing.friction_bias = bias;
     fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
     c.start(sc, believed_vehicle(truth, sensing));
-    const Input u = c.command(0.0, s, sense_obstacle(sc, truth.vehicle, 0.0), nullptr);
+    const Input u = c.command(0.0, s, {}, sense_obstacle(sc, truth.vehicle, 0.0), nullptr);
     CHECK(u.brake_n >= full_n);
   }
   // A configured cap (here above mu m g) is the command, whatever the estimate.
@@ -78,7 +78,7 @@ TEST_CASE("fuzzy controller: full braking does not depend on its friction estima
   low.friction_bias = -0.2;
   fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
   c.start(sc, believed_vehicle(capped, low));
-  CHECK(c.command(0.0, s, sense_obstacle(sc, capped.vehicle, 0.0), nullptr).brake_n == Approx(20000.0));
+  CHECK(c.command(0.0, s, {}, sense_obstacle(sc, capped.vehicle, 0.0), nullptr).brake_n == Approx(20000.0));
 }
 
 TEST_CASE("fuzzy controller: with a dead time its features are those of the state one dead time on",
@@ -92,7 +92,7 @@ TEST_CASE("fuzzy controller: with a dead time its features are those of the stat
     fz::FuzzyController c(e, fz::bind_features(e, "constant.fll"));
     std::vector<double> log(c.log_names().size());
     c.start(sc, believed);
-    c.command(0.0, s, o, log.data());
+    c.command(0.0, s, {}, o, log.data());
     return log[fz::feature_index("gap_m")];
   };
   const double now = gap_seen(cfg);

@@ -73,6 +73,7 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   // an estimate down to half the true friction still brakes fully. A
   // configured cap is the cap.
   brake_full_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, kFullPressureFriction * tyre_.D);
+  estimate_ = FrictionEstimate(vehicle_, tyre_);
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
@@ -80,11 +81,22 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   held_ = {};
 }
 
-Input FuzzyController::command(double t_s, const State& sensed_now, const SensedObstacle& obstacle_now, double* log) {
+Input FuzzyController::command(double t_s, const State& sensed_now, const SensedMotion& motion,
+                               const SensedObstacle& obstacle_now, double* log) {
+  estimate_.update(sensed_now, motion, held_.brake_n);
+  tyre_.D = estimate_.mu();
   // With a dead time, the features of the state the command will meet (dead_time.hpp).
   const State sensed = predictor_ ? predictor_->predict(t_s, sensed_now, held_) : sensed_now;
   const SensedObstacle obstacle = predictor_ ? obstacle_ahead(obstacle_now, predictor_->horizon_s()) : obstacle_now;
-  const Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
+  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
+  // Whether braking suffices stays judged by the friction believed at the
+  // start: a car that began to swerve on that belief and then learnt that
+  // the road grips better would otherwise find itself, mid-swerve, in cells
+  // that brake straight, which no label reaches with a heading, and end askew
+  // (docs/studies/2026-12-25-friction-estimate.md). brake_ratio is the needed
+  // deceleration over mu g, capped, so it rescales exactly.
+  constexpr std::size_t brake_ratio = feature_index("brake_ratio");
+  f[brake_ratio] = std::min(brake_ratio_cap, f[brake_ratio] * tyre_.D / estimate_.prior());
   for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
   engine_.process(in_.data(), out_.data(), ws_);
   if (log) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fuzzy/controller/features.hpp"
+#include "fuzzy/controller/friction_estimate.hpp"
 #include "fuzzy/engine/engine.hpp"
 #include "generator/replay/controller.hpp"
 #include "generator/replay/dead_time.hpp"
@@ -37,7 +38,8 @@ class FuzzyController final : public Controller {
   // `engine` must outlive the controller (one engine, one workspace per controller).
   FuzzyController(const Engine& engine, FeatureBinding binding);
   void start(const Scenario& sc, const VehicleConfig& cfg) override;
-  Input command(double t_s, const State& sensed, const SensedObstacle& obstacle, double* log) override;
+  Input command(double t_s, const State& sensed, const SensedMotion& motion, const SensedObstacle& obstacle,
+                double* log) override;
   // The full feature vector, then the side sign (+1 left, -1 right).
   std::vector<std::string> log_names() const override;
 
@@ -48,7 +50,8 @@ class FuzzyController final : public Controller {
   std::vector<double> in_, out_;
   Scenario sc_;
   VehicleParams vehicle_;
-  TyreParams tyre_;
+  TyreParams tyre_;  // the believed tyre, its friction the running estimate's
+  FrictionEstimate estimate_;
   double slip_90_rad_ = 0.0;
   static constexpr double kFullPressureFriction = 2.0;  // of the believed friction; see start()
   double brake_full_n_ = 0.0;                           // the command for full braking

@@ -71,6 +71,7 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
   // The obstacle track draws from a stream of its own, so adding obstacle
   // noise leaves the ego noise of a seed as it was.
   ObstacleSensor sensor(loop.sensing, case_seed(loop.seed ^ 0x6f62737461636c65ull, c));
+  Gaussian motion_noise(case_seed(loop.seed ^ 0x6d6f74696f6e0000ull, c));
   const SensorNoiseSigmas& sd = loop.sigmas;
   const double k = loop.sensor_noise;
   Input held{};
@@ -88,8 +89,15 @@ DriverRun run_closed_loop(const CaseSpec& c, const SolveSettings& s, double hori
           seen.vy_mps += k * sd.vy_mps * noise();
           seen.r_radps += k * sd.r_radps * noise();
         }
+        const Forces f = sim.forces();
+        SensedMotion motion{f.ax_mps2, f.ay_mps2, sim.applied().steer_rad};
+        if (k > 0.0) {
+          motion.ax_mps2 += k * sd.ax_mps2 * motion_noise();
+          motion.ay_mps2 += k * sd.ay_mps2 * motion_noise();
+          motion.steer_rad += k * sd.steer_rad * motion_noise();
+        }
         const SensedObstacle obstacle = sensor.sense(sc, driven.vehicle.vehicle, sim.time_s());
-        held = controller.command(sim.time_s(), seen, obstacle, row.empty() ? nullptr : row.data());
+        held = controller.command(sim.time_s(), seen, motion, obstacle, row.empty() ? nullptr : row.data());
         log.t_s.push_back(sim.time_s());
         log.steer_rad.push_back(held.steer_rad);
         log.brake_n.push_back(held.brake_n);

@@ -17,9 +17,12 @@ namespace swerve {
 // Gaussian noise added to the ego state the controller sees at each control
 // instant (the x error moves the sensed gap). Roughly a good GNSS/IMU fusion
 // with lane-camera position; scale them with the option.
+// The motion sensors' (an ESC cluster's accelerometers, the steering-angle
+// sensor taken to the road wheels) draw from a stream of their own.
 struct SensorNoiseSigmas {
   double x_m = 0.1, y_m = 0.05, psi_rad = 0.2 * 3.14159265358979323846 / 180.0;
   double vx_mps = 0.1, vy_mps = 0.05, r_radps = 0.5 * 3.14159265358979323846 / 180.0;
+  double ax_mps2 = 0.1, ay_mps2 = 0.1, steer_rad = 0.1 * 3.14159265358979323846 / 180.0;
 };
 
 struct ClosedLoopSettings {

@@ -17,6 +17,14 @@
 
 namespace swerve {
 
+// What the car's inertial sensor and steering-angle sensor report at a
+// control instant: the body-frame accelerations of the CG and the angle at
+// the road wheels (after the actuators' limits and lag).
+struct SensedMotion {
+  double ax_mps2 = 0.0, ay_mps2 = 0.0;
+  double steer_rad = 0.0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -24,10 +32,11 @@ class Controller {
   // the vehicle as the controller believes it to be (sensing.hpp's
   // believed_vehicle: its friction estimate and nominal tyre shape).
   virtual void start(const Scenario& sc, const VehicleConfig& believed) = 0;
-  // The wish for the coming control period, from the sensed ego state and
-  // obstacle track at time t. `log`, when given, receives log_names().size()
-  // values (the features).
-  virtual Input command(double t_s, const State& sensed, const SensedObstacle& obstacle, double* log) = 0;
+  // The wish for the coming control period, from the sensed ego state, its
+  // motion sensors and the obstacle track at time t. `log`, when given,
+  // receives log_names().size() values (the features).
+  virtual Input command(double t_s, const State& sensed, const SensedMotion& motion, const SensedObstacle& obstacle,
+                        double* log) = 0;
   // Names (with units) of the values command() logs.
   virtual std::vector<std::string> log_names() const { return {}; }
 };

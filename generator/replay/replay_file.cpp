@@ -200,8 +200,10 @@ std::string replay_settings_json(const ClosedLoopSettings& l) {
   j["control_rate_hz"] = l.control_rate_hz;
   j["delay_s"] = l.delay_s;
   j["sensor_noise"] = l.sensor_noise;
-  j["sensor_noise_sigmas"] = {{"x_m", l.sigmas.x_m},       {"y_m", l.sigmas.y_m},       {"psi_rad", l.sigmas.psi_rad},
-                              {"vx_mps", l.sigmas.vx_mps}, {"vy_mps", l.sigmas.vy_mps}, {"r_radps", l.sigmas.r_radps}};
+  j["sensor_noise_sigmas"] = {
+      {"x_m", l.sigmas.x_m},         {"y_m", l.sigmas.y_m},         {"psi_rad", l.sigmas.psi_rad},
+      {"vx_mps", l.sigmas.vx_mps},   {"vy_mps", l.sigmas.vy_mps},   {"r_radps", l.sigmas.r_radps},
+      {"ax_mps2", l.sigmas.ax_mps2}, {"ay_mps2", l.sigmas.ay_mps2}, {"steer_rad", l.sigmas.steer_rad}};
   SensingSettings sensing = l.sensing;
   SettingsJsonWriter stored;
   visit_sensing_settings(sensing, stored);

@@ -179,6 +179,29 @@ TEST_CASE("features: the braking ratio is v^2 / (2 (gap - margin) mu g)", "[fuzz
                      fz::Side::left)[index_of("brake_ratio")] == fz::brake_ratio_cap);
 }
 
+TEST_CASE("features: a brake that builds up over tau takes the closing over tau off the room", "[fuzzy][fit]") {
+  const VehicleParams v;
+  const double mu = 0.82, speed = 25.0, gap = 40.0, tau = 0.15, room = gap - fz::feature_clearance_margin_m;
+  const auto ratio = [&](const Scenario& sc, double lag, double at_x = 0.0) {
+    State s = straight_at(speed);
+    s.x_m = at_x;
+    return fz::features(s, swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu), fz::Side::left,
+                        lag)[index_of("brake_ratio")];
+  };
+  const Scenario stopped = obstacle_ahead(gap, 0.0);
+  CHECK(ratio(stopped, tau) == Approx(speed * speed / (2.0 * (room - speed * tau) * mu * v.gravity_mps2)));
+  CHECK(ratio(stopped, tau) > ratio(stopped, 0.0));
+  // A slower lead: the closing speed over tau.
+  const Scenario slow = obstacle_ahead(gap, 0.0, 10.0);
+  CHECK(ratio(slow, tau) == Approx(15.0 * 15.0 / (2.0 * (room - 15.0 * tau) * mu * v.gravity_mps2)));
+  // A braking lead: the ego's own travel over tau.
+  const Scenario braking = obstacle_ahead(gap, 0.0, 10.0, 6.0);
+  CHECK(ratio(braking, tau) ==
+        Approx(speed * speed / (2.0 * (room - speed * tau + 10.0 * 10.0 / (2.0 * 6.0)) * mu * v.gravity_mps2)));
+  // Where the build-up alone would use the room up, no braking helps: capped (not negative).
+  CHECK(ratio(stopped, tau, room - 0.5 * speed * tau) == fz::brake_ratio_cap);
+}
+
 TEST_CASE("features: clearance needed, phase and the lateral target", "[fuzzy][fit]") {
   const VehicleParams v;
   const double offset = 0.3;

@@ -74,6 +74,9 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   // configured cap is the cap.
   brake_full_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, kFullPressureFriction * tyre_.D);
   estimate_ = FrictionEstimate(vehicle_, tyre_);
+  // The brake decision knows the car's brake build-up as the predictor knows
+  // its dead time (features.hpp, brake_ratio).
+  brake_lag_s_ = cfg.actuators.brake_time_constant_s;
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
@@ -88,7 +91,7 @@ Input FuzzyController::command(double t_s, const State& sensed_now, const Sensed
   // With a dead time, the features of the state the command will meet (dead_time.hpp).
   const State sensed = predictor_ ? predictor_->predict(t_s, sensed_now, held_) : sensed_now;
   const SensedObstacle obstacle = predictor_ ? obstacle_ahead(obstacle_now, predictor_->horizon_s()) : obstacle_now;
-  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_);
+  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, brake_lag_s_);
   // Whether braking suffices stays judged by the friction believed at the
   // start: a car that began to swerve on that belief and then learnt that
   // the road grips better would otherwise find itself, mid-swerve, in cells

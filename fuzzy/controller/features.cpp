@@ -26,7 +26,7 @@ double near_side_clearance_m(double clearance_needed_m, double heading_rad, cons
 std::string_view to_string(Side side) noexcept { return side == Side::left ? "left" : "right"; }
 
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  const TyreParams& tyre, Side side) {
+                  const TyreParams& tyre, Side side, double brake_lag_s) {
   const double friction = tyre.D;
   const double sign = side_sign(side), lane_y = ego_lane_centre_y_m(road);
   const double c = std::cos(ego.psi_rad), s = std::sin(ego.psi_rad);
@@ -49,11 +49,12 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
     need_mps2 = brake_ratio_cap * friction * vehicle.gravity_mps2;
   } else if (obstacle.present && closing > 0.0) {
     const double room = gap - margin;
-    need_mps2 = closing * closing / (2.0 * room);
+    const double lagged = room - closing * brake_lag_s;
+    need_mps2 = lagged > 0.0 ? closing * closing / (2.0 * lagged) : brake_ratio_cap * friction * vehicle.gravity_mps2;
     if (obstacle.decel_mps2 > 0.0) {  // the obstacle stops too: the ego must stop within its stopping point
       const double v = std::max(0.0, dx_dt);
       const double ob_stop_m = obstacle.speed_mps * obstacle.speed_mps / (2.0 * obstacle.decel_mps2);
-      need_mps2 = std::max(need_mps2, v * v / (2.0 * (room + ob_stop_m)));
+      need_mps2 = std::max(need_mps2, v * v / (2.0 * std::max(1e-6, room - v * brake_lag_s + ob_stop_m)));
     }
   }
   f[8] = std::min(brake_ratio_cap, need_mps2 / mu_g);

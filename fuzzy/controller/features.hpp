@@ -50,7 +50,10 @@ std::string_view to_string(Side side) noexcept;
 //    steer. Against a braking obstacle the larger of the relative-speed
 //    answer and the "both stop" answer (the obstacle's stopping distance
 //    added to the gap). Capped at brake_ratio_cap once the front is within
-//    the margin of the obstacle's rear (braking can no longer help).
+//    the margin of the obstacle's rear (braking can no longer help). With a
+//    brake that builds up with a time constant tau, full braking behaves as
+//    instant braking begun about tau later, so the room is taken less the
+//    closing over tau (the ego's own travel over tau where the obstacle stops).
 //  - time_to_collision_s: gap over closing speed, 0 once alongside, capped.
 //  - clearance_needed_m: how far the car's body must still move towards the
 //    evasion side for its near side to clear the obstacle's far edge by the
@@ -162,9 +165,13 @@ inline constexpr double no_obstacle_gap_m = 1000.0;
 using Features = std::array<double, feature_count>;
 
 // The features of one instant for an evasion to `side`, on a surface whose
-// tyre curve the car knows (friction = tyre.D; an estimator's job on a car).
+// tyre curve the car knows (friction = tyre.D; an estimator's job on a car),
+// for a car whose brake builds up with the time constant `brake_lag_s`. The
+// fit reads its labels' features as the ideal car's (lag 0), and the
+// controller makes up for its car's actuators when it drives, as the dead-time
+// predictor does (docs/studies/2026-12-25-brake-lag.md).
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  const TyreParams& tyre, Side side);
+                  const TyreParams& tyre, Side side, double brake_lag_s = 0.0);
 
 // turn_ratio alone, from the forward speed and the yaw rate (what the labels
 // of a re-solved plan are read from; features() gives the same).

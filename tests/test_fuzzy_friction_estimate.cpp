@@ -1,7 +1,7 @@
 // The controller's friction estimate: a steer on the simulator raises a low
 // belief to within the discount of the road's friction on every surface, and
-// it never lowers a belief, reads nothing while the car brakes or runs
-// straight.
+// it never lowers a belief, reads nothing while the car brakes or barely
+// steers.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -51,12 +51,13 @@ TEST_CASE("friction estimate: a steer raises a belief 20% low to within 10% of t
   }
 }
 
-TEST_CASE("friction estimate: never lowers a belief, and reads nothing straight or braking", "[fuzzy][friction]") {
+TEST_CASE("friction estimate: never lowers a belief, and reads nothing with little slip or braking",
+          "[fuzzy][friction]") {
   const VehicleConfig cfg;
   const double mu = cfg.surfaces.tyre(Surface::dry, cfg.switches).D;
-  CHECK(estimate_after(Surface::dry, 1.0, 0.03) == mu);        // right: kept
-  CHECK(estimate_after(Surface::dry, 1.2, 0.03) == 1.2 * mu);  // high: kept
-  CHECK(estimate_after(Surface::dry, 0.8, 0.0) == 0.8 * mu);   // no slip to read
+  CHECK(estimate_after(Surface::dry, 1.0, 0.03) == mu);         // right: kept
+  CHECK(estimate_after(Surface::dry, 1.2, 0.03) == 1.2 * mu);   // high: kept
+  CHECK(estimate_after(Surface::dry, 0.8, 0.003) == 0.8 * mu);  // too little slip to read (|S| < 0.2 m g)
   const double m_g = cfg.vehicle.mass_kg * cfg.vehicle.gravity_mps2;
   CHECK(estimate_after(Surface::dry, 0.8, 0.03, 0.5 * m_g) == 0.8 * mu);  // braking: the ellipse takes side force
 }

@@ -80,26 +80,29 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
-  if (cfg.actuators.delay_s > 0.0) predictor_.emplace(sc, cfg);
+  if (cfg.actuators.delay_s > 0.0 || cfg.actuators.brake_time_constant_s > 0.0) predictor_.emplace(sc, cfg);
   held_ = {};
 }
 
 Input FuzzyController::command(double t_s, const State& sensed_now, const SensedMotion& motion,
                                const SensedObstacle& obstacle_now, double* log) {
-  estimate_.update(sensed_now, motion, held_.brake_n);
-  tyre_.D = estimate_.mu();
   // With a dead time, the features of the state the command will meet (dead_time.hpp).
   const State sensed = predictor_ ? predictor_->predict(t_s, sensed_now, held_) : sensed_now;
   const SensedObstacle obstacle = predictor_ ? obstacle_ahead(obstacle_now, predictor_->horizon_s()) : obstacle_now;
-  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, brake_lag_s_);
+  estimate_.update(sensed_now, motion, predictor_ ? predictor_->brake_now_n() : held_.brake_n);
+  tyre_.D = estimate_.mu();
+  // The build-up the brake has still to make by then (features.hpp, brake_ratio).
+  const double brake_lag_s = predictor_ ? brake_lag_s_ * (1.0 - predictor_->brake_share_ahead()) : 0.0;
+  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, brake_lag_s);
   // Whether braking suffices stays judged by the friction believed at the
   // start: a car that began to swerve on that belief and then learnt that
   // the road grips better would otherwise find itself, mid-swerve, in cells
   // that brake straight, which no label reaches with a heading, and end askew
   // (docs/studies/2026-12-25-friction-estimate.md). brake_ratio is the needed
-  // deceleration over mu g, capped, so it rescales exactly.
+  // deceleration over mu g, capped, and the estimate is never below the
+  // belief, so it rescales exactly (and is the same bits while they agree).
   constexpr std::size_t brake_ratio = feature_index("brake_ratio");
-  f[brake_ratio] = std::min(brake_ratio_cap, f[brake_ratio] * tyre_.D / estimate_.prior());
+  f[brake_ratio] = std::min(brake_ratio_cap, f[brake_ratio] * (tyre_.D / estimate_.prior()));
   for (std::size_t i = 0; i < in_.size(); ++i) in_[i] = f[binding_.input_feature[i]];
   engine_.process(in_.data(), out_.data(), ws_);
   if (log) {

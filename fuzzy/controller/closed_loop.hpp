@@ -57,7 +57,7 @@ class FuzzyController final : public Controller {
   static constexpr double kFullPressureFriction = 2.0;  // of the believed friction; see start()
   double brake_full_n_ = 0.0;                           // the command for full braking
   Side side_ = Side::left;
-  std::optional<DeadTimePredictor> predictor_;  // the believed car's, when it has a dead time
+  std::optional<DeadTimePredictor> predictor_;  // the believed car's, when it has a dead time or a brake build-up
   Input held_{};                                // the last command given
 };
 

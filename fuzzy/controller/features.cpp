@@ -44,17 +44,22 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   const double margin = feature_clearance_margin_m, gap = f[0], closing = f[1];
   const double mu_g = std::max(friction, 1e-3) * vehicle.gravity_mps2;
   // Braking: needed deceleration over mu g.
+  const double no_room_mps2 = brake_ratio_cap * friction * vehicle.gravity_mps2;
+  // Shedding `speed` within `room`, less what the brake's build-up costs: at the cap where nothing is left.
+  const auto stop_within = [&](double speed, double room) {
+    const double lagged = room - speed * brake_lag_s;
+    return lagged > 0.0 ? speed * speed / (2.0 * lagged) : no_room_mps2;
+  };
   double need_mps2 = 0.0;
   if (obstacle.present && gap <= margin) {
-    need_mps2 = brake_ratio_cap * friction * vehicle.gravity_mps2;
+    need_mps2 = no_room_mps2;
   } else if (obstacle.present && closing > 0.0) {
     const double room = gap - margin;
-    const double lagged = room - closing * brake_lag_s;
-    need_mps2 = lagged > 0.0 ? closing * closing / (2.0 * lagged) : brake_ratio_cap * friction * vehicle.gravity_mps2;
+    need_mps2 = stop_within(closing, room);
     if (obstacle.decel_mps2 > 0.0) {  // the obstacle stops too: the ego must stop within its stopping point
       const double v = std::max(0.0, dx_dt);
       const double ob_stop_m = obstacle.speed_mps * obstacle.speed_mps / (2.0 * obstacle.decel_mps2);
-      need_mps2 = std::max(need_mps2, v * v / (2.0 * std::max(1e-6, room - v * brake_lag_s + ob_stop_m)));
+      need_mps2 = std::max(need_mps2, stop_within(v, room + ob_stop_m));
     }
   }
   f[8] = std::min(brake_ratio_cap, need_mps2 / mu_g);

@@ -51,9 +51,10 @@ std::string_view to_string(Side side) noexcept;
 //    answer and the "both stop" answer (the obstacle's stopping distance
 //    added to the gap). Capped at brake_ratio_cap once the front is within
 //    the margin of the obstacle's rear (braking can no longer help). With a
-//    brake that builds up with a time constant tau, full braking behaves as
-//    instant braking begun about tau later, so the room is taken less the
-//    closing over tau (the ego's own travel over tau where the obstacle stops).
+//    brake that builds up with a time constant tau from a share s of full
+//    braking, full braking behaves as instant braking begun (1 - s) tau
+//    later, so the room is taken less the closing over that time (the ego's
+//    own travel where the obstacle stops).
 //  - time_to_collision_s: gap over closing speed, 0 once alongside, capped.
 //  - clearance_needed_m: how far the car's body must still move towards the
 //    evasion side for its near side to clear the obstacle's far edge by the
@@ -166,10 +167,10 @@ using Features = std::array<double, feature_count>;
 
 // The features of one instant for an evasion to `side`, on a surface whose
 // tyre curve the car knows (friction = tyre.D; an estimator's job on a car),
-// for a car whose brake builds up with the time constant `brake_lag_s`. The
-// fit reads its labels' features as the ideal car's (lag 0), and the
-// controller makes up for its car's actuators when it drives, as the dead-time
-// predictor does (docs/studies/2026-12-25-brake-lag.md).
+// for a car whose brake's build-up still costs `brake_lag_s` ((1 - s) tau
+// above). The fit reads its labels' features as the ideal car's (lag 0), and
+// the controller makes up for its car's actuators when it drives, as the
+// dead-time predictor does (docs/studies/2026-12-25-brake-lag.md).
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
                   const TyreParams& tyre, Side side, double brake_lag_s = 0.0);
 

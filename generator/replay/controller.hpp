@@ -30,7 +30,8 @@ class Controller {
   virtual ~Controller() = default;
   // Once, before the first command, with the scenario as sensed at t = 0 and
   // the vehicle as the controller believes it to be (sensing.hpp's
-  // believed_vehicle: its friction estimate and nominal tyre shape).
+  // believed_vehicle: the friction estimate it starts from and its nominal
+  // tyre shape).
   virtual void start(const Scenario& sc, const VehicleConfig& believed) = 0;
   // The wish for the coming control period, from the sensed ego state, its
   // motion sensors and the obstacle track at time t. `log`, when given,

@@ -42,7 +42,7 @@ struct SensingSettings {
   double obstacle_noise = 0.0;  // multiple of ObstacleNoiseSigmas; 0 = exact
   ObstacleNoiseSigmas obstacle_sigmas;
   double obstacle_latency_s = 0.0;   // the track reports the obstacle as it was this long ago
-  double friction_bias = 0.0;        // the controller's mu is (1 + bias) times the surface's, bias in (-1, 1)
+  double friction_bias = 0.0;        // the controller's mu starts at (1 + bias) times the surface's, bias in (-1, 1)
   bool nominal_tyres = false;        // the controller assumes the default car's tyre shape on each surface
   bool estimate_lead_decel = false;  // the lead's deceleration from the sensed speeds, not given
   // The estimate's low-pass filter on the differentiated speed.

@@ -33,7 +33,7 @@ void visit_sensing_settings(SensingSettings& s, V&& v) {
   sensing("obstacle_latency_s", "s", "the obstacle track reports the obstacle as it was this long ago", in(0.0, 2.0),
           s.obstacle_latency_s, "--obstacle-latency-s");
   sensing("friction_bias", "",
-          "the controller's friction estimate is (1 + bias) times the surface's peak mu (bias in (-1, 1))",
+          "the controller's friction estimate starts at (1 + bias) times the surface's peak mu (bias in (-1, 1))",
           NumberCheck{-1.0, 1.0, true, true}, s.friction_bias, "--friction-bias");
   sensing("nominal_tyres", "",
           "the controller assumes the default car's tyre shape (Pacejka B, C, E), not the simulated car's", {},

@@ -74,9 +74,6 @@ void FuzzyController::start(const Scenario& sc, const VehicleConfig& cfg) {
   // configured cap is the cap.
   brake_full_n_ = resolved_brake_max_n(cfg.actuators, cfg.vehicle, cfg.switches, kFullPressureFriction * tyre_.D);
   estimate_ = FrictionEstimate(vehicle_, tyre_);
-  // The brake decision knows the car's brake build-up as the predictor knows
-  // its dead time (features.hpp, brake_ratio).
-  brake_lag_s_ = cfg.actuators.brake_time_constant_s;
   side_ = evasion_side(sc, cfg.vehicle);
   ws_.restart();
   predictor_.reset();
@@ -91,8 +88,9 @@ Input FuzzyController::command(double t_s, const State& sensed_now, const Sensed
   const SensedObstacle obstacle = predictor_ ? obstacle_ahead(obstacle_now, predictor_->horizon_s()) : obstacle_now;
   estimate_.update(sensed_now, motion, predictor_ ? predictor_->brake_now_n() : held_.brake_n);
   tyre_.D = estimate_.mu();
-  // The build-up the brake has still to make by then (features.hpp, brake_ratio).
-  const double brake_lag_s = predictor_ ? brake_lag_s_ * (1.0 - predictor_->brake_share_ahead()) : 0.0;
+  // The brake decision knows the car's brake build-up as the predictor knows
+  // its dead time (features.hpp, brake_ratio).
+  const double brake_lag_s = predictor_ ? predictor_->brake_build_up_left_s() : 0.0;
   Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, brake_lag_s);
   // Whether braking suffices stays judged by the friction believed at the
   // start: a car that began to swerve on that belief and then learnt that

@@ -52,7 +52,6 @@ class FuzzyController final : public Controller {
   VehicleParams vehicle_;
   TyreParams tyre_;  // the believed tyre, its friction the running estimate's
   FrictionEstimate estimate_;
-  double brake_lag_s_ = 0.0;  // the car's brake build-up time constant
   double slip_90_rad_ = 0.0;
   static constexpr double kFullPressureFriction = 2.0;  // of the believed friction; see start()
   double brake_full_n_ = 0.0;                           // the command for full braking

@@ -8,10 +8,9 @@
 // (docs/studies/2026-12-24-dead-time.md). The predictor runs the car as the
 // controller believes it (its single-track model, the friction estimate it
 // started from, its nominal tyre shape, its actuators) from the sensed state
-// over the dead time,
-// under the commands already given and not yet at the wheels, which the
-// controller knows because it gave them; the controller then decides for the
-// state its command will meet. With no dead time it is the identity on the
+// over the dead time, under the commands already given and not yet at the
+// wheels, which the controller knows because it gave them; the controller then
+// decides for the state its command will meet. With no dead time it is the identity on the
 // state, and it still follows the actuators (a brake that builds up).
 #include "generator/replay/sensing.hpp"
 #include "generator/sim/scenario.hpp"
@@ -30,17 +29,20 @@ class DeadTimePredictor {
   // wheels. `held`: the command given at the previous call and held since
   // (what the actuators were fed up to t_s). Calls come in time order.
   State predict(double t_s, const State& sensed, const Input& held);
-  // After predict(): the brake at the wheels at t_s, and the share of full
-  // braking (the believed car's cap) they will have when the command arrives.
+  // After predict(): the brake at the wheels at t_s, and the time the brake's
+  // build-up still costs when the command arrives, (1 - s) tau with s the
+  // share of full braking (the believed car's cap) the wheels will have then
+  // (features.hpp, brake_ratio).
   double brake_now_n() const { return brake_now_n_; }
-  double brake_share_ahead() const { return brake_share_ahead_; }
+  double brake_build_up_left_s() const { return brake_build_up_left_s_; }
 
  private:
   double horizon_s_;
   std::size_t horizon_steps_;
-  double brake_max_n_;  // the believed car's full braking
-  Simulator shadow_;    // fed the same commands as the car; its state reset to what is sensed at each call
-  double brake_now_n_ = 0.0, brake_share_ahead_ = 0.0;
+  double brake_max_n_;            // the believed car's full braking
+  double brake_time_constant_s_;  // its brake build-up
+  Simulator shadow_;              // fed the same commands as the car; its state reset to what is sensed at each call
+  double brake_now_n_ = 0.0, brake_build_up_left_s_ = 0.0;
 };
 
 // The obstacle after `dt_s` more at its sensed speed and deceleration (it

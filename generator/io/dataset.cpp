@@ -35,7 +35,8 @@ constexpr std::string_view kBestViolationDoc =
 
 constexpr std::string_view kHistorySearchDoc =
     "which search of the case: 0 the first, k the k-th restart; the CMA-ES refinement's generations, where it ran, "
-    "are the search that the history group's refinement_search attribute names";
+    "are the search that the history group's refinement_search attribute names; with [solve] searches above 1, "
+    "each further independent search follows as one more search, its own refinement included";
 
 using Value = std::variant<double, std::uint64_t, std::int32_t, std::uint8_t, std::string>;
 

@@ -238,25 +238,39 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
     append_record(r.search, again);
     if (improved) take_outcome(r.search, std::move(again));
   }
-  // The optional CMA-ES refinement (cmaes.hpp) of a feasible result; what it
-  // finds is judged at the reference step with the rest of the population.
-  if (s.refine.generations > 0 && !optimal && feasible(r.search.best)) {
-    const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{-1.0});
-    const CmaesResult refined =
-        cmaes_refine(problem, s.refine, seed, r.search.best_x, r.search.best, r.search.population);
-    r.refinement_search = append_refinement(r.search, refined);
-    if (better(refined.best, r.search.best)) {
+  // The optional CMA-ES refinement (cmaes.hpp) of a feasible search; what it
+  // finds is judged at the reference step with the rest of its population.
+  const auto refine = [&](DeResult& search, double seed_key) -> std::optional<std::size_t> {
+    if (s.refine.generations == 0 || optimal || !feasible(search.best)) return std::nullopt;
+    const std::uint64_t seed = derive_seed(r.seed, std::array<double, 1>{seed_key});
+    const CmaesResult refined = cmaes_refine(problem, s.refine, seed, search.best_x, search.best, search.population);
+    const std::size_t index = append_refinement(search, refined);
+    if (better(refined.best, search.best)) {
       // The refined member takes the place of the population's worst.
-      auto& evals = r.search.population_evaluations;
+      auto& evals = search.population_evaluations;
       std::size_t worst = 0;
       for (std::size_t i = 1; i < evals.size(); ++i)
         if (better(evals[worst], evals[i])) worst = i;
       std::copy(refined.best_x.begin(), refined.best_x.end(),
-                r.search.population.begin() + static_cast<std::ptrdiff_t>(worst * dim));
+                search.population.begin() + static_cast<std::ptrdiff_t>(worst * dim));
       evals[worst] = refined.best;
-      r.search.best = refined.best;
-      r.search.best_x = refined.best_x;
+      search.best = refined.best;
+      search.best_x = refined.best_x;
     }
+    return index;
+  };
+  r.refinement_search = refine(r.search, -1.0);
+  // Further independent searches (SolveSettings::searches) of a case the first
+  // search solved, each from its own seed and refined alike: which basin a
+  // search ends in is mostly chance (docs/studies/2026-12-25-independent-searches.md).
+  // Their best members join the re-ranking.
+  std::vector<DeResult> further;
+  for (int k = 2; k <= s.searches && !optimal && feasible(r.search.best); ++k) {
+    const double key = 1000.0 + static_cast<double>(k);  // apart from the restarts' keys (1..10)
+    DeResult again = differential_evolution(problem, s.de, derive_seed(r.seed, std::array<double, 1>{key}), seeds);
+    refine(again, -key);
+    append_record(r.search, again);
+    further.push_back(std::move(again));
   }
   r.search_time_s = std::chrono::duration<double>(clock::now() - t0).count();
 
@@ -264,11 +278,6 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
   // members of the final population are ranked again at the reference step,
   // and the winner there is the result. Baselines come first, so a search
   // member must beat them strictly to become the label.
-  std::vector<std::size_t> order(r.search.population_evaluations.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return better(r.search.population_evaluations[a], r.search.population_evaluations[b]);
-  });
   struct Candidate {
     LabelSource source;
     std::span<const double> genes;
@@ -276,10 +285,20 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
   };
   std::vector<Candidate> candidates;
   for (const Baseline& b : baselines) candidates.push_back({b.source, b.genes, b.search_evaluation});
-  for (std::size_t k = 0; k < std::min(s.reference_candidates, order.size()); ++k)
-    candidates.push_back({LabelSource::search,
-                          std::span<const double>(r.search.population.data() + order[k] * dim, dim),
-                          r.search.population_evaluations[order[k]]});
+  // The reference_candidates best members of each search's final population, in its ranking's order.
+  const auto add_best_members = [&](const DeResult& search) {
+    std::vector<std::size_t> order(search.population_evaluations.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return better(search.population_evaluations[a], search.population_evaluations[b]);
+    });
+    for (std::size_t k = 0; k < std::min(s.reference_candidates, order.size()); ++k)
+      candidates.push_back({LabelSource::search,
+                            std::span<const double>(search.population.data() + order[k] * dim, dim),
+                            search.population_evaluations[order[k]]});
+  };
+  add_best_members(r.search);
+  for (const DeResult& f : further) add_best_members(f);
   auto judge = [&](const Manoeuvre& m) {
     ReferenceRun run = run_reference(c, s, m, r.horizon_s);
     const Assessment a = assess(run.metrics, s.objective, s.vehicle.vehicle.gravity_mps2, Road{}.lane_width_m);

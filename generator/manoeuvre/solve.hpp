@@ -66,6 +66,9 @@ struct SolveSettings {
   // (docs/studies/2026-12-22-optimiser-figures.md, "Optimiser figures"); they
   // cost only where a search fails, which most do not.
   int restarts = 4;
+  // Independent searches of a case (each a DE from its own seed, refined as
+  // below); the further ones run only where the first found a feasible member.
+  int searches = 1;
   // The search integrates at search_step_s, unset: the model's
   // default_search_step_s(); the best members are then re-simulated at step_s
   // and judged on that run. Read it through resolved_search_step_s().

@@ -18,14 +18,17 @@ std::size_t evaluation_budget(const DeSettings& de) {
 
 std::size_t case_evaluations_max(const SolveSettings& s) {
   const std::size_t polish = s.polish.method == PolishMethod::none ? 0 : s.polish.max_evaluations;
-  return baseline_member_count() + static_cast<std::size_t>(1 + s.restarts) * evaluation_budget(s.de) + polish;
+  // The restarts run only where the first search failed, the further searches only where it succeeded.
+  const auto searches = static_cast<std::size_t>(1 + std::max(s.restarts, s.searches - 1));
+  const std::size_t refine = s.refine.generations * s.refine.lambda * static_cast<std::size_t>(s.searches);
+  return baseline_member_count() + searches * evaluation_budget(s.de) + refine + polish;
 }
 
 CaseSteps case_steps(const CaseSpec& c, const SolveSettings& s) {
   const double horizon = case_horizon_s(c, s);
   const auto member = static_cast<std::uint64_t>(std::ceil(horizon / resolved_search_step_s(s)));
   return {case_evaluations_max(s) * member,
-          (baseline_sources.size() + s.reference_candidates + 1) *
+          (baseline_sources.size() + s.reference_candidates * static_cast<std::size_t>(s.searches) + 1) *
               static_cast<std::uint64_t>(std::ceil(horizon / s.step_s)),
           member};
 }

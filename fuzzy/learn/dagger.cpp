@@ -39,6 +39,7 @@ SolveSettings label_solve_settings(SolveSettings s) {
   s.de.generations = 40;
   s.de.stall_generations = 15;
   s.restarts = 0;
+  s.searches = 1;
   s.polish.max_evaluations = 40;
   return s;
 }

@@ -39,7 +39,7 @@ struct Row {
   double cpu_s = 0.0;
   std::size_t evaluations = 0;
   int first_feasible_generation = -1;   // of the search history; -1: never
-  std::size_t searches = 1;             // the first search and its restarts
+  std::size_t searches = 1;             // searches on the record: the first, restarts, refinements, further searches
   double first_search_violation = 0.0;  // the first search's least violation (0: it found a feasible member)
 };
 

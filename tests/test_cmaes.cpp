@@ -9,6 +9,7 @@
 
 #include "generator/manoeuvre/solve.hpp"
 #include "generator/optim/cmaes.hpp"
+#include "generator/sweep/estimate.hpp"
 #include "generator/util/error.hpp"
 #include "generator/util/random.hpp"
 #include "tests/case_fixture.hpp"
@@ -174,34 +175,42 @@ TEST_CASE("cmaes: in solve, the refined search is never worse than the search al
   }
 }
 
-TEST_CASE("searches: further searches run where the first solved, join the re-ranking and go on the record",
+TEST_CASE("searches: further refined searches run once a search solved, join the re-ranking, go on the record",
           "[solve][searches]") {
   SolveSettings one;
   one.polish.method = PolishMethod::none;  // so that the result is the best judged candidate
+  one.refine.generations = 20;
+  one.refine.lambda = 8;
   SolveSettings three = one;
   three.searches = 3;
   const CaseSpec c = test::at_multiple(test::static_case(90, 1), 1.6);
   const SolveResult a = solve(c, one), b = solve(c, three);
   REQUIRE(feasible(a.search.best));
-  // The first search is the one search's, then two more, one after the other.
+  REQUIRE(a.assessment.outcome == Outcome::success);
+  REQUIRE(a.refinement_search);
+  // The first search and its refinement are the one search's, then two more follow, each refined.
+  REQUIRE(b.refinement_search == a.refinement_search);
   REQUIRE(b.search.history.size() > a.search.history.size());
   for (std::size_t k = 0; k < a.search.history.size(); ++k) {
     CHECK(b.search.history[k].search == a.search.history[k].search);
+    CHECK(b.search.history[k].generation == a.search.history[k].generation);
     CHECK(b.search.history[k].best_objective == a.search.history[k].best_objective);
   }
   CHECK(b.search.history.back().search == a.search.history.back().search + 2);
+  for (std::size_t k = 1; k < b.search.history.size(); ++k) {
+    CHECK(b.search.history[k].generation == b.search.history[k - 1].generation + 1);
+    CHECK(b.search.history[k].evaluations > b.search.history[k - 1].evaluations);
+  }
   CHECK(b.search.history.back().evaluations == b.search.evaluations);
-  CHECK(b.search.evaluations > a.search.evaluations);
+  CHECK(b.search.evaluations + b.baseline_evaluations <= case_evaluations_max(three));
   // Every search's best members are judged, the one search's first and alike.
   REQUIRE(b.judged.size() == baseline_sources.size() + 3 * one.reference_candidates);
   REQUIRE(a.judged.size() == baseline_sources.size() + one.reference_candidates);
   for (std::size_t k = 0; k < a.judged.size(); ++k) CHECK(b.judged[k].genes == a.judged[k].genes);
   // The result is the best of them at the reference step, so never worse than the one search's.
   for (const ReferenceJudgement& j : b.judged) CHECK(!better(j.assessment.evaluation, b.assessment.evaluation));
-  CHECK(!better(a.assessment.evaluation, b.assessment.evaluation));
-  CHECK(b.assessment.outcome == Outcome::success);
 
-  // Where the first search finds nothing feasible, no further search runs.
+  // Where no search finds anything feasible, no further search runs.
   SolveSettings hopeless_one = one;
   hopeless_one.restarts = 0;
   SolveSettings hopeless_three = hopeless_one;

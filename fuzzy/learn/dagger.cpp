@@ -40,6 +40,7 @@ SolveSettings label_solve_settings(SolveSettings s) {
   s.de.stall_generations = 15;
   s.restarts = 0;
   s.searches = 1;
+  s.refine.generations = 0;
   s.polish.max_evaluations = 40;
   return s;
 }

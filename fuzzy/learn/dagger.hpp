@@ -69,7 +69,8 @@ void validate(const DaggerOptions& o);
 
 // The search budget of the labels: the scenarios' settings with a smaller
 // population (24), fewer generations (40, stall 15), no restart, one search
-// and a shorter polish (40 evaluations), so that an iteration stays short: labels at the
+// without refinement and a shorter polish (40 evaluations), so that an
+// iteration stays short: labels at the
 // scenarios' full budget cost far more and drive no better
 // (docs/studies/2026-12-22-dagger-labels.md). A state a re-solve finds no way on
 // from gives no label; restarts there cost the most and buy the least.

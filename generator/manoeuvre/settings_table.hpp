@@ -79,8 +79,9 @@ void visit_solve_settings(SolveSettings& m, V&& v) {
            {}, m.warm_start, "!--no-warm-start");
   encoding("restarts", "", "search again from a fresh population while none found a feasible member, up to this often",
            in(0, 10), m.restarts, "--restarts");
-  encoding("searches", "", "independent searches of a case that the first search solves, the best judged at step_s",
-           in(1, 10), m.searches, "--searches");
+  encoding("searches", "",
+           "independent searches of a case once one has found a feasible member, the best judged at step_s", in(1, 10),
+           m.searches, "--searches");
 
   optimiser("population", "", "DE population size", in(3, 100000), d.population, "--population");
   optimiser("generations", "", "DE generation budget", in(0, 1e6), d.generations, "--generations");

@@ -63,6 +63,10 @@ double friction_limit_steer_rad(const CaseSpec& c, const SolveSettings& s) {
 // the band study some near misses are rescued only that way
 // (docs/studies/2026-12-18-decided-shortfalls.md).
 constexpr double kDeepShortfall_m = 0.1;
+// Further search k (2, 3, ...) derives its DE seed from key kFurtherSearchKey + k
+// and its refinement's from the negated key: apart from the restarts' keys
+// (1 to SettingInfo's limit of 10) and the first refinement's (-1).
+constexpr double kFurtherSearchKey = 1000.0;
 constexpr double kShortfallFloor = 1e6;
 
 bool fell_far_short(const ManoeuvreProblem& problem, const DeResult& search, const ObjectiveSettings& objective) {
@@ -79,7 +83,9 @@ std::size_t next_search_index(const DeResult& record) {
 // `into` becomes the record of both searches, one after the other: its
 // history goes on with `next`'s generations, and its counters count both.
 void append_record(DeResult& into, const DeResult& next) {
-  const std::size_t generations = into.generations + 1, evaluations = into.evaluations;
+  // After a refinement the record's last generation is past into.generations (the DE's).
+  const std::size_t generations = into.history.empty() ? 0 : into.history.back().generation + 1;
+  const std::size_t evaluations = into.evaluations;
   const std::size_t search = next_search_index(into);
   for (DeGeneration g : next.history) {
     g.generation += generations;
@@ -260,13 +266,15 @@ SolveResult solve(const ResolvedCase& rc, const SolveSettings& s, const Continua
     return index;
   };
   r.refinement_search = refine(r.search, -1.0);
-  // Further independent searches (SolveSettings::searches) of a case the first
-  // search solved, each from its own seed and refined alike: which basin a
-  // search ends in is mostly chance (docs/studies/2026-12-25-independent-searches.md).
-  // Their best members join the re-ranking.
+  // Further independent searches (SolveSettings::searches) of a case that a
+  // search (the first or a restart) solved, each from a population of its own
+  // seed (with the same baselines and warm-start members) and refined alike:
+  // which basin a search ends in is mostly chance
+  // (docs/studies/2026-12-25-independent-searches.md). Their best members join
+  // the re-ranking.
   std::vector<DeResult> further;
   for (int k = 2; k <= s.searches && !optimal && feasible(r.search.best); ++k) {
-    const double key = 1000.0 + static_cast<double>(k);  // apart from the restarts' keys (1..10)
+    const double key = kFurtherSearchKey + static_cast<double>(k);
     DeResult again = differential_evolution(problem, s.de, derive_seed(r.seed, std::array<double, 1>{key}), seeds);
     refine(again, -key);
     append_record(r.search, again);

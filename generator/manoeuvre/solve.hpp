@@ -67,7 +67,8 @@ struct SolveSettings {
   // cost only where a search fails, which most do not.
   int restarts = 4;
   // Independent searches of a case (each a DE from its own seed, refined as
-  // below); the further ones run only where the first found a feasible member.
+  // below); the further ones run only once a search (the first or a restart)
+  // has found a feasible member.
   int searches = 1;
   // The search integrates at search_step_s, unset: the model's
   // default_search_step_s(); the best members are then re-simulated at step_s
@@ -135,8 +136,11 @@ struct SolveResult {
   double collision_time_s = 0.0;
   std::uint64_t seed = 0;
   Limits limits;
-  // The search, its restarts and the CMA-ES refinement (if it ran): its
-  // history's entries of `refinement_search` are the refinement's generations.
+  // The record of every search: the first, its restarts, its CMA-ES
+  // refinement (if it ran; its history's entries of `refinement_search`) and
+  // the further searches (each with its own refinement). `history` and
+  // `evaluations` cover them all; `best`, `best_x`, `population` and `stop`
+  // are the first search's (or the restart that replaced it).
   DeResult search;
   std::optional<std::size_t> refinement_search;
   std::vector<double> best_genes;  // the result's genes (re-ranked at the reference step)
@@ -147,7 +151,7 @@ struct SolveResult {
   bool polished = false;  // the polish improved the result at the reference step
   std::size_t baseline_evaluations = 0, polish_evaluations = 0;
   // Every candidate re-run at the reference step: the baselines (in
-  // baseline_sources' order) first, then the search's best members.
+  // baseline_sources' order) first, then each search's best members.
   std::vector<ReferenceJudgement> judged;
   Manoeuvre manoeuvre;
   Trajectory trajectory;  // the best member at the reference step

@@ -78,7 +78,7 @@ struct DeGeneration {
   std::size_t dead = 0;         // dead members in the population
   std::size_t replaced = 0;     // fresh members that replaced dead ones in this generation
   std::size_t evaluations = 0;  // cumulative
-  std::size_t search = 0;       // in a record of several searches (restarts): 0 the first, k the k-th restart
+  std::size_t search = 0;       // which search of a record (restarts, refinements, further searches): 0 first
 };
 
 struct DeResult {

@@ -18,8 +18,8 @@ std::size_t evaluation_budget(const DeSettings& de) {
 
 std::size_t case_evaluations_max(const SolveSettings& s) {
   const std::size_t polish = s.polish.method == PolishMethod::none ? 0 : s.polish.max_evaluations;
-  // The restarts run only where the first search failed, the further searches only where it succeeded.
-  const auto searches = static_cast<std::size_t>(1 + std::max(s.restarts, s.searches - 1));
+  // The restarts run while no search has succeeded, the further searches once one has.
+  const auto searches = static_cast<std::size_t>(1 + s.restarts + (s.searches - 1));
   const std::size_t refine = s.refine.generations * s.refine.lambda * static_cast<std::size_t>(s.searches);
   return baseline_member_count() + searches * evaluation_budget(s.de) + refine + polish;
 }

@@ -32,7 +32,7 @@ struct SweepEstimate {
 // Members one search evaluates at most.
 std::size_t evaluation_budget(const DeSettings& de);
 // Members a case evaluates at most: its baselines, every search (the first,
-// and each restart or each further search) to its budget, every refinement, and the polish.
+// each restart and each further search) to its budget, every refinement, and the polish.
 std::size_t case_evaluations_max(const SolveSettings& s);
 
 // Integration steps a case takes at most: its expected cost, exact integers

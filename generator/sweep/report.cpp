@@ -54,11 +54,11 @@ std::string plan_text(const Grid& g, const std::string& selection, const SweepEs
   s += fmt::format("settings  {}\n", settings_line(g.settings));
   s += fmt::format(
       "estimate  at most {} on {} idle thread{}: {:.3g} search steps at {:.2f} M steps/s per thread "
-      "(measured now in CPU time) if every case runs every search and restart to its budget of {} "
-      "evaluations ({} restarts at most); searches that stall, cases that need no restart and members "
-      "cut once they cannot win take less",
+      "(measured now in CPU time) if every case runs every search, restart and refinement to its budget of {} "
+      "evaluations ({} restarts, {} searches at most); searches that stall, cases that need no restart and "
+      "members cut once they cannot win take less",
       format_duration(e.upper_bound_s), e.threads, e.threads == 1 ? "" : "s", e.search_steps,
-      e.search_steps_per_s / 1e6, evaluation_budget(g.settings.de), g.settings.restarts);
+      e.search_steps_per_s / 1e6, evaluation_budget(g.settings.de), g.settings.restarts, g.settings.searches);
   if (e.load_average >= 0)
     s += fmt::format("; load average now {:.1f}{}", e.load_average,
                      e.load_average > 0.5 * e.threads ? ", so expect longer" : "");

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <tuple>
 
 #include "fuzzy/controller/features.hpp"
 
@@ -179,27 +180,46 @@ TEST_CASE("features: the braking ratio is v^2 / (2 (gap - margin) mu g)", "[fuzz
                      fz::Side::left)[index_of("brake_ratio")] == fz::brake_ratio_cap);
 }
 
-TEST_CASE("features: a brake that builds up over tau takes the closing over tau off the room", "[fuzzy][fit]") {
+TEST_CASE("features: a brake that builds up over tau takes what the build-up costs full braking off the room",
+          "[fuzzy][fit]") {
+  // The loss against an integrated first-order build-up from a share s of full braking.
+  for (const auto& [speed, decel, tau, share] : {std::tuple{16.67, 9.81, 0.15, 0.0}, std::tuple{22.2, 8.0, 0.15, 0.0},
+                                                 std::tuple{5.0, 2.9, 0.15, 0.3}, std::tuple{30.0, 0.98, 0.3, 0.5}}) {
+    double v = speed, x = 0.0, t = 0.0;
+    const double dt = 1e-5;
+    while (v > 0.0) {
+      v -= decel * (1.0 - (1.0 - share) * std::exp(-t / tau)) * dt;
+      x += v * dt;
+      t += dt;
+    }
+    const double loss = x - speed * speed / (2.0 * decel);
+    CHECK(fz::build_up_loss_m(speed, decel, {(1.0 - share) * tau, tau}) == Approx(loss).margin(2e-3));
+  }
+  CHECK(fz::build_up_loss_m(20.0, 8.0, {}) == 0.0);
+  CHECK(fz::build_up_loss_m(0.01, 8.0, {0.15, 0.15}) == 0.0);  // a stop shorter than tau costs nothing here
+
   const VehicleParams v;
   const double mu = 0.82, speed = 25.0, gap = 40.0, tau = 0.15, room = gap - fz::feature_clearance_margin_m;
+  const double a = mu * v.gravity_mps2;
   const auto ratio = [&](const Scenario& sc, double lag, double at_x = 0.0) {
     State s = straight_at(speed);
     s.x_m = at_x;
     return fz::features(s, swerve::sense_obstacle(sc, v, 0.0), sc.road, v, grip(mu), fz::Side::left,
-                        lag)[index_of("brake_ratio")];
+                        {lag, tau})[index_of("brake_ratio")];
   };
+  const auto loss = [&](double closing) { return tau * (closing - a * 0.5 * tau); };  // nothing built up yet
   const Scenario stopped = obstacle_ahead(gap, 0.0);
-  CHECK(ratio(stopped, tau) == Approx(speed * speed / (2.0 * (room - speed * tau) * mu * v.gravity_mps2)));
-  CHECK(ratio(stopped, tau) > ratio(stopped, 0.0));
-  // A slower lead: the closing speed over tau.
+  CHECK(ratio(stopped, tau) == Approx(speed * speed / (2.0 * (room - loss(speed)) * a)));
+  CHECK(ratio(stopped, tau) > ratio(stopped, 0.5 * tau));
+  CHECK(ratio(stopped, 0.5 * tau) > ratio(stopped, 0.0));
+  // A slower lead: the closing speed's loss.
   const Scenario slow = obstacle_ahead(gap, 0.0, 10.0);
-  CHECK(ratio(slow, tau) == Approx(15.0 * 15.0 / (2.0 * (room - 15.0 * tau) * mu * v.gravity_mps2)));
-  // A braking lead: the ego's own travel over tau.
+  CHECK(ratio(slow, tau) == Approx(15.0 * 15.0 / (2.0 * (room - loss(15.0)) * a)));
+  // A braking lead: the ego's own.
   const Scenario braking = obstacle_ahead(gap, 0.0, 10.0, 6.0);
-  CHECK(ratio(braking, tau) ==
-        Approx(speed * speed / (2.0 * (room - speed * tau + 10.0 * 10.0 / (2.0 * 6.0)) * mu * v.gravity_mps2)));
+  CHECK(ratio(braking, tau) == Approx(speed * speed / (2.0 * (room - loss(speed) + 10.0 * 10.0 / (2.0 * 6.0)) * a)));
   // Where the build-up alone would use the room up, no braking helps: capped (not negative).
-  CHECK(ratio(stopped, tau, room - 0.5 * speed * tau) == fz::brake_ratio_cap);
+  CHECK(ratio(stopped, tau, room - 0.5 * loss(speed)) == fz::brake_ratio_cap);
 }
 
 TEST_CASE("features: clearance needed, phase and the lateral target", "[fuzzy][fit]") {

@@ -90,8 +90,10 @@ Input FuzzyController::command(double t_s, const State& sensed_now, const Sensed
   tyre_.D = estimate_.mu();
   // The brake decision knows the car's brake build-up as the predictor knows
   // its dead time (features.hpp, brake_ratio).
-  const double brake_lag_s = predictor_ ? predictor_->brake_build_up_left_s() : 0.0;
-  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, brake_lag_s);
+  const BrakeBuildUp build_up =
+      predictor_ ? BrakeBuildUp{predictor_->brake_build_up_left_s(), predictor_->brake_time_constant_s()}
+                 : BrakeBuildUp{};
+  Features f = features(sensed, obstacle, sc_.road, vehicle_, tyre_, side_, build_up);
   // Whether braking suffices stays judged by the friction believed at the
   // start: a car that began to swerve on that belief and then learnt that
   // the road grips better would otherwise find itself, mid-swerve, in cells

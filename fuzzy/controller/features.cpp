@@ -26,7 +26,7 @@ double near_side_clearance_m(double clearance_needed_m, double heading_rad, cons
 std::string_view to_string(Side side) noexcept { return side == Side::left ? "left" : "right"; }
 
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  const TyreParams& tyre, Side side, double brake_lag_s) {
+                  const TyreParams& tyre, Side side, const BrakeBuildUp& brake) {
   const double friction = tyre.D;
   const double sign = side_sign(side), lane_y = ego_lane_centre_y_m(road);
   const double c = std::cos(ego.psi_rad), s = std::sin(ego.psi_rad);
@@ -47,7 +47,7 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   const double no_room_mps2 = brake_ratio_cap * friction * vehicle.gravity_mps2;
   // Shedding `speed` within `room`, less what the brake's build-up costs: at the cap where nothing is left.
   const auto stop_within = [&](double speed, double room) {
-    const double lagged = room - speed * brake_lag_s;
+    const double lagged = room - build_up_loss_m(speed, mu_g, brake);
     return lagged > 0.0 ? speed * speed / (2.0 * lagged) : no_room_mps2;
   };
   double need_mps2 = 0.0;
@@ -94,6 +94,11 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
   f[14] = f[12] - u * (reaction_s + std::fabs(u) / (2.0 * stopping_friction_share * mu_g));
   f[15] = turn_ratio(ego.vx_mps, ego.r_radps, friction, vehicle.gravity_mps2, side);
   return f;
+}
+
+double build_up_loss_m(double speed_mps, double decel_mps2, const BrakeBuildUp& brake) {
+  const double L = brake.left_s;
+  return L > 0.0 ? std::max(0.0, L * (speed_mps - decel_mps2 * (brake.time_constant_s - 0.5 * L))) : 0.0;
 }
 
 double turn_ratio(double vx_mps, double r_radps, double friction, double gravity_mps2, Side side) {

@@ -52,9 +52,10 @@ std::string_view to_string(Side side) noexcept;
 //    added to the gap). Capped at brake_ratio_cap once the front is within
 //    the margin of the obstacle's rear (braking can no longer help). With a
 //    brake that builds up with a time constant tau from a share s of full
-//    braking, full braking behaves as instant braking begun (1 - s) tau
-//    later, so the room is taken less the closing over that time (the ego's
-//    own travel where the obstacle stops).
+//    braking, the room is taken less what the build-up costs full braking
+//    (build_up_loss_m: the closing over L = (1 - s) tau, less a L (tau - L/2)
+//    for what the brake already does meanwhile; with the ego's own speed where
+//    the obstacle stops).
 //  - time_to_collision_s: gap over closing speed, 0 once alongside, capped.
 //  - clearance_needed_m: how far the car's body must still move towards the
 //    evasion side for its near side to clear the obstacle's far edge by the
@@ -165,14 +166,27 @@ inline constexpr double no_obstacle_gap_m = 1000.0;
 
 using Features = std::array<double, feature_count>;
 
+// A brake whose force builds up towards full braking with a first-order time
+// constant tau: the build-up it still owes when a command arrives, left_s =
+// (1 - s) tau with s the share of full braking at the wheels then, and tau.
+struct BrakeBuildUp {
+  double left_s = 0.0;
+  double time_constant_s = 0.0;
+};
+// How much further full braking from `speed_mps` at `decel_mps2` runs than
+// instant full braking would: with the deceleration a (1 - (L / tau) e^{-t/tau}),
+// L = left_s, the car stops L later and L (v - a (tau - L / 2)) further, exact
+// once the stop takes longer than a few tau; never below 0.
+double build_up_loss_m(double speed_mps, double decel_mps2, const BrakeBuildUp& brake);
+
 // The features of one instant for an evasion to `side`, on a surface whose
 // tyre curve the car knows (friction = tyre.D; an estimator's job on a car),
-// for a car whose brake's build-up still costs `brake_lag_s` ((1 - s) tau
-// above). The fit reads its labels' features as the ideal car's (lag 0), and
-// the controller makes up for its car's actuators when it drives, as the
-// dead-time predictor does (docs/studies/2026-12-25-brake-lag.md).
+// for a car whose brake builds up as `brake` says. The fit reads its labels'
+// features as the ideal car's (no build-up), and the controller makes up for
+// its car's actuators when it drives, as the dead-time predictor does
+// (docs/studies/2026-12-25-brake-lag.md).
 Features features(const State& ego, const SensedObstacle& obstacle, const Road& road, const VehicleParams& vehicle,
-                  const TyreParams& tyre, Side side, double brake_lag_s = 0.0);
+                  const TyreParams& tyre, Side side, const BrakeBuildUp& brake = {});
 
 // turn_ratio alone, from the forward speed and the yaw rate (what the labels
 // of a re-solved plan are read from; features() gives the same).

@@ -35,6 +35,7 @@ class DeadTimePredictor {
   // (features.hpp, brake_ratio).
   double brake_now_n() const { return brake_now_n_; }
   double brake_build_up_left_s() const { return brake_build_up_left_s_; }
+  double brake_time_constant_s() const { return brake_time_constant_s_; }  // the believed car's
 
  private:
   double horizon_s_;

@@ -97,8 +97,8 @@ Features features(const State& ego, const SensedObstacle& obstacle, const Road& 
 }
 
 double build_up_loss_m(double speed_mps, double decel_mps2, const BrakeBuildUp& brake) {
-  const double L = brake.left_s;
-  return L > 0.0 ? std::max(0.0, L * (speed_mps - decel_mps2 * (brake.time_constant_s - 0.5 * L))) : 0.0;
+  const double L = brake.left_s;  // >= 0; 0 without a build-up
+  return std::max(0.0, L * (speed_mps - decel_mps2 * (brake.time_constant_s - 0.5 * L)));
 }
 
 double turn_ratio(double vx_mps, double r_radps, double friction, double gravity_mps2, Side side) {
